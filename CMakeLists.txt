@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.22)
+project(ajar VERSION 0.1.0 LANGUAGES CXX)
+
+# Release with -O2 unless the user asks otherwise: the tests and benchmarks assume an optimised build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(AJAR_STRICT "Treat compiler warnings as errors" OFF)
+option(AJAR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(AJAR_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+# OFF builds only controller/ and geometry/ (and their tests): for working on those layers alone.
+option(AJAR_BUILD_SIM "Build sim/ and the ajar program" ON)
+
+include(cmake/AjarDependencies.cmake)
+include(cmake/AjarWarnings.cmake)
+
+add_subdirectory(controller)
+add_subdirectory(geometry)
+if(AJAR_BUILD_SIM)
+  add_subdirectory(sim)
+  add_subdirectory(bench)
+endif()
+
+if(AJAR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,18 @@
+# ajar::controller: the paper's control laws as pure functions of plain state. Eigen only.
+add_library(ajar_controller
+  src/constraint_estimator.cpp
+  src/linear_algebra.cpp
+  src/force_limit.cpp
+  src/joint_limit_quality.cpp
+  src/null_space_posture.cpp
+  src/joint_setpoint.cpp
+  src/cartesian_setpoint.cpp
+  src/follow_setpoint.cpp
+  src/joint_impedance.cpp
+)
+add_library(ajar::controller ALIAS ajar_controller)
+target_include_directories(ajar_controller PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(ajar_controller PUBLIC Eigen3::Eigen)
+ajar_set_warnings(ajar_controller)

@@ -1,0 +1,38 @@
+#pragma once
+// Cartesian-compliance set-point law, eqs. (4) and (5) of Lutscher & Cheng:
+//   u_exp = J^# [nu_d d_hat_p, 0]^T                                    (4)
+//   dp_perp = (I_3 - d_hat_p d_hat_p^T) dp,   dp = p_d - p
+//   u_cor = -k_cor J^# [dp_perp, 0]^T                                  (5)
+// with J^# the damped pseudo-inverse (linear_algebra.h). Closed-loop aim: the virtual end-effector
+// p_d moves along the estimate at nu_d while the offset p_d - p (hence, for an isotropic Cartesian
+// stiffness, the static force) is kept parallel to d_hat_p.
+//
+// J is the Jacobian of the *virtual* manipulator (at q_d): u moves the virtual configuration.
+// Real-time contract: Compute() neither allocates, blocks nor throws.
+#include <string>
+
+#include "ajar/controller/types.h"
+
+namespace ajar::controller {
+
+struct CartesianSetpointParams {
+  double nu_d_m_per_s = 0;  ///< nu_d: exploration speed of the virtual end-effector (> 0)
+  double k_cor_per_s = 0;   ///< k_cor (>= 0)
+  double pinv_damping = 0;  ///< lambda of J^# (>= 0)
+};
+
+/// Terms of eqs. (4) and (5), rad/s (n x 1).
+struct CartesianSetpointTerms {
+  VectorJ u_exp;
+  VectorJ u_cor;
+};
+
+/// exploration_scale (in [-1, 1]) multiplies nu_d: the force limit's s (force_limit.h), or 1.
+/// dp_W = p_d - p (m, in W).
+void CartesianSetpoint(const Jacobian6& J_WE_virtual, const Eigen::Vector3d& d_hat_W,
+                       const Eigen::Vector3d& dp_W, double exploration_scale,
+                       const CartesianSetpointParams& params, CartesianSetpointTerms* terms);
+
+std::string ValidateCartesianSetpointParams(const CartesianSetpointParams& params);
+
+}  // namespace ajar::controller

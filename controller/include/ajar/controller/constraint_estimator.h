@@ -1,0 +1,68 @@
+#pragma once
+// Constraint estimator, Sec. 2.1 of Lutscher & Cheng:
+//   d_hat_p = norm( (1/N) sum_{k=0}^{N-1} pdot_{i-k} )
+// a moving average of the last N translational end-effector velocities, normalised *after*
+// filtering (so fast samples weigh more than slow ones). Dead-band: when the filtered speed is
+// below the threshold the direction is not trusted and a constant vector stands in, either the
+// last valid estimate or a configured axis.
+//
+// Real-time contract: Update() neither allocates, blocks nor throws. The window is allocated once,
+// in the constructor.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace ajar::controller {
+
+struct ConstraintEstimatorParams {
+  /// What stands in for the estimate while the filtered speed is inside the dead-band.
+  enum class Fallback {
+    kLastValid,    ///< the last valid estimate (the initial axis until there is one)
+    kInitialAxis,  ///< always the configured axis
+  };
+  int window_size = 0;          ///< N, samples (>= 1)
+  double deadband_m_per_s = 0;  ///< filtered speed below which the direction is dropped (>= 0)
+  Fallback fallback = Fallback::kLastValid;
+};
+
+/// Where the current estimate came from.
+enum class EstimateSource { kMeasured, kLastValid, kInitialAxis };
+
+struct ConstraintEstimate {
+  Eigen::Vector3d d_hat_W = Eigen::Vector3d::UnitX();  ///< unit tangent estimate, in W
+  double speed_m_per_s = 0;  ///< norm of the filtered velocity (before normalising)
+  EstimateSource source = EstimateSource::kInitialAxis;
+  /// True when d_hat_W was measured this cycle (filtered speed outside the dead-band).
+  bool valid() const { return source == EstimateSource::kMeasured; }
+};
+
+class ConstraintEstimator {
+ public:
+  /// Throws std::invalid_argument on params that Validate() rejects.
+  explicit ConstraintEstimator(const ConstraintEstimatorParams& params);
+
+  /// Empties the window and sets the axis used until the first valid estimate.
+  /// `initial_axis_W` need not be unit length but must be non-zero.
+  void Reset(const Eigen::Vector3d& initial_axis_W);
+
+  /// Adds one velocity sample v_WE (m/s, in W) and returns the new estimate.
+  /// Before N samples have arrived the mean is over the samples so far.
+  const ConstraintEstimate& Update(const Eigen::Vector3d& v_WE);
+
+  const ConstraintEstimate& estimate() const { return estimate_; }
+  const ConstraintEstimatorParams& params() const { return params_; }
+
+  /// Empty string when valid, else what is wrong ("window_size must be >= 1, got 0").
+  static std::string Validate(const ConstraintEstimatorParams& params);
+
+ private:
+  ConstraintEstimatorParams params_;
+  std::vector<Eigen::Vector3d> window_;  // ring buffer, capacity N, allocated once
+  int next_ = 0;                         // slot the next sample goes to
+  int count_ = 0;                        // samples held (<= N)
+  Eigen::Vector3d initial_axis_W_ = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d last_valid_W_ = Eigen::Vector3d::UnitX();
+  ConstraintEstimate estimate_;
+};
+
+}  // namespace ajar::controller

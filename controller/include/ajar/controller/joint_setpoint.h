@@ -1,0 +1,64 @@
+#pragma once
+// Joint-compliance set-point law, eqs. (6) and (7) of Lutscher & Cheng:
+//   u_exp = K_q^-1 J^T [kappa_d d_hat_p, 0]^T                         (6)
+//   d_hat_q = u_exp / |u_exp|,  dq_perp = (I_n - d_hat_q d_hat_q^T) (q_d - q)
+//   u_cor = -k_cor dq_perp                                             (7)
+//   u = s * u_exp + u_cor + u_null,   q_d <- q_d + u dt
+// Closed-loop aim: the joint spring torque K_q (q_d - q) stays aligned with J^T [d_hat_p, 0], i.e.
+// the static hand force points along the estimated tangent and grows at rate kappa_d (N/s) until
+// the mechanism moves; under joint compliance that force is *not* along the Cartesian set-point
+// offset, which is why the Cartesian baseline (follow_setpoint.h) fails on heavy mechanisms.
+// s is the force-limit scale (force_limit.h), u_null the posture term (null_space_posture.h).
+//
+// J is the arm's Jacobian at the measured q (forces act through the real configuration).
+// Real-time contract: Compute() neither allocates, blocks nor throws.
+#include "ajar/controller/force_limit.h"
+#include "ajar/controller/null_space_posture.h"
+#include <string>
+
+#include "ajar/controller/types.h"
+
+namespace ajar::controller {
+
+struct JointSetpointParams {
+  double kappa_d_N_per_s = 0;  ///< kappa_d: rate of force build-up along d_hat (> 0)
+  double k_cor_per_s = 0;      ///< k_cor: correction gain (>= 0)
+  double pinv_damping = 0;     ///< lambda of the force estimate's damped inverse (>= 0)
+  ForceLimitParams force_limit;
+  NullSpacePostureParams null_space;
+};
+
+/// One cycle's output, with its parts for traces and tests. All (n x 1), rad/s unless noted.
+struct SetpointCommand {
+  VectorJ u;       ///< total set-point velocity: integrate into q_d
+  VectorJ u_exp;   ///< exploration term, already scaled by exploration_scale
+  VectorJ u_cor;   ///< correction term
+  VectorJ u_null;  ///< null-space posture term
+  Eigen::Vector3d f_hat_WE = Eigen::Vector3d::Zero();  ///< commanded static hand force, N, in W
+  double exploration_scale = 0;                         ///< s in [-1, 1]
+};
+
+class JointSetpointController {
+ public:
+  /// stiffness: diag(K_q) (n x 1, N m/rad, > 0). Throws std::invalid_argument on bad params.
+  JointSetpointController(const JointSetpointParams& params, const VectorJ& stiffness,
+                          const JointLimits& limits);
+
+  /// q, q_d: measured and virtual joint positions; J_WE: Jacobian at q; d_hat_W: unit estimate.
+  void Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
+               const Eigen::Vector3d& d_hat_W, SetpointCommand* command) const;
+
+  static std::string Validate(const JointSetpointParams& params);
+
+ private:
+  JointSetpointParams params_;
+  VectorJ stiffness_;
+  JointLimits limits_;
+};
+
+/// q_d <- q_d + u dt, clamped into [lower + margin, upper - margin] so the virtual arm never asks a
+/// joint to push into its limit.
+void IntegrateSetpoint(const VectorJ& u, double dt_s, const JointLimits& limits, double margin_rad,
+                       VectorJ* q_d);
+
+}  // namespace ajar::controller

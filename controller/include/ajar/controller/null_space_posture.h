@@ -1,0 +1,29 @@
+#pragma once
+// The null-space posture term of the joint set-point laws (the paper leaves the null space open,
+// Sec. 4: "a clean solution for resolving the constraint- and manipulator-null-space has to be
+// derived").
+//
+// A 7-joint arm holding a handle with a point grasp has a 4-dimensional self-motion (elbow and
+// wrist) that neither eq. (6) nor eq. (7) steers, and joints drift into their limits. We move the
+// set-point along the gradient of eq. (9), restricted to set-point changes that add no static force
+// at the hand:
+//   u_null = k_null * K_q^-1 N K_q * w,   N = I - J_p^T (J_p J_p^T)^-1 J_p,
+//   w = n r_min^2 grad F(q),  i.e.  w_i = -(q_i - qbar_i) (r_min / r_i)^2   (unit rad)
+// with r_i = q_iM - q_im and r_min the narrowest range: eq. (9)'s gradient, scaled so that the
+// narrowest joint is centred at rate k_null.
+// Proof of "no force": a set-point change dq_d adds torque K_q dq_d; the hand force is
+// (J_p J_p^T)^-1 J_p K_q dq_d, and J_p K_q (K_q^-1 N y) = J_p N y = 0.
+#include "ajar/controller/types.h"
+
+namespace ajar::controller {
+
+struct NullSpacePostureParams {
+  double gain_per_s = 0;  ///< k_null (>= 0; 0 switches the term off)
+  double pinv_damping = 0;  ///< lambda in the projector's (J_p J_p^T + lambda^2 I)^-1 (>= 0)
+};
+
+/// u_null (rad/s, n x 1) at configuration q. stiffness: diag(K_q) (n x 1, > 0).
+VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const VectorJ& stiffness,
+                                 const JointLimits& limits, const NullSpacePostureParams& params);
+
+}  // namespace ajar::controller

@@ -1,0 +1,12 @@
+# ajar::geometry: the robot's model of itself and the world (URDF chains, later FCL and OMPL).
+add_library(ajar_geometry
+  src/kinematic_chain.cpp
+  src/urdf_loader.cpp
+  src/inverse_kinematics.cpp
+)
+add_library(ajar::geometry ALIAS ajar_geometry)
+target_include_directories(ajar_geometry PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(ajar_geometry PUBLIC ajar::controller Eigen3::Eigen PRIVATE ajar_dep::urdfdom)
+ajar_set_warnings(ajar_geometry)

@@ -1,0 +1,40 @@
+#pragma once
+// Numerical inverse kinematics by damped least squares, with joint limits and a posture preference.
+#include <optional>
+
+#include "ajar/geometry/kinematic_chain.h"
+
+namespace ajar::geometry {
+
+/// What the end-effector must reach: a position, and optionally the direction of one of its axes.
+struct IkTarget {
+  Eigen::Vector3d p_WE = Eigen::Vector3d::Zero();  ///< target position of E, m, in W
+  /// If set, E's axis `axis_E` (unit, in E) must point along `direction_W` (unit, in W); rotation
+  /// about that axis is left free.
+  std::optional<Eigen::Vector3d> direction_W;
+  Eigen::Vector3d axis_E = Eigen::Vector3d::UnitZ();
+};
+
+struct IkOptions {
+  int max_iterations = 0;        ///< > 0
+  double position_tolerance_m = 0;   ///< > 0
+  double direction_tolerance_rad = 0;  ///< > 0
+  double damping = 0;            ///< DLS lambda (> 0)
+  double limit_margin_rad = 0;   ///< solutions keep this far inside every joint limit (>= 0)
+  double posture_gain = 0;       ///< null-space pull towards the seed per iteration (>= 0)
+};
+
+struct IkResult {
+  VectorJ q;                 ///< the solution (n x 1), inside limits minus the margin
+  double position_error_m = 0;
+  double direction_error_rad = 0;
+  int iterations = 0;
+};
+
+/// Solves from `seed` (n x 1). Returns nullopt when no solution within the tolerances and the
+/// limits was found in max_iterations.
+std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                                const IkTarget& target, const VectorJ& seed,
+                                const IkOptions& options);
+
+}  // namespace ajar::geometry

@@ -1,0 +1,126 @@
+#pragma once
+// A serial kinematic chain read from URDF: the robot's own model of itself (its belief, not the
+// simulator's truth). Model/data split after Pinocchio: KinematicChain is immutable after loading;
+// KinematicsData is the workspace one evaluation writes, allocated once.
+//
+// Frames: B is the chain's base link frame, L_i the frame of link i (= the URDF child frame of its
+// joint), E the end-effector frame (the tip link's frame). Link 0 is the base; link i+1 is the child
+// of movable joint i. Fixed URDF joints are merged into their parent link (inertias combined,
+// collision shapes carried over). Units SI, conventions in ajar/controller/types.h.
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ajar/controller/types.h"
+
+namespace ajar::geometry {
+
+using controller::Jacobian6;
+using controller::JointLimits;
+using controller::MatrixJ;
+using controller::VectorJ;
+
+enum class JointType { kRevolute, kPrismatic };
+
+/// Mass properties of one link.
+struct Inertial {
+  double mass_kg = 0;
+  Eigen::Vector3d p_LC = Eigen::Vector3d::Zero();  ///< centre of mass C in the link frame L, m
+  Eigen::Matrix3d I_C_L = Eigen::Matrix3d::Zero();  ///< inertia about C, in L's axes, kg m^2
+};
+
+/// A primitive collision shape attached to a link.
+struct CollisionShape {
+  enum class Kind { kBox, kCylinder, kSphere };
+  Kind kind = Kind::kBox;
+  Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();  ///< shape frame S in link frame L
+  Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();     ///< kBox: full edge lengths
+  double radius_m = 0;                                      ///< kCylinder, kSphere
+  double length_m = 0;                                      ///< kCylinder: along S's z axis
+};
+
+struct ChainLink {
+  std::string name;
+  Inertial inertial;
+  std::vector<CollisionShape> collisions;
+};
+
+struct ChainJoint {
+  std::string name;
+  JointType type = JointType::kRevolute;
+  /// Pose of this joint's frame (= child link frame at q = 0) in the parent link frame.
+  Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();  ///< unit axis in the joint frame
+  double lower = 0, upper = 0;  ///< position limits, rad or m
+  double velocity_limit = 0;    ///< rad/s or m/s
+  double effort_limit = 0;      ///< N m or N
+};
+
+class KinematicChain {
+ public:
+  /// Reads the chain from `base_link` to `tip_link` of a URDF file. Throws ajar::geometry::
+  /// ModelError naming the file and what is wrong (unparsable, missing link, no movable joint,
+  /// more than kMaxJoints movable joints, a continuous joint, a non-primitive collision shape...).
+  static KinematicChain FromUrdfFile(const std::string& path, const std::string& base_link,
+                                     const std::string& tip_link);
+  /// The same from URDF text; `source_name` stands for the file in messages.
+  static KinematicChain FromUrdfString(const std::string& urdf, const std::string& base_link,
+                                       const std::string& tip_link,
+                                       const std::string& source_name);
+
+  int num_joints() const { return static_cast<int>(joints_.size()); }
+  const std::vector<ChainJoint>& joints() const { return joints_; }
+  /// num_joints() + 1 links: links()[0] is the base, links()[i + 1] the child of joint i.
+  const std::vector<ChainLink>& links() const { return links_; }
+  /// Pose of the end-effector frame E in the last link's frame (fixed joints after the last
+  /// movable joint).
+  const Eigen::Isometry3d& X_LE() const { return X_LE_; }
+  JointLimits limits() const;
+  VectorJ effort_limits() const;
+  VectorJ velocity_limits() const;
+
+ private:
+  std::vector<ChainJoint> joints_;
+  std::vector<ChainLink> links_;
+  Eigen::Isometry3d X_LE_ = Eigen::Isometry3d::Identity();
+};
+
+/// Thrown when a robot model cannot be read.
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Workspace of one evaluation. Construct once per chain (allocates); the functions below then
+/// never allocate.
+struct KinematicsData {
+  explicit KinematicsData(const KinematicChain& chain);
+  std::vector<Eigen::Isometry3d> X_WL;  ///< pose of every link frame in W (num_joints + 1)
+  std::vector<Eigen::Vector3d> p_WJ;    ///< origin of every joint frame in W (num_joints)
+  std::vector<Eigen::Vector3d> a_WJ;    ///< unit axis of every joint in W (num_joints)
+  std::vector<Eigen::Vector3d> p_WC;    ///< centre of mass of every link in W (num_joints + 1)
+  Eigen::Isometry3d X_WE = Eigen::Isometry3d::Identity();  ///< end-effector pose
+};
+
+/// Forward kinematics at q (num_joints x 1) with the base at X_WB; fills every field of data.
+void ForwardKinematics(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                       const VectorJ& q, KinematicsData* data);
+
+/// Geometric Jacobian J_WE (6 x n) of the end-effector point E, [v; w] in W, at the
+/// configuration of the last ForwardKinematics call.
+void EndEffectorJacobian(const KinematicChain& chain, const KinematicsData& data, Jacobian6* J_WE);
+
+/// Jacobian of an arbitrary point P fixed to link `link_index` (1..n) at position p_WP.
+void PointJacobian(const KinematicChain& chain, const KinematicsData& data, int link_index,
+                   const Eigen::Vector3d& p_WP, Jacobian6* J_WP);
+
+/// g(q): the joint torques that hold the arm still against gravity g_W (m/s^2, in W), so a
+/// controller adds them: tau_g = -sum_k J_Ck^T m_k g_W.
+void GravityTorques(const KinematicChain& chain, const KinematicsData& data,
+                    const Eigen::Vector3d& g_W, VectorJ* tau_g);
+
+/// Joint-space mass matrix M(q) (n x n, SPD): sum_k m_k J_vCk^T J_vCk + J_wk^T R I_k R^T J_wk.
+void MassMatrix(const KinematicChain& chain, const KinematicsData& data, MatrixJ* M);
+
+}  // namespace ajar::geometry

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian packages ajar builds against, only those missing (idempotent).
+# Usage: scripts/install-deps.sh   (as root, or with sudo on PATH)
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  libbullet-dev libeigen3-dev libfcl-dev libompl-dev liburdfdom-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -q
+"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
