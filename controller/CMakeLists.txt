@@ -15,4 +15,7 @@ target_include_directories(ajar_controller PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(ajar_controller PUBLIC Eigen3::Eigen)
+# Lets tests forbid heap allocation around a control cycle (Eigen::internal::set_is_malloc_allowed);
+# it costs nothing where nothing allocates.
+target_compile_definitions(ajar_controller PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 ajar_set_warnings(ajar_controller)

@@ -13,4 +13,6 @@ endfunction()
 
 add_subdirectory(controller)
 add_subdirectory(geometry)
-add_subdirectory(sim)
+if(AJAR_BUILD_SIM)
+  add_subdirectory(sim)
+endif()

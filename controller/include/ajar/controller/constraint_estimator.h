@@ -42,7 +42,8 @@ class ConstraintEstimator {
   explicit ConstraintEstimator(const ConstraintEstimatorParams& params);
 
   /// Empties the window and sets the axis used until the first valid estimate.
-  /// `initial_axis_W` need not be unit length but must be non-zero.
+  /// `initial_axis_W` need not be unit length but must be non-zero; throws std::invalid_argument
+  /// if it is zero or not finite (Reset belongs to set-up, not to the control cycle).
   void Reset(const Eigen::Vector3d& initial_axis_W);
 
   /// Adds one velocity sample v_WE (m/s, in W) and returns the new estimate.

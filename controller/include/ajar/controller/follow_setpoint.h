@@ -23,6 +23,8 @@ struct FollowSetpointParams {
 
 class FollowSetpointController {
  public:
+  /// stiffness: diag(K_q) (n x 1, N m/rad, > 0). Throws std::invalid_argument on bad params.
+  /// The force estimate f_hat uses cartesian.pinv_damping as its lambda.
   FollowSetpointController(const FollowSetpointParams& params, const VectorJ& stiffness,
                            const JointLimits& limits);
 

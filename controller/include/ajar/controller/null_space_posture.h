@@ -7,12 +7,15 @@
 // wrist) that neither eq. (6) nor eq. (7) steers, and joints drift into their limits. We move the
 // set-point along the gradient of eq. (9), restricted to set-point changes that add no static force
 // at the hand:
-//   u_null = k_null * K_q^-1 N K_q * w,   N = I - J_p^T (J_p J_p^T)^-1 J_p,
+//   u_null = k_null * P w,   P = I - A^T (A A^T)^-1 A,   A = J_p K_q
 //   w = n r_min^2 grad F(q),  i.e.  w_i = -(q_i - qbar_i) (r_min / r_i)^2   (unit rad)
 // with r_i = q_iM - q_im and r_min the narrowest range: eq. (9)'s gradient, scaled so that the
 // narrowest joint is centred at rate k_null.
-// Proof of "no force": a set-point change dq_d adds torque K_q dq_d; the hand force is
-// (J_p J_p^T)^-1 J_p K_q dq_d, and J_p K_q (K_q^-1 N y) = J_p N y = 0.
+// No force: a set-point change dq_d adds torque K_q dq_d, and the hand force is
+// (J_p J_p^T)^-1 J_p K_q dq_d = (J_p J_p^T)^-1 A dq_d, which P makes zero. P is an orthogonal
+// projector, so w^T P w >= 0: the term never lowers F, whatever the stiffness. (The oblique
+// K^-1 N K with N = I - J_p^T (J_p J_p^T)^-1 J_p is force-free too but can lower F when K_q is not
+// uniform.) With lambda > 0 in (A A^T + lambda^2 I) the force-freedom holds up to O(lambda^2).
 #include "ajar/controller/types.h"
 
 namespace ajar::controller {

@@ -1,0 +1,84 @@
+#include "ajar/controller/constraint_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "param_checks.h"
+
+namespace ajar::controller {
+
+ConstraintEstimator::ConstraintEstimator(const ConstraintEstimatorParams& params)
+    : params_(params) {
+  const std::string error = Validate(params);
+  if (!error.empty()) throw std::invalid_argument("ConstraintEstimator: " + error);
+  // The only allocation the estimator ever makes: Update() writes into these N slots.
+  window_.assign(static_cast<std::size_t>(params_.window_size), Eigen::Vector3d::Zero());
+  Reset(Eigen::Vector3d::UnitX());
+}
+
+void ConstraintEstimator::Reset(const Eigen::Vector3d& initial_axis_W) {
+  const double norm = initial_axis_W.norm();
+  // A zero or non-finite axis would turn every dead-band cycle into a NaN direction; refuse it
+  // here, at set-up, rather than inside the control cycle.
+  if (!std::isfinite(norm) || norm == 0) {
+    throw std::invalid_argument(
+        "ConstraintEstimator::Reset: initial_axis_W must be finite and non-zero");
+  }
+  std::fill(window_.begin(), window_.end(), Eigen::Vector3d::Zero());
+  next_ = 0;
+  count_ = 0;
+  initial_axis_W_ = initial_axis_W / norm;
+  last_valid_W_ = initial_axis_W_;
+  // Nothing has been measured yet: the estimate is the configured axis, whatever the fallback.
+  estimate_.d_hat_W = initial_axis_W_;
+  estimate_.speed_m_per_s = 0;
+  estimate_.source = EstimateSource::kInitialAxis;
+}
+
+const ConstraintEstimate& ConstraintEstimator::Update(const Eigen::Vector3d& v_WE) {
+  window_[static_cast<std::size_t>(next_)] = v_WE;
+  next_ = (next_ + 1) % params_.window_size;
+  count_ = std::min(count_ + 1, params_.window_size);
+
+  // The samples held are slots [0, count_): the window fills from slot 0 after Reset() and is
+  // full once it wraps. Summing them afresh each cycle (N <= a few hundred) costs little and,
+  // unlike a running sum, cannot drift by rounding over a long episode.
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int k = 0; k < count_; ++k) sum += window_[static_cast<std::size_t>(k)];
+  const Eigen::Vector3d mean = sum / static_cast<double>(count_);
+
+  // Normalise after filtering (Sec. 2.1): fast samples weigh more than slow ones.
+  const double speed = mean.norm();
+  estimate_.speed_m_per_s = speed;
+  // Strictly greater: with a zero dead-band a zero mean still falls back instead of dividing by 0.
+  // A NaN sample makes the comparison false, so it falls back too.
+  if (speed > params_.deadband_m_per_s) {
+    estimate_.d_hat_W = mean / speed;
+    estimate_.source = EstimateSource::kMeasured;
+    last_valid_W_ = estimate_.d_hat_W;
+  } else if (params_.fallback == ConstraintEstimatorParams::Fallback::kLastValid) {
+    estimate_.d_hat_W = last_valid_W_;
+    estimate_.source = EstimateSource::kLastValid;
+  } else {
+    estimate_.d_hat_W = initial_axis_W_;
+    estimate_.source = EstimateSource::kInitialAxis;
+  }
+  return estimate_;
+}
+
+std::string ConstraintEstimator::Validate(const ConstraintEstimatorParams& params) {
+  if (params.window_size < 1) {
+    return "window_size must be >= 1, got " + std::to_string(params.window_size);
+  }
+  std::string error = internal::CheckNonNegative("deadband_m_per_s", params.deadband_m_per_s);
+  if (!error.empty()) return error;
+  if (params.fallback != ConstraintEstimatorParams::Fallback::kLastValid &&
+      params.fallback != ConstraintEstimatorParams::Fallback::kInitialAxis) {
+    return "fallback must be kLastValid or kInitialAxis, got " +
+           std::to_string(static_cast<int>(params.fallback));
+  }
+  return "";
+}
+
+}  // namespace ajar::controller

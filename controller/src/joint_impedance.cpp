@@ -1,0 +1,68 @@
+#include "ajar/controller/joint_impedance.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "param_checks.h"
+
+namespace ajar::controller {
+
+void JointImpedance(const VectorJ& q, const VectorJ& qdot, const VectorJ& q_d, const VectorJ& g,
+                    const MatrixJ& M, const JointImpedanceParams& params,
+                    JointImpedanceCommand* command) {
+  const Eigen::Index n = q.size();
+  const VectorJ& K = params.stiffness_Nm_per_rad;
+
+  // m_ii = 1 / (M^-1)_ii: the inertia joint i feels when the other joints move freely. LLT on a
+  // MatrixJ keeps its factor inline (fixed maximum size), so this allocates nothing.
+  const Eigen::LLT<MatrixJ> llt(M);
+  const bool factored = llt.info() == Eigen::Success;
+  command->damping_Nms.resize(n);
+  VectorJ unit = VectorJ::Zero(n);
+  VectorJ column(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    // A mass matrix that is not SPD is a model error; it must not stop the loop. Fall back to the
+    // diagonal M_ii (over-damps coupled joints, but stays bounded) rather than throw.
+    double inertia = std::max(M(i, i), 0.0);
+    if (factored) {
+      unit(i) = 1;
+      column = llt.solve(unit);
+      unit(i) = 0;
+      if (column(i) > 0 && std::isfinite(column(i))) inertia = 1.0 / column(i);
+    }
+    command->damping_Nms(i) = 2.0 * params.damping_ratio * std::sqrt(K(i) * inertia);
+  }
+
+  command->tau_Nm = K.cwiseProduct(q_d - q) - command->damping_Nms.cwiseProduct(qdot) + g;
+  command->saturated_joints = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double limit = params.torque_limit_Nm(i);
+    double& tau = command->tau_Nm(i);
+    if (tau > limit) {
+      tau = limit;
+      ++command->saturated_joints;
+    } else if (tau < -limit) {
+      tau = -limit;
+      ++command->saturated_joints;
+    }
+  }
+}
+
+std::string ValidateJointImpedanceParams(const JointImpedanceParams& params, int num_joints) {
+  if (num_joints < 1 || num_joints > kMaxJoints) {
+    return "num_joints must be 1 to " + std::to_string(kMaxJoints) + ", got " +
+           std::to_string(num_joints);
+  }
+  for (const std::string& error : {
+           internal::CheckPositiveVector("stiffness_Nm_per_rad", params.stiffness_Nm_per_rad,
+                                         num_joints),
+           internal::CheckPositive("damping_ratio", params.damping_ratio),
+           internal::CheckPositiveVector("torque_limit_Nm", params.torque_limit_Nm, num_joints),
+       }) {
+    if (!error.empty()) return error;
+  }
+  return "";
+}
+
+}  // namespace ajar::controller

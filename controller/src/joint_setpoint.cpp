@@ -1,0 +1,87 @@
+#include "ajar/controller/joint_setpoint.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "ajar/controller/linear_algebra.h"
+#include "param_checks.h"
+
+namespace ajar::controller {
+namespace {
+
+// Below this |u_exp| (rad/s) the joint-space direction d_hat_q is rounding noise: J_p^T d_hat_p
+// vanishes only when the arm is singular along d_hat_p. A direction is then not defined, so the
+// correction acts on the whole deflection instead of on its part across d_hat_q.
+constexpr double kMinExplorationSpeed = 1e-12;
+
+}  // namespace
+
+JointSetpointController::JointSetpointController(const JointSetpointParams& params,
+                                                 const VectorJ& stiffness,
+                                                 const JointLimits& limits)
+    : params_(params), stiffness_(stiffness), limits_(limits) {
+  std::string error = Validate(params);
+  if (error.empty()) error = internal::CheckArm(stiffness, limits);
+  if (!error.empty()) throw std::invalid_argument("JointSetpointController: " + error);
+}
+
+void JointSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
+                                      const Eigen::Vector3d& d_hat_W,
+                                      SetpointCommand* command) const {
+  const Eigen::Index n = q.size();
+  // The wrench's angular part is zero (point grasp, Sec. 2), so J^T [f, 0] = J_p^T f.
+  const Jacobian3 J_p = J_WE.topRows<3>();
+
+  // Eq. (6): u_exp = K_q^-1 J_p^T (kappa_d d_hat_p).
+  const Eigen::Vector3d force_rate = params_.kappa_d_N_per_s * d_hat_W;
+  VectorJ u_exp_raw(n);
+  u_exp_raw.noalias() = J_p.transpose() * force_rate;
+  u_exp_raw.array() /= stiffness_.array();
+
+  // Eq. (7): remove the deflection's part across d_hat_q = u_exp / |u_exp|.
+  const VectorJ dq = q_d - q;
+  VectorJ dq_perp = dq;
+  const double u_exp_norm = u_exp_raw.norm();
+  if (u_exp_norm > kMinExplorationSpeed) {
+    const VectorJ d_hat_q = u_exp_raw / u_exp_norm;
+    dq_perp -= d_hat_q.dot(dq) * d_hat_q;
+  }
+  command->u_cor = -params_.k_cor_per_s * dq_perp;
+
+  // Force limit: the force the spring deflection commands at the hand.
+  const VectorJ tau_spring = stiffness_.cwiseProduct(dq);
+  command->f_hat_WE = StaticForceFromTorque(J_p, tau_spring, params_.pinv_damping);
+  command->exploration_scale = ExplorationScale(command->f_hat_WE.norm(), params_.force_limit);
+  command->u_exp = command->exploration_scale * u_exp_raw;
+
+  command->u_null = NullSpacePostureVelocity(q, J_p, stiffness_, limits_, params_.null_space);
+  command->u = command->u_exp + command->u_cor + command->u_null;
+}
+
+std::string JointSetpointController::Validate(const JointSetpointParams& params) {
+  for (const std::string& error : {
+           internal::CheckPositive("kappa_d_N_per_s", params.kappa_d_N_per_s),
+           internal::CheckNonNegative("k_cor_per_s", params.k_cor_per_s),
+           internal::CheckNonNegative("pinv_damping", params.pinv_damping),
+           internal::CheckPositive("force_limit.limit_N", params.force_limit.limit_N),
+           internal::CheckPositive("force_limit.band_N", params.force_limit.band_N),
+           internal::CheckNonNegative("null_space.gain_per_s", params.null_space.gain_per_s),
+           internal::CheckNonNegative("null_space.pinv_damping", params.null_space.pinv_damping),
+       }) {
+    if (!error.empty()) return error;
+  }
+  return "";
+}
+
+void IntegrateSetpoint(const VectorJ& u, double dt_s, const JointLimits& limits, double margin_rad,
+                       VectorJ* q_d) {
+  for (Eigen::Index i = 0; i < q_d->size(); ++i) {
+    const double lower = limits.lower(i) + margin_rad;
+    const double upper = limits.upper(i) - margin_rad;
+    // min(max()) rather than std::clamp: a margin wider than half the range (lower > upper) is
+    // undefined behaviour for std::clamp; here it pins the joint at upper - margin.
+    (*q_d)(i) = std::min(std::max((*q_d)(i) + u(i) * dt_s, lower), upper);
+  }
+}
+
+}  // namespace ajar::controller

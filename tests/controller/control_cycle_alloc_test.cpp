@@ -1,0 +1,225 @@
+// One full control cycle allocates nothing (the real-time contract of every controller header).
+//
+// Two independent witnesses, because either alone can be blind:
+// - Eigen's own check (EIGEN_RUNTIME_NO_MALLOC, set_is_malloc_allowed(false)) fires an
+//   eigen_assert, which NDEBUG (the Release default) compiles out;
+// - so this file also replaces the global operator new/delete and, on glibc, malloc/calloc/
+//   realloc/free with counting versions. Eigen's heap goes through std::malloc, the standard
+//   library's through operator new; both are counted while armed. The hooks only count (they
+//   forward to the real allocator), so they do not disturb the other tests in this executable.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <atomic>
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include "ajar/controller/constraint_estimator.h"
+#include "ajar/controller/follow_setpoint.h"
+#include "ajar/controller/joint_impedance.h"
+#include "ajar/controller/joint_limit_quality.h"
+#include "ajar/controller/joint_setpoint.h"
+#include "ajar/controller/linear_algebra.h"
+#include "test_util.h"
+
+namespace {
+
+std::atomic<bool> g_armed{false};
+std::atomic<long> g_new_calls{0};
+std::atomic<long> g_malloc_calls{0};
+
+void CountNew() {
+  if (g_armed.load(std::memory_order_relaxed)) g_new_calls.fetch_add(1, std::memory_order_relaxed);
+}
+
+}  // namespace
+
+// ---- Counting operator new/delete (the non-aligned forms; the aligned ones stay the library's,
+// and are never used by this code, whose types need at most 16-byte alignment).
+void* operator new(std::size_t size) {
+  CountNew();
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  CountNew();
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  CountNew();
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  CountNew();
+  return std::malloc(size == 0 ? 1 : size);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+// ---- Counting malloc (glibc): interposes the C allocator for the whole process and forwards to
+// glibc's own entry points.
+#if defined(__GLIBC__)
+#define AJAR_COUNTS_MALLOC 1
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+void __libc_free(void* p);
+
+void* malloc(std::size_t size) noexcept {
+  if (g_armed.load(std::memory_order_relaxed))
+    g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) noexcept {
+  if (g_armed.load(std::memory_order_relaxed))
+    g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) noexcept {
+  if (g_armed.load(std::memory_order_relaxed))
+    g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, size);
+}
+void free(void* p) noexcept { __libc_free(p); }
+}
+#else
+#define AJAR_COUNTS_MALLOC 0
+#endif
+
+namespace ajar::controller {
+namespace {
+
+using test::Vec;
+
+/// Counts allocations between Arm() and Disarm(), with Eigen's own check switched on too.
+class AllocationWatch {
+ public:
+  void Arm() {
+    g_new_calls = 0;
+    g_malloc_calls = 0;
+    Eigen::internal::set_is_malloc_allowed(false);
+    g_armed = true;
+  }
+  void Disarm() {
+    g_armed = false;
+    Eigen::internal::set_is_malloc_allowed(true);
+  }
+  long new_calls() const { return g_new_calls; }
+  long malloc_calls() const { return g_malloc_calls; }
+};
+
+// A 7-joint arm-like configuration with entries of both signs, so no product is trivially zero.
+Jacobian6 ArmJacobian(double shift) {
+  Jacobian6 J(6, 7);
+  J << 0.1, -0.4, 0.3, 0.25, -0.05, 0.12, 0.0,  //
+      0.5, 0.02, -0.2, 0.11, 0.3, -0.07, 0.01,  //
+      0.0, 0.45, 0.15, -0.3, 0.08, 0.2, -0.02,  //
+      0.0, 0.2, -0.5, 0.6, 0.1, -0.9, 0.3,      //
+      0.0, 0.9, 0.4, -0.3, 0.7, 0.2, -0.1,      //
+      1.0, 0.1, 0.7, 0.5, -0.6, 0.3, 0.95;
+  J.array() += shift;
+  return J;
+}
+
+TEST(ControlCycleAllocTest, WatchSeesHeapAllocations) {
+  // The watch itself must be able to fail: a dynamic Eigen vector (std::malloc) and a
+  // std::vector (operator new) are both seen. Eigen's check is left off here, since in a debug
+  // build it would abort on the VectorXd.
+  volatile int size = 16;
+  g_new_calls = 0;
+  g_malloc_calls = 0;
+  g_armed = true;
+  double sum = 0;
+  {
+    Eigen::VectorXd heap_vector = Eigen::VectorXd::Constant(size, 1.0);
+    std::vector<double> heap_std(static_cast<std::size_t>(size), 2.0);
+    sum = heap_vector.sum() + heap_std.back();
+  }
+  g_armed = false;
+  EXPECT_EQ(sum, 18.0);
+  EXPECT_GE(g_new_calls.load(), 1);
+  if (AJAR_COUNTS_MALLOC) {
+    EXPECT_GE(g_malloc_calls.load(), 2);  // the VectorXd's and the one operator new makes
+  }
+}
+
+TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
+  constexpr int n = 7;
+  const VectorJ K = Vec({800, 800, 500, 500, 200, 100, 100});
+  const JointLimits limits{Vec({-2.9, -2.0, -2.9, -2.0, -2.9, -2.0, -2.9}),
+                           Vec({2.9, 2.0, 2.9, 2.0, 2.9, 2.0, 2.9})};
+
+  // Set-up: everything that may allocate happens here.
+  ConstraintEstimator estimator({.window_size = 8, .deadband_m_per_s = 0.01});
+  estimator.Reset(Eigen::Vector3d(1, 0, 0));
+  const JointSetpointController joint_law({.kappa_d_N_per_s = 5,
+                                           .k_cor_per_s = 2,
+                                           .pinv_damping = 0.01,
+                                           .force_limit = {.limit_N = 40, .band_N = 5},
+                                           .null_space = {.gain_per_s = 0.5, .pinv_damping = 0.01}},
+                                          K, limits);
+  const FollowSetpointController follow_law(
+      {.cartesian = {.nu_d_m_per_s = 0.05, .k_cor_per_s = 2, .pinv_damping = 0.01},
+       .force_limit = {.limit_N = 40, .band_N = 5},
+       .null_space = {.gain_per_s = 0.5, .pinv_damping = 0.01}},
+      K, limits);
+  const JointImpedanceParams impedance{.stiffness_Nm_per_rad = K,
+                                       .damping_ratio = 0.7,
+                                       .torque_limit_Nm = VectorJ::Constant(n, 30.0)};
+  MatrixJ M = MatrixJ::Identity(n, n);
+  M(0, 1) = M(1, 0) = 0.2;
+  M(2, 3) = M(3, 2) = -0.1;
+  const VectorJ q = Vec({0.3, -0.8, 1.1, 1.5, -0.4, 0.9, 0.2});
+  VectorJ q_d = q + VectorJ::Constant(n, 0.01);
+  const VectorJ qdot = VectorJ::Constant(n, 0.05);
+  const VectorJ g = VectorJ::Constant(n, 1.5);
+  const Jacobian6 J_WE = ArmJacobian(0);
+  const Jacobian6 J_WE_d = ArmJacobian(0.01);
+  const Eigen::Vector3d p_WE(0.5, 0.1, 0.8);
+  const Eigen::Vector3d p_WE_d(0.51, 0.1, 0.79);
+  SetpointCommand joint_command;
+  SetpointCommand follow_command;
+  JointImpedanceCommand torque_command;
+  Eigen::Matrix<double, 6, 1> twist;
+  twist << 0.1, 0.2, 0.3, 0, 0, 0;
+  double quality = 0;
+  VectorJ other(n);
+
+  AllocationWatch watch;
+  watch.Arm();
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    const Eigen::Vector3d v_WE(0.02 + 0.001 * cycle, 0.01, -0.005);
+    const ConstraintEstimate& estimate = estimator.Update(v_WE);
+    joint_law.Compute(q, q_d, J_WE, estimate.d_hat_W, &joint_command);
+    IntegrateSetpoint(joint_command.u, 0.001, limits, 0.05, &q_d);
+    JointImpedance(q, qdot, q_d, g, M, impedance, &torque_command);
+    follow_law.Compute(q, q_d, J_WE, J_WE_d, p_WE, p_WE_d, estimate.d_hat_W, &follow_command);
+    // The free functions on their own, too.
+    other = DampedPseudoInverseTimes(J_WE, twist, 0.01);
+    quality += JointLimitQuality(q_d, limits) + JointLimitQualityGradient(q_d, limits).sum();
+  }
+  watch.Disarm();
+
+  EXPECT_EQ(watch.new_calls(), 0) << "operator new was called inside the control cycle";
+  if (AJAR_COUNTS_MALLOC) {
+    EXPECT_EQ(watch.malloc_calls(), 0) << "malloc was called inside the control cycle";
+  }
+  // The cycle really ran: finite, non-trivial outputs.
+  EXPECT_TRUE(estimator.estimate().valid());
+  EXPECT_GT(joint_command.u.norm(), 0);
+  EXPECT_GT(follow_command.u.norm(), 0);
+  EXPECT_GT(torque_command.tau_Nm.norm(), 0);
+  EXPECT_TRUE(joint_command.u.allFinite() && follow_command.u.allFinite() &&
+              torque_command.tau_Nm.allFinite() && other.allFinite() && std::isfinite(quality));
+}
+
+}  // namespace
+}  // namespace ajar::controller
