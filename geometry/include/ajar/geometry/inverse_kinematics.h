@@ -32,7 +32,13 @@ struct IkResult {
 };
 
 /// Solves from `seed` (n x 1). Returns nullopt when no solution within the tolerances and the
-/// limits was found in max_iterations.
+/// limits was found in max_iterations. Each iteration takes one damped least-squares step on the
+/// position (3 rows) and, if a direction is set, the two components of axis_E's misalignment
+/// (2 rows); adds the posture pull in the exact null space of those rows; scales the step so that
+/// no joint moves more than 0.2 rad; and clamps to the limits minus the margin (a joint on its
+/// bound that the step would push out is held for that iteration). Deterministic. Set-up and
+/// planning time only: it allocates. Throws std::invalid_argument for a seed of the wrong size or
+/// options outside the ranges above.
 std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
                                 const IkTarget& target, const VectorJ& seed,
                                 const IkOptions& options);

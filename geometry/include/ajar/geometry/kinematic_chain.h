@@ -6,7 +6,8 @@
 // Frames: B is the chain's base link frame, L_i the frame of link i (= the URDF child frame of its
 // joint), E the end-effector frame (the tip link's frame). Link 0 is the base; link i+1 is the child
 // of movable joint i. Fixed URDF joints are merged into their parent link (inertias combined,
-// collision shapes carried over). Units SI, conventions in ajar/controller/types.h.
+// collision shapes carried over); so are links fixed to a chain link off the base-tip path.
+// Units SI, conventions in ajar/controller/types.h.
 #include <Eigen/Geometry>
 #include <stdexcept>
 #include <string>
@@ -111,7 +112,8 @@ void ForwardKinematics(const KinematicChain& chain, const Eigen::Isometry3d& X_W
 /// configuration of the last ForwardKinematics call.
 void EndEffectorJacobian(const KinematicChain& chain, const KinematicsData& data, Jacobian6* J_WE);
 
-/// Jacobian of an arbitrary point P fixed to link `link_index` (1..n) at position p_WP.
+/// Jacobian of an arbitrary point P fixed to link `link_index` (0..n; 0, the base, gives zeros) at
+/// position p_WP (in W): only joints 0..link_index-1 move it.
 void PointJacobian(const KinematicChain& chain, const KinematicsData& data, int link_index,
                    const Eigen::Vector3d& p_WP, Jacobian6* J_WP);
 

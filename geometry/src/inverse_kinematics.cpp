@@ -1,0 +1,169 @@
+// Damped least-squares inverse kinematics (Wampler's DLS, Nakamura's null-space posture term).
+// Runs at set-up and planning time, not in the control cycle, so it may allocate.
+#include "ajar/geometry/inverse_kinematics.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ajar::geometry {
+namespace {
+
+// Largest change of any joint in one iteration, rad (m for prismatic joints). Linearisation holds
+// for steps well under a radian; the whole step is scaled, so its direction is kept.
+constexpr double kMaxStep = 0.2;
+
+void CheckOptions(const KinematicChain& chain, const VectorJ& seed, const IkOptions& o) {
+  const auto fail = [](const std::string& what) {
+    throw std::invalid_argument("SolveIk: " + what);
+  };
+  if (seed.size() != chain.num_joints()) {
+    fail("seed has " + std::to_string(seed.size()) + " entries, expected " +
+         std::to_string(chain.num_joints()));
+  }
+  if (o.max_iterations <= 0) fail("max_iterations must be > 0");
+  if (!(o.position_tolerance_m > 0)) fail("position_tolerance_m must be > 0");
+  if (!(o.direction_tolerance_rad > 0)) fail("direction_tolerance_rad must be > 0");
+  if (!(o.damping > 0)) fail("damping must be > 0");
+  if (!(o.limit_margin_rad >= 0)) fail("limit_margin_rad must be >= 0");
+  if (!(o.posture_gain >= 0)) fail("posture_gain must be >= 0");
+  for (const ChainJoint& joint : chain.joints()) {
+    if (joint.lower + o.limit_margin_rad > joint.upper - o.limit_margin_rad) {
+      fail("limit_margin_rad leaves no range for joint '" + joint.name + "'");
+    }
+  }
+}
+
+// Any unit vector perpendicular to unit vector a.
+Eigen::Vector3d Perpendicular(const Eigen::Vector3d& a) {
+  const Eigen::Vector3d helper =
+      std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return a.cross(helper).normalized();
+}
+
+// One damped least-squares step for the task A dq = e (rows x n), with a posture pull projected
+// into the task's null space: dq = A# e + N k pull, A# = A^T (A A^T + lambda^2 I)^-1.
+// N is the exact projector onto null(A) (from the SVD), not I - A# A: the damped one leaks the
+// posture pull into the task and leaves a steady-state error of the order of lambda^2.
+// Locked joints get no posture pull (their columns of A are already zero).
+Eigen::VectorXd DampedStep(const Eigen::MatrixXd& A, const Eigen::VectorXd& e,
+                           const Eigen::VectorXd& pull, double lambda2, double posture_gain,
+                           const std::vector<bool>& locked) {
+  const Eigen::Index rows = A.rows(), n = A.cols();
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(A * A.transpose() +
+                                          lambda2 * Eigen::MatrixXd::Identity(rows, rows));
+  Eigen::VectorXd dq = A.transpose() * ldlt.solve(e);
+  if (posture_gain > 0) {
+    Eigen::VectorXd free_pull = posture_gain * pull;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (locked[static_cast<std::size_t>(i)]) free_pull(i) = 0;
+    }
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
+    const Eigen::VectorXd& sigma = svd.singularValues();
+    // Remove the components along the row space of A (singular values above a relative floor).
+    const double floor = 1e-9 * std::max(1.0, sigma.size() > 0 ? sigma(0) : 0.0);
+    for (Eigen::Index k = 0; k < sigma.size(); ++k) {
+      if (sigma(k) <= floor) break;
+      const auto v_k = svd.matrixV().col(k);
+      free_pull -= v_k * v_k.dot(free_pull);
+    }
+    dq += free_pull;
+  }
+  return dq;
+}
+
+}  // namespace
+
+std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                                const IkTarget& target, const VectorJ& seed,
+                                const IkOptions& options) {
+  CheckOptions(chain, seed, options);
+  const int n = chain.num_joints();
+  const bool with_direction = target.direction_W.has_value();
+  Eigen::Vector3d direction_W = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d axis_E = target.axis_E.normalized();
+  if (with_direction) direction_W = target.direction_W->normalized();
+
+  VectorJ lower(n), upper(n);
+  for (int i = 0; i < n; ++i) {
+    lower(i) = chain.joints()[static_cast<std::size_t>(i)].lower + options.limit_margin_rad;
+    upper(i) = chain.joints()[static_cast<std::size_t>(i)].upper - options.limit_margin_rad;
+  }
+  const VectorJ q_rest = seed.cwiseMax(lower).cwiseMin(upper);
+  VectorJ q = q_rest;
+
+  KinematicsData data(chain);
+  Jacobian6 J(6, n);
+  const int rows = with_direction ? 5 : 3;
+  Eigen::MatrixXd A(rows, n);  // task Jacobian
+  Eigen::VectorXd e(rows);     // task error
+  const double lambda2 = options.damping * options.damping;
+  std::vector<bool> locked(static_cast<std::size_t>(n), false);  // joints held at a bound
+  Eigen::VectorXd dq(n);
+
+  for (int iteration = 0;; ++iteration) {
+    ForwardKinematics(chain, X_WB, q, &data);
+    const Eigen::Vector3d e_p = target.p_WE - data.X_WE.translation();
+    double direction_error_rad = 0;
+    Eigen::Vector3d e_d = Eigen::Vector3d::Zero();  // rotation vector taking axis_W to direction_W
+    Eigen::Vector3d axis_W = Eigen::Vector3d::UnitZ();
+    if (with_direction) {
+      axis_W = data.X_WE.linear() * axis_E;
+      const Eigen::Vector3d cross = axis_W.cross(direction_W);
+      direction_error_rad = std::atan2(cross.norm(), axis_W.dot(direction_W));
+      if (cross.norm() > 1e-12) {
+        e_d = cross.normalized() * direction_error_rad;
+      } else if (direction_error_rad > 1.0) {  // anti-parallel: any perpendicular axis will do
+        e_d = Perpendicular(axis_W) * direction_error_rad;
+      }
+    }
+    if (e_p.norm() < options.position_tolerance_m &&
+        direction_error_rad < options.direction_tolerance_rad) {
+      return IkResult{q, e_p.norm(), direction_error_rad, iteration};
+    }
+    if (iteration == options.max_iterations) return std::nullopt;
+
+    EndEffectorJacobian(chain, data, &J);
+    A.topRows(3) = J.topRows(3);
+    e.head(3) = e_p;
+    if (with_direction) {
+      // Only the two angular components perpendicular to the axis turn it; rotation about the
+      // axis is left free (so it is part of the null space the posture term uses).
+      const Eigen::Vector3d u1 = Perpendicular(axis_W);
+      const Eigen::Vector3d u2 = axis_W.cross(u1);
+      A.row(3) = u1.transpose() * J.bottomRows(3);
+      A.row(4) = u2.transpose() * J.bottomRows(3);
+      e(3) = u1.dot(e_d);
+      e(4) = u2.dot(e_d);
+    }
+    // A joint resting on its bound that the step would push further out is locked for this
+    // iteration (its column removed) and the step solved again; otherwise clamping would undo
+    // the same part of every step and the solver would stall against the limit.
+    std::fill(locked.begin(), locked.end(), false);
+    for (int pass = 0; pass <= n; ++pass) {
+      Eigen::MatrixXd A_free = A;
+      for (int i = 0; i < n; ++i) {
+        if (locked[static_cast<std::size_t>(i)]) A_free.col(i).setZero();
+      }
+      dq = DampedStep(A_free, e, q_rest - q, lambda2, options.posture_gain, locked);
+      bool changed = false;
+      for (int i = 0; i < n; ++i) {
+        const bool pushes_out = (q(i) <= lower(i) && dq(i) < 0) || (q(i) >= upper(i) && dq(i) > 0);
+        if (pushes_out && !locked[static_cast<std::size_t>(i)]) {
+          locked[static_cast<std::size_t>(i)] = true;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    const double largest = dq.cwiseAbs().maxCoeff();
+    if (largest > kMaxStep) dq *= kMaxStep / largest;
+    q = (q + dq).cwiseMax(lower).cwiseMin(upper);
+  }
+}
+
+}  // namespace ajar::geometry
