@@ -1,0 +1,100 @@
+// ajar: run episodes of compliant robots opening unknown mechanisms, headless.
+//   ajar run [--world FILE] [--mechanism NAME] [--controller joint|follow] [--params FILE] [--json]
+//   ajar list [--world FILE]
+// Exit codes: 0 ran (a failed episode is a result, not an error), 1 unusable input file,
+// 2 bad command line.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/episode.h"
+#include "ajar/sim/world_file.h"
+#include "result_json.h"
+
+namespace {
+
+constexpr int kExitInputError = 1;
+constexpr int kExitUsage = 2;
+
+void PrintSummary(const ajar::sim::EpisodeResult& r) {
+  const bool rad = r.opening_unit == "rad";
+  const double scale = rad ? 180.0 / M_PI : 1.0;
+  const char* unit = rad ? "deg" : "m";
+  std::printf("%s: %s on '%s' with the %s controller (%s)\n", r.success ? "SUCCESS" : "FAILED",
+              r.success ? "opened" : "did not open", r.mechanism.c_str(), r.controller.c_str(),
+              r.reason.c_str());
+  std::printf("  opening %.3f of %.3f %s in %.3f s simulated (%.3f s wall, %.0fx real time)\n",
+              r.opening * scale, r.target * scale, unit, r.time_s, r.wall_time_s,
+              r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
+  std::printf("  peak handle force %.1f N, force across the motion %.1f%%, "
+              "estimate error at most %.2f deg\n",
+              r.peak_force_N, 100.0 * r.perp_force_ratio, r.max_estimate_error_deg);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"ajar: compliant robots opening unknown one-DoF mechanisms (Lutscher & Cheng)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", AJAR_VERSION);
+
+  std::string world_path = AJAR_DEFAULT_WORLD;
+  std::string mechanism_name;
+  std::string controller_name = "joint";
+  std::string params_path;
+  bool json = false;
+
+  CLI::App* run = app.add_subcommand("run", "Run one episode, starting grasped at the handle");
+  run->add_option("--world", world_path, "World file (YAML)")->check(CLI::ExistingFile);
+  run->add_option("--mechanism", mechanism_name, "Mechanism of the world (default: the first)");
+  run->add_option("--controller", controller_name, "Set-point law: joint (eqs. 6-7) or follow")
+      ->check(CLI::IsMember({"joint", "follow"}));
+  run->add_option("--params", params_path, "Controller parameter file (default: the world's)")
+      ->check(CLI::ExistingFile);
+  run->add_flag("--json", json, "Print the result as one JSON object");
+
+  CLI::App* list = app.add_subcommand("list", "List the mechanisms of a world, one a line");
+  list->add_option("--world", world_path, "World file (YAML)")->check(CLI::ExistingFile);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return e.get_exit_code() == 0 ? code : kExitUsage;
+  }
+
+  try {
+    const ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(world_path, params_path);
+    if (list->parsed()) {
+      for (const auto& m : world.mechanisms)
+        std::printf("%s %s\n", m.name.c_str(),
+                    m.type == ajar::sim::MechanismSpec::Type::kRevolute ? "revolute" : "prismatic");
+      return 0;
+    }
+    int index = 0;
+    if (!mechanism_name.empty()) {
+      const auto found = world.FindMechanism(mechanism_name);
+      if (!found) {
+        std::cerr << "ajar run: world " << world_path << " has no mechanism '" << mechanism_name
+                  << "' (see: ajar list --world " << world_path << ")\n";
+        return kExitUsage;
+      }
+      index = *found;
+    }
+    ajar::sim::EpisodeOptions options;
+    options.controller = *ajar::sim::ControllerKindFromString(controller_name);
+    const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(world, index, options);
+    if (json) std::cout << ajar::bench::ToJson(result).dump() << "\n";
+    else PrintSummary(result);
+    return 0;
+  } catch (const ajar::sim::ConfigError& e) {
+    std::cerr << "ajar: " << e.what() << "\n";
+    return kExitInputError;
+  } catch (const ajar::geometry::ModelError& e) {
+    std::cerr << "ajar: " << e.what() << "\n";
+    return kExitInputError;
+  }
+}

@@ -1,0 +1,128 @@
+// Micro-benchmarks (Google Benchmark). Run: ./build/bench/ajar_benchmarks
+// Figures to read: the control cycle (must stay under 3 us), the Bullet step of the LWR-and-door
+// scene, and the door episode's real-time factor (counter "real_time_factor", must be >= 50).
+#include <benchmark/benchmark.h>
+
+#include "ajar/controller/constraint_estimator.h"
+#include "ajar/controller/joint_impedance.h"
+#include "ajar/controller/joint_setpoint.h"
+#include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/bullet_world.h"
+#include "ajar/sim/episode.h"
+#include "ajar/sim/setpoint_robot_controller.h"
+#include "ajar/sim/world_file.h"
+
+namespace {
+
+using ajar::controller::VectorJ;
+
+const ajar::sim::WorldSpec& World() {
+  static const ajar::sim::WorldSpec world =
+      ajar::sim::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/default.yaml");
+  return world;
+}
+
+const ajar::geometry::KinematicChain& Chain() {
+  static const ajar::geometry::KinematicChain chain = ajar::geometry::KinematicChain::FromUrdfFile(
+      World().robot.urdf_path, World().robot.base_link, World().robot.ee_link);
+  return chain;
+}
+
+VectorJ SomePosture() {
+  VectorJ q(7);
+  q << 0.1, 0.7, -0.2, 1.2, 0.3, -0.4, 0.2;
+  return q;
+}
+
+void BM_EstimatorUpdate(benchmark::State& state) {
+  ajar::controller::ConstraintEstimator estimator(World().params.estimator);
+  estimator.Reset(Eigen::Vector3d::UnitX());
+  Eigen::Vector3d v(0.01, 0.02, -0.005);
+  for (auto _ : state) {
+    v.x() += 1e-9;
+    benchmark::DoNotOptimize(estimator.Update(v));
+  }
+}
+BENCHMARK(BM_EstimatorUpdate);
+
+void BM_JointSetpointLaw(benchmark::State& state) {
+  const auto& chain = Chain();
+  ajar::geometry::KinematicsData data(chain);
+  const VectorJ q = SomePosture();
+  ajar::geometry::ForwardKinematics(chain, World().robot.X_WB, q, &data);
+  ajar::controller::Jacobian6 J(6, 7);
+  ajar::geometry::EndEffectorJacobian(chain, data, &J);
+  VectorJ K(7);
+  K.setConstant(World().params.stiffness_Nm_per_rad);
+  const ajar::controller::JointSetpointController law(World().params.joint, K, chain.limits());
+  VectorJ q_d = q;
+  q_d[1] += 0.01;
+  ajar::controller::SetpointCommand command;
+  for (auto _ : state) {
+    law.Compute(q, q_d, J, Eigen::Vector3d(-1, 0, 0), &command);
+    benchmark::DoNotOptimize(command.u.data());
+  }
+}
+BENCHMARK(BM_JointSetpointLaw);
+
+// One whole control cycle of the robot: model (FK, J, g, M), estimator, set-point law, impedance.
+void BM_ControlCycle(benchmark::State& state) {
+  const auto kind = static_cast<ajar::sim::ControllerKind>(state.range(0));
+  ajar::sim::SetpointRobotController controller(kind, World().params, Chain(), World().robot.X_WB,
+                                                World().gravity_W, World().time_step_s);
+  ajar::sim::RobotState robot;
+  robot.q = SomePosture();
+  robot.qdot = VectorJ::Constant(7, 0.01);
+  controller.Start(robot, ajar::sim::TaskHint{});
+  VectorJ tau(7);
+  for (auto _ : state) {
+    robot.q[0] += 1e-7;
+    controller.Update(robot, &tau);
+    benchmark::DoNotOptimize(tau.data());
+  }
+  state.SetLabel(ajar::sim::ToString(kind));
+}
+BENCHMARK(BM_ControlCycle)->Arg(static_cast<int>(ajar::sim::ControllerKind::kJoint))
+    ->Arg(static_cast<int>(ajar::sim::ControllerKind::kFollow));
+
+// The Bullet step of the LWR-and-door scene with the grasp closed (no controller).
+void BM_BulletStepLwrAndDoor(benchmark::State& state) {
+  const auto& world = World();
+  const int door = *world.FindMechanism("cupboard_door");
+  ajar::sim::BulletWorld sim(world.gravity_W, world.time_step_s);
+  // The grasped start of the door episode: the model pose whose hand is at the handle.
+  ajar::geometry::KinematicsData data(Chain());
+  VectorJ q(7);
+  q << 0.0, 0.64, 0.0, 1.13, 0.0, -0.2, 0.0;
+  sim.AddArm(Chain(), world.robot.X_WB, q);
+  sim.AddMechanism(world.mechanisms[door]);
+  sim.AddFurniture(world.furniture.front());
+  VectorJ g(7);
+  for (auto _ : state) {
+    ajar::geometry::ForwardKinematics(Chain(), world.robot.X_WB, sim.ReadArm().q, &data);
+    ajar::geometry::GravityTorques(Chain(), data, world.gravity_W, &g);
+    sim.SetArmTorques(g);
+    sim.Step();
+  }
+}
+BENCHMARK(BM_BulletStepLwrAndDoor);
+
+// A whole door episode (set-up, IK, 1 kHz loop until 80 degrees); reports the real-time factor.
+void BM_DoorEpisode(benchmark::State& state) {
+  const auto& world = World();
+  const int door = *world.FindMechanism("cupboard_door");
+  double sim_time = 0, wall_time = 0;
+  for (auto _ : state) {
+    const ajar::sim::EpisodeResult r = ajar::sim::RunEpisode(world, door, {});
+    if (!r.success) state.SkipWithError(("door episode failed: " + r.reason).c_str());
+    sim_time += r.sim_time_s;
+    wall_time += r.wall_time_s;
+  }
+  state.counters["real_time_factor"] = sim_time / wall_time;
+  state.counters["sim_s_per_episode"] = sim_time / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_DoorEpisode)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+}  // namespace
+
+BENCHMARK_MAIN();

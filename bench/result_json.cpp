@@ -1,0 +1,30 @@
+#include "result_json.h"
+
+namespace ajar::bench {
+
+nlohmann::json ToJson(const sim::EpisodeResult& r) {
+  return nlohmann::json{
+      {"world", r.world},
+      {"mechanism", r.mechanism},
+      {"controller", r.controller},
+      {"success", r.success},
+      {"reason", r.reason},
+      {"opening", r.opening},
+      {"target", r.target},
+      {"opening_unit", r.opening_unit},
+      {"time_s", r.time_s},
+      {"peak_force_N", r.peak_force_N},
+      {"perp_force_ratio", r.perp_force_ratio},
+      {"max_estimate_error_deg", r.max_estimate_error_deg},
+      {"handle_travel_m", r.handle_travel_m},
+      {"max_grasp_error_m", r.max_grasp_error_m},
+      {"arm_contact_time_s", r.arm_contact_time_s},
+      {"max_contact_force_N", r.max_contact_force_N},
+      {"first_contact", r.first_contact},
+      {"steps", r.steps},
+      {"sim_time_s", r.sim_time_s},
+      {"wall_time_s", r.wall_time_s},
+  };
+}
+
+}  // namespace ajar::bench

@@ -1,0 +1,17 @@
+# ajar::sim: the Bullet world, the robot-side control stack, episodes and their metrics.
+# The only layer that includes Bullet (privately: its headers stay out of sim's interface).
+add_library(ajar_sim
+  src/yaml_reader.cpp
+  src/world_file.cpp
+  src/bullet_world.cpp
+  src/setpoint_robot_controller.cpp
+  src/episode.cpp
+)
+add_library(ajar::sim ALIAS ajar_sim)
+target_include_directories(ajar_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(ajar_sim
+  PUBLIC ajar::controller ajar::geometry
+  PRIVATE ajar_dep::bullet yaml-cpp)
+ajar_set_warnings(ajar_sim)

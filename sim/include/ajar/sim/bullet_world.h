@@ -1,0 +1,87 @@
+#pragma once
+// The simulated world: one Bullet Featherstone scene (btMultiBodyDynamicsWorld) holding one arm,
+// the mechanisms and static furniture, stepped at a fixed time step. This is the simulator's
+// truth; the robot sees it only through Read*() (its encoders), the metrics through the rest.
+//
+// Bullet stays behind this interface (pimpl): nothing outside sim/src includes a Bullet header.
+// Every Bullet object is owned here, in std::unique_ptrs, and released in reverse order.
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ajar/controller/types.h"
+#include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/config.h"
+
+namespace ajar::sim {
+
+using controller::VectorJ;
+
+/// What the arm's encoders report.
+struct ArmReading {
+  VectorJ q;     ///< joint positions, rad (n x 1)
+  VectorJ qdot;  ///< joint velocities, rad/s (n x 1)
+};
+
+/// A touching pair of bodies in the last step.
+struct ContactReport {
+  std::string body_a, body_b;  ///< "arm/<link>", "mechanism/<name>", "furniture/<name>"
+  double normal_force_N = 0;   ///< summed over the pair's contact points
+};
+
+/// Ground truth of one mechanism.
+struct MechanismState {
+  double q = 0;     ///< opening, rad or m (0 closed)
+  double qdot = 0;  ///< rad/s or m/s
+  Eigen::Vector3d p_WH = Eigen::Vector3d::Zero();  ///< handle point
+  /// Unit tangent of the handle's path in the opening direction (the constraint the robot must
+  /// discover): axis x (p_WH - p_WA) for a revolute joint, the axis for a prismatic one.
+  Eigen::Vector3d tangent_W = Eigen::Vector3d::UnitX();
+};
+
+class BulletWorld {
+ public:
+  BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s);
+  ~BulletWorld();
+  BulletWorld(const BulletWorld&) = delete;
+  BulletWorld& operator=(const BulletWorld&) = delete;
+
+  /// Builds the arm from its model (the same URDF the robot believes in), base at X_WB, joints at
+  /// q0. Torque-controlled: no motors, no link damping, no hidden velocity clamp; joint limits are
+  /// hard stops. Throws geometry::ModelError if a link's inertia is not diagonal in its frame.
+  void AddArm(const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+              const VectorJ& q0);
+  /// Adds a mechanism (closed); returns its index.
+  int AddMechanism(const MechanismSpec& spec);
+  void AddFurniture(const FurnitureSpec& spec);
+
+  /// Closes the grasp: a point constraint between the arm's end-effector point and the handle of
+  /// mechanism `index`, free in rotation (a caging grasp). The hand's last links stop colliding
+  /// with that mechanism's body.
+  void Grasp(int mechanism_index);
+
+  /// Joint torques for the next step (n x 1, N m). Cleared after each step.
+  void SetArmTorques(const VectorJ& tau_Nm);
+  /// Advances one fixed time step (stepSimulation(dt, 0): exactly one internal step).
+  void Step();
+  double time_s() const;
+  double time_step_s() const;
+
+  ArmReading ReadArm() const;
+  MechanismState ReadMechanism(int index) const;
+  /// Force the robot applies to the handle through the grasp in the last step, N, in W.
+  Eigen::Vector3d GraspForce_W() const;
+  /// Distance between the end-effector point and the handle point, m (the grasp's violation).
+  double GraspError_m() const;
+  /// Every pair of bodies in contact after the last step (the grasp is not a contact).
+  std::vector<ContactReport> Contacts() const;
+  /// Pose of arm link `index` (0 = base, as in the chain) as Bullet reports it.
+  Eigen::Isometry3d ArmLinkPose(int index) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ajar::sim

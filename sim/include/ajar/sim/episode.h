@@ -1,0 +1,65 @@
+#pragma once
+// One episode: the arm starts holding the handle of one mechanism of a world and runs its
+// controller until the mechanism reaches the target opening, the time limit passes, or the run
+// fails. Outcomes are measured from ground truth the controller never sees.
+#include <functional>
+#include <string>
+
+#include "ajar/sim/config.h"
+#include "ajar/sim/robot_controller.h"
+
+namespace ajar::sim {
+
+/// The outcome of one episode (the JSON object of `ajar run --json`).
+struct EpisodeResult {
+  std::string world;
+  std::string mechanism;
+  std::string controller;
+  bool success = false;
+  /// "target-reached", "time-limit", "no-ik", "diverged: <what>".
+  std::string reason;
+  double opening = 0;  ///< final opening, rad or m
+  double target = 0;   ///< rad or m
+  std::string opening_unit;  ///< "rad" or "m"
+  double time_s = 0;   ///< simulated time until the episode ended
+  double peak_force_N = 0;  ///< largest handle force after the first 20 ms
+  /// Mean share |f_perp| / |f| of the handle force orthogonal to the true motion direction, over
+  /// the steps after the first 20 ms with |f| > 1 N.
+  double perp_force_ratio = 0;
+  /// Largest angle between the estimate and the true tangent once the handle has travelled 2 cm
+  /// (0 if it never did).
+  double max_estimate_error_deg = 0;
+  double handle_travel_m = 0;  ///< path length of the handle
+  double max_grasp_error_m = 0;  ///< largest gap the grasp constraint let open (solver accuracy)
+  /// Simulated time during which the arm touched anything (furniture, a mechanism's body) other
+  /// than through the grasp, and the largest such contact force.
+  double arm_contact_time_s = 0;
+  double max_contact_force_N = 0;
+  std::string first_contact;  ///< "<body> ~ <body>" of the first contact, empty if none
+  double sim_time_s = 0;
+  double wall_time_s = 0;
+  long steps = 0;
+};
+
+/// What one step looked like, for traces and tests.
+struct StepSample {
+  double time_s = 0;
+  double opening = 0;
+  Eigen::Vector3d f_WH = Eigen::Vector3d::Zero();      ///< true handle force by the robot
+  Eigen::Vector3d tangent_W = Eigen::Vector3d::Zero();  ///< true motion direction
+  Eigen::Vector3d p_WH = Eigen::Vector3d::Zero();
+  const RobotState* state = nullptr;
+  const ControllerTelemetry* telemetry = nullptr;
+};
+
+struct EpisodeOptions {
+  ControllerKind controller = ControllerKind::kJoint;
+  /// Called after every step when set (no allocation is asked of it).
+  std::function<void(const StepSample&)> observer;
+};
+
+/// Runs the episode on mechanism `mechanism_index` of `world`. Never throws for a failed
+/// episode (that is a result); throws ConfigError / geometry::ModelError for unusable input.
+EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const EpisodeOptions& options);
+
+}  // namespace ajar::sim

@@ -1,0 +1,54 @@
+#pragma once
+// The paper's controller on a joint-impedance arm (Sec. 3.2), one control cycle:
+//   encoders q, qdot -> model: X_WE(q), J(q), g(q), M(q)
+//   -> estimator (Sec. 2.1) on v_WE = J_p qdot
+//   -> set-point law: eqs. (6)-(7) (`joint`) or the baseline (`follow`); q_d += u dt
+//   -> joint impedance tau = K_q (q_d - q) - D_q qdot + g(q)
+// It uses only the robot's own model (geometry/) and the laws (controller/): no simulator.
+#include <memory>
+
+#include "ajar/controller/constraint_estimator.h"
+#include "ajar/controller/follow_setpoint.h"
+#include "ajar/controller/joint_impedance.h"
+#include "ajar/controller/joint_setpoint.h"
+#include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/config.h"
+#include "ajar/sim/robot_controller.h"
+
+namespace ajar::sim {
+
+class SetpointRobotController final : public RobotController {
+ public:
+  /// `chain` must outlive the controller. X_WB: where the robot believes its base is.
+  SetpointRobotController(ControllerKind kind, const ControllerParams& params,
+                          const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                          const Eigen::Vector3d& gravity_W, double control_period_s);
+
+  void Start(const RobotState& state, const TaskHint& hint) override;
+  void Update(const RobotState& state, VectorJ* tau_Nm) noexcept override;
+  const ControllerTelemetry& telemetry() const override { return telemetry_; }
+
+ private:
+  ControllerKind kind_;
+  ControllerParams params_;
+  const geometry::KinematicChain& chain_;
+  Eigen::Isometry3d X_WB_;
+  Eigen::Vector3d gravity_W_;
+  double dt_;
+  controller::JointLimits limits_;
+  controller::ConstraintEstimator estimator_;
+  controller::JointSetpointController joint_law_;
+  controller::FollowSetpointController follow_law_;
+  controller::JointImpedanceParams impedance_;
+  // Workspaces, allocated once.
+  geometry::KinematicsData data_;    // at q
+  geometry::KinematicsData data_d_;  // at q_d (the baseline's virtual arm)
+  controller::Jacobian6 J_, J_d_;
+  controller::MatrixJ M_;
+  VectorJ g_, q_d_;
+  controller::SetpointCommand command_;
+  controller::JointImpedanceCommand impedance_command_;
+  ControllerTelemetry telemetry_;
+};
+
+}  // namespace ajar::sim

@@ -1,0 +1,24 @@
+#pragma once
+// Reading and validating world and controller-parameter files (YAML; format in worlds/README.md).
+// Every rejection is a ConfigError whose message names the file, the line, the field, the value and
+// what was expected. Unknown fields are errors, and so is a missing one: there are no silent
+// defaults.
+#include <stdexcept>
+#include <string>
+
+#include "ajar/sim/config.h"
+
+namespace ajar::sim {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Reads a world file and the parameter file it names (or `params_override_path` if not empty).
+WorldSpec LoadWorldFile(const std::string& path, const std::string& params_override_path = "");
+
+/// Reads a controller parameter file.
+ControllerParams LoadParamsFile(const std::string& path);
+
+}  // namespace ajar::sim

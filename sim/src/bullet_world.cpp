@@ -1,0 +1,438 @@
+#include "ajar/sim/bullet_world.h"
+
+#include <btBulletCollisionCommon.h>
+#include <btBulletDynamicsCommon.h>
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
+
+#include <cmath>
+#include <set>
+#include <unordered_map>
+#include <vector>
+
+namespace ajar::sim {
+namespace {
+
+// Collision groups: the arm meets furniture and mechanisms; mechanisms and furniture do not meet
+// each other (their joints already hold them, and a closed door may touch its carcass).
+constexpr int kGroupArm = 1 << 6;
+constexpr int kGroupMechanism = 1 << 7;
+constexpr int kGroupFurniture = 1 << 8;
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d ToEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btQuaternion ToBtQuat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+btTransform ToBtTransform(const Eigen::Isometry3d& X) {
+  return btTransform(ToBtQuat(X.linear()), ToBt(Eigen::Vector3d(X.translation())));
+}
+Eigen::Isometry3d ToEigen(const btTransform& X) {
+  const btQuaternion q = X.getRotation();
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  out.translation() = ToEigen(X.getOrigin());
+  return out;
+}
+
+Eigen::Vector3d BoxInertia(double mass, const Eigen::Vector3d& size) {
+  const Eigen::Vector3d s2 = size.cwiseProduct(size);
+  return mass / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
+}
+
+// Bullet wants a link's inertia diagonal in its frame; the chain gives it about the COM in link axes.
+btVector3 DiagonalInertia(const geometry::ChainLink& link) {
+  const Eigen::Matrix3d& I = link.inertial.I_C_L;
+  const double off = I(0, 1) * I(0, 1) + I(0, 2) * I(0, 2) + I(1, 2) * I(1, 2);
+  if (off > 1e-12 * std::max(1e-12, I.squaredNorm()))
+    throw geometry::ModelError("link '" + link.name +
+                               "': the simulator needs an inertia tensor diagonal in the link frame");
+  return btVector3(I(0, 0), I(1, 1), I(2, 2));
+}
+
+// Broadphase filter: Bullet's group/mask test plus pairs we exclude. (A multibody link collider
+// overrides checkCollideWithOverride and so ignores btCollisionObject::setIgnoreCollisionCheck.)
+struct PairFilter : public btOverlapFilterCallback {
+  std::set<std::pair<const void*, const void*>> ignored;
+  bool needBroadphaseCollision(btBroadphaseProxy* proxy0, btBroadphaseProxy* proxy1) const override {
+    const bool groups = (proxy0->m_collisionFilterGroup & proxy1->m_collisionFilterMask) != 0 &&
+                        (proxy1->m_collisionFilterGroup & proxy0->m_collisionFilterMask) != 0;
+    if (!groups) return false;
+    const void* a = proxy0->m_clientObject;
+    const void* b = proxy1->m_clientObject;
+    return ignored.count({std::min(a, b), std::max(a, b)}) == 0;
+  }
+  void Ignore(const void* a, const void* b) { ignored.insert({std::min(a, b), std::max(a, b)}); }
+};
+
+}  // namespace
+
+struct BulletWorld::Impl {
+  double dt = 0;
+  double time = 0;
+  // Declaration order is destruction order reversed: the world goes before what it points to.
+  std::unique_ptr<btDefaultCollisionConfiguration> config;
+  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<btDbvtBroadphase> broadphase;
+  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  PairFilter pair_filter;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> statics;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
+  std::vector<std::unique_ptr<btMultiBody>> bodies;
+
+  // The arm.
+  btMultiBody* arm = nullptr;
+  int arm_dofs = 0;
+  std::vector<Eigen::Vector3d> arm_p_LC;  // COM of each link in its URDF frame (base first)
+  btVector3 arm_pivot_in_last;            // end-effector point in the last link's COM frame
+
+  struct Mechanism {
+    MechanismSpec spec;
+    btMultiBody* body = nullptr;
+    btVector3 handle_in_link;  // handle point in the moving link's COM frame
+  };
+  std::vector<Mechanism> mechanisms;
+
+  std::unordered_map<const btCollisionObject*, std::string> names;  // for contact reports
+
+  btMultiBodyPoint2Point* grasp = nullptr;
+  int grasped = -1;
+
+  btCollisionShape* Keep(std::unique_ptr<btCollisionShape> shape) {
+    shapes.push_back(std::move(shape));
+    return shapes.back().get();
+  }
+
+  btCollisionShape* MakeCompound(const std::vector<geometry::CollisionShape>& parts,
+                                 const Eigen::Vector3d& p_LC) {
+    auto compound = std::make_unique<btCompoundShape>();
+    for (const auto& part : parts) {
+      btCollisionShape* child = nullptr;
+      switch (part.kind) {
+        case geometry::CollisionShape::Kind::kBox:
+          child = Keep(std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(part.box_size_m / 2))));
+          break;
+        case geometry::CollisionShape::Kind::kCylinder:
+          child = Keep(std::make_unique<btCylinderShapeZ>(
+              btVector3(part.radius_m, part.radius_m, part.length_m / 2)));
+          break;
+        case geometry::CollisionShape::Kind::kSphere:
+          child = Keep(std::make_unique<btSphereShape>(part.radius_m));
+          break;
+      }
+      Eigen::Isometry3d X_CS = part.X_LS;  // shape pose in the COM frame (same axes as L)
+      X_CS.translation() -= p_LC;
+      compound->addChildShape(ToBtTransform(X_CS), child);
+    }
+    return Keep(std::move(compound));
+  }
+
+  btMultiBodyLinkCollider* AddCollider(btMultiBody* body, int link, btCollisionShape* shape,
+                                       int group, int mask, double friction, std::string name) {
+    colliders.push_back(std::make_unique<btMultiBodyLinkCollider>(body, link));
+    btMultiBodyLinkCollider* col = colliders.back().get();
+    col->setCollisionShape(shape);
+    col->setFriction(friction);
+    names[col] = std::move(name);
+    world->addCollisionObject(col, group, mask);
+    if (link < 0) body->setBaseCollider(col);
+    else body->getLink(link).m_collider = col;
+    return col;
+  }
+
+  void SyncTransforms(btMultiBody* body) {
+    btAlignedObjectArray<btQuaternion> scratch_q;
+    btAlignedObjectArray<btVector3> scratch_m;
+    body->forwardKinematics(scratch_q, scratch_m);
+    body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+  }
+
+  void Configure(btMultiBody* body) {
+    // Bullet's hidden defaults: link damping 0.04 and a 100 rad/s joint speed clamp.
+    body->setLinearDamping(0);
+    body->setAngularDamping(0);
+    body->setMaxCoordinateVelocity(1e4);
+    body->setUseGyroTerm(true);
+    body->setHasSelfCollision(false);
+    body->setCanSleep(false);
+  }
+};
+
+BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.dt = time_step_s;
+  m.config = std::make_unique<btDefaultCollisionConfiguration>();
+  m.dispatcher = std::make_unique<btCollisionDispatcher>(m.config.get());
+  m.broadphase = std::make_unique<btDbvtBroadphase>();
+  m.solver = std::make_unique<btMultiBodyConstraintSolver>();
+  m.world = std::make_unique<btMultiBodyDynamicsWorld>(m.dispatcher.get(), m.broadphase.get(),
+                                                       m.solver.get(), m.config.get());
+  m.world->setGravity(ToBt(gravity_W));
+  m.world->getPairCache()->setOverlapFilterCallback(&m.pair_filter);
+  btContactSolverInfo& info = m.world->getSolverInfo();
+  info.m_numIterations = 10;
+  // Deterministic: no randomised constraint order.
+  info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+}
+
+BulletWorld::~BulletWorld() {
+  Impl& m = *impl_;
+  if (!m.world) return;
+  for (auto& c : m.constraints) m.world->removeMultiBodyConstraint(c.get());
+  for (auto& c : m.colliders) m.world->removeCollisionObject(c.get());
+  for (auto& s : m.statics) m.world->removeCollisionObject(s.get());
+  for (auto& b : m.bodies) m.world->removeMultiBody(b.get());
+}
+
+void BulletWorld::AddArm(const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                         const VectorJ& q0) {
+  Impl& m = *impl_;
+  const int n = chain.num_joints();
+  const auto& links = chain.links();
+  const auto& joints = chain.joints();
+  m.arm_p_LC.clear();
+  for (const auto& link : links) m.arm_p_LC.push_back(link.inertial.p_LC);
+
+  auto body = std::make_unique<btMultiBody>(n, links[0].inertial.mass_kg, DiagonalInertia(links[0]),
+                                            /*fixedBase=*/true, /*canSleep=*/false);
+  Eigen::Isometry3d X_WBc = X_WB;  // base COM frame
+  X_WBc.translation() += X_WB.linear() * links[0].inertial.p_LC;
+  body->setBaseWorldTransform(ToBtTransform(X_WBc));
+  for (int i = 0; i < n; ++i) {
+    const geometry::ChainJoint& joint = joints[i];
+    const Eigen::Vector3d& c_parent = links[i].inertial.p_LC;
+    const Eigen::Vector3d& c_child = links[i + 1].inertial.p_LC;
+    const btQuaternion rot_parent_to_this = ToBtQuat(Eigen::Matrix3d(joint.X_PJ.linear().transpose()));
+    const btVector3 parent_com_to_pivot = ToBt(Eigen::Vector3d(joint.X_PJ.translation() - c_parent));
+    const btVector3 pivot_to_com = ToBt(c_child);
+    const double mass = links[i + 1].inertial.mass_kg;
+    if (joint.type == geometry::JointType::kRevolute) {
+      body->setupRevolute(i, mass, DiagonalInertia(links[i + 1]), i - 1, rot_parent_to_this,
+                          ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
+    } else {
+      body->setupPrismatic(i, mass, DiagonalInertia(links[i + 1]), i - 1, rot_parent_to_this,
+                           ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
+    }
+  }
+  body->finalizeMultiDof();
+  m.Configure(body.get());
+  m.world->addMultiBody(body.get(), kGroupArm, kGroupMechanism | kGroupFurniture);
+  for (int i = 0; i < n; ++i) {
+    body->setJointPos(i, q0[i]);
+    body->setJointVel(i, 0);
+  }
+  for (int k = 0; k <= n; ++k) {
+    if (links[k].collisions.empty()) continue;
+    m.AddCollider(body.get(), k - 1, m.MakeCompound(links[k].collisions, links[k].inertial.p_LC),
+                  kGroupArm, kGroupMechanism | kGroupFurniture, 0.5, "arm/" + links[k].name);
+  }
+  for (int i = 0; i < n; ++i) {
+    m.constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
+        body.get(), i, joints[i].lower, joints[i].upper));
+    m.world->addMultiBodyConstraint(m.constraints.back().get());
+  }
+  m.arm_pivot_in_last = ToBt(Eigen::Vector3d(chain.X_LE().translation() - links[n].inertial.p_LC));
+  m.arm = body.get();
+  m.arm_dofs = n;
+  m.SyncTransforms(m.arm);
+  m.bodies.push_back(std::move(body));
+}
+
+int BulletWorld::AddMechanism(const MechanismSpec& spec) {
+  Impl& m = *impl_;
+  // A fixed, massless base at the world origin and one moving link whose frame is the body box's
+  // frame (principal axes of a box), at its centre.
+  auto body = std::make_unique<btMultiBody>(1, 0.0, btVector3(0, 0, 0), true, false);
+  body->setBaseWorldTransform(btTransform::getIdentity());
+  const Eigen::Matrix3d R_WM = spec.X_WM.linear();
+  const Eigen::Vector3d p_WMc = spec.X_WM.translation();
+  const btVector3 inertia = ToBt(BoxInertia(spec.mass_kg, spec.body_size_m));
+  const btQuaternion rot_world_to_link = ToBtQuat(Eigen::Matrix3d(R_WM.transpose()));
+  const btVector3 axis_M = ToBt(Eigen::Vector3d(R_WM.transpose() * spec.axis_W));
+  if (spec.type == MechanismSpec::Type::kRevolute) {
+    body->setupRevolute(0, spec.mass_kg, inertia, -1, rot_world_to_link, axis_M, ToBt(spec.p_WA),
+                        ToBt(Eigen::Vector3d(R_WM.transpose() * (p_WMc - spec.p_WA))), true);
+  } else {
+    body->setupPrismatic(0, spec.mass_kg, inertia, -1, rot_world_to_link, axis_M, ToBt(p_WMc),
+                         btVector3(0, 0, 0), true);
+  }
+  body->finalizeMultiDof();
+  m.Configure(body.get());
+  m.world->addMultiBody(body.get(), kGroupMechanism, kGroupArm);
+  body->setJointPos(0, 0);
+  body->setJointVel(0, 0);
+  btCollisionShape* box = m.Keep(std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(spec.body_size_m / 2))));
+  m.AddCollider(body.get(), 0, box, kGroupMechanism, kGroupArm, 0.5, "mechanism/" + spec.name);
+
+  m.constraints.push_back(
+      std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), 0, spec.lower, spec.upper));
+  m.world->addMultiBodyConstraint(m.constraints.back().get());
+  if (spec.friction > 0) {
+    // Coulomb friction: a velocity motor towards zero speed whose impulse is bounded by the
+    // friction force times the step (Bullet ignores the URDF-style joint friction fields).
+    m.constraints.push_back(
+        std::make_unique<btMultiBodyJointMotor>(body.get(), 0, 0.0, spec.friction * m.dt));
+    m.world->addMultiBodyConstraint(m.constraints.back().get());
+  }
+  Impl::Mechanism mech;
+  mech.spec = spec;
+  mech.body = body.get();
+  mech.handle_in_link = ToBt(Eigen::Vector3d(R_WM.transpose() * (spec.p_WH - p_WMc)));
+  m.SyncTransforms(body.get());
+  m.bodies.push_back(std::move(body));
+  m.mechanisms.push_back(mech);
+  return static_cast<int>(m.mechanisms.size()) - 1;
+}
+
+void BulletWorld::AddFurniture(const FurnitureSpec& spec) {
+  Impl& m = *impl_;
+  btCollisionShape* box = m.Keep(std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(spec.size_m / 2))));
+  auto object = std::make_unique<btCollisionObject>();
+  object->setCollisionShape(box);
+  object->setWorldTransform(ToBtTransform(spec.X_WF));
+  object->setFriction(0.5);
+  m.world->addCollisionObject(object.get(), kGroupFurniture, kGroupArm);
+  m.names[object.get()] = "furniture/" + spec.name;
+  m.statics.push_back(std::move(object));
+}
+
+void BulletWorld::Grasp(int mechanism_index) {
+  Impl& m = *impl_;
+  Impl::Mechanism& mech = m.mechanisms.at(mechanism_index);
+  const int last = m.arm_dofs - 1;
+  auto p2p = std::make_unique<btMultiBodyPoint2Point>(m.arm, last, mech.body, 0, m.arm_pivot_in_last,
+                                                      mech.handle_in_link);
+  p2p->setMaxAppliedImpulse(1e9);
+  m.grasp = p2p.get();
+  m.grasped = mechanism_index;
+  m.world->addMultiBodyConstraint(p2p.get());
+  m.constraints.push_back(std::move(p2p));
+  // The hand holds the handle: its last two links would otherwise touch the body it grasps.
+  // Called before the first step, so no broadphase pair of them exists yet.
+  btCollisionObject* target = mech.body->getLinkCollider(0);
+  for (int link = std::max(0, last - 1); link <= last; ++link) {
+    btMultiBodyLinkCollider* hand = m.arm->getLinkCollider(link);
+    if (hand != nullptr && target != nullptr) m.pair_filter.Ignore(hand, target);
+  }
+}
+
+void BulletWorld::SetArmTorques(const VectorJ& tau_Nm) {
+  Impl& m = *impl_;
+  for (int i = 0; i < m.arm_dofs; ++i) m.arm->addJointTorque(i, tau_Nm[i]);
+}
+
+void BulletWorld::Step() {
+  Impl& m = *impl_;
+  // Mechanism springs and viscous damping are joint torques added each step.
+  for (auto& mech : m.mechanisms) {
+    const double q = mech.body->getJointPos(0);
+    const double qdot = mech.body->getJointVel(0);
+    double tau = -mech.spec.damping * qdot;
+    if (mech.spec.spring_stiffness > 0 || mech.spec.spring_preload > 0)
+      tau -= mech.spec.spring_preload + mech.spec.spring_stiffness * q;
+    mech.body->addJointTorque(0, tau);
+  }
+  // maxSubSteps = 0: one internal step of exactly dt (the default would take 1/60 s steps).
+  m.world->stepSimulation(m.dt, 0);
+  m.time += m.dt;
+}
+
+double BulletWorld::time_s() const { return impl_->time; }
+double BulletWorld::time_step_s() const { return impl_->dt; }
+
+ArmReading BulletWorld::ReadArm() const {
+  const Impl& m = *impl_;
+  ArmReading r;
+  r.q.resize(m.arm_dofs);
+  r.qdot.resize(m.arm_dofs);
+  for (int i = 0; i < m.arm_dofs; ++i) {
+    r.q[i] = m.arm->getJointPos(i);
+    r.qdot[i] = m.arm->getJointVel(i);
+  }
+  return r;
+}
+
+MechanismState BulletWorld::ReadMechanism(int index) const {
+  const Impl::Mechanism& mech = impl_->mechanisms.at(index);
+  MechanismState s;
+  s.q = mech.body->getJointPos(0);
+  s.qdot = mech.body->getJointVel(0);
+  s.p_WH = ToEigen(mech.body->localPosToWorld(0, mech.handle_in_link));
+  if (mech.spec.type == MechanismSpec::Type::kRevolute) {
+    const Eigen::Vector3d r = s.p_WH - mech.spec.p_WA;
+    const Eigen::Vector3d t = mech.spec.axis_W.cross(r);
+    s.tangent_W = t.norm() > 1e-12 ? Eigen::Vector3d(t.normalized()) : mech.spec.axis_W;
+  } else {
+    s.tangent_W = mech.spec.axis_W;
+  }
+  return s;
+}
+
+Eigen::Vector3d BulletWorld::GraspForce_W() const {
+  const Impl& m = *impl_;
+  if (m.grasp == nullptr) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d impulse;
+  for (int i = 0; i < 3; ++i) impulse[i] = m.grasp->getAppliedImpulse(i);
+  // Bullet's rows push body A (the arm) along -e_i; the robot pushes the handle the other way.
+  return impulse / m.dt;
+}
+
+double BulletWorld::GraspError_m() const {
+  const Impl& m = *impl_;
+  if (m.grasp == nullptr) return 0;
+  const Impl::Mechanism& mech = m.mechanisms.at(m.grasped);
+  const btVector3 p_hand = m.arm->localPosToWorld(m.arm_dofs - 1, m.arm_pivot_in_last);
+  const btVector3 p_handle = mech.body->localPosToWorld(0, mech.handle_in_link);
+  return (p_hand - p_handle).length();
+}
+
+std::vector<ContactReport> BulletWorld::Contacts() const {
+  const Impl& m = *impl_;
+  std::vector<ContactReport> reports;
+  btDispatcher* dispatcher = m.world->getDispatcher();
+  for (int i = 0; i < dispatcher->getNumManifolds(); ++i) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(i);
+    double force = 0;
+    int touching = 0;
+    for (int j = 0; j < manifold->getNumContacts(); ++j) {
+      const btManifoldPoint& point = manifold->getContactPoint(j);
+      if (point.getDistance() > 0) continue;
+      ++touching;
+      force += point.getAppliedImpulse() / m.dt;
+    }
+    if (touching == 0) continue;
+    const auto name = [&](const btCollisionObject* object) {
+      const auto it = m.names.find(object);
+      return it == m.names.end() ? std::string("?") : it->second;
+    };
+    reports.push_back({name(manifold->getBody0()), name(manifold->getBody1()), force});
+  }
+  return reports;
+}
+
+Eigen::Isometry3d BulletWorld::ArmLinkPose(int index) const {
+  const Impl& m = *impl_;
+  btTransform X_WC;
+  if (index == 0) {
+    X_WC = m.arm->getBaseWorldTransform();
+  } else {
+    const btVector3 origin = m.arm->localPosToWorld(index - 1, btVector3(0, 0, 0));
+    const btMatrix3x3 R = m.arm->localFrameToWorld(index - 1, btMatrix3x3::getIdentity());
+    X_WC = btTransform(R, origin);
+  }
+  Eigen::Isometry3d X = ToEigen(X_WC);
+  X.translation() -= X.linear() * m.arm_p_LC.at(index);
+  return X;
+}
+
+}  // namespace ajar::sim

@@ -1,0 +1,79 @@
+#include "ajar/sim/setpoint_robot_controller.h"
+
+namespace ajar::sim {
+namespace {
+
+controller::VectorJ Uniform(int n, double value) {
+  controller::VectorJ v(n);
+  v.setConstant(value);
+  return v;
+}
+
+}  // namespace
+
+SetpointRobotController::SetpointRobotController(ControllerKind kind, const ControllerParams& params,
+                                                 const geometry::KinematicChain& chain,
+                                                 const Eigen::Isometry3d& X_WB,
+                                                 const Eigen::Vector3d& gravity_W,
+                                                 double control_period_s)
+    : kind_(kind),
+      params_(params),
+      chain_(chain),
+      X_WB_(X_WB),
+      gravity_W_(gravity_W),
+      dt_(control_period_s),
+      limits_(chain.limits()),
+      estimator_(params.estimator),
+      joint_law_(params.joint, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
+      follow_law_(params.follow, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
+      data_(chain),
+      data_d_(chain) {
+  const int n = chain.num_joints();
+  impedance_.stiffness_Nm_per_rad = Uniform(n, params.stiffness_Nm_per_rad);
+  impedance_.damping_ratio = params.damping_ratio;
+  impedance_.torque_limit_Nm = chain.effort_limits();
+  J_.resize(6, n);
+  J_d_.resize(6, n);
+  M_.resize(n, n);
+  g_.resize(n);
+  q_d_.resize(n);
+}
+
+void SetpointRobotController::Start(const RobotState& state, const TaskHint& hint) {
+  estimator_.Reset(hint.initial_direction_W);
+  q_d_ = state.q;  // no deflection: no force at the start
+  telemetry_ = ControllerTelemetry{};
+  telemetry_.q_d = q_d_;
+  telemetry_.d_hat_W = hint.initial_direction_W.normalized();
+}
+
+void SetpointRobotController::Update(const RobotState& state, VectorJ* tau_Nm) noexcept {
+  geometry::ForwardKinematics(chain_, X_WB_, state.q, &data_);
+  geometry::EndEffectorJacobian(chain_, data_, &J_);
+  const Eigen::Vector3d v_WE = J_.topRows<3>() * state.qdot;
+  const controller::ConstraintEstimate& estimate = estimator_.Update(v_WE);
+
+  if (kind_ == ControllerKind::kJoint) {
+    joint_law_.Compute(state.q, q_d_, J_, estimate.d_hat_W, &command_);
+  } else {
+    geometry::ForwardKinematics(chain_, X_WB_, q_d_, &data_d_);
+    geometry::EndEffectorJacobian(chain_, data_d_, &J_d_);
+    follow_law_.Compute(state.q, q_d_, J_, J_d_, data_.X_WE.translation(),
+                        data_d_.X_WE.translation(), estimate.d_hat_W, &command_);
+  }
+  controller::IntegrateSetpoint(command_.u, dt_, limits_, params_.setpoint_limit_margin_rad, &q_d_);
+
+  geometry::GravityTorques(chain_, data_, gravity_W_, &g_);
+  geometry::MassMatrix(chain_, data_, &M_);
+  controller::JointImpedance(state.q, state.qdot, q_d_, g_, M_, impedance_, &impedance_command_);
+  *tau_Nm = impedance_command_.tau_Nm;
+
+  telemetry_.q_d = q_d_;
+  telemetry_.d_hat_W = estimate.d_hat_W;
+  telemetry_.estimate_valid = estimate.valid();
+  telemetry_.f_hat_WE = command_.f_hat_WE;
+  telemetry_.exploration_scale = command_.exploration_scale;
+  telemetry_.saturated_joints = impedance_command_.saturated_joints;
+}
+
+}  // namespace ajar::sim

@@ -1,0 +1,15 @@
+# sim/ tests. `unit`: parsers and single Bullet scenes; `e2e`: whole episodes in Bullet.
+ajar_add_test(sim_tests
+  SOURCES world_file_test.cpp bullet_world_test.cpp setpoint_robot_controller_test.cpp
+  LIBS ajar::sim
+  LABELS unit)
+ajar_add_test(episode_tests
+  SOURCES episode_test.cpp
+  LIBS ajar::sim
+  LABELS e2e)
+ajar_add_test(cli_tests
+  SOURCES cli_test.cpp
+  LIBS ajar::sim
+  LABELS e2e)
+target_compile_definitions(cli_tests PRIVATE AJAR_BINARY="$<TARGET_FILE:ajar>")
+add_dependencies(cli_tests ajar)

@@ -1,0 +1,231 @@
+#include "ajar/sim/bullet_world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/world_file.h"
+#include "test_worlds.h"
+
+namespace ajar::sim {
+namespace {
+
+const Eigen::Vector3d kGravity(0, 0, -9.81);
+constexpr double kDt = 0.001;
+
+geometry::KinematicChain LoadLwr() {
+  return geometry::KinematicChain::FromUrdfFile(testing::SourcePath("worlds/robots/lwr4.urdf"),
+                                                "lwr_base", "lwr_ee");
+}
+
+Eigen::Isometry3d SomeBasePose() {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.1, -0.2, 0.3);
+  X_WB.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
+  return X_WB;
+}
+
+// A mechanism with nothing but the fields under test set.
+MechanismSpec Slider(const Eigen::Vector3d& axis_W, double mass_kg, double friction_N) {
+  MechanismSpec s;
+  s.name = "slider";
+  s.type = MechanismSpec::Type::kPrismatic;
+  s.axis_W = axis_W.normalized();
+  s.p_WH = Eigen::Vector3d(0.6, 0.0, 0.5);
+  s.body_size_m = Eigen::Vector3d(0.2, 0.2, 0.2);
+  s.X_WM.translation() = Eigen::Vector3d(0.7, 0.0, 0.5);
+  s.mass_kg = mass_kg;
+  s.friction = friction_N;
+  s.lower = -2;
+  s.upper = 2;
+  s.target = 1;
+  s.time_limit_s = 1;
+  return s;
+}
+
+TEST(BulletWorldTest, ArmLinkPosesMatchTheKinematicModel) {
+  const geometry::KinematicChain chain = LoadLwr();
+  const int n = chain.num_joints();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  geometry::KinematicsData data(chain);
+  for (int trial = 0; trial < 5; ++trial) {
+    VectorJ q(n);
+    for (int i = 0; i < n; ++i) q[i] = 0.9 * chain.joints()[i].upper * unit(rng);
+    BulletWorld world(kGravity, kDt);
+    world.AddArm(chain, SomeBasePose(), q);
+    geometry::ForwardKinematics(chain, SomeBasePose(), q, &data);
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Isometry3d X_bullet = world.ArmLinkPose(k);
+      EXPECT_LT((X_bullet.translation() - data.X_WL[k].translation()).norm(), 1e-9) << "link " << k;
+      EXPECT_LT((X_bullet.linear() - data.X_WL[k].linear()).norm(), 1e-9) << "link " << k;
+    }
+    const ArmReading reading = world.ReadArm();
+    EXPECT_LT((reading.q - q).norm(), 1e-12);
+  }
+}
+
+TEST(BulletWorldTest, ModelGravityTorquesHoldTheSimulatedArmStill) {
+  const geometry::KinematicChain chain = LoadLwr();
+  const int n = chain.num_joints();
+  VectorJ q0(n);
+  q0 << 0.3, 0.7, -0.4, 1.1, 0.5, -0.6, 0.2;
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+  geometry::KinematicsData data(chain);
+  VectorJ g(n);
+  for (int step = 0; step < 1000; ++step) {
+    geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), world.ReadArm().q, &data);
+    geometry::GravityTorques(chain, data, kGravity, &g);
+    world.SetArmTorques(g);
+    world.Step();
+  }
+  // Without compensation the arm falls by radians in a second; with it, it drifts by nothing.
+  EXPECT_LT((world.ReadArm().q - q0).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(world.time_s(), 1.0, 1e-9);
+}
+
+TEST(BulletWorldTest, UncompensatedArmFalls) {
+  const geometry::KinematicChain chain = LoadLwr();
+  VectorJ q0(7);
+  q0 << 0.0, 0.7, 0.0, 0.5, 0.0, 0.0, 0.0;
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+  for (int step = 0; step < 200; ++step) world.Step();
+  EXPECT_GT(world.ReadArm().q[1] - q0[1], 0.05);  // J2 tips further forward under gravity
+}
+
+// A 4 kg vertical slider held by the arm: the arm's torques are g(q) plus J_p^T of the weight,
+// so the grasp must carry exactly the weight, upwards. This pins down the sign, frame and scale of
+// GraspForce_W().
+TEST(BulletWorldTest, GraspForceIsTheForceTheRobotAppliesToTheHandle) {
+  const geometry::KinematicChain chain = LoadLwr();
+  const int n = chain.num_joints();
+  VectorJ q0(n);
+  q0 << 0.0, 0.6, 0.0, 1.2, 0.0, -0.4, 0.0;
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q0, &data);
+  MechanismSpec slider = Slider(Eigen::Vector3d::UnitZ(), 4.0, 0.0);
+  slider.p_WH = data.X_WE.translation();
+  slider.X_WM.translation() = slider.p_WH + Eigen::Vector3d(0.15, 0, 0);
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+  const int index = world.AddMechanism(slider);
+  world.Grasp(index);
+  const Eigen::Vector3d weight_support_W(0, 0, 4.0 * 9.81);
+  geometry::Jacobian6 J(6, n);
+  VectorJ g(n);
+  for (int step = 0; step < 300; ++step) {
+    geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), world.ReadArm().q, &data);
+    geometry::EndEffectorJacobian(chain, data, &J);
+    geometry::GravityTorques(chain, data, kGravity, &g);
+    world.SetArmTorques(g + J.topRows<3>().transpose() * weight_support_W);
+    world.Step();
+  }
+  EXPECT_LT((world.GraspForce_W() - weight_support_W).norm(), 0.01 * weight_support_W.norm())
+      << world.GraspForce_W().transpose();
+  EXPECT_LT(std::abs(world.ReadMechanism(index).q), 1e-4);
+  EXPECT_LT(world.GraspError_m(), 1e-4);
+}
+
+TEST(BulletWorldTest, PrismaticJointSlidesAlongItsAxisWithCoulombFriction) {
+  // A 2 kg slider on an inclined axis, friction 5 N: gravity along the axis is 2 * 9.81 * sin(45)
+  // = 13.87 N, so it accelerates at (13.87 - 5) / 2 = 4.436 m/s^2 down the axis.
+  const Eigen::Vector3d axis_W = Eigen::Vector3d(1, 0, 1).normalized();
+  BulletWorld world(kGravity, kDt);
+  const int index = world.AddMechanism(Slider(axis_W, 2.0, 5.0));
+  const Eigen::Vector3d p0 = world.ReadMechanism(index).p_WH;
+  for (int step = 0; step < 500; ++step) world.Step();
+  const MechanismState s = world.ReadMechanism(index);
+  const double expected_q = -0.5 * (2 * 9.81 * std::sqrt(0.5) - 5.0) / 2.0 * 0.5 * 0.5;
+  EXPECT_NEAR(s.q, expected_q, 0.01 * std::abs(expected_q));
+  EXPECT_LT((s.p_WH - (p0 + s.q * axis_W)).norm(), 1e-9);
+  EXPECT_LT((s.tangent_W - axis_W).norm(), 1e-12);
+}
+
+TEST(BulletWorldTest, FrictionAboveTheLoadHoldsTheSlider) {
+  BulletWorld world(kGravity, kDt);
+  const int index = world.AddMechanism(Slider(Eigen::Vector3d::UnitZ(), 2.0, 25.0));  // > 19.6 N
+  for (int step = 0; step < 500; ++step) world.Step();
+  EXPECT_LT(std::abs(world.ReadMechanism(index).q), 1e-4);
+}
+
+TEST(BulletWorldTest, RevoluteHandleMovesAlongTheReportedTangent) {
+  // An oven-style door: horizontal hinge along y at z = 0.2; gravity swings it open.
+  MechanismSpec door;
+  door.name = "oven";
+  door.type = MechanismSpec::Type::kRevolute;
+  door.p_WA = Eigen::Vector3d(0.6, 0, 0.2);
+  door.axis_W = Eigen::Vector3d::UnitY();  // positive rotation tips the top towards +x
+  door.p_WH = Eigen::Vector3d(0.6, 0, 0.6);
+  door.body_size_m = Eigen::Vector3d(0.02, 0.5, 0.45);
+  door.X_WM.translation() = Eigen::Vector3d(0.6, 0, 0.425);
+  door.mass_kg = 3;
+  door.lower = -0.1;
+  door.upper = 1.6;
+  door.damping = 0.5;
+  door.X_WM.translation() += Eigen::Vector3d(0.001, 0, 0);  // its COM just off balance
+  BulletWorld tipped(kGravity, kDt);
+  const int tipped_index = tipped.AddMechanism(door);
+  Eigen::Vector3d previous = tipped.ReadMechanism(tipped_index).p_WH;
+  for (int step = 0; step < 2000; ++step) {
+    tipped.Step();
+    const MechanismState s = tipped.ReadMechanism(tipped_index);
+    EXPECT_NEAR((s.p_WH - door.p_WA).norm(), 0.4, 1e-9);
+    const Eigen::Vector3d moved = s.p_WH - previous;
+    // The tangent points the opening way; after the bounce off the limit the door moves back.
+    if (moved.norm() > 1e-6) {
+      EXPECT_GT(std::copysign(1.0, s.qdot) * moved.normalized().dot(s.tangent_W), 0.999);
+    }
+    previous = s.p_WH;
+  }
+  EXPECT_GT(tipped.ReadMechanism(tipped_index).q, 1.5);  // fell open onto its upper limit
+}
+
+TEST(BulletWorldTest, TorsionalSpringWithPreloadSettlesAtItsEquilibrium) {
+  // Vertical hinge (gravity does nothing), spring 2 N m/rad with 1 N m preload, limits open below
+  // zero: it settles where -(1 + 2 q) = 0, q = -0.5 rad.
+  MechanismSpec door;
+  door.name = "spring_door";
+  door.type = MechanismSpec::Type::kRevolute;
+  door.p_WA = Eigen::Vector3d(0.6, 0.3, 0.5);
+  door.axis_W = Eigen::Vector3d::UnitZ();
+  door.p_WH = Eigen::Vector3d(0.6, 0.0, 0.5);
+  door.body_size_m = Eigen::Vector3d(0.02, 0.4, 0.5);
+  door.X_WM.translation() = Eigen::Vector3d(0.61, 0.1, 0.5);
+  door.mass_kg = 2;
+  door.damping = 0.3;
+  door.spring_stiffness = 2.0;
+  door.spring_preload = 1.0;
+  door.lower = -1.5;
+  door.upper = 1.5;
+  BulletWorld world(kGravity, kDt);
+  const int index = world.AddMechanism(door);
+  for (int step = 0; step < 8000; ++step) world.Step();
+  EXPECT_NEAR(world.ReadMechanism(index).q, -0.5, 1e-3);
+}
+
+TEST(BulletWorldTest, ReportsArmContactWithFurniture) {
+  const geometry::KinematicChain chain = LoadLwr();
+  VectorJ q0 = VectorJ::Zero(7);
+  q0[1] = 0.3;  // leaning towards the wall
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+  FurnitureSpec wall;
+  wall.name = "wall";
+  wall.size_m = Eigen::Vector3d(0.1, 1, 2);
+  wall.X_WF.translation() = Eigen::Vector3d(0.5, 0, 1);
+  world.AddFurniture(wall);
+  for (int step = 0; step < 20; ++step) world.Step();
+  EXPECT_TRUE(world.Contacts().empty());  // the arm starts 0.2 m clear of the wall
+  for (int step = 0; step < 1500; ++step) world.Step();  // uncompensated, it falls onto the wall
+  bool touched_wall = false;
+  for (const ContactReport& c : world.Contacts())
+    touched_wall |= (c.body_a == "furniture/wall" || c.body_b == "furniture/wall");
+  EXPECT_TRUE(touched_wall);
+}
+
+}  // namespace
+}  // namespace ajar::sim

@@ -1,0 +1,87 @@
+// The `ajar` program as a user meets it: exit codes, JSON output, messages.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "test_worlds.h"
+
+namespace {
+
+struct Output {
+  int exit_code = -1;
+  std::string text;  // stdout and stderr
+};
+
+Output Ajar(const std::string& args) {
+  const std::string command = std::string(AJAR_BINARY) + " " + args + " 2>&1";
+  Output out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return out;
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) out.text += buffer.data();
+  const int status = pclose(pipe);
+  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+std::string World() { return ajar::sim::testing::DefaultWorldPath(); }
+
+TEST(CliTest, RunJsonPrintsOneObjectWithTheOutcome) {
+  const Output out = Ajar("run --world " + World() + " --mechanism sash --json");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_EQ(out.text.front(), '{');
+  EXPECT_EQ(std::count(out.text.begin(), out.text.end(), '\n'), 1);
+  for (const char* key : {"\"success\":true", "\"reason\":\"target-reached\"", "\"opening\":",
+                          "\"target\":0.25", "\"time_s\":", "\"peak_force_N\":",
+                          "\"perp_force_ratio\":", "\"max_estimate_error_deg\":", "\"sim_time_s\":",
+                          "\"wall_time_s\":", "\"controller\":\"joint\"", "\"mechanism\":\"sash\""})
+    EXPECT_NE(out.text.find(key), std::string::npos) << key << " in " << out.text;
+}
+
+TEST(CliTest, AFailedEpisodeIsAResultNotAnError) {
+  const Output out = Ajar("run --world " + World() + " --mechanism sash --controller follow --json");
+  EXPECT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_NE(out.text.find("\"success\":false"), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("\"reason\":\"time-limit\""), std::string::npos) << out.text;
+}
+
+TEST(CliTest, HumanSummarySaysWhatHappened) {
+  const Output out = Ajar("run --world " + World() + " --mechanism drawer");
+  EXPECT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_NE(out.text.find("SUCCESS"), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("drawer"), std::string::npos) << out.text;
+}
+
+TEST(CliTest, ListNamesEveryMechanismFirstOnItsLine) {
+  const Output out = Ajar("list --world " + World());
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_EQ(out.text, "cupboard_door revolute\ndrawer prismatic\nsash prismatic\n");
+}
+
+TEST(CliTest, BadArgumentsGiveUsageAndExitCode2) {
+  for (const std::string args : {"run --bogus", "run --controller magic", "", "fly",
+                                 "run --world /nonexistent.yaml"}) {
+    const Output out = Ajar(args);
+    EXPECT_EQ(out.exit_code, 2) << "ajar " << args << ": " << out.text;
+    EXPECT_FALSE(out.text.empty()) << args;
+  }
+  const Output out = Ajar("run --world " + World() + " --mechanism oven");
+  EXPECT_EQ(out.exit_code, 2) << out.text;
+  EXPECT_NE(out.text.find("no mechanism 'oven'"), std::string::npos) << out.text;
+}
+
+TEST(CliTest, BadWorldFileNamesFileAndFieldAndExits1) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "ajar_cli_bad.yaml";
+  std::ofstream(path) << "gravity_m_per_s2: [0, 0, -9.81]\ntime_step_s: fast\n";
+  const Output out = Ajar("run --world " + path.string());
+  EXPECT_EQ(out.exit_code, 1) << out.text;
+  EXPECT_NE(out.text.find(path.string() + ":2: field 'time_step_s'"), std::string::npos) << out.text;
+  std::filesystem::remove(path);
+}
+
+}  // namespace

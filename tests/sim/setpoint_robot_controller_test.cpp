@@ -1,0 +1,75 @@
+#include "ajar/sim/setpoint_robot_controller.h"
+
+#include <gtest/gtest.h>
+
+#include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/world_file.h"
+#include "test_worlds.h"
+
+namespace ajar::sim {
+namespace {
+
+class SetpointRobotControllerTest : public ::testing::TestWithParam<ControllerKind> {
+ protected:
+  SetpointRobotControllerTest()
+      : world_(LoadWorldFile(testing::DefaultWorldPath())),
+        chain_(geometry::KinematicChain::FromUrdfFile(world_.robot.urdf_path, world_.robot.base_link,
+                                                      world_.robot.ee_link)) {}
+  WorldSpec world_;
+  geometry::KinematicChain chain_;
+};
+
+// At rest with no deflection the first command is gravity compensation plus the tiny set-point
+// step of one cycle: |tau - g| <= K |u| dt with |u| bounded by kappa_d / K * |J| (~0.5 rad/s).
+TEST_P(SetpointRobotControllerTest, StartsWithGravityCompensation) {
+  SetpointRobotController controller(GetParam(), world_.params, chain_, world_.robot.X_WB,
+                                     world_.gravity_W, world_.time_step_s);
+  RobotState state;
+  state.q.resize(7);
+  state.q << 0.1, 0.6, -0.2, 1.1, 0.3, -0.5, 0.2;
+  state.qdot = VectorJ::Zero(7);
+  TaskHint hint;
+  hint.initial_direction_W = Eigen::Vector3d(-1, 0, 0);
+  controller.Start(state, hint);
+  VectorJ tau(7);
+  controller.Update(state, &tau);
+  geometry::KinematicsData data(chain_);
+  geometry::ForwardKinematics(chain_, world_.robot.X_WB, state.q, &data);
+  VectorJ g(7);
+  geometry::GravityTorques(chain_, data, world_.gravity_W, &g);
+  const double bound = world_.params.stiffness_Nm_per_rad * 1.0 * world_.time_step_s;
+  EXPECT_LT((tau - g).cwiseAbs().maxCoeff(), bound) << (tau - g).transpose();
+  EXPECT_GT((tau - g).norm(), 0.0);  // it did start exploring
+  EXPECT_FALSE(controller.telemetry().estimate_valid);
+  EXPECT_EQ(controller.telemetry().d_hat_W, Eigen::Vector3d(-1, 0, 0));
+}
+
+// The whole robot-side cycle (model, estimator, set-point law, impedance) allocates nothing.
+TEST_P(SetpointRobotControllerTest, ControlCycleDoesNotAllocate) {
+  SetpointRobotController controller(GetParam(), world_.params, chain_, world_.robot.X_WB,
+                                     world_.gravity_W, world_.time_step_s);
+  RobotState state;
+  state.q.resize(7);
+  state.q << 0.1, 0.6, -0.2, 1.1, 0.3, -0.5, 0.2;
+  state.qdot.resize(7);
+  state.qdot << 0.01, -0.02, 0.03, 0.01, 0.0, 0.02, -0.01;
+  controller.Start(state, TaskHint{});
+  VectorJ tau(7);
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int cycle = 0; cycle < 200; ++cycle) {
+    state.time_s += 0.001;
+    state.q += 0.001 * state.qdot;
+    controller.Update(state, &tau);
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_TRUE(tau.allFinite());
+}
+
+INSTANTIATE_TEST_SUITE_P(BothLaws, SetpointRobotControllerTest,
+                         ::testing::Values(ControllerKind::kJoint, ControllerKind::kFollow),
+                         [](const ::testing::TestParamInfo<ControllerKind>& param_info) {
+                           return std::string(ToString(param_info.param));
+                         });
+
+}  // namespace
+}  // namespace ajar::sim

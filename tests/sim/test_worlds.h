@@ -1,0 +1,12 @@
+#pragma once
+// Paths to the shipped worlds, for tests.
+#include <string>
+
+namespace ajar::sim::testing {
+
+inline std::string SourcePath(const std::string& relative) {
+  return std::string(AJAR_SOURCE_DIR) + "/" + relative;
+}
+inline std::string DefaultWorldPath() { return SourcePath("worlds/default.yaml"); }
+
+}  // namespace ajar::sim::testing
