@@ -16,20 +16,20 @@ void JointImpedance(const VectorJ& q, const VectorJ& qdot, const VectorJ& q_d, c
 
   // m_ii = 1 / (M^-1)_ii: the inertia joint i feels when the other joints move freely. LLT on a
   // MatrixJ keeps its factor inline (fixed maximum size), so this allocates nothing.
+  // With M = L L^T, M^-1 = L^-T L^-1 and (M^-1)_ii is the squared norm of column i of L^-1: one
+  // triangular solve for all joints.
   const Eigen::LLT<MatrixJ> llt(M);
   const bool factored = llt.info() == Eigen::Success;
+  MatrixJ L_inv = MatrixJ::Identity(n, n);
+  if (factored) llt.matrixL().solveInPlace(L_inv);
   command->damping_Nms.resize(n);
-  VectorJ unit = VectorJ::Zero(n);
-  VectorJ column(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     // A mass matrix that is not SPD is a model error; it must not stop the loop. Fall back to the
     // diagonal M_ii (over-damps coupled joints, but stays bounded) rather than throw.
     double inertia = std::max(M(i, i), 0.0);
     if (factored) {
-      unit(i) = 1;
-      column = llt.solve(unit);
-      unit(i) = 0;
-      if (column(i) > 0 && std::isfinite(column(i))) inertia = 1.0 / column(i);
+      const double inv_ii = L_inv.col(i).squaredNorm();
+      if (inv_ii > 0 && std::isfinite(inv_ii)) inertia = 1.0 / inv_ii;
     }
     command->damping_Nms(i) = 2.0 * params.damping_ratio * std::sqrt(K(i) * inertia);
   }

@@ -128,24 +128,23 @@ void GravityTorques(const KinematicChain& chain, const KinematicsData& data,
 void MassMatrix(const KinematicChain& chain, const KinematicsData& data, MatrixJ* M) {
   const int n = chain.num_joints();
   M->setZero(n, n);
+  // Link k moves with joints 0..k-1 only: M += m_k Jv_k^T Jv_k + Jw_k^T I_k Jw_k over its first k
+  // columns, each column computed once per link.
+  controller::Jacobian3 Jv(3, n), Jw(3, n), IJw(3, n);
   for (int k = 1; k <= n; ++k) {
     const Inertial& inertial = chain.links()[Index(k)].inertial;
     const Eigen::Matrix3d R_WL = data.X_WL[Index(k)].linear();
     const Eigen::Matrix3d I_C_W = R_WL * inertial.I_C_L * R_WL.transpose();
     const Eigen::Vector3d& p_WC = data.p_WC[Index(k)];
-    // Link k moves with joints 0..k-1 only; its velocity Jacobian columns at the COM.
     for (int i = 0; i < k; ++i) {
-      const Eigen::Vector3d v_i = LinearColumn(chain, data, i, p_WC);
-      const Eigen::Vector3d w_i = AngularColumn(chain, data, i);
-      const Eigen::Vector3d Iw_i = I_C_W * w_i;
-      for (int j = 0; j <= i; ++j) {
-        const Eigen::Vector3d v_j = LinearColumn(chain, data, j, p_WC);
-        const Eigen::Vector3d w_j = AngularColumn(chain, data, j);
-        (*M)(i, j) += inertial.mass_kg * v_i.dot(v_j) + Iw_i.dot(w_j);
-      }
+      Jv.col(i) = LinearColumn(chain, data, i, p_WC);
+      Jw.col(i) = AngularColumn(chain, data, i);
     }
+    IJw.leftCols(k).noalias() = I_C_W * Jw.leftCols(k);
+    M->topLeftCorner(k, k).noalias() += inertial.mass_kg * Jv.leftCols(k).transpose() * Jv.leftCols(k);
+    M->topLeftCorner(k, k).noalias() += Jw.leftCols(k).transpose() * IJw.leftCols(k);
   }
-  // Filled the lower triangle; the matrix is symmetric by construction.
+  // Rounding in the products is not symmetric; mirror the lower triangle so M is exactly so.
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) (*M)(i, j) = (*M)(j, i);
   }
