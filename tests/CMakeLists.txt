@@ -11,6 +11,7 @@ function(ajar_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(controller)
 add_subdirectory(geometry)
 if(AJAR_BUILD_SIM)

@@ -12,5 +12,5 @@ ajar_add_test(controller_tests
     follow_setpoint_test.cpp
     joint_impedance_test.cpp
     control_cycle_alloc_test.cpp
-  LIBS ajar::controller
+  LIBS ajar::controller ajar_test_support
   LABELS unit)

@@ -1,20 +1,8 @@
-// One full control cycle allocates nothing (the real-time contract of every controller header).
-//
-// Two independent witnesses, because either alone can be blind:
-// - Eigen's own check (EIGEN_RUNTIME_NO_MALLOC, set_is_malloc_allowed(false)) fires an
-//   eigen_assert, which NDEBUG (the Release default) compiles out;
-// - so this file also replaces the global operator new/delete and, on glibc, malloc/calloc/
-//   realloc/free with counting versions. Eigen's heap goes through std::malloc, the standard
-//   library's through operator new; both are counted while armed. The hooks only count (they
-//   forward to the real allocator), so they do not disturb the other tests in this executable.
+// One full control cycle allocates nothing (the real-time contract of every controller header),
+// witnessed by tests/support/allocation_counter.h.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
-#include <atomic>
-#include <cstddef>
-#include <cstdlib>
-#include <new>
-#include <vector>
 
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/controller/follow_setpoint.h"
@@ -22,99 +10,13 @@
 #include "ajar/controller/joint_limit_quality.h"
 #include "ajar/controller/joint_setpoint.h"
 #include "ajar/controller/linear_algebra.h"
+#include "allocation_counter.h"
 #include "test_util.h"
-
-namespace {
-
-std::atomic<bool> g_armed{false};
-std::atomic<long> g_new_calls{0};
-std::atomic<long> g_malloc_calls{0};
-
-void CountNew() {
-  if (g_armed.load(std::memory_order_relaxed)) g_new_calls.fetch_add(1, std::memory_order_relaxed);
-}
-
-}  // namespace
-
-// ---- Counting operator new/delete (the non-aligned forms; the aligned ones stay the library's,
-// and are never used by this code, whose types need at most 16-byte alignment).
-void* operator new(std::size_t size) {
-  CountNew();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  CountNew();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  CountNew();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  CountNew();
-  return std::malloc(size == 0 ? 1 : size);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-
-// ---- Counting malloc (glibc): interposes the C allocator for the whole process and forwards to
-// glibc's own entry points.
-#if defined(__GLIBC__)
-#define AJAR_COUNTS_MALLOC 1
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void __libc_free(void* p);
-
-void* malloc(std::size_t size) noexcept {
-  if (g_armed.load(std::memory_order_relaxed))
-    g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  if (g_armed.load(std::memory_order_relaxed))
-    g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) noexcept {
-  if (g_armed.load(std::memory_order_relaxed))
-    g_malloc_calls.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, size);
-}
-void free(void* p) noexcept { __libc_free(p); }
-}
-#else
-#define AJAR_COUNTS_MALLOC 0
-#endif
 
 namespace ajar::controller {
 namespace {
 
 using test::Vec;
-
-/// Counts allocations between Arm() and Disarm(), with Eigen's own check switched on too.
-class AllocationWatch {
- public:
-  void Arm() {
-    g_new_calls = 0;
-    g_malloc_calls = 0;
-    Eigen::internal::set_is_malloc_allowed(false);
-    g_armed = true;
-  }
-  void Disarm() {
-    g_armed = false;
-    Eigen::internal::set_is_malloc_allowed(true);
-  }
-  long new_calls() const { return g_new_calls; }
-  long malloc_calls() const { return g_malloc_calls; }
-};
 
 // A 7-joint arm-like configuration with entries of both signs, so no product is trivially zero.
 Jacobian6 ArmJacobian(double shift) {
@@ -127,28 +29,6 @@ Jacobian6 ArmJacobian(double shift) {
       1.0, 0.1, 0.7, 0.5, -0.6, 0.3, 0.95;
   J.array() += shift;
   return J;
-}
-
-TEST(ControlCycleAllocTest, WatchSeesHeapAllocations) {
-  // The watch itself must be able to fail: a dynamic Eigen vector (std::malloc) and a
-  // std::vector (operator new) are both seen. Eigen's check is left off here, since in a debug
-  // build it would abort on the VectorXd.
-  volatile int size = 16;
-  g_new_calls = 0;
-  g_malloc_calls = 0;
-  g_armed = true;
-  double sum = 0;
-  {
-    Eigen::VectorXd heap_vector = Eigen::VectorXd::Constant(size, 1.0);
-    std::vector<double> heap_std(static_cast<std::size_t>(size), 2.0);
-    sum = heap_vector.sum() + heap_std.back();
-  }
-  g_armed = false;
-  EXPECT_EQ(sum, 18.0);
-  EXPECT_GE(g_new_calls.load(), 1);
-  if (AJAR_COUNTS_MALLOC) {
-    EXPECT_GE(g_malloc_calls.load(), 2);  // the VectorXd's and the one operator new makes
-  }
 }
 
 TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
@@ -193,8 +73,7 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
   double quality = 0;
   VectorJ other(n);
 
-  AllocationWatch watch;
-  watch.Arm();
+  test_support::AllocationCounter counter;
   for (int cycle = 0; cycle < 20; ++cycle) {
     const Eigen::Vector3d v_WE(0.02 + 0.001 * cycle, 0.01, -0.005);
     const ConstraintEstimate& estimate = estimator.Update(v_WE);
@@ -206,12 +85,7 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
     other = DampedPseudoInverseTimes(J_WE, twist, 0.01);
     quality += JointLimitQuality(q_d, limits) + JointLimitQualityGradient(q_d, limits).sum();
   }
-  watch.Disarm();
-
-  EXPECT_EQ(watch.new_calls(), 0) << "operator new was called inside the control cycle";
-  if (AJAR_COUNTS_MALLOC) {
-    EXPECT_EQ(watch.malloc_calls(), 0) << "malloc was called inside the control cycle";
-  }
+  EXPECT_EQ(counter.Stop(), 0) << "the control cycle allocated";
   // The cycle really ran: finite, non-trivial outputs.
   EXPECT_TRUE(estimator.estimate().valid());
   EXPECT_GT(joint_command.u.norm(), 0);

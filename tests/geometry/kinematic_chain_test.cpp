@@ -5,6 +5,8 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include "allocation_counter.h"
+
 #include <atomic>
 #include <cmath>
 #include <cstddef>
@@ -12,59 +14,10 @@
 #include <string>
 #include <vector>
 
-// ---- Allocation witness. Eigen's own check (EIGEN_RUNTIME_NO_MALLOC with
-// set_is_malloc_allowed(false)) is an eigen_assert, which NDEBUG (the Release default) compiles
-// out, so on glibc this file also interposes the C allocator with a counting one. Eigen allocates
-// through std::malloc and operator new ends in malloc, so both are seen. It only counts and
-// forwards to glibc, so the other tests in this executable are undisturbed.
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-void CountAllocation() {
-  if (g_counting.load(std::memory_order_relaxed)) {
-    g_allocations.fetch_add(1, std::memory_order_relaxed);
-  }
-}
-}  // namespace
-
-#if defined(__GLIBC__)
-#define AJAR_COUNTS_MALLOC 1
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* malloc(std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* p, std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_realloc(p, size);
-}
-}
-#endif
-
 namespace ajar::geometry {
 namespace {
 
-// Counts heap allocations (and forbids Eigen's) between construction and Stop().
-class AllocationCounter {
- public:
-  AllocationCounter() {
-    g_allocations = 0;
-    Eigen::internal::set_is_malloc_allowed(false);
-    g_counting = true;
-  }
-  long Stop() {
-    g_counting = false;
-    Eigen::internal::set_is_malloc_allowed(true);
-    return g_allocations.load();
-  }
-};
+using test_support::AllocationCounter;
 
 const std::string kLwrPath = std::string(AJAR_SOURCE_DIR) + "/worlds/robots/lwr4.urdf";
 
@@ -488,18 +441,6 @@ TEST(LwrKinematicsTest, EvaluationsAllocateNothing) {
   EXPECT_GT(tau.norm(), 1);
   EXPECT_GT(M.trace(), 0);
 }
-
-#if defined(AJAR_COUNTS_MALLOC)
-TEST(LwrKinematicsTest, AllocationWitnessSeesAnAllocation) {
-  // The witness above is not blind: an allocation while counting is counted.
-  g_allocations = 0;
-  g_counting = true;
-  std::vector<double>* volatile v = new std::vector<double>(100, 1.0);
-  g_counting = false;
-  EXPECT_GE(g_allocations.load(), 2);  // the vector object and its buffer
-  delete v;
-}
-#endif
 
 TEST(LwrKinematicsTest, LimitsComeFromTheModel) {
   const KinematicChain chain = Lwr();

@@ -4,6 +4,7 @@
 
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/sim/world_file.h"
+#include "allocation_counter.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
@@ -55,14 +56,15 @@ TEST_P(SetpointRobotControllerTest, ControlCycleDoesNotAllocate) {
   state.qdot << 0.01, -0.02, 0.03, 0.01, 0.0, 0.02, -0.01;
   controller.Start(state, TaskHint{});
   VectorJ tau(7);
-  Eigen::internal::set_is_malloc_allowed(false);
+  test_support::AllocationCounter counter;
   for (int cycle = 0; cycle < 200; ++cycle) {
     state.time_s += 0.001;
     state.q += 0.001 * state.qdot;
     controller.Update(state, &tau);
   }
-  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(counter.Stop(), 0);
   EXPECT_TRUE(tau.allFinite());
+  EXPECT_GT(controller.telemetry().exploration_scale, 0);  // it really explored
 }
 
 INSTANTIATE_TEST_SUITE_P(BothLaws, SetpointRobotControllerTest,
