@@ -11,6 +11,7 @@ ajar_add_test(controller_tests
     cartesian_setpoint_test.cpp
     follow_setpoint_test.cpp
     joint_impedance_test.cpp
+    direction_search_test.cpp
     control_cycle_alloc_test.cpp
   LIBS ajar::controller ajar_test_support
   LABELS unit)

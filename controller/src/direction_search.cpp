@@ -1,0 +1,74 @@
+#include "ajar/controller/direction_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "param_checks.h"
+
+namespace ajar::controller {
+
+DirectionSearch::DirectionSearch(const DirectionSearchParams& params) : params_(params) {
+  const std::string error = Validate(params);
+  if (!error.empty()) throw std::invalid_argument("DirectionSearch: " + error);
+}
+
+void DirectionSearch::Reset(const Eigen::Vector3d& initial_axis_W) {
+  const double norm = initial_axis_W.norm();
+  if (!(norm > 0) || !std::isfinite(norm))
+    throw std::invalid_argument("DirectionSearch::Reset: the initial axis must be finite and non-zero");
+  d0_W_ = initial_axis_W / norm;
+  // Any fixed orthonormal pair perpendicular to d0: start from the world axis least aligned with it.
+  Eigen::Index least = 0;
+  d0_W_.cwiseAbs().minCoeff(&least);
+  e1_W_ = d0_W_.cross(Eigen::Vector3d::Unit(least)).normalized();
+  e2_W_ = d0_W_.cross(e1_W_);
+  direction_W_ = d0_W_;
+  phase_ = SearchPhase::kWaiting;
+  stalled_s_ = 0;
+  search_s_ = 0;
+  cone_rad_ = 0;
+}
+
+const Eigen::Vector3d& DirectionSearch::Update(const ConstraintEstimate& estimate,
+                                               double exploration_scale, double dt_s) {
+  if (phase_ == SearchPhase::kHandedOver || estimate.valid() || !params_.enabled) {
+    if (estimate.valid()) phase_ = SearchPhase::kHandedOver;
+    cone_rad_ = 0;
+    direction_W_ = estimate.d_hat_W;
+    return direction_W_;
+  }
+  if (phase_ == SearchPhase::kWaiting) {
+    // A stall is the force held at its limit; any easing of it restarts the clock.
+    stalled_s_ = exploration_scale <= params_.stall_scale ? stalled_s_ + dt_s : 0.0;
+    if (stalled_s_ < params_.stall_time_s) {
+      direction_W_ = estimate.d_hat_W;
+      return direction_W_;
+    }
+    phase_ = SearchPhase::kSearching;
+  }
+  search_s_ += dt_s;
+  cone_rad_ = std::min(params_.cone_rate_rad_per_s * search_s_, params_.max_cone_rad);
+  const double phi = params_.azimuth_rate_rad_per_s * search_s_;
+  direction_W_ = std::cos(cone_rad_) * d0_W_ +
+                 std::sin(cone_rad_) * (std::cos(phi) * e1_W_ + std::sin(phi) * e2_W_);
+  return direction_W_;
+}
+
+std::string DirectionSearch::Validate(const DirectionSearchParams& params) {
+  if (!params.enabled) return "";
+  for (const std::string& error : {
+           internal::CheckPositive("stall_time_s", params.stall_time_s),
+           internal::CheckPositive("cone_rate_rad_per_s", params.cone_rate_rad_per_s),
+           internal::CheckPositive("azimuth_rate_rad_per_s", params.azimuth_rate_rad_per_s),
+       }) {
+    if (!error.empty()) return error;
+  }
+  if (!(params.stall_scale >= -1 && params.stall_scale < 1))
+    return "stall_scale must be in [-1, 1), got " + internal::FormatValue(params.stall_scale);
+  if (!(params.max_cone_rad > 0 && params.max_cone_rad <= M_PI))
+    return "max_cone_rad must be in (0, pi], got " + internal::FormatValue(params.max_cone_rad);
+  return "";
+}
+
+}  // namespace ajar::controller
