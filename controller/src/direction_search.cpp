@@ -31,22 +31,30 @@ void DirectionSearch::Reset(const Eigen::Vector3d& initial_axis_W) {
 }
 
 const Eigen::Vector3d& DirectionSearch::Update(const ConstraintEstimate& estimate,
-                                               double exploration_scale, double dt_s) {
-  if (phase_ == SearchPhase::kHandedOver || estimate.valid() || !params_.enabled) {
-    if (estimate.valid()) phase_ = SearchPhase::kHandedOver;
-    cone_rad_ = 0;
+                                               double exploration_scale, double hand_travel_m,
+                                               double dt_s) {
+  if (params_.enabled && phase_ != SearchPhase::kHandedOver &&
+      hand_travel_m >= params_.handover_travel_m) {
+    phase_ = SearchPhase::kHandedOver;
+  }
+  if (!params_.enabled || phase_ == SearchPhase::kHandedOver) {
     direction_W_ = estimate.d_hat_W;
     return direction_W_;
   }
-  if (phase_ == SearchPhase::kWaiting) {
-    // A stall is the force held at its limit; any easing of it restarts the clock.
-    stalled_s_ = exploration_scale <= params_.stall_scale ? stalled_s_ + dt_s : 0.0;
-    if (stalled_s_ < params_.stall_time_s) {
-      direction_W_ = estimate.d_hat_W;
-      return direction_W_;
-    }
-    phase_ = SearchPhase::kSearching;
+  if (estimate.valid()) {
+    // Motion: the estimator knows better than any guess. The sweep pauses.
+    stalled_s_ = 0;
+    if (phase_ == SearchPhase::kSearching) phase_ = SearchPhase::kFollowing;
+    direction_W_ = estimate.d_hat_W;
+    return direction_W_;
   }
+  // A stall is the force held at its limit; any easing of it restarts the clock.
+  stalled_s_ = exploration_scale <= params_.stall_scale ? stalled_s_ + dt_s : 0.0;
+  if (phase_ != SearchPhase::kSearching && stalled_s_ < params_.stall_time_s) {
+    direction_W_ = estimate.d_hat_W;
+    return direction_W_;
+  }
+  phase_ = SearchPhase::kSearching;
   search_s_ += dt_s;
   cone_rad_ = std::min(params_.cone_rate_rad_per_s * search_s_, params_.max_cone_rad);
   const double phi = params_.azimuth_rate_rad_per_s * search_s_;
@@ -61,6 +69,7 @@ std::string DirectionSearch::Validate(const DirectionSearchParams& params) {
            internal::CheckPositive("stall_time_s", params.stall_time_s),
            internal::CheckPositive("cone_rate_rad_per_s", params.cone_rate_rad_per_s),
            internal::CheckPositive("azimuth_rate_rad_per_s", params.azimuth_rate_rad_per_s),
+           internal::CheckPositive("handover_travel_m", params.handover_travel_m),
        }) {
     if (!error.empty()) return error;
   }

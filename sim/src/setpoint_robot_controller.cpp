@@ -9,6 +9,12 @@ controller::VectorJ Uniform(int n, double value) {
   return v;
 }
 
+// The search is ajar's addition to eqs. (6)-(7); the baseline stays as the paper describes it.
+controller::DirectionSearchParams SearchFor(ControllerKind kind, controller::DirectionSearchParams p) {
+  if (kind != ControllerKind::kJoint) p.enabled = false;
+  return p;
+}
+
 }  // namespace
 
 SetpointRobotController::SetpointRobotController(ControllerKind kind, const ControllerParams& params,
@@ -24,6 +30,7 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind, const Cont
       dt_(control_period_s),
       limits_(chain.limits()),
       estimator_(params.estimator),
+      search_(SearchFor(kind, params.startup_search)),
       joint_law_(params.joint, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
       follow_law_(params.follow, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
       data_(chain),
@@ -41,7 +48,11 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind, const Cont
 
 void SetpointRobotController::Start(const RobotState& state, const TaskHint& hint) {
   estimator_.Reset(hint.initial_direction_W);
+  search_.Reset(hint.initial_direction_W);
   q_d_ = state.q;  // no deflection: no force at the start
+  command_.exploration_scale = 1;  // nothing has stalled yet
+  geometry::ForwardKinematics(chain_, X_WB_, state.q, &data_);
+  p_WE_start_ = data_.X_WE.translation();
   telemetry_ = ControllerTelemetry{};
   telemetry_.q_d = q_d_;
   telemetry_.d_hat_W = hint.initial_direction_W.normalized();
@@ -52,14 +63,19 @@ void SetpointRobotController::Update(const RobotState& state, VectorJ* tau_Nm) n
   geometry::EndEffectorJacobian(chain_, data_, &J_);
   const Eigen::Vector3d v_WE = J_.topRows<3>() * state.qdot;
   const controller::ConstraintEstimate& estimate = estimator_.Update(v_WE);
+  // command_ still holds the previous cycle's force-limit scale. The hand's net displacement, not
+  // its path length: a hand that jitters against a stop has gone nowhere.
+  const double hand_displacement_m = (data_.X_WE.translation() - p_WE_start_).norm();
+  const Eigen::Vector3d& explore_W =
+      search_.Update(estimate, command_.exploration_scale, hand_displacement_m, dt_);
 
   if (kind_ == ControllerKind::kJoint) {
-    joint_law_.Compute(state.q, q_d_, J_, estimate.d_hat_W, &command_);
+    joint_law_.Compute(state.q, q_d_, J_, explore_W, &command_);
   } else {
     geometry::ForwardKinematics(chain_, X_WB_, q_d_, &data_d_);
     geometry::EndEffectorJacobian(chain_, data_d_, &J_d_);
     follow_law_.Compute(state.q, q_d_, J_, J_d_, data_.X_WE.translation(),
-                        data_d_.X_WE.translation(), estimate.d_hat_W, &command_);
+                        data_d_.X_WE.translation(), explore_W, &command_);
   }
   controller::IntegrateSetpoint(command_.u, dt_, limits_, params_.setpoint_limit_margin_rad, &q_d_);
 
@@ -71,6 +87,8 @@ void SetpointRobotController::Update(const RobotState& state, VectorJ* tau_Nm) n
   telemetry_.q_d = q_d_;
   telemetry_.d_hat_W = estimate.d_hat_W;
   telemetry_.estimate_valid = estimate.valid();
+  telemetry_.explore_W = explore_W;
+  telemetry_.searching = search_.phase() == controller::SearchPhase::kSearching;
   telemetry_.f_hat_WE = command_.f_hat_WE;
   telemetry_.exploration_scale = command_.exploration_scale;
   telemetry_.saturated_joints = impedance_command_.saturated_joints;

@@ -135,6 +135,19 @@ ControllerParams LoadParamsFile(const std::string& path) {
     p.follow.cartesian.k_cor_per_s = f.Number("k_cor_per_s", 0, 1e4);
     f.Finish();
   }
+  {
+    YamlMap d = top.Map("startup_search");
+    p.startup_search.enabled = d.Boolean("enabled");
+    p.startup_search.stall_time_s = d.Number("stall_time_s", 1e-3, 100);
+    p.startup_search.stall_scale = d.Number("stall_scale", -1, 0.99);
+    constexpr double kDegToRad = M_PI / 180.0;
+    p.startup_search.cone_rate_rad_per_s = d.Number("cone_rate_deg_per_s", 1e-3, 1e4) * kDegToRad;
+    p.startup_search.max_cone_rad = d.Angle("max_cone", 1e-6, M_PI);
+    p.startup_search.azimuth_rate_rad_per_s =
+        d.Number("azimuth_rate_deg_per_s", 1e-3, 1e5) * kDegToRad;
+    p.startup_search.handover_travel_m = d.Number("handover_travel_m", 1e-4, 1);
+    d.Finish();
+  }
   p.follow.cartesian.pinv_damping = pinv_damping;
   p.follow.force_limit = force_limit;
   p.follow.null_space = null_space;

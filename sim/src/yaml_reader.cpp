@@ -98,6 +98,13 @@ std::string YamlMap::String(const std::string& key) {
   return node.Scalar();
 }
 
+bool YamlMap::Boolean(const std::string& key) {
+  YAML::Node node = Get(key);
+  if (node.IsScalar() && (node.Scalar() == "true" || node.Scalar() == "false"))
+    return node.Scalar() == "true";
+  FailAt(node, key, "expected true or false, got " + Describe(node));
+}
+
 std::vector<double> YamlMap::Numbers(const std::string& key) {
   YAML::Node node = Get(key);
   if (!node.IsSequence()) FailAt(node, key, "expected a list of numbers, got " + Describe(node));

@@ -22,6 +22,8 @@ class YamlMap {
   double Number(const std::string& key, double min = -kInf, double max = kInf);
   int Integer(const std::string& key, int min, int max);
   std::string String(const std::string& key);
+  /// `true` or `false`.
+  bool Boolean(const std::string& key);
   Eigen::Vector3d Vector3(const std::string& key, double min = -kInf, double max = kInf);
   Eigen::Vector3d UnitVector3(const std::string& key);
   std::vector<double> Numbers(const std::string& key);

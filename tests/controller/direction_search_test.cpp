@@ -13,7 +13,8 @@ DirectionSearchParams Params() {
           .stall_scale = 0.1,
           .cone_rate_rad_per_s = 0.5,
           .max_cone_rad = 1.0,
-          .azimuth_rate_rad_per_s = M_PI / 2};
+          .azimuth_rate_rad_per_s = M_PI / 2,
+          .handover_travel_m = 0.02};
 }
 
 ConstraintEstimate Fallback(const Eigen::Vector3d& d) {
@@ -37,15 +38,15 @@ TEST(DirectionSearchTest, FollowsTheGuessUntilTheForceHasSatAtItsLimitLongEnough
   DirectionSearch search(Params());
   search.Reset(2 * kX);  // normalised
   // s = 0.5 > stall_scale: not a stall, however long.
-  for (int i = 0; i < 10; ++i) EXPECT_EQ(search.Update(Fallback(kX), 0.5, 0.25), kX);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(search.Update(Fallback(kX), 0.5, 0.0, 0.25), kX);
   EXPECT_EQ(search.phase(), SearchPhase::kWaiting);
   // At the limit for 0.25 s, then eased: the clock restarts.
-  search.Update(Fallback(kX), 0.0, 0.25);
-  search.Update(Fallback(kX), 0.3, 0.25);
-  EXPECT_EQ(search.Update(Fallback(kX), 0.0, 0.25), kX);
+  search.Update(Fallback(kX), 0.0, 0.0, 0.25);
+  search.Update(Fallback(kX), 0.3, 0.0, 0.25);
+  EXPECT_EQ(search.Update(Fallback(kX), 0.0, 0.0, 0.25), kX);
   EXPECT_EQ(search.phase(), SearchPhase::kWaiting);
   // 0.25 + 0.25 = 0.5 s at the limit: the search starts on this cycle.
-  search.Update(Fallback(kX), 0.0, 0.25);
+  search.Update(Fallback(kX), 0.0, 0.0, 0.25);
   EXPECT_EQ(search.phase(), SearchPhase::kSearching);
 }
 
@@ -56,41 +57,63 @@ TEST(DirectionSearchTest, FollowsTheGuessUntilTheForceHasSatAtItsLimitLongEnough
 TEST(DirectionSearchTest, SweepsAWideningConeAroundTheGuess) {
   DirectionSearch search(Params());
   search.Reset(kX);
-  search.Update(Fallback(kX), 0.0, 0.25);  // stalled 0.25 s
-  search.Update(Fallback(kX), 0.0, 0.25);  // stalled 0.5 s: searching, search time 0.25 s
-  search.Update(Fallback(kX), 0.0, 0.25);  // 0.5 s
-  search.Update(Fallback(kX), 0.0, 0.25);  // 0.75 s
-  const Eigen::Vector3d d = search.Update(Fallback(kX), 0.0, 0.25);  // 1.0 s
+  search.Update(Fallback(kX), 0.0, 0.0, 0.25);  // stalled 0.25 s
+  search.Update(Fallback(kX), 0.0, 0.0, 0.25);  // stalled 0.5 s: searching, search time 0.25 s
+  search.Update(Fallback(kX), 0.0, 0.0, 0.25);  // 0.5 s
+  search.Update(Fallback(kX), 0.0, 0.0, 0.25);  // 0.75 s
+  const Eigen::Vector3d d = search.Update(Fallback(kX), 0.0, 0.0, 0.25);  // 1.0 s
   EXPECT_NEAR(d.x(), std::cos(0.5), 1e-15);
   EXPECT_NEAR(d.y(), -std::sin(0.5), 1e-15);
   EXPECT_NEAR(d.z(), std::sin(0.5) * std::cos(M_PI / 2), 1e-15);
   EXPECT_NEAR(d.norm(), 1.0, 1e-15);
   EXPECT_DOUBLE_EQ(search.cone_rad(), 0.5);
   // The search goes on while the force sits anywhere: it ends only with motion.
-  search.Update(Fallback(kX), 0.9, 0.25);
+  search.Update(Fallback(kX), 0.9, 0.0, 0.25);
   EXPECT_EQ(search.phase(), SearchPhase::kSearching);
 }
 
 TEST(DirectionSearchTest, ConeStopsWideningAtItsMaximum) {
   DirectionSearch search(Params());
   search.Reset(kX);
-  for (int i = 0; i < 2; ++i) search.Update(Fallback(kX), 0.0, 0.25);
+  for (int i = 0; i < 2; ++i) search.Update(Fallback(kX), 0.0, 0.0, 0.25);
   Eigen::Vector3d d;
-  for (int i = 0; i < 40; ++i) d = search.Update(Fallback(kX), 0.0, 0.25);  // 10 s of search
+  for (int i = 0; i < 40; ++i) d = search.Update(Fallback(kX), 0.0, 0.0, 0.25);  // 10 s of search
   EXPECT_DOUBLE_EQ(search.cone_rad(), 1.0);
   EXPECT_NEAR(d.dot(kX), std::cos(1.0), 1e-15);
 }
 
-TEST(DirectionSearchTest, HandsOverForGoodOnceMotionIsMeasured) {
+TEST(DirectionSearchTest, MeasuredMotionLeadsAndAStallResumesTheSweep) {
   DirectionSearch search(Params());
   search.Reset(kX);
-  for (int i = 0; i < 4; ++i) search.Update(Fallback(kX), 0.0, 0.25);
+  // Stalled 0.25 s (waiting), 0.5 s (searching from here), then two more cycles: 0.75 s of search.
+  for (int i = 0; i < 4; ++i) search.Update(Fallback(kX), 0.0, 0.0, 0.25);
   ASSERT_EQ(search.phase(), SearchPhase::kSearching);
+  EXPECT_DOUBLE_EQ(search.cone_rad(), 0.375);  // 0.5 rad/s * 0.75 s
+  // Motion measured: the estimate leads, the sweep pauses.
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  EXPECT_EQ(search.Update(Measured(up), 0.0, 0.25), up);
+  EXPECT_EQ(search.Update(Measured(up), 0.0, 0.005, 0.25), up);
+  EXPECT_EQ(search.phase(), SearchPhase::kFollowing);
+  // It dies out: the dead-band keeps `up`, the force sits at its limit. Within stall_time the
+  // estimate still leads...
+  EXPECT_EQ(search.Update(Fallback(up), 0.0, 0.005, 0.25), up);
+  EXPECT_EQ(search.phase(), SearchPhase::kFollowing);
+  // ...then the sweep resumes where it paused: search time 0.75 + 0.25 s, theta = 0.5.
+  search.Update(Fallback(up), 0.0, 0.005, 0.25);
+  EXPECT_EQ(search.phase(), SearchPhase::kSearching);
+  EXPECT_DOUBLE_EQ(search.cone_rad(), 0.5);
+}
+
+TEST(DirectionSearchTest, HandsOverForGoodAfterEnoughTravel) {
+  DirectionSearch search(Params());
+  search.Reset(kX);
+  for (int i = 0; i < 4; ++i) search.Update(Fallback(kX), 0.0, 0.0, 0.25);
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  search.Update(Measured(up), 0.0, 0.01, 0.25);
+  EXPECT_EQ(search.phase(), SearchPhase::kFollowing);
+  search.Update(Measured(up), 0.0, 0.02, 0.25);  // 2 cm: handover_travel_m
   EXPECT_EQ(search.phase(), SearchPhase::kHandedOver);
-  // Later stalls (the estimator's dead-band keeping its last valid estimate) are the estimator's.
-  for (int i = 0; i < 20; ++i) EXPECT_EQ(search.Update(Fallback(up), 0.0, 0.25), up);
+  // Later stalls (the dead-band keeping its last valid estimate) are the estimator's business.
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(search.Update(Fallback(up), 0.0, 0.02, 0.25), up);
   EXPECT_EQ(search.phase(), SearchPhase::kHandedOver);
   // Reset starts over.
   search.Reset(kX);
@@ -102,7 +125,7 @@ TEST(DirectionSearchTest, DisabledPassesTheEstimateThrough) {
   params.enabled = false;
   DirectionSearch search(params);
   search.Reset(kX);
-  for (int i = 0; i < 40; ++i) EXPECT_EQ(search.Update(Fallback(kX), 0.0, 0.25), kX);
+  for (int i = 0; i < 40; ++i) EXPECT_EQ(search.Update(Fallback(kX), 0.0, 0.0, 0.25), kX);
   EXPECT_EQ(search.phase(), SearchPhase::kWaiting);
 }
 

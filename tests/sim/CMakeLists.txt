@@ -4,7 +4,7 @@ ajar_add_test(sim_tests
   LIBS ajar::sim ajar_test_support
   LABELS unit)
 ajar_add_test(episode_tests
-  SOURCES episode_test.cpp
+  SOURCES episode_test.cpp startup_search_test.cpp
   LIBS ajar::sim
   LABELS e2e)
 ajar_add_test(cli_tests

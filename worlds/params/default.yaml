@@ -14,6 +14,14 @@ force_limit:                  # the commanded hand force never grows past limit_
   band_N: 5
 null_space:                   # posture: ascend eq. (9) without adding hand force
   gain_per_s: 1.0
+startup_search:               # ajar's addition to eqs. (6)-(7): a stalled start sweeps the guess
+  enabled: true
+  stall_time_s: 0.5           # force held at its limit this long with nothing moving...
+  stall_scale: 0.1            # ...where "at its limit" is an exploration scale s <= this
+  cone_rate_deg_per_s: 10     # ...then the direction leaves the guess on a cone widening this fast
+  max_cone_deg: 150           # up to this half-angle
+  azimuth_rate_deg_per_s: 90  # while turning around the guess this fast
+  handover_travel_m: 0.02     # after this much hand travel the estimator leads for good
 joint:                        # eqs. (6)-(7)
   kappa_d_N_per_s: 200
   k_cor_per_s: 50

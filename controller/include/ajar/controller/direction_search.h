@@ -9,8 +9,10 @@
 // direction over a widening cone around the guess d0:
 //   d(t) = cos(theta) d0 + sin(theta) (cos(phi) e1 + sin(phi) e2),
 //   theta = min(cone_rate t, max_cone),  phi = azimuth_rate t,
-// with (e1, e2) a fixed orthonormal pair perpendicular to d0. As soon as the estimator reports a
-// valid (measured) direction, the search hands over for good and the estimator's d_hat is used.
+// with (e1, e2) a fixed orthonormal pair perpendicular to d0. While the estimator reports a valid
+// (measured) direction the search pauses and the estimator's d_hat leads; a motion that dies out
+// again at the force limit (a twitch, a mechanism knocked against its stop) resumes the sweep where
+// it paused. Once the hand is handover_travel_m from where it started the search hands over for good.
 //
 // Real-time contract: Update() neither allocates, blocks nor throws.
 #include <Eigen/Core>
@@ -28,12 +30,14 @@ struct DirectionSearchParams {
   double cone_rate_rad_per_s = 0;    ///< widening rate of the cone's half-angle (> 0)
   double max_cone_rad = 0;           ///< largest half-angle ((0, pi])
   double azimuth_rate_rad_per_s = 0; ///< rotation rate of the direction around d0 (> 0)
+  double handover_travel_m = 0;      ///< hand displacement after which the estimator leads for good (> 0)
 };
 
 enum class SearchPhase {
   kWaiting,    ///< following the guess, watching for a stall
   kSearching,  ///< sweeping the cone
-  kHandedOver, ///< motion was measured; the estimator leads from now on
+  kFollowing,  ///< the sweep found motion; the estimator leads while it lasts
+  kHandedOver, ///< the hand has travelled far enough; the estimator leads from now on
 };
 
 class DirectionSearch {
@@ -45,9 +49,10 @@ class DirectionSearch {
   void Reset(const Eigen::Vector3d& initial_axis_W);
 
   /// The direction to explore along this cycle (unit, in W). `estimate` is this cycle's estimator
-  /// output, `exploration_scale` the set-point law's force-limit scale s of the previous cycle.
+  /// output, `exploration_scale` the set-point law's force-limit scale s of the previous cycle,
+  /// `hand_travel_m` how far the hand is from where it started (from the robot's own model).
   const Eigen::Vector3d& Update(const ConstraintEstimate& estimate, double exploration_scale,
-                                double dt_s);
+                                double hand_travel_m, double dt_s);
 
   SearchPhase phase() const { return phase_; }
   /// Current cone half-angle, rad (0 unless searching).

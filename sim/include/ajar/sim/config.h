@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ajar/controller/constraint_estimator.h"
+#include "ajar/controller/direction_search.h"
 #include "ajar/controller/follow_setpoint.h"
 #include "ajar/controller/joint_setpoint.h"
 
@@ -30,6 +31,8 @@ struct ControllerParams {
   double stiffness_Nm_per_rad = 0;          ///< K_q, the same on every joint
   double damping_ratio = 0;                 ///< zeta of the impedance law
   double setpoint_limit_margin_rad = 0;     ///< q_d stays this far inside the joint limits
+  /// Start-up search of the joint law (ajar's addition; the baseline follows the paper without it).
+  controller::DirectionSearchParams startup_search;
 };
 
 /// A robot: its model file and where it stands.

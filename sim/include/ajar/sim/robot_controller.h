@@ -29,6 +29,8 @@ struct ControllerTelemetry {
   VectorJ q_d;                                          ///< virtual joint set-point, rad
   Eigen::Vector3d d_hat_W = Eigen::Vector3d::UnitX();  ///< constraint estimate
   bool estimate_valid = false;
+  Eigen::Vector3d explore_W = Eigen::Vector3d::UnitX();  ///< direction the set-point explores along
+  bool searching = false;  ///< the start-up direction search is sweeping
   Eigen::Vector3d f_hat_WE = Eigen::Vector3d::Zero();  ///< force the controller believes it applies
   double exploration_scale = 0;
   int saturated_joints = 0;

@@ -1,13 +1,15 @@
 #pragma once
 // The paper's controller on a joint-impedance arm (Sec. 3.2), one control cycle:
 //   encoders q, qdot -> model: X_WE(q), J(q), g(q), M(q)
-//   -> estimator (Sec. 2.1) on v_WE = J_p qdot
+//   -> estimator (Sec. 2.1) on v_WE = J_p qdot; before any motion, the start-up direction search
+//      (direction_search.h, joint law only) may sweep the guess
 //   -> set-point law: eqs. (6)-(7) (`joint`) or the baseline (`follow`); q_d += u dt
 //   -> joint impedance tau = K_q (q_d - q) - D_q qdot + g(q)
 // It uses only the robot's own model (geometry/) and the laws (controller/): no simulator.
 #include <memory>
 
 #include "ajar/controller/constraint_estimator.h"
+#include "ajar/controller/direction_search.h"
 #include "ajar/controller/follow_setpoint.h"
 #include "ajar/controller/joint_impedance.h"
 #include "ajar/controller/joint_setpoint.h"
@@ -37,6 +39,7 @@ class SetpointRobotController final : public RobotController {
   double dt_;
   controller::JointLimits limits_;
   controller::ConstraintEstimator estimator_;
+  controller::DirectionSearch search_;
   controller::JointSetpointController joint_law_;
   controller::FollowSetpointController follow_law_;
   controller::JointImpedanceParams impedance_;
@@ -46,6 +49,7 @@ class SetpointRobotController final : public RobotController {
   controller::Jacobian6 J_, J_d_;
   controller::MatrixJ M_;
   VectorJ g_, q_d_;
+  Eigen::Vector3d p_WE_start_ = Eigen::Vector3d::Zero();  // hand position at Start(), model
   controller::SetpointCommand command_;
   controller::JointImpedanceCommand impedance_command_;
   ControllerTelemetry telemetry_;
