@@ -50,6 +50,16 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
                       std::to_string(world.robot.seed_posture_rad.size()));
   VectorJ seed(n);
   for (int i = 0; i < n; ++i) seed[i] = world.robot.seed_posture_rad[i];
+  // The seed posture is the arm facing the base's +x; the first joint turns it to face the handle
+  // (otherwise a handle behind the robot is reached by leaning back over the base).
+  if (chain.joints()[0].type == geometry::JointType::kRevolute) {
+    const Eigen::Vector3d p_BH = world.robot.X_WB.inverse() * mech.p_WH;
+    const Eigen::Vector3d axis_B = chain.joints()[0].X_PJ.linear() * chain.joints()[0].axis_J;
+    if (axis_B.isApprox(Eigen::Vector3d::UnitZ()) && p_BH.head<2>().norm() > 1e-6) {
+      const double azimuth = std::atan2(p_BH.y(), p_BH.x());
+      seed[0] = std::clamp(seed[0] + azimuth, chain.joints()[0].lower, chain.joints()[0].upper);
+    }
+  }
 
   geometry::IkOptions ik;
   ik.max_iterations = 500;
