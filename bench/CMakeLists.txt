@@ -2,7 +2,7 @@
 add_executable(ajar ajar_main.cpp result_json.cpp)
 target_link_libraries(ajar PRIVATE ajar::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ajar PRIVATE
-  AJAR_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/default.yaml"
+  AJAR_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/kitchen.yaml"
   AJAR_VERSION="${PROJECT_VERSION}")
 ajar_set_warnings(ajar)
 

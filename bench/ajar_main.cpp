@@ -70,8 +70,7 @@ int main(int argc, char** argv) {
     const ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(world_path, params_path);
     if (list->parsed()) {
       for (const auto& m : world.mechanisms)
-        std::printf("%s %s\n", m.name.c_str(),
-                    m.type == ajar::sim::MechanismSpec::Type::kRevolute ? "revolute" : "prismatic");
+        std::printf("%s %s\n", m.name.c_str(), ajar::sim::ToString(m.type));
       return 0;
     }
     int index = 0;

@@ -21,7 +21,7 @@ mechanisms:
     type: revolute
     axis_point_m: [0.81, 0.45, 0.55]   # on the panel's front face
     axis: [0, 0, -1]                # positive rotation swings the free edge towards the robot
-    handle_m: [0.75, 0.0, 0.55]
+    handle: {point_m: [0.75, 0.0, 0.55]}
     body: {size_m: [0.02, 0.50, 0.60], pose: {xyz_m: [0.82, 0.20, 0.55], rpy_deg: [0, 0, 0]}}
     mass_kg: 3.0
     damping_Nms_per_rad: 0.2
@@ -35,7 +35,7 @@ mechanisms:
   - name: drawer                    # horizontal, pulled along -y, beside the robot
     type: prismatic
     axis: [0, -1, 0]
-    handle_m: [0.25, 0.80, 0.45]
+    handle: {point_m: [0.25, 0.80, 0.45]}
     body: {size_m: [0.40, 0.40, 0.15], pose: {xyz_m: [0.25, 1.06, 0.45], rpy_deg: [0, 0, 0]}}
     mass_kg: 3.0
     damping_Ns_per_m: 5.0
@@ -49,7 +49,7 @@ mechanisms:
   - name: sash                      # vertical, 5 kg, lifted 0.25 m against gravity
     type: prismatic
     axis: [0, 0, 1]
-    handle_m: [0.30, -0.65, 0.35]
+    handle: {point_m: [0.30, -0.65, 0.35]}
     body: {size_m: [0.50, 0.02, 0.30], pose: {xyz_m: [0.30, -0.72, 0.35], rpy_deg: [0, 0, 0]}}
     mass_kg: 5.0
     damping_Ns_per_m: 5.0

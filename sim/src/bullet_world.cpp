@@ -10,6 +10,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <set>
 #include <unordered_map>
@@ -39,11 +40,6 @@ Eigen::Isometry3d ToEigen(const btTransform& X) {
   out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
   out.translation() = ToEigen(X.getOrigin());
   return out;
-}
-
-Eigen::Vector3d BoxInertia(double mass, const Eigen::Vector3d& size) {
-  const Eigen::Vector3d s2 = size.cwiseProduct(size);
-  return mass / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
 }
 
 // Bullet wants a link's inertia diagonal in its frame; the chain gives it about the COM in link axes.
@@ -112,27 +108,24 @@ struct BulletWorld::Impl {
     return shapes.back().get();
   }
 
-  btCollisionShape* MakeCompound(const std::vector<geometry::CollisionShape>& parts,
-                                 const Eigen::Vector3d& p_LC) {
-    auto compound = std::make_unique<btCompoundShape>();
-    for (const auto& part : parts) {
-      btCollisionShape* child = nullptr;
-      switch (part.kind) {
-        case geometry::CollisionShape::Kind::kBox:
-          child = Keep(std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(part.box_size_m / 2))));
-          break;
-        case geometry::CollisionShape::Kind::kCylinder:
-          child = Keep(std::make_unique<btCylinderShapeZ>(
-              btVector3(part.radius_m, part.radius_m, part.length_m / 2)));
-          break;
-        case geometry::CollisionShape::Kind::kSphere:
-          child = Keep(std::make_unique<btSphereShape>(part.radius_m));
-          break;
-      }
-      Eigen::Isometry3d X_CS = part.X_LS;  // shape pose in the COM frame (same axes as L)
-      X_CS.translation() -= p_LC;
-      compound->addChildShape(ToBtTransform(X_CS), child);
+  btCollisionShape* MakeShape(const geometry::CollisionShape& part) {
+    switch (part.kind) {
+      case geometry::CollisionShape::Kind::kBox:
+        return Keep(std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(part.box_size_m / 2))));
+      case geometry::CollisionShape::Kind::kCylinder:
+        return Keep(std::make_unique<btCylinderShapeZ>(
+            btVector3(part.radius_m, part.radius_m, part.length_m / 2)));
+      case geometry::CollisionShape::Kind::kSphere:
+        return Keep(std::make_unique<btSphereShape>(part.radius_m));
     }
+    return nullptr;
+  }
+
+  // One compound of `parts` (poses X_LS in a frame L) in the collider's frame C, given X_CL.
+  btCollisionShape* MakeCompound(const std::vector<geometry::CollisionShape>& parts,
+                                 const Eigen::Isometry3d& X_CL) {
+    auto compound = std::make_unique<btCompoundShape>();
+    for (const auto& part : parts) compound->addChildShape(ToBtTransform(X_CL * part.X_LS), MakeShape(part));
     return Keep(std::move(compound));
   }
 
@@ -233,7 +226,8 @@ void BulletWorld::AddArm(const geometry::KinematicChain& chain, const Eigen::Iso
   }
   for (int k = 0; k <= n; ++k) {
     if (links[k].collisions.empty()) continue;
-    m.AddCollider(body.get(), k - 1, m.MakeCompound(links[k].collisions, links[k].inertial.p_LC),
+    const Eigen::Isometry3d X_CL(Eigen::Translation3d(-links[k].inertial.p_LC));  // same axes
+    m.AddCollider(body.get(), k - 1, m.MakeCompound(links[k].collisions, X_CL),
                   kGroupArm, kGroupMechanism | kGroupFurniture, 0.5, "arm/" + links[k].name);
   }
   for (int i = 0; i < n; ++i) {
@@ -250,20 +244,29 @@ void BulletWorld::AddArm(const geometry::KinematicChain& chain, const Eigen::Iso
 
 int BulletWorld::AddMechanism(const MechanismSpec& spec) {
   Impl& m = *impl_;
-  // A fixed, massless base at the world origin and one moving link whose frame is the body box's
-  // frame (principal axes of a box), at its centre.
+  // A fixed, massless base at the world origin and one moving link. Bullet puts a link's frame at
+  // its centre of mass with a diagonal inertia: the principal frame P of the body's inertia,
+  // right-handed. Shapes, handle and axis are re-expressed in P.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(spec.inertial.I_C_L);
+  Eigen::Isometry3d X_MP = Eigen::Isometry3d::Identity();
+  X_MP.linear() = principal.eigenvectors();
+  if (X_MP.linear().determinant() < 0) X_MP.linear().col(2) *= -1.0;
+  X_MP.translation() = spec.inertial.p_LC;
+  const Eigen::Isometry3d X_WP = spec.X_WM * X_MP;
+  const Eigen::Matrix3d R_PW = X_WP.linear().transpose();
+  const Eigen::Vector3d p_WP = X_WP.translation();
+  const btVector3 inertia = ToBt(Eigen::Vector3d(principal.eigenvalues()));
+  const double mass = spec.inertial.mass_kg;
+
   auto body = std::make_unique<btMultiBody>(1, 0.0, btVector3(0, 0, 0), true, false);
   body->setBaseWorldTransform(btTransform::getIdentity());
-  const Eigen::Matrix3d R_WM = spec.X_WM.linear();
-  const Eigen::Vector3d p_WMc = spec.X_WM.translation();
-  const btVector3 inertia = ToBt(BoxInertia(spec.mass_kg, spec.body_size_m));
-  const btQuaternion rot_world_to_link = ToBtQuat(Eigen::Matrix3d(R_WM.transpose()));
-  const btVector3 axis_M = ToBt(Eigen::Vector3d(R_WM.transpose() * spec.axis_W));
-  if (spec.type == MechanismSpec::Type::kRevolute) {
-    body->setupRevolute(0, spec.mass_kg, inertia, -1, rot_world_to_link, axis_M, ToBt(spec.p_WA),
-                        ToBt(Eigen::Vector3d(R_WM.transpose() * (p_WMc - spec.p_WA))), true);
+  const btQuaternion rot_world_to_link = ToBtQuat(R_PW);
+  const btVector3 axis_P = ToBt(Eigen::Vector3d(R_PW * spec.axis_W));
+  if (spec.rotates()) {
+    body->setupRevolute(0, mass, inertia, -1, rot_world_to_link, axis_P, ToBt(spec.p_WA),
+                        ToBt(Eigen::Vector3d(R_PW * (p_WP - spec.p_WA))), true);
   } else {
-    body->setupPrismatic(0, spec.mass_kg, inertia, -1, rot_world_to_link, axis_M, ToBt(p_WMc),
+    body->setupPrismatic(0, mass, inertia, -1, rot_world_to_link, axis_P, ToBt(p_WP),
                          btVector3(0, 0, 0), true);
   }
   body->finalizeMultiDof();
@@ -271,12 +274,16 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
   m.world->addMultiBody(body.get(), kGroupMechanism, kGroupArm);
   body->setJointPos(0, 0);
   body->setJointVel(0, 0);
-  btCollisionShape* box = m.Keep(std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(spec.body_size_m / 2))));
-  m.AddCollider(body.get(), 0, box, kGroupMechanism, kGroupArm, 0.5, "mechanism/" + spec.name);
+  std::vector<geometry::CollisionShape> parts = spec.shapes;
+  if (spec.handle_shape) parts.push_back(*spec.handle_shape);
+  m.AddCollider(body.get(), 0, m.MakeCompound(parts, X_MP.inverse()), kGroupMechanism, kGroupArm, 0.5,
+                "mechanism/" + spec.name);
 
-  m.constraints.push_back(
-      std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), 0, spec.lower, spec.upper));
-  m.world->addMultiBodyConstraint(m.constraints.back().get());
+  if (spec.type != MechanismSpec::Type::kContinuous) {  // a crank turns without end
+    m.constraints.push_back(
+        std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), 0, spec.lower, spec.upper));
+    m.world->addMultiBodyConstraint(m.constraints.back().get());
+  }
   if (spec.friction > 0) {
     // Coulomb friction: a velocity motor towards zero speed whose impulse is bounded by the
     // friction force times the step (Bullet ignores the URDF-style joint friction fields).
@@ -287,7 +294,7 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
   Impl::Mechanism mech;
   mech.spec = spec;
   mech.body = body.get();
-  mech.handle_in_link = ToBt(Eigen::Vector3d(R_WM.transpose() * (spec.p_WH - p_WMc)));
+  mech.handle_in_link = ToBt(Eigen::Vector3d(R_PW * (spec.p_WH - p_WP)));
   m.SyncTransforms(body.get());
   m.bodies.push_back(std::move(body));
   m.mechanisms.push_back(mech);
@@ -296,10 +303,9 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
 
 void BulletWorld::AddFurniture(const FurnitureSpec& spec) {
   Impl& m = *impl_;
-  btCollisionShape* box = m.Keep(std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(spec.size_m / 2))));
   auto object = std::make_unique<btCollisionObject>();
-  object->setCollisionShape(box);
-  object->setWorldTransform(ToBtTransform(spec.X_WF));
+  object->setCollisionShape(m.MakeShape(spec.shape));
+  object->setWorldTransform(ToBtTransform(spec.X_WF * spec.shape.X_LS));
   object->setFriction(0.5);
   m.world->addCollisionObject(object.get(), kGroupFurniture, kGroupArm);
   m.names[object.get()] = "furniture/" + spec.name;
@@ -318,11 +324,15 @@ void BulletWorld::Grasp(int mechanism_index) {
   m.world->addMultiBodyConstraint(p2p.get());
   m.constraints.push_back(std::move(p2p));
   // The hand holds the handle: its last two links would otherwise touch the body it grasps.
-  // Called before the first step, so no broadphase pair of them exists yet.
+  // The broadphase pairs overlapping objects as soon as they are added (btDbvtBroadphase::
+  // createProxy), before the filter knew of this pair, so a pair already made is removed too.
   btCollisionObject* target = mech.body->getLinkCollider(0);
   for (int link = std::max(0, last - 1); link <= last; ++link) {
     btMultiBodyLinkCollider* hand = m.arm->getLinkCollider(link);
-    if (hand != nullptr && target != nullptr) m.pair_filter.Ignore(hand, target);
+    if (hand == nullptr || target == nullptr) continue;
+    m.pair_filter.Ignore(hand, target);
+    m.world->getPairCache()->removeOverlappingPair(hand->getBroadphaseHandle(),
+                                                   target->getBroadphaseHandle(), m.dispatcher.get());
   }
 }
 
@@ -338,8 +348,7 @@ void BulletWorld::Step() {
     const double q = mech.body->getJointPos(0);
     const double qdot = mech.body->getJointVel(0);
     double tau = -mech.spec.damping * qdot;
-    if (mech.spec.spring_stiffness > 0 || mech.spec.spring_preload > 0)
-      tau -= mech.spec.spring_preload + mech.spec.spring_stiffness * q;
+    tau -= mech.spec.spring_preload + mech.spec.spring_stiffness * q;
     mech.body->addJointTorque(0, tau);
   }
   // maxSubSteps = 0: one internal step of exactly dt (the default would take 1/60 s steps).
@@ -368,7 +377,7 @@ MechanismState BulletWorld::ReadMechanism(int index) const {
   s.q = mech.body->getJointPos(0);
   s.qdot = mech.body->getJointVel(0);
   s.p_WH = ToEigen(mech.body->localPosToWorld(0, mech.handle_in_link));
-  if (mech.spec.type == MechanismSpec::Type::kRevolute) {
+  if (mech.spec.rotates()) {
     const Eigen::Vector3d r = s.p_WH - mech.spec.p_WA;
     const Eigen::Vector3d t = mech.spec.axis_W.cross(r);
     s.tangent_W = t.norm() > 1e-12 ? Eigen::Vector3d(t.normalized()) : mech.spec.axis_W;

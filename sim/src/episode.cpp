@@ -39,7 +39,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   result.mechanism = mech.name;
   result.controller = ToString(options.controller);
   result.target = mech.target;
-  result.opening_unit = mech.type == MechanismSpec::Type::kRevolute ? "rad" : "m";
+  result.opening_unit = mech.rotates() ? "rad" : "m";
 
   const geometry::KinematicChain chain = geometry::KinematicChain::FromUrdfFile(
       world.robot.urdf_path, world.robot.base_link, world.robot.ee_link);

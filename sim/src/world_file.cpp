@@ -1,7 +1,12 @@
 #include "ajar/sim/world_file.h"
 
+#include <cmath>
 #include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <sstream>
 
+#include "mechanism_urdf.h"
 #include "yaml_reader.h"
 
 namespace ajar::sim {
@@ -24,52 +29,293 @@ controller::NullSpacePostureParams ReadNullSpace(YamlMap map, double pinv_dampin
   return p;
 }
 
-MechanismSpec ReadMechanism(YamlMap m) {
-  MechanismSpec s;
-  s.name = m.String("name");
+constexpr double kMaxHandleGap_m = 0.3;     // handle point to the moving body's shapes
+constexpr double kMaxHandleToShape_m = 0.03;  // handle point to its own shape (the hand holds it)
+constexpr double kMinLeverArm_m = 0.02;     // rotating joints: handle point to the axis
+
+// The shape fields of a mapping: `size_m` (a box, full edges) or `radius_m` and `length_m` (a
+// cylinder along the pose's z axis), and `pose` when `with_pose`; sizes in [0.001, max_size_m].
+geometry::CollisionShape ReadShapeFields(YamlMap& s, double max_size_m, bool with_pose) {
+  geometry::CollisionShape shape;
+  const bool box = s.Has("size_m"), cylinder = s.Has("radius_m") || s.Has("length_m");
+  if (box && cylinder)
+    s.Fail("size_m", "give 'size_m' (a box) or 'radius_m' and 'length_m' (a cylinder), not both");
+  if (box) {
+    shape.kind = geometry::CollisionShape::Kind::kBox;
+    shape.box_size_m = s.Vector3("size_m", 1e-3, max_size_m);
+  } else if (cylinder) {
+    shape.kind = geometry::CollisionShape::Kind::kCylinder;
+    shape.radius_m = s.Number("radius_m", 1e-3, max_size_m);
+    shape.length_m = s.Number("length_m", 1e-3, max_size_m);
+  } else {
+    s.Fail("size_m", "missing (required: 'size_m' for a box, or 'radius_m' and 'length_m' for a cylinder)");
+  }
+  if (with_pose) shape.X_LS = s.Pose("pose");
+  return shape;
+}
+
+geometry::CollisionShape ReadShape(YamlMap s, double max_size_m) {
+  geometry::CollisionShape shape = ReadShapeFields(s, max_size_m, true);
+  s.Finish();
+  return shape;
+}
+
+// Mass properties of a solid box or cylinder of `mass_kg` about its centre, in its own axes.
+geometry::Inertial SolidInertial(const geometry::CollisionShape& shape, double mass_kg) {
+  geometry::Inertial in;
+  in.mass_kg = mass_kg;
+  Eigen::Vector3d I = Eigen::Vector3d::Zero();
+  if (shape.kind == geometry::CollisionShape::Kind::kBox) {
+    const Eigen::Vector3d s2 = shape.box_size_m.cwiseProduct(shape.box_size_m);
+    I = mass_kg / 12.0 * Eigen::Vector3d(s2.y() + s2.z(), s2.x() + s2.z(), s2.x() + s2.y());
+  } else if (shape.kind == geometry::CollisionShape::Kind::kCylinder) {
+    const double r2 = shape.radius_m * shape.radius_m, l2 = shape.length_m * shape.length_m;
+    const double across = mass_kg * (3 * r2 + l2) / 12.0;
+    I = Eigen::Vector3d(across, across, mass_kg * r2 / 2.0);
+  } else {
+    I.setConstant(0.4 * mass_kg * shape.radius_m * shape.radius_m);
+  }
+  in.I_C_L = I.asDiagonal();
+  return in;
+}
+
+// Distance from point p (in the frame the shape's X_LS is given in) to the solid shape, m.
+double DistanceToShape(const geometry::CollisionShape& shape, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d p_S = shape.X_LS.inverse() * p;
+  switch (shape.kind) {
+    case geometry::CollisionShape::Kind::kBox:
+      return (p_S.cwiseAbs() - shape.box_size_m / 2).cwiseMax(0.0).norm();
+    case geometry::CollisionShape::Kind::kCylinder: {
+      const double radial = std::max(0.0, std::hypot(p_S.x(), p_S.y()) - shape.radius_m);
+      const double axial = std::max(0.0, std::abs(p_S.z()) - shape.length_m / 2);
+      return std::hypot(radial, axial);
+    }
+    case geometry::CollisionShape::Kind::kSphere:
+      return std::max(0.0, p_S.norm() - shape.radius_m);
+  }
+  return 0;
+}
+
+// `handle: {point_m, shape}` with positions in frame G (W for a YAML mechanism, the URDF's base
+// frame for a URDF one). Needs s->shapes, s->X_WM and the axis set.
+void ReadHandle(YamlMap h, const Eigen::Isometry3d& X_WG, MechanismSpec* s) {
+  const Eigen::Vector3d p_GH = h.Vector3("point_m");
+  s->p_WH = X_WG * p_GH;
+  const Eigen::Isometry3d X_MW = s->X_WM.inverse();
+  const Eigen::Vector3d p_MH = X_MW * s->p_WH;
+  const auto metres = [](double d) {
+    std::ostringstream text;
+    text << std::setprecision(3) << d << " m";
+    return text.str();
+  };
+  if (h.Has("shape")) {
+    geometry::CollisionShape shape = ReadShape(h.Map("shape"), 1.0);
+    shape.X_LS = X_MW * X_WG * shape.X_LS;
+    const double gap = DistanceToShape(shape, p_MH);
+    if (gap > kMaxHandleToShape_m)
+      h.Fail("point_m", "the handle point is " + metres(gap) + " from the handle's shape, expected within " +
+                            metres(kMaxHandleToShape_m) + " (the hand holds the handle)");
+    s->handle_shape = shape;
+  }
+  double gap = std::numeric_limits<double>::infinity();
+  for (const auto& shape : s->shapes) gap = std::min(gap, DistanceToShape(shape, p_MH));
+  if (gap > kMaxHandleGap_m)
+    h.Fail("point_m", "the handle point is " + metres(gap) + " from the moving body, expected within " +
+                          metres(kMaxHandleGap_m) + " (a handle belongs to the body it moves)");
+  if (s->rotates()) {
+    const Eigen::Vector3d r = s->p_WH - s->p_WA;
+    const double lever = (r - r.dot(s->axis_W) * s->axis_W).norm();
+    if (lever < kMinLeverArm_m)
+      h.Fail("point_m", "the handle point is " + metres(lever) + " from the joint axis, expected at least " +
+                            metres(kMinLeverArm_m) + " (on the axis it has no direction to move)");
+  }
+  h.Finish();
+}
+
+// Damping, friction and spring, in the units of the joint type.
+void ReadDynamics(YamlMap& m, MechanismSpec* s) {
+  if (s->rotates()) {
+    s->damping = m.Number("damping_Nms_per_rad", 0, 1e4);
+    s->friction = m.Number("friction_Nm", 0, 1e4);
+    s->spring_stiffness = m.Number("spring_Nm_per_rad", 0, 1e4);
+    s->spring_preload = m.Number("preload_Nm", 0, 1e4);
+  } else {
+    s->damping = m.Number("damping_Ns_per_m", 0, 1e4);
+    s->friction = m.Number("friction_N", 0, 1e4);
+    s->spring_stiffness = m.Number("spring_N_per_m", 0, 1e5);
+    s->spring_preload = m.Number("preload_N", 0, 1e4);
+  }
+}
+
+// `task`; the initial direction is in frame G (axes R_WG). Needs s->upper.
+void ReadTask(YamlMap task, const Eigen::Matrix3d& R_WG, MechanismSpec* s) {
+  switch (s->type) {
+    case MechanismSpec::Type::kRevolute:
+      s->target = task.Angle("target", 1e-6, s->upper);
+      break;
+    case MechanismSpec::Type::kPrismatic:
+      s->target = task.Number("target_m", 1e-6, s->upper);
+      break;
+    case MechanismSpec::Type::kContinuous:
+      for (const char* key : {"target_deg", "target_rad"})
+        if (task.Has(key)) task.Fail(key, "a crank's target is given in turns: write 'target_turns'");
+      s->target = task.Number("target_turns", 1e-3, 1000) * 2 * M_PI;
+      break;
+  }
+  s->time_limit_s = task.Number("time_limit_s", 1e-3, 3600);
+  s->initial_direction_W = R_WG * task.UnitVector3("initial_direction");
+  task.Finish();
+}
+
+MechanismSpec ReadYamlMechanism(YamlMap& m, MechanismSpec s) {
   const std::string type = m.String("type");
   if (type == "revolute") s.type = MechanismSpec::Type::kRevolute;
   else if (type == "prismatic") s.type = MechanismSpec::Type::kPrismatic;
-  else m.Fail("type", "expected 'revolute' or 'prismatic', got '" + type + "'");
-  const bool revolute = s.type == MechanismSpec::Type::kRevolute;
+  else if (type == "continuous") s.type = MechanismSpec::Type::kContinuous;
+  else m.Fail("type", "expected 'revolute', 'prismatic' or 'continuous', got '" + type + "'");
 
   s.axis_W = m.UnitVector3("axis");
-  if (revolute) s.p_WA = m.Vector3("axis_point_m");
-  s.p_WH = m.Vector3("handle_m");
+  if (s.rotates()) s.p_WA = m.Vector3("axis_point_m");
   {
     YamlMap body = m.Map("body");
-    s.body_size_m = body.Vector3("size_m", 1e-3, 10);
-    s.X_WM = body.Pose("pose");
+    geometry::CollisionShape shape = ReadShapeFields(body, 10, true);
     body.Finish();
+    s.X_WM = shape.X_LS;
+    shape.X_LS = Eigen::Isometry3d::Identity();
+    s.shapes = {shape};
+    s.inertial = SolidInertial(shape, m.Number("mass_kg", 1e-3, 1e3));
   }
-  s.mass_kg = m.Number("mass_kg", 1e-3, 1e3);
-  if (revolute) {
-    s.damping = m.Number("damping_Nms_per_rad", 0, 1e4);
-    s.friction = m.Number("friction_Nm", 0, 1e4);
-    s.spring_stiffness = m.Number("spring_Nm_per_rad", 0, 1e4);
-    s.spring_preload = m.Number("preload_Nm", 0, 1e4);
-    s.lower = m.Angle("lower", -2 * M_PI, 0);
-    s.upper = m.Angle("upper", 0, 2 * M_PI);
+  ReadHandle(m.Map("handle"), Eigen::Isometry3d::Identity(), &s);
+  ReadDynamics(m, &s);
+  switch (s.type) {
+    case MechanismSpec::Type::kRevolute:
+      s.lower = m.Angle("lower", -2 * M_PI, 0);
+      s.upper = m.Angle("upper", 0, 2 * M_PI);
+      break;
+    case MechanismSpec::Type::kPrismatic:
+      s.lower = m.Number("lower_m", -5, 0);
+      s.upper = m.Number("upper_m", 0, 5);
+      break;
+    case MechanismSpec::Type::kContinuous:
+      for (const char* key : {"lower", "upper", "lower_deg", "upper_deg", "lower_rad", "upper_rad"})
+        if (m.Has(key))
+          m.Fail(key, "a continuous joint (a crank) has no limits: remove it, or make it 'type: revolute'");
+      s.lower = -std::numeric_limits<double>::infinity();
+      s.upper = std::numeric_limits<double>::infinity();
+      break;
+  }
+  ReadTask(m.Map("task"), Eigen::Matrix3d::Identity(), &s);
+  return s;
+}
+
+// A mechanism from a URDF (`urdf`, `pose`) and the fields URDF lacks, inline or in a `side` file.
+// Shapes of the URDF's base link become static furniture.
+MechanismSpec ReadUrdfMechanism(YamlMap& m, MechanismSpec s, std::vector<FurnitureSpec>* furniture) {
+  s.urdf_path = ResolvePath(m.file(), m.String("urdf"));
+  internal::UrdfMechanism urdf;
+  try {
+    urdf = internal::ReadMechanismUrdf(s.urdf_path);
+  } catch (const geometry::ModelError& e) {
+    m.Fail("urdf", e.what());
+  }
+  const Eigen::Isometry3d X_WF = m.Pose("pose");
+  s.type = urdf.type;
+  s.X_WM = X_WF * urdf.X_FM;
+  s.axis_W = s.X_WM.linear() * urdf.axis_M;
+  s.p_WA = s.X_WM.translation();
+  s.shapes = urdf.moving_shapes;
+  s.inertial = urdf.inertial;
+  s.lower = urdf.lower;
+  s.upper = urdf.upper;
+  const auto read_side = [&](YamlMap& side) {
+    ReadHandle(side.Map("handle"), X_WF, &s);
+    ReadDynamics(side, &s);
+    ReadTask(side.Map("task"), X_WF.linear(), &s);
+  };
+  if (m.Has("side")) {
+    const std::string side_path = ResolvePath(m.file(), m.String("side"));
+    YamlMap side(internal::LoadYamlFile(side_path), side_path, "");
+    read_side(side);
+    side.Finish();
   } else {
-    s.damping = m.Number("damping_Ns_per_m", 0, 1e4);
-    s.friction = m.Number("friction_N", 0, 1e4);
-    s.spring_stiffness = m.Number("spring_N_per_m", 0, 1e5);
-    s.spring_preload = m.Number("preload_N", 0, 1e4);
-    s.lower = m.Number("lower_m", -5, 0);
-    s.upper = m.Number("upper_m", 0, 5);
+    read_side(m);
   }
-  {
-    YamlMap task = m.Map("task");
-    s.target = revolute ? task.Angle("target", 1e-6, s.upper) : task.Number("target_m", 1e-6, s.upper);
-    s.time_limit_s = task.Number("time_limit_s", 1e-3, 3600);
-    s.initial_direction_W = task.UnitVector3("initial_direction");
-    task.Finish();
+  for (std::size_t i = 0; i < urdf.base_shapes.size(); ++i) {
+    FurnitureSpec piece;
+    piece.name = s.name + "/" + urdf.base_link + (urdf.base_shapes.size() > 1 ? "/" + std::to_string(i) : "");
+    piece.X_WF = X_WF;
+    piece.shape = urdf.base_shapes[i];
+    furniture->push_back(piece);
   }
+  return s;
+}
+
+MechanismSpec ReadMechanism(YamlMap m, std::vector<FurnitureSpec>* furniture) {
+  MechanismSpec s;
+  s.name = m.String("name");
+  s = m.Has("urdf") ? ReadUrdfMechanism(m, s, furniture) : ReadYamlMechanism(m, s);
   m.Finish();
   return s;
 }
 
+// Robots shipped in worlds/robots, by name.
+struct ShippedRobot {
+  const char* name;
+  const char* urdf;
+  const char* base_link;
+  const char* ee_link;
+};
+constexpr ShippedRobot kShippedRobots[] = {{"lwr4", "lwr4.urdf", "lwr_base", "lwr_ee"}};
+
+RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
+  RobotSpec robot;
+  if (r.Has("model")) {
+    robot.model = r.String("model");
+    for (const char* key : {"urdf", "base_link", "ee_link"})
+      if (r.Has(key))
+        r.Fail(key, "give 'model' (a shipped robot) or 'urdf' with 'base_link' and 'ee_link', not both");
+    std::string known;
+    for (const ShippedRobot& shipped : kShippedRobots) {
+      known += (known.empty() ? "'" : ", '") + std::string(shipped.name) + "'";
+      if (robot.model != shipped.name) continue;
+      robot.urdf_path = (fs::path(AJAR_ROBOTS_DIR) / shipped.urdf).lexically_normal().string();
+      robot.base_link = shipped.base_link;
+      robot.ee_link = shipped.ee_link;
+    }
+    if (robot.urdf_path.empty())
+      r.Fail("model", "unknown robot model '" + robot.model + "', expected one of " + known +
+                          " (or give 'urdf', 'base_link' and 'ee_link')");
+  } else {
+    robot.urdf_path = ResolvePath(world_path, r.String("urdf"));
+    robot.base_link = r.String("base_link");
+    robot.ee_link = r.String("ee_link");
+  }
+  robot.X_WB = r.Pose("base_pose");
+  robot.seed_posture_rad = r.Angles("seed_posture");
+  r.Finish();
+  return robot;
+}
+
 }  // namespace
+
+void MechanismSpec::SetBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WM_box,
+                           double mass_kg) {
+  geometry::CollisionShape box;
+  box.kind = geometry::CollisionShape::Kind::kBox;
+  box.box_size_m = size_m;
+  X_WM = X_WM_box;
+  shapes = {box};
+  inertial = SolidInertial(box, mass_kg);
+}
+
+const char* ToString(MechanismSpec::Type type) {
+  switch (type) {
+    case MechanismSpec::Type::kRevolute: return "revolute";
+    case MechanismSpec::Type::kPrismatic: return "prismatic";
+    case MechanismSpec::Type::kContinuous: return "continuous";
+  }
+  return "?";
+}
 
 const char* ToString(ControllerKind kind) {
   switch (kind) {
@@ -164,27 +410,19 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
   w.params_path = params_override_path.empty() ? ResolvePath(path, top.String("params"))
                                                : params_override_path;
   if (!params_override_path.empty() && top.Has("params")) top.String("params");  // read: known
-  {
-    YamlMap r = top.Map("robot");
-    w.robot.urdf_path = ResolvePath(path, r.String("urdf"));
-    w.robot.base_link = r.String("base_link");
-    w.robot.ee_link = r.String("ee_link");
-    w.robot.X_WB = r.Pose("base_pose");
-    w.robot.seed_posture_rad = r.Angles("seed_posture");
-    r.Finish();
-  }
+  w.robot = ReadRobot(top.Map("robot"), path);
   if (top.Has("furniture")) {
     for (YamlMap f : top.List("furniture")) {
       FurnitureSpec s;
       s.name = f.String("name");
-      s.size_m = f.Vector3("size_m", 1e-3, 100);
+      s.shape = ReadShapeFields(f, 100, false);
       s.X_WF = f.Pose("pose");
       f.Finish();
       w.furniture.push_back(s);
     }
   }
   for (YamlMap m : top.List("mechanisms")) {
-    MechanismSpec s = ReadMechanism(m);
+    MechanismSpec s = ReadMechanism(m, &w.furniture);
     if (w.FindMechanism(s.name)) m.Fail("name", "mechanism name '" + s.name + "' is used twice");
     w.mechanisms.push_back(std::move(s));
   }

@@ -63,6 +63,22 @@ TEST(CliTest, ListNamesEveryMechanismFirstOnItsLine) {
   EXPECT_EQ(out.text, "cupboard_door revolute\ndrawer prismatic\nsash prismatic\n");
 }
 
+TEST(CliTest, ListNamesTheKitchenCrankContinuous) {
+  const Output out = Ajar("list --world " + ajar::sim::testing::KitchenWorldPath());
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_EQ(out.text.rfind("cupboard_left revolute\n", 0), 0u) << out.text;
+  EXPECT_NE(out.text.find("\ncupboard_right revolute\n"), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("\ncrank continuous\n"), std::string::npos) << out.text;
+}
+
+TEST(CliTest, RunDefaultsToTheKitchensFirstMechanism) {
+  const Output out = Ajar("run --json");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_NE(out.text.find("\"mechanism\":\"cupboard_left\""), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("kitchen.yaml\""), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("\"success\":true"), std::string::npos) << out.text;
+}
+
 TEST(CliTest, BadArgumentsGiveUsageAndExitCode2) {
   for (const std::string args : {"run --bogus", "run --controller magic", "", "fly",
                                  "run --world /nonexistent.yaml"}) {

@@ -140,5 +140,31 @@ TEST_F(EpisodeTest, UnreachableHandleEndsWithNoIk) {
   EXPECT_EQ(r.steps, 0);
 }
 
+// The kitchen (worlds/kitchen.yaml): with the one shipped parameter set the joint law opens every
+// mechanism in it to its target (doors hinged left and right, a microwave, a drop-down oven door,
+// drawers, a 5 kg sash, a crank turned once, a spring-loaded door, friction- and damping-heavy
+// variants, a URDF cabinet), within 110% of the force limit and without touching anything.
+TEST(KitchenTest, JointLawOpensEveryMechanismWithOneParameterSet) {
+  const WorldSpec kitchen = LoadWorldFile(testing::KitchenWorldPath());
+  ASSERT_GE(kitchen.mechanisms.size(), 8u);
+  const double force_limit_N = kitchen.params.joint.force_limit.limit_N;
+  bool crank = false;
+  for (std::size_t i = 0; i < kitchen.mechanisms.size(); ++i) {
+    const MechanismSpec& m = kitchen.mechanisms[i];
+    const EpisodeResult r = RunEpisode(kitchen, static_cast<int>(i), EpisodeOptions{});
+    EXPECT_TRUE(r.success) << m.name << ": " << r.reason << ", opening " << r.opening << " of " << r.target;
+    EXPECT_GE(r.opening, m.target) << m.name;
+    EXPECT_LT(r.time_s, m.time_limit_s) << m.name;
+    EXPECT_LE(r.peak_force_N, 1.10 * force_limit_N) << m.name;
+    EXPECT_GE(r.handle_travel_m, 0.02) << m.name;
+    EXPECT_EQ(r.arm_contact_time_s, 0.0) << m.name << ", first contact: " << r.first_contact;
+    if (m.type == MechanismSpec::Type::kContinuous) {
+      crank = true;
+      EXPECT_GE(r.opening, 2 * M_PI) << m.name << ": a whole turn, accumulated";
+    }
+  }
+  EXPECT_TRUE(crank) << "the kitchen has a crank";
+}
+
 }  // namespace
 }  // namespace ajar::sim

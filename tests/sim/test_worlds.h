@@ -8,5 +8,6 @@ inline std::string SourcePath(const std::string& relative) {
   return std::string(AJAR_SOURCE_DIR) + "/" + relative;
 }
 inline std::string DefaultWorldPath() { return SourcePath("worlds/default.yaml"); }
+inline std::string KitchenWorldPath() { return SourcePath("worlds/kitchen.yaml"); }
 
 }  // namespace ajar::sim::testing

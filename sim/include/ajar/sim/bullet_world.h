@@ -32,11 +32,12 @@ struct ContactReport {
 
 /// Ground truth of one mechanism.
 struct MechanismState {
-  double q = 0;     ///< opening, rad or m (0 closed)
+  double q = 0;     ///< opening, rad or m (0 closed; a crank's accumulated angle, past 2 pi)
   double qdot = 0;  ///< rad/s or m/s
   Eigen::Vector3d p_WH = Eigen::Vector3d::Zero();  ///< handle point
   /// Unit tangent of the handle's path in the opening direction (the constraint the robot must
-  /// discover): axis x (p_WH - p_WA) for a revolute joint, the axis for a prismatic one.
+  /// discover): axis x (p_WH - p_WA) for a revolute or continuous joint, the axis for a prismatic
+  /// one.
   Eigen::Vector3d tangent_W = Eigen::Vector3d::UnitX();
 };
 
@@ -52,7 +53,8 @@ class BulletWorld {
   /// hard stops. Throws geometry::ModelError if a link's inertia is not diagonal in its frame.
   void AddArm(const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB,
               const VectorJ& q0);
-  /// Adds a mechanism (closed); returns its index.
+  /// Adds a mechanism (closed); returns its index. Its moving link's frame is the principal frame
+  /// of spec.inertial (Bullet needs a diagonal inertia); a continuous joint gets no limit.
   int AddMechanism(const MechanismSpec& spec);
   void AddFurniture(const FurnitureSpec& spec);
 

@@ -12,6 +12,7 @@
 #include "ajar/controller/direction_search.h"
 #include "ajar/controller/follow_setpoint.h"
 #include "ajar/controller/joint_setpoint.h"
+#include "ajar/geometry/kinematic_chain.h"
 
 namespace ajar::sim {
 
@@ -37,42 +38,65 @@ struct ControllerParams {
 
 /// A robot: its model file and where it stands.
 struct RobotSpec {
-  std::string urdf_path;  ///< absolute, resolved against the world file
+  std::string model;      ///< the shipped model's name ("lwr4"), or empty for a URDF path
+  std::string urdf_path;  ///< absolute, resolved against the world file (or the shipped model's)
   std::string base_link;
   std::string ee_link;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   std::vector<double> seed_posture_rad;  ///< IK seed for the grasped start (n values)
 };
 
-/// A static box of furniture (a cabinet carcass, a wall). It collides with the robot.
+/// A static piece of furniture (a cabinet carcass, a wall, a table leg): one box or cylinder. It
+/// collides with the robot.
 struct FurnitureSpec {
   std::string name;
-  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();  ///< full edge lengths
-  Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();  ///< box centre and orientation
+  Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();  ///< the piece's frame F in W
+  /// The shape; its X_LS is the shape's pose in F (identity for pieces read from a world file:
+  /// a box centred on F, a cylinder along F's z axis).
+  geometry::CollisionShape shape;
 };
 
-/// A one-degree-of-freedom mechanism: a moving body (a box) on a revolute or prismatic joint to
-/// the world. The joint coordinate is 0 when closed and grows as it opens.
+/// A one-degree-of-freedom mechanism: a moving body on a revolute, prismatic or continuous
+/// (unlimited revolute: a crank) joint to the world. The joint coordinate is 0 when closed and
+/// grows as it opens; for a crank it is the accumulated angle (it grows past 2 pi).
+///
+/// Frames: M is the moving body's frame at the closed state (for a `body` box, the box frame; for a
+/// URDF mechanism, the moving link's frame). Shapes and mass properties are in M; the simulator
+/// re-expresses them in the body's principal frame.
 struct MechanismSpec {
-  enum class Type { kRevolute, kPrismatic };
+  enum class Type { kRevolute, kPrismatic, kContinuous };
   std::string name;
   Type type = Type::kRevolute;
-  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();     ///< a point on the joint axis (revolute)
+  std::string urdf_path;  ///< the URDF it came from (absolute), empty for a YAML body
+  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();     ///< a point on the joint axis (revolute, continuous)
   Eigen::Vector3d axis_W = Eigen::Vector3d::UnitZ();  ///< unit; positive motion opens
   Eigen::Vector3d p_WH = Eigen::Vector3d::Zero();     ///< handle point, closed
-  Eigen::Vector3d body_size_m = Eigen::Vector3d::Zero();  ///< moving body box, full edges
-  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();  ///< moving body box pose, closed
-  double mass_kg = 0;
+  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();  ///< moving body frame M, closed
+  /// The moving body's collision shapes, poses in M (X_LS is X_MS). At least one.
+  std::vector<geometry::CollisionShape> shapes;
+  /// The handle's own shape (a bar), pose in M, part of the moving body; none: the handle is a
+  /// point on the body.
+  std::optional<geometry::CollisionShape> handle_shape;
+  /// Mass, centre of mass p_MC (p_LC) and inertia about it in M's axes (I_C_L); any symmetric
+  /// positive definite tensor.
+  geometry::Inertial inertial;
   double damping = 0;   ///< viscous, N m s/rad or N s/m
   double friction = 0;  ///< Coulomb, N m or N
   double spring_stiffness = 0;  ///< N m/rad or N/m, pulls towards closed
   double spring_preload = 0;    ///< N m or N at the closed position, towards closed
-  double lower = 0, upper = 0;  ///< joint limits, rad or m (lower <= 0 < target <= upper)
+  /// Joint limits, rad or m (lower <= 0 < target <= upper); -inf and +inf for a crank.
+  double lower = 0, upper = 0;
   // The task on this mechanism.
-  double target = 0;        ///< opening to reach, rad or m
+  double target = 0;        ///< opening to reach, rad or m (a crank's in rad, from turns)
   double time_limit_s = 0;  ///< simulated time allowed
   Eigen::Vector3d initial_direction_W = Eigen::Vector3d::UnitX();  ///< first guess, unit
+
+  bool rotates() const { return type != Type::kPrismatic; }
+  /// Makes the moving body one solid box of `size_m` (full edges) and `mass_kg`, frame M = the
+  /// box frame X_WM (centre of mass at its centre).
+  void SetBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WM_box, double mass_kg);
 };
+const char* ToString(MechanismSpec::Type type);  ///< "revolute", "prismatic", "continuous"
 
 /// A whole world file.
 struct WorldSpec {
