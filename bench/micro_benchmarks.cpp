@@ -1,6 +1,7 @@
 // Micro-benchmarks (Google Benchmark). Run: ./build/bench/ajar_benchmarks
 // Figures to read: the control cycle (must stay under 3 us), the Bullet step of the LWR-and-door
-// scene, and the door episode's real-time factor (counter "real_time_factor", must be >= 50).
+// scene, the door episode's real-time factor (counter "real_time_factor", must be >= 50), and
+// loading the kitchen world with its Bullet scene (must stay under 50 ms).
 #include <benchmark/benchmark.h>
 
 #include "ajar/controller/constraint_estimator.h"
@@ -122,6 +123,27 @@ void BM_DoorEpisode(benchmark::State& state) {
   state.counters["sim_s_per_episode"] = sim_time / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_DoorEpisode)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// Reading worlds/kitchen.yaml (its parameter file, the LWR's and the cabinet's URDF) and building
+// its whole Bullet scene: the arm, the furniture and every mechanism, the grasp closed. Must stay
+// under 50 ms.
+void BM_LoadKitchenAndSetUpScene(benchmark::State& state) {
+  const std::string path = std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml";
+  for (auto _ : state) {
+    const ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(path);
+    const ajar::geometry::KinematicChain chain = ajar::geometry::KinematicChain::FromUrdfFile(
+        world.robot.urdf_path, world.robot.base_link, world.robot.ee_link);
+    VectorJ q(chain.num_joints());
+    for (int i = 0; i < chain.num_joints(); ++i) q[i] = world.robot.seed_posture_rad[i];
+    ajar::sim::BulletWorld sim(world.gravity_W, world.time_step_s);
+    sim.AddArm(chain, world.robot.X_WB, q);
+    for (const auto& furniture : world.furniture) sim.AddFurniture(furniture);
+    for (const auto& mechanism : world.mechanisms) sim.AddMechanism(mechanism);
+    sim.Grasp(0);
+    benchmark::DoNotOptimize(sim.time_s());
+  }
+}
+BENCHMARK(BM_LoadKitchenAndSetUpScene)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
