@@ -7,6 +7,7 @@ add_library(ajar_sim
   src/bullet_world.cpp
   src/setpoint_robot_controller.cpp
   src/episode.cpp
+  src/start_grasp.cpp
 )
 add_library(ajar::sim ALIAS ajar_sim)
 target_include_directories(ajar_sim PUBLIC

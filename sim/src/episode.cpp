@@ -7,6 +7,7 @@
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/sim/bullet_world.h"
 #include "ajar/sim/setpoint_robot_controller.h"
+#include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
 
 namespace ajar::sim {
@@ -16,18 +17,6 @@ constexpr double kForceSettleTime_s = 0.02;   // peak force and perp ratio ignor
 constexpr double kEstimateTravel_m = 0.02;    // estimate error counts after 2 cm of handle travel
 constexpr double kMinForceForRatio_N = 1.0;   // below this the force direction is noise
 constexpr double kMaxGraspError_m = 0.05;     // a grasp this far apart has failed numerically
-
-// Grasp pose for the start: the hand's z axis points away from the robot base, horizontally, so
-// the hand reaches the handle from the robot's side.
-geometry::IkTarget GraspTarget(const WorldSpec& world, const MechanismSpec& mech) {
-  geometry::IkTarget target;
-  target.p_WE = mech.p_WH;
-  Eigen::Vector3d away = mech.p_WH - world.robot.X_WB.translation();
-  away.z() = 0;
-  if (away.norm() > 1e-6) target.direction_W = away.normalized();
-  target.axis_E = Eigen::Vector3d::UnitZ();
-  return target;
-}
 
 }  // namespace
 
@@ -48,27 +37,8 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
     throw ConfigError(world.path + ": field 'robot.seed_posture': expected " + std::to_string(n) +
                       " angles for " + world.robot.urdf_path + ", got " +
                       std::to_string(world.robot.seed_posture_rad.size()));
-  VectorJ seed(n);
-  for (int i = 0; i < n; ++i) seed[i] = world.robot.seed_posture_rad[i];
-  // The seed posture is the arm facing the base's +x; the first joint turns it to face the handle
-  // (otherwise a handle behind the robot is reached by leaning back over the base).
-  if (chain.joints()[0].type == geometry::JointType::kRevolute) {
-    const Eigen::Vector3d p_BH = world.robot.X_WB.inverse() * mech.p_WH;
-    const Eigen::Vector3d axis_B = chain.joints()[0].X_PJ.linear() * chain.joints()[0].axis_J;
-    if (axis_B.isApprox(Eigen::Vector3d::UnitZ()) && p_BH.head<2>().norm() > 1e-6) {
-      const double azimuth = std::atan2(p_BH.y(), p_BH.x());
-      seed[0] = std::clamp(seed[0] + azimuth, chain.joints()[0].lower, chain.joints()[0].upper);
-    }
-  }
-
-  geometry::IkOptions ik;
-  ik.max_iterations = 500;
-  ik.position_tolerance_m = 1e-5;
-  ik.direction_tolerance_rad = 1e-3;
-  ik.damping = 0.05;
-  ik.limit_margin_rad = 5.0 * M_PI / 180.0;  // a start outside the limits fires huge impulses
-  ik.posture_gain = 0.1;
-  const auto start = geometry::SolveIk(chain, world.robot.X_WB, GraspTarget(world, mech), seed, ik);
+  const VectorJ seed = StartGraspSeed(chain, world.robot, mech.p_WH);
+  const auto start = SolveStartGrasp(chain, world.robot, mech.p_WH, seed);
   if (!start) {
     result.reason = "no-ik";
     result.wall_time_s =
