@@ -8,6 +8,7 @@ add_library(ajar_sim
   src/setpoint_robot_controller.cpp
   src/episode.cpp
   src/start_grasp.cpp
+  src/random_mechanism.cpp
 )
 add_library(ajar::sim ALIAS ajar_sim)
 target_include_directories(ajar_sim PUBLIC
@@ -19,3 +20,7 @@ target_link_libraries(ajar_sim
 # `robot.model: <name>` resolves to a URDF shipped here.
 target_compile_definitions(ajar_sim PRIVATE AJAR_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/worlds/robots")
 ajar_set_warnings(ajar_sim)
+# A random mechanism's draw must come out the same on every machine: no fused multiply-add there.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/random_mechanism.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+endif()

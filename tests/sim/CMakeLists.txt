@@ -3,6 +3,14 @@ ajar_add_test(sim_tests
   SOURCES world_file_test.cpp bullet_world_test.cpp setpoint_robot_controller_test.cpp
   LIBS ajar::sim ajar_test_support
   LABELS unit)
+ajar_add_test(random_mechanism_tests
+  SOURCES random_mechanism_test.cpp
+  LIBS ajar::sim
+  LABELS unit)
+ajar_add_test(random_mechanism_e2e_tests
+  SOURCES random_mechanism_e2e_test.cpp
+  LIBS ajar::sim
+  LABELS e2e)
 ajar_add_test(episode_tests
   SOURCES episode_test.cpp startup_search_test.cpp
   LIBS ajar::sim
