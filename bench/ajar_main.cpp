@@ -1,16 +1,20 @@
 // ajar: run episodes of compliant robots opening unknown mechanisms, headless.
-//   ajar run [--world FILE] [--mechanism NAME] [--controller joint|follow] [--params FILE] [--json]
+//   ajar run [--world FILE] [--mechanism NAME | --random-mechanism SEED [--describe]]
+//            [--controller joint|follow] [--params FILE] [--json]
 //   ajar list [--world FILE]
 // Exit codes: 0 ran (a failed episode is a result, not an error), 1 unusable input file,
 // 2 bad command line.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/sim/episode.h"
+#include "ajar/sim/random_mechanism.h"
 #include "ajar/sim/world_file.h"
 #include "result_json.h"
 
@@ -46,15 +50,28 @@ int main(int argc, char** argv) {
   std::string controller_name = "joint";
   std::string params_path;
   bool json = false;
+  std::string random_seed;
+  bool describe = false;
 
   CLI::App* run = app.add_subcommand("run", "Run one episode, starting grasped at the handle");
   run->add_option("--world", world_path, "World file (YAML)")->check(CLI::ExistingFile);
-  run->add_option("--mechanism", mechanism_name, "Mechanism of the world (default: the first)");
+  CLI::Option* mechanism_option =
+      run->add_option("--mechanism", mechanism_name, "Mechanism of the world (default: the first)");
+  CLI::Option* random_option =
+      run->add_option("--random-mechanism", random_seed,
+                      "Draw a mechanism from this seed (0 .. 2^64-1) and run it with the world's "
+                      "robot alone (worlds/README.md, \"Random mechanisms\")")
+          ->excludes(mechanism_option);
   run->add_option("--controller", controller_name, "Set-point law: joint (eqs. 6-7) or follow")
       ->check(CLI::IsMember({"joint", "follow"}));
   run->add_option("--params", params_path, "Controller parameter file (default: the world's)")
       ->check(CLI::ExistingFile);
-  run->add_flag("--json", json, "Print the result as one JSON object");
+  CLI::Option* json_option = run->add_flag("--json", json, "Print the result as one JSON object");
+  run->add_flag("--describe", describe,
+                "With --random-mechanism: print the ranges and the drawn mechanism (world-file "
+                "YAML) instead of running")
+      ->needs(random_option)
+      ->excludes(json_option);
 
   CLI::App* list = app.add_subcommand("list", "List the mechanisms of a world, one a line");
   list->add_option("--world", world_path, "World file (YAML)")->check(CLI::ExistingFile);
@@ -71,6 +88,33 @@ int main(int argc, char** argv) {
     if (list->parsed()) {
       for (const auto& m : world.mechanisms)
         std::printf("%s %s\n", m.name.c_str(), ajar::sim::ToString(m.type));
+      return 0;
+    }
+    if (!random_seed.empty()) {
+      const std::optional<std::uint64_t> seed = ajar::sim::ParseSeed(random_seed);
+      if (!seed) {
+        std::cerr << "ajar run: --random-mechanism: expected a seed of decimal digits in [0, "
+                     "18446744073709551615], got '"
+                  << random_seed << "'\n";
+        return kExitUsage;
+      }
+      const ajar::sim::RandomMechanismRanges ranges = ajar::sim::ShippedRandomMechanismRanges();
+      const ajar::sim::RandomMechanism drawn = ajar::sim::DrawRandomMechanism(*seed, ranges, world);
+      if (describe) {
+        std::cout << ajar::sim::DescribeRanges(ranges) << ajar::sim::DescribeMechanism(drawn);
+        return 0;
+      }
+      ajar::sim::EpisodeOptions options;
+      options.controller = *ajar::sim::ControllerKindFromString(controller_name);
+      const ajar::sim::EpisodeResult result =
+          ajar::sim::RunEpisode(ajar::sim::RandomMechanismWorld(world, drawn), 0, options);
+      if (json) {
+        std::cout << ajar::bench::ToJson(result).dump() << "\n";
+      } else {
+        std::printf("random mechanism %s: %s, %s\n", drawn.spec.name.c_str(),
+                    ajar::sim::ToString(drawn.kind), drawn.variant.c_str());
+        PrintSummary(result);
+      }
       return 0;
     }
     int index = 0;

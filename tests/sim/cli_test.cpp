@@ -91,6 +91,53 @@ TEST(CliTest, BadArgumentsGiveUsageAndExitCode2) {
   EXPECT_NE(out.text.find("no mechanism 'oven'"), std::string::npos) << out.text;
 }
 
+TEST(CliTest, RandomMechanismRunsTheDrawnMechanismWithTheRobotAlone) {
+  const Output out = Ajar("run --world " + World() + " --random-mechanism 1 --json");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_EQ(out.text.front(), '{');
+  EXPECT_NE(out.text.find("\"mechanism\":\"random_1\""), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("\"success\":"), std::string::npos) << out.text;
+  const Output human = Ajar("run --world " + World() + " --random-mechanism 1");
+  EXPECT_EQ(human.exit_code, 0) << human.text;
+  EXPECT_EQ(human.text.rfind("random mechanism random_1: ", 0), 0u) << human.text;
+}
+
+TEST(CliTest, DescribePrintsTheRangesAndAPastableMechanism) {
+  const Output out = Ajar("run --world " + World() + " --random-mechanism 12 --describe");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  for (const char* text : {"# Random mechanism ranges", "side_door: handle_radius_m [0.25, 0.6]",
+                           "max_force_share 0.6", "# Seed 12: ", "\nmechanisms:\n  - name: random_12\n",
+                           "    handle:\n      point_m: [", "    task: {"})
+    EXPECT_NE(out.text.find(text), std::string::npos) << text << " in " << out.text;
+  // The same seed prints the same text.
+  EXPECT_EQ(Ajar("run --world " + World() + " --random-mechanism 12 --describe").text, out.text);
+  // Pasted under a robot it is a world file.
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "ajar_cli_random.yaml";
+  std::ofstream(path) << "gravity_m_per_s2: [0, 0, -9.81]\ntime_step_s: 0.001\n"
+                      << "params: " << ajar::sim::testing::SourcePath("worlds/params/default.yaml") << "\n"
+                      << "robot:\n  model: lwr4\n  base_pose: {xyz_m: [0, 0, 0], rpy_deg: [0, 0, 0]}\n"
+                      << "  seed_posture_deg: [0, 40, 0, 70, 0, -20, 0]\n"
+                      << out.text;
+  const Output list = Ajar("list --world " + path.string());
+  EXPECT_EQ(list.exit_code, 0) << list.text;
+  EXPECT_EQ(list.text.rfind("random_12 ", 0), 0u) << list.text;
+  std::filesystem::remove(path);
+}
+
+TEST(CliTest, BadRandomMechanismArgumentsExit2) {
+  for (const std::string args : {"--random-mechanism abc", "--random-mechanism -1",
+                                 "--random-mechanism 18446744073709551616", "--random-mechanism 1.5",
+                                 "--random-mechanism 3 --mechanism sash", "--describe",
+                                 "--random-mechanism 3 --describe --json"}) {
+    const Output out = Ajar("run --world " + World() + " " + args);
+    EXPECT_EQ(out.exit_code, 2) << "ajar run " << args << ": " << out.text;
+    EXPECT_FALSE(out.text.empty()) << args;
+  }
+  const Output out = Ajar("run --world " + World() + " --random-mechanism 12abc");
+  EXPECT_NE(out.text.find("--random-mechanism: expected a seed of decimal digits"), std::string::npos)
+      << out.text;
+}
+
 TEST(CliTest, BadWorldFileNamesFileAndFieldAndExits1) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() / "ajar_cli_bad.yaml";
   std::ofstream(path) << "gravity_m_per_s2: [0, 0, -9.81]\ntime_step_s: fast\n";
