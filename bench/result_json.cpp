@@ -18,6 +18,7 @@ nlohmann::json ToJson(const sim::EpisodeResult& r) {
       {"max_estimate_error_deg", r.max_estimate_error_deg},
       {"handle_travel_m", r.handle_travel_m},
       {"max_grasp_error_m", r.max_grasp_error_m},
+      {"min_joint_limit_margin_deg", r.min_joint_limit_margin_deg},
       {"arm_contact_time_s", r.arm_contact_time_s},
       {"max_contact_force_N", r.max_contact_force_N},
       {"first_contact", r.first_contact},

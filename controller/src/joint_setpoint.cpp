@@ -67,6 +67,8 @@ std::string JointSetpointController::Validate(const JointSetpointParams& params)
            internal::CheckPositive("force_limit.band_N", params.force_limit.band_N),
            internal::CheckNonNegative("null_space.gain_per_s", params.null_space.gain_per_s),
            internal::CheckNonNegative("null_space.pinv_damping", params.null_space.pinv_damping),
+           internal::CheckPositive("null_space.max_speed_rad_per_s",
+                                   params.null_space.max_speed_rad_per_s),
        }) {
     if (!error.empty()) return error;
   }

@@ -35,6 +35,8 @@ VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const V
   projected.noalias() -= A.transpose() * y;
 
   u_null = params.gain_per_s * projected;
+  const double fastest = u_null.cwiseAbs().maxCoeff();
+  if (fastest > params.max_speed_rad_per_s) u_null *= params.max_speed_rad_per_s / fastest;
   return u_null;
 }
 

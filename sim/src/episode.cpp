@@ -65,6 +65,11 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   controller.Start(state, hint);
 
   VectorJ tau(n);
+  const controller::JointLimits limits = chain.limits();
+  const auto limit_margin_rad = [&limits](const VectorJ& q) {
+    return std::min((q - limits.lower).minCoeff(), (limits.upper - q).minCoeff());
+  };
+  double min_limit_margin_rad = limit_margin_rad(state.q);
   MechanismState truth = sim.ReadMechanism(mechanism_index);
   Eigen::Vector3d p_WH_prev = truth.p_WH;
   double perp_sum = 0;
@@ -91,6 +96,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
       result.reason = "diverged: non-finite state";
       break;
     }
+    min_limit_margin_rad = std::min(min_limit_margin_rad, limit_margin_rad(state.q));
     const double grasp_error_m = sim.GraspError_m();
     result.max_grasp_error_m = std::max(result.max_grasp_error_m, grasp_error_m);
     if (grasp_error_m > kMaxGraspError_m) {
@@ -139,6 +145,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
       break;
     }
   }
+  result.min_joint_limit_margin_deg = min_limit_margin_rad * 180.0 / M_PI;
   result.opening = truth.q;
   result.time_s = sim.time_s();
   result.sim_time_s = sim.time_s();

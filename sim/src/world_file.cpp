@@ -24,6 +24,7 @@ std::string ResolvePath(const std::string& relative_to_file, const std::string& 
 controller::NullSpacePostureParams ReadNullSpace(YamlMap map, double pinv_damping) {
   controller::NullSpacePostureParams p;
   p.gain_per_s = map.Number("gain_per_s", 0, 1e3);
+  p.max_speed_rad_per_s = map.Number("max_speed_deg_per_s", 1e-3, 1e4) * M_PI / 180.0;
   p.pinv_damping = pinv_damping;
   map.Finish();
   return p;

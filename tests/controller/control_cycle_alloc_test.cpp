@@ -44,12 +44,12 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
                                            .k_cor_per_s = 2,
                                            .pinv_damping = 0.01,
                                            .force_limit = {.limit_N = 40, .band_N = 5},
-                                           .null_space = {.gain_per_s = 0.5, .pinv_damping = 0.01}},
+                                           .null_space = {.gain_per_s = 0.5, .pinv_damping = 0.01, .max_speed_rad_per_s = 1e9}},
                                           K, limits);
   const FollowSetpointController follow_law(
       {.cartesian = {.nu_d_m_per_s = 0.05, .k_cor_per_s = 2, .pinv_damping = 0.01},
        .force_limit = {.limit_N = 40, .band_N = 5},
-       .null_space = {.gain_per_s = 0.5, .pinv_damping = 0.01}},
+       .null_space = {.gain_per_s = 0.5, .pinv_damping = 0.01, .max_speed_rad_per_s = 1e9}},
       K, limits);
   const JointImpedanceParams impedance{.stiffness_Nm_per_rad = K,
                                        .damping_ratio = 0.7,

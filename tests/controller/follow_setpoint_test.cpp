@@ -17,7 +17,7 @@ FollowSetpointParams BaseParams() {
   FollowSetpointParams params;
   params.cartesian = {.nu_d_m_per_s = 0.1, .k_cor_per_s = 2, .pinv_damping = 0};
   params.force_limit = {.limit_N = 6, .band_N = 2};
-  params.null_space = {.gain_per_s = 0, .pinv_damping = 0};
+  params.null_space = {.gain_per_s = 0, .pinv_damping = 0, .max_speed_rad_per_s = 1e9};
   return params;
 }
 
@@ -85,7 +85,7 @@ TEST(FollowSetpointTest, ForceLimitSeesTheJointSpringForce) {
 
 TEST(FollowSetpointTest, NullSpaceUsesTheMeasuredJacobian) {
   FollowSetpointParams params = BaseParams();
-  params.null_space = {.gain_per_s = 0.5, .pinv_damping = 0};
+  params.null_space = {.gain_per_s = 0.5, .pinv_damping = 0, .max_speed_rad_per_s = 1e9};
   const VectorJ K = Vec({2, 4, 8, 1, 1, 1});
   const JointLimits limits = WideLimits(6);
   const FollowSetpointController controller(params, K, limits);

@@ -20,7 +20,7 @@ JointSetpointParams BaseParams() {
   params.k_cor_per_s = 5;
   params.pinv_damping = 0;
   params.force_limit = {.limit_N = 10, .band_N = 2};
-  params.null_space = {.gain_per_s = 0, .pinv_damping = 0};
+  params.null_space = {.gain_per_s = 0, .pinv_damping = 0, .max_speed_rad_per_s = 1e9};
   return params;
 }
 
@@ -127,7 +127,7 @@ TEST(JointSetpointTest, ForceLimitScalesExploration) {
 
 TEST(JointSetpointTest, NullSpaceTermIsAdded) {
   JointSetpointParams params = BaseParams();
-  params.null_space = {.gain_per_s = 0.7, .pinv_damping = 0};
+  params.null_space = {.gain_per_s = 0.7, .pinv_damping = 0, .max_speed_rad_per_s = 1e9};
   // A 4-joint arm so that J_p has a null space: J_p = [[1,0,0,0],[0,1,0,0],[0,0,1,1]].
   Jacobian6 J = Jacobian6::Zero(6, 4);
   J(0, 0) = 1;

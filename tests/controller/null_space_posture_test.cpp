@@ -28,7 +28,7 @@ TEST(NullSpacePostureTest, ValueByHand) {
   const JointLimits limits{Vec({-1, -1, -1, -1}), Vec({1, 1, 1, 1})};
   const VectorJ q = Vec({0.2, 0, 0.5, 0});
   const VectorJ K = Vec({1, 1, 2, 4});
-  const NullSpacePostureParams params{.gain_per_s = 2, .pinv_damping = 0};
+  const NullSpacePostureParams params{.gain_per_s = 2, .pinv_damping = 0, .max_speed_rad_per_s = 1e9};
   // w = (-0.2, 0, -0.5, 0); A = J_p K = [[1,0,0,0],[0,1,0,0],[0,0,2,4]];
   // A A^T = diag(1, 1, 20); A w = (-0.2, 0, -1) -> y = (-0.2, 0, -0.05);
   // A^T y = (-0.2, 0, -0.1, -0.2); P w = w - A^T y = (0, 0, -0.4, 0.2);
@@ -44,7 +44,7 @@ TEST(NullSpacePostureTest, WeightsByNarrowestRange) {
   // Ranges (2, 4, 2, 4), r_min = 2, qbar = (0, 0, 0, 2), q = (0.5, 1, -0.5, 3):
   // w = (-0.5 * 1, -1 * (2/4)^2, 0.5 * 1, -(3 - 2) * (2/4)^2) = (-0.5, -0.25, 0.5, -0.25).
   const JointLimits limits{Vec({-1, -2, -1, 0}), Vec({1, 2, 1, 4})};
-  const NullSpacePostureParams params{.gain_per_s = 3, .pinv_damping = 0};
+  const NullSpacePostureParams params{.gain_per_s = 3, .pinv_damping = 0, .max_speed_rad_per_s = 1e9};
   const VectorJ u = NullSpacePostureVelocity(Vec({0.5, 1, -0.5, 3}), Jacobian3::Zero(3, 4),
                                              Vec({5, 1, 7, 2}), limits, params);
   EXPECT_TRUE(NearEach(u, Vec({-1.5, -0.75, 1.5, -0.75}), 1e-15));
@@ -60,7 +60,7 @@ TEST(NullSpacePostureTest, AddsNoStaticForceWithNonUniformStiffness) {
   const JointLimits limits{Vec({-2.9, -2.0, -2.9, -2.0, -2.9, -2.0, -2.9}),
                            Vec({2.9, 2.0, 2.9, 2.0, 2.9, 2.0, 2.9})};
   const VectorJ q = Vec({2.1, -1.5, 0.3, 1.9, -2.5, 0.4, 1.0});
-  const NullSpacePostureParams params{.gain_per_s = 1.5, .pinv_damping = 0};
+  const NullSpacePostureParams params{.gain_per_s = 1.5, .pinv_damping = 0, .max_speed_rad_per_s = 1e9};
   const VectorJ u = NullSpacePostureVelocity(q, J_p, K, limits, params);
   ASSERT_GT(u.norm(), 0.1);  // the posture term does move the set-point
   // Torque change K u is of order 800 N m/rad * 1 rad/s; its hand force vanishes to rounding.
@@ -78,7 +78,7 @@ TEST(NullSpacePostureTest, NeverDescendsTheQualityFunctionWithUnevenStiffness) {
   const JointLimits limits{Vec({-1, -1, -1, -1}), Vec({1, 1, 1, 1})};
   const VectorJ q = Vec({0, 0, -0.5, -0.5});
   const VectorJ K = Vec({1, 1, 1, 0.05});
-  const NullSpacePostureParams params{.gain_per_s = 1, .pinv_damping = 0};
+  const NullSpacePostureParams params{.gain_per_s = 1, .pinv_damping = 0, .max_speed_rad_per_s = 1e9};
   const VectorJ u = NullSpacePostureVelocity(q, CoupledJacobian(), K, limits, params);
   const double y3 = 0.525 / 1.0025;
   EXPECT_TRUE(NearEach(u, Vec({0, 0, 0.5 - y3, 0.5 - 0.05 * y3}), 1e-15));
@@ -88,10 +88,22 @@ TEST(NullSpacePostureTest, NeverDescendsTheQualityFunctionWithUnevenStiffness) {
   EXPECT_TRUE(NearEach(CoupledJacobian() * K.cwiseProduct(u), Eigen::Vector3d::Zero(), 1e-15));
 }
 
+// The same case as ValueByHand, u = (0, 0, -0.8, 0.4), with a 0.2 rad/s cap: scaled by 0.2 / 0.8,
+// direction kept, so still force-free.
+TEST(NullSpacePostureTest, SpeedCapScalesTheWholeTerm) {
+  const JointLimits limits{Vec({-1, -1, -1, -1}), Vec({1, 1, 1, 1})};
+  const VectorJ q = Vec({0.2, 0, 0.5, 0});
+  const VectorJ K = Vec({1, 1, 2, 4});
+  const NullSpacePostureParams params{.gain_per_s = 2, .pinv_damping = 0, .max_speed_rad_per_s = 0.2};
+  const VectorJ u = NullSpacePostureVelocity(q, CoupledJacobian(), K, limits, params);
+  EXPECT_TRUE(NearEach(u, Vec({0, 0, -0.2, 0.1}), 1e-15));
+  EXPECT_TRUE(NearEach(CoupledJacobian() * K.cwiseProduct(u), Eigen::Vector3d::Zero(), 1e-15));
+}
+
 TEST(NullSpacePostureTest, ZeroAtMidRange) {
   const JointLimits limits{Vec({-1, -2, 0, 1}), Vec({1, 2, 4, 2})};
   const VectorJ q_mid = Vec({0, 0, 2, 1.5});
-  const NullSpacePostureParams params{.gain_per_s = 2, .pinv_damping = 0.1};
+  const NullSpacePostureParams params{.gain_per_s = 2, .pinv_damping = 0.1, .max_speed_rad_per_s = 1e9};
   const VectorJ u =
       NullSpacePostureVelocity(q_mid, CoupledJacobian(), Vec({1, 2, 3, 4}), limits, params);
   EXPECT_TRUE(NearEach(u, VectorJ::Zero(4), 0));
@@ -99,7 +111,7 @@ TEST(NullSpacePostureTest, ZeroAtMidRange) {
 
 TEST(NullSpacePostureTest, ZeroGainSwitchesItOff) {
   const JointLimits limits{Vec({-1, -1, -1, -1}), Vec({1, 1, 1, 1})};
-  const NullSpacePostureParams params{.gain_per_s = 0, .pinv_damping = 0};
+  const NullSpacePostureParams params{.gain_per_s = 0, .pinv_damping = 0, .max_speed_rad_per_s = 1e9};
   const VectorJ u = NullSpacePostureVelocity(Vec({0.9, -0.9, 0.9, 0.5}), CoupledJacobian(),
                                              Vec({1, 2, 3, 4}), limits, params);
   EXPECT_TRUE(NearEach(u, VectorJ::Zero(4), 0));

@@ -14,6 +14,7 @@ force_limit:                  # the commanded hand force never grows past limit_
   band_N: 5
 null_space:                   # posture: ascend eq. (9) without adding hand force
   gain_per_s: 1.0
+  max_speed_deg_per_s: 10     # and gently: self-motion adds no hand force only when slow
 startup_search:               # ajar's addition to eqs. (6)-(7): a stalled start sweeps the guess
   enabled: true
   stall_time_s: 0.5           # force held at its limit this long with nothing moving...

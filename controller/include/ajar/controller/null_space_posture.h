@@ -23,6 +23,9 @@ namespace ajar::controller {
 struct NullSpacePostureParams {
   double gain_per_s = 0;  ///< k_null (>= 0; 0 switches the term off)
   double pinv_damping = 0;  ///< lambda in the projector's (J_p J_p^T + lambda^2 I)^-1 (>= 0)
+  /// Largest joint speed of the term, rad/s (> 0): u_null is scaled down, direction kept, so a start
+  /// far from mid-range does not whip the arm (self-motion is force-free only statically).
+  double max_speed_rad_per_s = 0;
 };
 
 /// u_null (rad/s, n x 1) at configuration q. stiffness: diag(K_q) (n x 1, > 0).

@@ -31,6 +31,8 @@ struct EpisodeResult {
   double max_estimate_error_deg = 0;
   double handle_travel_m = 0;  ///< path length of the handle
   double max_grasp_error_m = 0;  ///< largest gap the grasp constraint let open (solver accuracy)
+  /// Smallest distance of any arm joint from either of its limits over the episode, deg.
+  double min_joint_limit_margin_deg = 0;
   /// Simulated time during which the arm touched anything (furniture, a mechanism's body) other
   /// than through the grasp, and the largest such contact force.
   double arm_contact_time_s = 0;
