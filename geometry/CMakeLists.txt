@@ -1,7 +1,9 @@
 # ajar::geometry: the robot's model of itself and the world (URDF chains, later FCL and OMPL).
 add_library(ajar_geometry
   src/kinematic_chain.cpp
+  src/urdf_common.cpp
   src/urdf_loader.cpp
+  src/articulated_object.cpp
   src/inverse_kinematics.cpp
 )
 add_library(ajar::geometry ALIAS ajar_geometry)

@@ -3,7 +3,6 @@
 add_library(ajar_sim
   src/yaml_reader.cpp
   src/world_file.cpp
-  src/mechanism_urdf.cpp
   src/bullet_world.cpp
   src/setpoint_robot_controller.cpp
   src/episode.cpp
@@ -16,7 +15,7 @@ target_include_directories(ajar_sim PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(ajar_sim
   PUBLIC ajar::controller ajar::geometry
-  PRIVATE ajar_dep::bullet ajar_dep::urdfdom yaml-cpp)
+  PRIVATE ajar_dep::bullet yaml-cpp)
 # `robot.model: <name>` resolves to a URDF shipped here.
 target_compile_definitions(ajar_sim PRIVATE AJAR_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/worlds/robots")
 ajar_set_warnings(ajar_sim)

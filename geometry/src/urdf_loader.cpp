@@ -1,8 +1,5 @@
 // Reads a KinematicChain from URDF with urdfdom. Every check on the model happens here, once, so
 // that the kinematics functions can trust the chain and never throw inside a control cycle.
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
-
 #include <cmath>
 #include <fstream>
 #include <mutex>
@@ -11,55 +8,12 @@
 #include <vector>
 
 #include "ajar/geometry/kinematic_chain.h"
+#include "urdf_common.h"
 
 namespace ajar::geometry {
 namespace {
 
-// urdfdom reports why it rejects a file only through console_bridge's log (to stderr), and returns
-// a null model. This handler collects those lines so that ModelError can carry them instead.
-class CapturingLogHandler : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
-           int /*line*/) override {
-    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
-    if (!text_.empty()) text_ += "; ";
-    text_ += text;
-  }
-  const std::string& text() const { return text_; }
-
- private:
-  std::string text_;
-};
-
-urdf::ModelInterfaceSharedPtr ParseCapturingErrors(const std::string& urdf,
-                                                   std::string* errors) {
-  // console_bridge's handler is process-global: serialise loaders that swap it.
-  static std::mutex mutex;
-  const std::lock_guard<std::mutex> lock(mutex);
-  CapturingLogHandler handler;
-  console_bridge::OutputHandler* const previous = console_bridge::getOutputHandler();
-  console_bridge::useOutputHandler(&handler);
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(urdf);
-  } catch (const std::exception& e) {
-    // urdfdom throws urdf::ParseError for some malformed attribute values.
-    model.reset();
-    handler.log(e.what(), console_bridge::CONSOLE_BRIDGE_LOG_ERROR, nullptr, 0);
-  }
-  console_bridge::useOutputHandler(previous);
-  *errors = handler.text();
-  return model;
-}
-
-Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
-  double qx = 0, qy = 0, qz = 0, qw = 1;
-  pose.rotation.getQuaternion(qx, qy, qz, qw);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
-  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return X;
-}
+using internal::ToIsometry;
 
 // Builds a chain; `where` prefixes every message with the file, so errors read
 // "lwr4.urdf: joint 'j3': ...".
@@ -85,19 +39,13 @@ class ChainBuilder {
       if (!std::isfinite(in.mass) || in.mass < 0) {
         Fail(where + "mass must be finite and >= 0, got " + std::to_string(in.mass));
       }
-      const Eigen::Isometry3d X_LI = X_LF * ToIsometry(in.origin);
-      Eigen::Matrix3d I_I;  // about the COM, in the inertial frame's axes
-      I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-      if (!I_I.allFinite()) Fail(where + "inertia must be finite");
-      Inertial added;
-      added.mass_kg = in.mass;
-      added.p_LC = X_LI.translation();
-      added.I_C_L = X_LI.linear() * I_I * X_LI.linear().transpose();
+      const Inertial added = internal::ToInertial(in, X_LF);
+      if (!added.I_C_L.allFinite() || !added.p_LC.allFinite()) Fail(where + "inertia must be finite");
       target->inertial = CombineInertials(target->inertial, added);
     }
     for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
       if (!collision || !collision->geometry) continue;
-      target->collisions.push_back(ToShape(link.name, *collision, X_LF));
+      target->collisions.push_back(internal::ToCollisionShape(*collision, X_LF, source_, link.name));
     }
   }
 
@@ -144,43 +92,6 @@ class ChainBuilder {
     return out;
   }
 
-  CollisionShape ToShape(const std::string& link_name, const urdf::Collision& collision,
-                         const Eigen::Isometry3d& X_LF) const {
-    const std::string where = "link '" + link_name + "': collision ";
-    CollisionShape shape;
-    shape.X_LS = X_LF * ToIsometry(collision.origin);
-    const urdf::Geometry& geometry = *collision.geometry;
-    switch (geometry.type) {
-      case urdf::Geometry::BOX: {
-        const auto& box = static_cast<const urdf::Box&>(geometry);
-        shape.kind = CollisionShape::Kind::kBox;
-        shape.box_size_m = Eigen::Vector3d(box.dim.x, box.dim.y, box.dim.z);
-        if (!(shape.box_size_m.minCoeff() > 0)) Fail(where + "box needs positive sizes");
-        break;
-      }
-      case urdf::Geometry::CYLINDER: {
-        const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
-        shape.kind = CollisionShape::Kind::kCylinder;
-        shape.radius_m = cylinder.radius;
-        shape.length_m = cylinder.length;
-        if (!(shape.radius_m > 0) || !(shape.length_m > 0)) {
-          Fail(where + "cylinder needs positive radius and length");
-        }
-        break;
-      }
-      case urdf::Geometry::SPHERE: {
-        const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
-        shape.kind = CollisionShape::Kind::kSphere;
-        shape.radius_m = sphere.radius;
-        if (!(shape.radius_m > 0)) Fail(where + "sphere needs a positive radius");
-        break;
-      }
-      default:
-        Fail(where + "must be a box, cylinder or sphere (meshes are not supported)");
-    }
-    return shape;
-  }
-
   // Mass properties of two bodies rigidly joined, about their common COM (parallel-axis theorem).
   static Inertial CombineInertials(const Inertial& a, const Inertial& b) {
     Inertial out;
@@ -209,11 +120,7 @@ class ChainBuilder {
 
 KinematicChain KinematicChain::FromUrdfFile(const std::string& path, const std::string& base_link,
                                             const std::string& tip_link) {
-  std::ifstream file(path);
-  if (!file) throw ModelError(path + ": cannot open the file");
-  std::stringstream text;
-  text << file.rdbuf();
-  return FromUrdfString(text.str(), base_link, tip_link, path);
+  return FromUrdfString(internal::ReadUrdfFile(path), base_link, tip_link, path);
 }
 
 KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_text,
@@ -221,7 +128,7 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_text,
                                               const std::string& tip_link,
                                               const std::string& source_name) {
   std::string parse_errors;
-  const urdf::ModelInterfaceSharedPtr model = ParseCapturingErrors(urdf_text, &parse_errors);
+  const urdf::ModelInterfaceSharedPtr model = internal::ParseUrdfCapturingErrors(urdf_text, &parse_errors);
   if (!model) {
     throw ModelError(source_name + ": not a valid URDF" +
                      (parse_errors.empty() ? std::string() : ": " + parse_errors));

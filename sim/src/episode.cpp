@@ -30,13 +30,8 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   result.target = mech.target;
   result.opening_unit = mech.rotates() ? "rad" : "m";
 
-  const geometry::KinematicChain chain = geometry::KinematicChain::FromUrdfFile(
-      world.robot.urdf_path, world.robot.base_link, world.robot.ee_link);
+  const geometry::KinematicChain chain = LoadRobotChain(world);
   const int n = chain.num_joints();
-  if (static_cast<int>(world.robot.seed_posture_rad.size()) != n)
-    throw ConfigError(world.path + ": field 'robot.seed_posture': expected " + std::to_string(n) +
-                      " angles for " + world.robot.urdf_path + ", got " +
-                      std::to_string(world.robot.seed_posture_rad.size()));
   const VectorJ seed = StartGraspSeed(chain, world.robot, mech.p_WH);
   const auto start = SolveStartGrasp(chain, world.robot, mech.p_WH, seed);
   if (!start) {

@@ -639,13 +639,7 @@ RandomMechanism DrawRandomMechanism(std::uint64_t seed, const RandomMechanismRan
                                     const WorldSpec& world) {
   ValidateRanges(ranges);
   const Placement robot = RobotPlacement(world);
-  const geometry::KinematicChain chain = geometry::KinematicChain::FromUrdfFile(
-      world.robot.urdf_path, world.robot.base_link, world.robot.ee_link);
-  const int n = chain.num_joints();
-  if (static_cast<int>(world.robot.seed_posture_rad.size()) != n)
-    throw ConfigError(world.path + ": field 'robot.seed_posture': expected " + std::to_string(n) +
-                      " angles for " + world.robot.urdf_path + ", got " +
-                      std::to_string(world.robot.seed_posture_rad.size()));
+  const geometry::KinematicChain chain = LoadRobotChain(world);
   const double force_limit_N = world.params.joint.force_limit.limit_N;
 
   PortableRandom rng(seed);

@@ -1,11 +1,24 @@
 #include "ajar/sim/start_grasp.h"
 
+#include "ajar/sim/world_file.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace ajar::sim {
+
+geometry::KinematicChain LoadRobotChain(const WorldSpec& world) {
+  geometry::KinematicChain chain = geometry::KinematicChain::FromUrdfFile(
+      world.robot.urdf_path, world.robot.base_link, world.robot.ee_link);
+  const int n = chain.num_joints();
+  if (static_cast<int>(world.robot.seed_posture_rad.size()) != n)
+    throw ConfigError(world.path + ": field 'robot.seed_posture': expected " + std::to_string(n) +
+                      " angles for " + world.robot.urdf_path + ", got " +
+                      std::to_string(world.robot.seed_posture_rad.size()));
+  return chain;
+}
 
 geometry::IkTarget StartGraspTarget(const RobotSpec& robot, const Eigen::Vector3d& p_WH) {
   geometry::IkTarget target;

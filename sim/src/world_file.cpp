@@ -6,7 +6,7 @@
 #include <limits>
 #include <sstream>
 
-#include "mechanism_urdf.h"
+#include "ajar/geometry/articulated_object.h"
 #include "yaml_reader.h"
 
 namespace ajar::sim {
@@ -213,14 +213,18 @@ MechanismSpec ReadYamlMechanism(YamlMap& m, MechanismSpec s) {
 // Shapes of the URDF's base link become static furniture.
 MechanismSpec ReadUrdfMechanism(YamlMap& m, MechanismSpec s, std::vector<FurnitureSpec>* furniture) {
   s.urdf_path = ResolvePath(m.file(), m.String("urdf"));
-  internal::UrdfMechanism urdf;
+  geometry::ArticulatedObject urdf;
   try {
-    urdf = internal::ReadMechanismUrdf(s.urdf_path);
+    urdf = geometry::ReadArticulatedObjectUrdf(s.urdf_path);
   } catch (const geometry::ModelError& e) {
     m.Fail("urdf", e.what());
   }
   const Eigen::Isometry3d X_WF = m.Pose("pose");
-  s.type = urdf.type;
+  switch (urdf.joint_type) {
+    case geometry::ArticulatedObject::Joint::kRevolute: s.type = MechanismSpec::Type::kRevolute; break;
+    case geometry::ArticulatedObject::Joint::kPrismatic: s.type = MechanismSpec::Type::kPrismatic; break;
+    case geometry::ArticulatedObject::Joint::kContinuous: s.type = MechanismSpec::Type::kContinuous; break;
+  }
   s.X_WM = X_WF * urdf.X_FM;
   s.axis_W = s.X_WM.linear() * urdf.axis_M;
   s.p_WA = s.X_WM.translation();

@@ -10,6 +10,10 @@
 
 namespace ajar::sim {
 
+/// The robot's own model of itself, from the world's robot entry. Throws geometry::ModelError for
+/// a URDF it cannot use, ConfigError when robot.seed_posture does not have one angle per joint.
+geometry::KinematicChain LoadRobotChain(const WorldSpec& world);
+
 /// Grasp pose for the start: the end-effector point on the handle point p_WH, the hand's z axis
 /// horizontal (in W) and pointing from the robot base towards the handle, so the hand reaches the
 /// handle from the robot's side. A handle straight above or below the base leaves the direction free.
