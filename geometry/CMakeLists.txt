@@ -5,10 +5,11 @@ add_library(ajar_geometry
   src/urdf_loader.cpp
   src/articulated_object.cpp
   src/inverse_kinematics.cpp
+  src/collision_world.cpp
 )
 add_library(ajar::geometry ALIAS ajar_geometry)
 target_include_directories(ajar_geometry PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(ajar_geometry PUBLIC ajar::controller Eigen3::Eigen PRIVATE ajar_dep::urdfdom)
+target_link_libraries(ajar_geometry PUBLIC ajar::controller Eigen3::Eigen PRIVATE ajar_dep::urdfdom fcl)
 ajar_set_warnings(ajar_geometry)
