@@ -1,17 +1,24 @@
 // Micro-benchmarks (Google Benchmark). Run: ./build/bench/ajar_benchmarks
 // Figures to read: the control cycle (must stay under 3 us), the Bullet step of the LWR-and-door
 // scene, the door episode's real-time factor (counter "real_time_factor", must be >= 50), and
-// loading the kitchen world with its Bullet scene (must stay under 50 ms).
+// loading the kitchen world with its Bullet scene (must stay under 50 ms), and the arm's FCL
+// distance cycle against the kitchen's collision model.
 #include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
 
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/controller/joint_impedance.h"
 #include "ajar/controller/joint_setpoint.h"
+#include "ajar/geometry/collision_world.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/sim/bullet_world.h"
 #include "ajar/sim/episode.h"
 #include "ajar/sim/setpoint_robot_controller.h"
 #include "ajar/sim/world_file.h"
+#include "ajar/sim/world_model.h"
 
 namespace {
 
@@ -144,6 +151,38 @@ void BM_LoadKitchenAndSetUpScene(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LoadKitchenAndSetUpScene)->Unit(benchmark::kMillisecond);
+
+// One distance cycle of the LWR against the robot's collision model of worlds/kitchen.yaml (its
+// furniture and every mechanism closed, 17 objects): forward kinematics, the link shapes placed
+// (ArmCollisionShapes), and the signed distance of each of them (all 8 links) to the kitchen.
+// Counters: the nearest distance found, the shapes on each side, link-shape queries per second.
+void BM_ArmDistanceToKitchen(benchmark::State& state) {
+  const ajar::sim::WorldSpec kitchen =
+      ajar::sim::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml");
+  const ajar::geometry::KinematicChain chain = ajar::geometry::KinematicChain::FromUrdfFile(
+      kitchen.robot.urdf_path, kitchen.robot.base_link, kitchen.robot.ee_link);
+  const ajar::geometry::CollisionWorld model = ajar::sim::BuildCollisionWorld(kitchen);
+  ajar::geometry::KinematicsData data(chain);
+  VectorJ q(chain.num_joints());
+  for (int i = 0; i < chain.num_joints(); ++i) q[i] = kitchen.robot.seed_posture_rad[i];
+  q[0] = 0.3;  // turned a little towards the left cupboard door
+  std::vector<ajar::geometry::LinkShape> shapes;
+  double nearest_m = 0;
+  for (auto _ : state) {
+    ajar::geometry::ForwardKinematics(chain, kitchen.robot.X_WB, q, &data);
+    ajar::geometry::ArmCollisionShapes(chain, data, &shapes);
+    nearest_m = std::numeric_limits<double>::infinity();
+    for (const auto& link : shapes)
+      nearest_m = std::min(nearest_m, model.SignedDistance(link.shape, link.X_WS)->distance_m);
+    benchmark::DoNotOptimize(nearest_m);
+  }
+  state.counters["nearest_m"] = nearest_m;
+  state.counters["link_shapes"] = static_cast<double>(shapes.size());
+  state.counters["world_shapes"] = model.num_shapes();
+  state.counters["link_queries_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * shapes.size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ArmDistanceToKitchen)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
