@@ -271,6 +271,12 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
   }
   body->finalizeMultiDof();
   m.Configure(body.get());
+  // A mechanism nobody holds sleeps once it has rested for a while (Bullet's island manager wakes
+  // it on contact); Grasp() keeps the held one awake. Idle doors then cost no solver work (the
+  // kitchen's door episode: 24x -> 37x real time). Rest means under 1e-3 rad/s or m/s for Bullet's
+  // 2 s: its default threshold froze a slowly settling spring door 3 mrad short of equilibrium.
+  body->setCanSleep(true);
+  body->setSleepThreshold(1e-3);
   m.world->addMultiBody(body.get(), kGroupMechanism, kGroupArm);
   body->setJointPos(0, 0);
   body->setJointVel(0, 0);
@@ -321,6 +327,8 @@ void BulletWorld::Grasp(int mechanism_index) {
   p2p->setMaxAppliedImpulse(1e9);
   m.grasp = p2p.get();
   m.grasped = mechanism_index;
+  mech.body->setCanSleep(false);
+  mech.body->wakeUp();
   m.world->addMultiBodyConstraint(p2p.get());
   m.constraints.push_back(std::move(p2p));
   // The hand holds the handle: its last two links would otherwise touch the body it grasps.
