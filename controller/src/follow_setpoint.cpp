@@ -43,17 +43,7 @@ void FollowSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, con
 std::string FollowSetpointController::Validate(const FollowSetpointParams& params) {
   const std::string cartesian = ValidateCartesianSetpointParams(params.cartesian);
   if (!cartesian.empty()) return "cartesian." + cartesian;
-  for (const std::string& error : {
-           internal::CheckPositive("force_limit.limit_N", params.force_limit.limit_N),
-           internal::CheckPositive("force_limit.band_N", params.force_limit.band_N),
-           internal::CheckNonNegative("null_space.gain_per_s", params.null_space.gain_per_s),
-           internal::CheckNonNegative("null_space.pinv_damping", params.null_space.pinv_damping),
-           internal::CheckPositive("null_space.max_speed_rad_per_s",
-                                   params.null_space.max_speed_rad_per_s),
-       }) {
-    if (!error.empty()) return error;
-  }
-  return "";
+  return internal::ValidateLimitAndPosture(params.force_limit, params.null_space);
 }
 
 }  // namespace ajar::controller

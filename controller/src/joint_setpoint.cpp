@@ -63,16 +63,10 @@ std::string JointSetpointController::Validate(const JointSetpointParams& params)
            internal::CheckPositive("kappa_d_N_per_s", params.kappa_d_N_per_s),
            internal::CheckNonNegative("k_cor_per_s", params.k_cor_per_s),
            internal::CheckNonNegative("pinv_damping", params.pinv_damping),
-           internal::CheckPositive("force_limit.limit_N", params.force_limit.limit_N),
-           internal::CheckPositive("force_limit.band_N", params.force_limit.band_N),
-           internal::CheckNonNegative("null_space.gain_per_s", params.null_space.gain_per_s),
-           internal::CheckNonNegative("null_space.pinv_damping", params.null_space.pinv_damping),
-           internal::CheckPositive("null_space.max_speed_rad_per_s",
-                                   params.null_space.max_speed_rad_per_s),
        }) {
     if (!error.empty()) return error;
   }
-  return "";
+  return internal::ValidateLimitAndPosture(params.force_limit, params.null_space);
 }
 
 void IntegrateSetpoint(const VectorJ& u, double dt_s, const JointLimits& limits, double margin_rad,

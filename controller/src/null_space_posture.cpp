@@ -2,6 +2,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "param_checks.h"
+
 namespace ajar::controller {
 
 VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const VectorJ& stiffness,
@@ -38,6 +40,17 @@ VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const V
   const double fastest = u_null.cwiseAbs().maxCoeff();
   if (fastest > params.max_speed_rad_per_s) u_null *= params.max_speed_rad_per_s / fastest;
   return u_null;
+}
+
+std::string ValidateNullSpacePostureParams(const NullSpacePostureParams& params) {
+  for (const std::string& error : {
+           internal::CheckNonNegative("gain_per_s", params.gain_per_s),
+           internal::CheckNonNegative("pinv_damping", params.pinv_damping),
+           internal::CheckPositive("max_speed_rad_per_s", params.max_speed_rad_per_s),
+       }) {
+    if (!error.empty()) return error;
+  }
+  return "";
 }
 
 }  // namespace ajar::controller

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include "ajar/controller/force_limit.h"
+#include "ajar/controller/null_space_posture.h"
 #include "ajar/controller/types.h"
 
 namespace ajar::controller::internal {
@@ -73,6 +75,16 @@ inline std::string CheckArm(const VectorJ& stiffness, const JointLimits& limits)
              FormatValue(upper) + " and lower " + FormatValue(lower);
     }
   }
+  return "";
+}
+
+/// The force limit and posture parts both set-point laws share, errors prefixed with their field.
+inline std::string ValidateLimitAndPosture(const ForceLimitParams& force_limit,
+                                           const NullSpacePostureParams& null_space) {
+  std::string error = ValidateForceLimitParams(force_limit);
+  if (!error.empty()) return "force_limit." + error;
+  error = ValidateNullSpacePostureParams(null_space);
+  if (!error.empty()) return "null_space." + error;
   return "";
 }
 

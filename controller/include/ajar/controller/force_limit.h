@@ -9,6 +9,8 @@
 // so exploration runs at full rate below f_limit - f_band, stops at f_limit, and backs the
 // set-point off above it.
 
+#include <string>
+
 namespace ajar::controller {
 
 struct ForceLimitParams {
@@ -18,5 +20,8 @@ struct ForceLimitParams {
 
 /// The exploration scale s in [-1, 1] for a commanded force of magnitude `force_N`.
 double ExplorationScale(double force_N, const ForceLimitParams& params);
+
+/// "" when valid, else what is wrong ("limit_N must be finite and > 0, got 0").
+std::string ValidateForceLimitParams(const ForceLimitParams& params);
 
 }  // namespace ajar::controller
