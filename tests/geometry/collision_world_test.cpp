@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "allocation_counter.h"
+#include "test_shapes.h"
 
 namespace ajar::geometry {
 namespace {
@@ -24,30 +25,11 @@ constexpr double kTol = 1e-6;
 constexpr double kPenDepthTol = 1e-5;
 constexpr double kPenTol = 5e-4;
 
-CollisionShape Box(double x, double y, double z) {
-  CollisionShape s;
-  s.kind = CollisionShape::Kind::kBox;
-  s.box_size_m = Eigen::Vector3d(x, y, z);
-  return s;
-}
-CollisionShape Cylinder(double radius, double length) {
-  CollisionShape s;
-  s.kind = CollisionShape::Kind::kCylinder;
-  s.radius_m = radius;
-  s.length_m = length;
-  return s;
-}
-CollisionShape Sphere(double radius) {
-  CollisionShape s;
-  s.kind = CollisionShape::Kind::kSphere;
-  s.radius_m = radius;
-  return s;
-}
-Eigen::Isometry3d At(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
+using test_support::At;
+using test_support::Box;
+using test_support::Cylinder;
+using test_support::Sphere;
+
 Eigen::Isometry3d At(const Eigen::Vector3d& p, const Eigen::Matrix3d& R) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = R;

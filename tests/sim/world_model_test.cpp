@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "ajar/sim/world_file.h"
+#include "test_shapes.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
@@ -12,17 +13,8 @@ namespace {
 
 constexpr double kTol = 1e-6;
 
-geometry::CollisionShape Sphere(double radius) {
-  geometry::CollisionShape s;
-  s.kind = geometry::CollisionShape::Kind::kSphere;
-  s.radius_m = radius;
-  return s;
-}
-Eigen::Isometry3d At(double x, double y, double z) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = Eigen::Vector3d(x, y, z);
-  return X;
-}
+using test_support::At;
+using test_support::Sphere;
 
 class KitchenModelTest : public ::testing::Test {
  protected:
