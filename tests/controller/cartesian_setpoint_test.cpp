@@ -74,6 +74,34 @@ TEST(CartesianSetpointTest, DampedRedundant) {
   EXPECT_TRUE(NearEach(terms.u_cor, Vec({-0.25, 0, 0, 0, 0, 0, 0}), 1e-15));
 }
 
+TEST(CartesianSetpointTest, SetpointVelocityByHand) {
+  const CartesianSetpointParams params{.nu_d_m_per_s = 0.1, .k_cor_per_s = 2, .pinv_damping = 0};
+  const Eigen::Vector3d d_hat(0.6, 0, 0.8);
+  // s nu_d d_hat = 0.5 * 0.1 * (0.6, 0, 0.8) = (0.03, 0, 0.04); dp_perp of (0.1, 0.2, 0.3) is
+  // (-0.08, 0.2, 0.06) (as above), times -k_cor = -2: (0.16, -0.4, -0.12). Sum:
+  EXPECT_TRUE(NearEach(CartesianSetpointVelocity(d_hat, Eigen::Vector3d(0.1, 0.2, 0.3), 0.5, params),
+                       Eigen::Vector3d(0.19, -0.4, -0.08), 1e-15));
+  // An offset along d_hat needs no correction: only s nu_d d_hat = -0.1 (0.6, 0, 0.8) is left.
+  EXPECT_TRUE(NearEach(CartesianSetpointVelocity(d_hat, Eigen::Vector3d(0.3, 0, 0.4), -1.0, params),
+                       Eigen::Vector3d(-0.06, 0, -0.08), 1e-15));
+  // Scale 0 and an offset straight across d_hat = e_z: p_d moves back at k_cor, -2 (0.05, -0.01, 0).
+  EXPECT_TRUE(NearEach(CartesianSetpointVelocity(Eigen::Vector3d::UnitZ(),
+                                                 Eigen::Vector3d(0.05, -0.01, 0.7), 0.0, params),
+                       Eigen::Vector3d(-0.1, 0.02, 0), 1e-15));
+}
+
+TEST(CartesianSetpointTest, JointFormIsTheSetpointVelocityThroughThePseudoInverse) {
+  // The one law: J (u_exp + u_cor) = [p_d_dot, 0] for an invertible J, and the parts add up.
+  const CartesianSetpointParams params{.nu_d_m_per_s = 0.1, .k_cor_per_s = 2, .pinv_damping = 0};
+  const Eigen::Vector3d d_hat(0.6, 0, 0.8);
+  const Eigen::Vector3d dp(0.1, 0.2, 0.3);
+  CartesianSetpointTerms terms;
+  CartesianSetpoint(SquareJacobian(), d_hat, dp, 0.5, params, &terms);
+  Vector6d expected = Vector6d::Zero();
+  expected.head<3>() = CartesianSetpointVelocity(d_hat, dp, 0.5, params);
+  EXPECT_TRUE(NearEach(SquareJacobian() * (terms.u_exp + terms.u_cor), expected, 1e-15));
+}
+
 TEST(CartesianSetpointTest, ValidateNamesFieldValueAndExpectation) {
   EXPECT_EQ(
       ValidateCartesianSetpointParams({.nu_d_m_per_s = 0.1, .k_cor_per_s = 0, .pinv_damping = 0}),

@@ -7,8 +7,14 @@
 // p_d moves along the estimate at nu_d while the offset p_d - p (hence, for an isotropic Cartesian
 // stiffness, the static force) is kept parallel to d_hat_p.
 //
+// For a Cartesian-compliant robot (admittance.h) the virtual set-point is p_d itself, and the
+// bracketed Cartesian velocity of (4) + (5) is p_d's own velocity:
+//   p_d_dot = s nu_d d_hat_p - k_cor (I_3 - d_hat_p d_hat_p^T)(p_d - p)
+// CartesianSetpointVelocity() is that law; CartesianSetpoint() maps it through J^# for a robot
+// whose virtual end-effector is a configuration q_d. Both are the one law, written once.
+//
 // J is the Jacobian of the *virtual* manipulator (at q_d): u moves the virtual configuration.
-// Real-time contract: Compute() neither allocates, blocks nor throws.
+// Real-time contract: neither function allocates, blocks nor throws.
 #include <string>
 
 #include "ajar/controller/types.h"
@@ -27,8 +33,17 @@ struct CartesianSetpointTerms {
   VectorJ u_cor;
 };
 
-/// exploration_scale (in [-1, 1]) multiplies nu_d: the force limit's s (force_limit.h), or 1.
-/// dp_W = p_d - p (m, in W).
+/// p_d_dot (m/s, in W), the bracket of eqs. (4) + (5): s nu_d d_hat - k_cor (I - d_hat d_hat^T) dp.
+/// d_hat_W: unit estimate; dp_W = p_d - p (m, in W); exploration_scale (in [-1, 1]) multiplies
+/// nu_d: the force limit's s (force_limit.h), or 1. params.pinv_damping is not used here.
+/// Linear in (exploration_scale, dp_W) together: scale 0 gives the correction alone, dp 0 the
+/// exploration alone.
+Eigen::Vector3d CartesianSetpointVelocity(const Eigen::Vector3d& d_hat_W,
+                                          const Eigen::Vector3d& dp_W, double exploration_scale,
+                                          const CartesianSetpointParams& params) noexcept;
+
+/// The same law for a virtual configuration: u_exp and u_cor are J^# [p_d_dot's two parts, 0].
+/// Arguments as for CartesianSetpointVelocity().
 void CartesianSetpoint(const Jacobian6& J_WE_virtual, const Eigen::Vector3d& d_hat_W,
                        const Eigen::Vector3d& dp_W, double exploration_scale,
                        const CartesianSetpointParams& params, CartesianSetpointTerms* terms);
