@@ -10,6 +10,7 @@ add_library(ajar_controller
   src/follow_setpoint.cpp
   src/joint_impedance.cpp
   src/direction_search.cpp
+  src/admittance.cpp
 )
 add_library(ajar::controller ALIAS ajar_controller)
 target_include_directories(ajar_controller PUBLIC
