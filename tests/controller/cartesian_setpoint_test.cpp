@@ -47,6 +47,10 @@ TEST(CartesianSetpointTest, Equations4And5OnASquareJacobian) {
   expected_cor << 0.16, -0.4, -0.12, 0, 0, 0;
   EXPECT_TRUE(NearEach(SquareJacobian() * terms.u_cor, expected_cor, 1e-15));
   EXPECT_NEAR((SquareJacobian() * terms.u_cor).head<3>().dot(d_hat), 0, 1e-15);
+  // The one law: together they move the virtual hand at CartesianSetpointVelocity().
+  Vector6d expected = Vector6d::Zero();
+  expected.head<3>() = CartesianSetpointVelocity(d_hat, dp, 0.5, params);
+  EXPECT_TRUE(NearEach(SquareJacobian() * (terms.u_exp + terms.u_cor), expected, 1e-15));
 }
 
 TEST(CartesianSetpointTest, OffsetAlongTheEstimateNeedsNoCorrection) {
@@ -88,18 +92,6 @@ TEST(CartesianSetpointTest, SetpointVelocityByHand) {
   EXPECT_TRUE(NearEach(CartesianSetpointVelocity(Eigen::Vector3d::UnitZ(),
                                                  Eigen::Vector3d(0.05, -0.01, 0.7), 0.0, params),
                        Eigen::Vector3d(-0.1, 0.02, 0), 1e-15));
-}
-
-TEST(CartesianSetpointTest, JointFormIsTheSetpointVelocityThroughThePseudoInverse) {
-  // The one law: J (u_exp + u_cor) = [p_d_dot, 0] for an invertible J, and the parts add up.
-  const CartesianSetpointParams params{.nu_d_m_per_s = 0.1, .k_cor_per_s = 2, .pinv_damping = 0};
-  const Eigen::Vector3d d_hat(0.6, 0, 0.8);
-  const Eigen::Vector3d dp(0.1, 0.2, 0.3);
-  CartesianSetpointTerms terms;
-  CartesianSetpoint(SquareJacobian(), d_hat, dp, 0.5, params, &terms);
-  Vector6d expected = Vector6d::Zero();
-  expected.head<3>() = CartesianSetpointVelocity(d_hat, dp, 0.5, params);
-  EXPECT_TRUE(NearEach(SquareJacobian() * (terms.u_exp + terms.u_cor), expected, 1e-15));
 }
 
 TEST(CartesianSetpointTest, ValidateNamesFieldValueAndExpectation) {
