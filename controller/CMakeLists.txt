@@ -11,6 +11,7 @@ add_library(ajar_controller
   src/joint_impedance.cpp
   src/direction_search.cpp
   src/admittance.cpp
+  src/mobile_base.cpp
 )
 add_library(ajar::controller ALIAS ajar_controller)
 target_include_directories(ajar_controller PUBLIC

@@ -13,6 +13,7 @@ ajar_add_test(controller_tests
     joint_impedance_test.cpp
     direction_search_test.cpp
     admittance_test.cpp
+    mobile_base_test.cpp
     control_cycle_alloc_test.cpp
   LIBS ajar::controller ajar_test_support
   LABELS unit)
