@@ -48,20 +48,20 @@ void CartesianAdmittance::Update(const Eigen::Vector3d& f_WH, const Eigen::Vecto
                                  const Eigen::Vector3d& p_d_W, double dt_s) noexcept {
   // Translation: velocity first, then the position with the new velocity (semi-implicit Euler).
   const Eigen::Vector3d p_WC = X_WC_.translation();
-  const Eigen::Vector3d a_WC = (-f_WH - params_.damping_Ns_per_m * v_WC_ -
-                                params_.stiffness_N_per_m * (p_WC - p_d_W)) /
-                               params_.mass_kg;
+  const Eigen::Vector3d a_WC =
+      (-f_WH - params_.damping_Ns_per_m * v_WC_ - params_.stiffness_N_per_m * (p_WC - p_d_W)) /
+      params_.mass_kg;
   v_WC_ += dt_s * a_WC;
   X_WC_.translation() = p_WC + dt_s * v_WC_;
 
-  // Rotation: zero stiffness, the same scheme; w is in W, so its increment multiplies from the left.
+  // Rotation: zero stiffness, the same scheme; w is in W: its increment multiplies from the left.
   const Eigen::Vector3d w_dot_WC =
       (-m_WH - params_.rot_damping_Nms_per_rad * w_WC_) / params_.rot_inertia_kgm2;
   w_WC_ += dt_s * w_dot_WC;
   const double angle_rad = w_WC_.norm() * dt_s;
   if (angle_rad > 0) {  // AngleAxis needs a unit axis; no turn needs no update
-    q_WC_ = (Eigen::Quaterniond(Eigen::AngleAxisd(angle_rad, w_WC_.normalized())) * q_WC_)
-                .normalized();
+    q_WC_ =
+        (Eigen::Quaterniond(Eigen::AngleAxisd(angle_rad, w_WC_.normalized())) * q_WC_).normalized();
     X_WC_.linear() = q_WC_.toRotationMatrix();
   }
 }

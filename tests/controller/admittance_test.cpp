@@ -80,7 +80,8 @@ TEST(AdmittanceTest, StaticEquilibriumIsTheSpringLaw) {
   EXPECT_TRUE(NearEach(admittance.X_WC().linear(), Eigen::Matrix3d::Identity(), 0));
 }
 
-// From rest 0.1 m short of p_d, no force, x = p - p_d: critically damped, x(t) = x0 (1 + w t) e^-wt.
+// From rest 0.1 m short of p_d, no force, x = p - p_d; critically damped it is
+// x(t) = x0 (1 + w t) e^-wt.
 double CriticalResponseMaxError(double damping_Ns_per_m, double* largest_x) {
   AdmittanceParams params = kParams;
   params.mass_kg = 1;
@@ -143,8 +144,8 @@ TEST(AdmittanceTest, ConstantTorqueAboutZFollowsTheFirstOrderResponse) {
   const double N = 1000;
   const double theta = h * (m / D) * (N - rho * (1 - std::pow(rho, N)) / (1 - rho));
   const Eigen::Matrix3d R_WC = admittance.X_WC().linear();
-  EXPECT_TRUE(NearEach(R_WC, Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
-                       1e-13));
+  EXPECT_TRUE(
+      NearEach(R_WC, Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix(), 1e-13));
   EXPECT_TRUE(NearEach(R_WC.transpose() * R_WC, Eigen::Matrix3d::Identity(), 1e-15));
 }
 
@@ -192,10 +193,9 @@ TEST(AdmittanceTest, ResetOrthonormalisesAndStopsTheTwist) {
   EXPECT_TRUE(NearEach(admittance.X_WC().translation(), Eigen::Vector3d(0.5, 0.6, 0.7), 0));
   const Eigen::Matrix3d R_WC = admittance.X_WC().linear();
   EXPECT_TRUE(NearEach(R_WC.transpose() * R_WC, Eigen::Matrix3d::Identity(), 1e-15));
-  EXPECT_TRUE(NearEach(R_WC,
-                       Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized())
-                           .toRotationMatrix(),
-                       1e-9));
+  EXPECT_TRUE(NearEach(
+      R_WC, Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix(),
+      1e-9));
 }
 
 TEST(AdmittanceTest, ValidateNamesFieldValueAndExpectation) {

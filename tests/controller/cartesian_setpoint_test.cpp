@@ -83,12 +83,13 @@ TEST(CartesianSetpointTest, SetpointVelocityByHand) {
   const Eigen::Vector3d d_hat(0.6, 0, 0.8);
   // s nu_d d_hat = 0.5 * 0.1 * (0.6, 0, 0.8) = (0.03, 0, 0.04); dp_perp of (0.1, 0.2, 0.3) is
   // (-0.08, 0.2, 0.06) (as above), times -k_cor = -2: (0.16, -0.4, -0.12). Sum:
-  EXPECT_TRUE(NearEach(CartesianSetpointVelocity(d_hat, Eigen::Vector3d(0.1, 0.2, 0.3), 0.5, params),
-                       Eigen::Vector3d(0.19, -0.4, -0.08), 1e-15));
+  EXPECT_TRUE(
+      NearEach(CartesianSetpointVelocity(d_hat, Eigen::Vector3d(0.1, 0.2, 0.3), 0.5, params),
+               Eigen::Vector3d(0.19, -0.4, -0.08), 1e-15));
   // An offset along d_hat needs no correction: only s nu_d d_hat = -0.1 (0.6, 0, 0.8) is left.
   EXPECT_TRUE(NearEach(CartesianSetpointVelocity(d_hat, Eigen::Vector3d(0.3, 0, 0.4), -1.0, params),
                        Eigen::Vector3d(-0.06, 0, -0.08), 1e-15));
-  // Scale 0 and an offset straight across d_hat = e_z: p_d moves back at k_cor, -2 (0.05, -0.01, 0).
+  // Scale 0, an offset straight across d_hat = e_z: p_d moves back at k_cor, -2 (0.05, -0.01, 0).
   EXPECT_TRUE(NearEach(CartesianSetpointVelocity(Eigen::Vector3d::UnitZ(),
                                                  Eigen::Vector3d(0.05, -0.01, 0.7), 0.0, params),
                        Eigen::Vector3d(-0.1, 0.02, 0), 1e-15));
