@@ -55,6 +55,15 @@ std::string ReadUrdfFile(const std::string& path) {
   return text.str();
 }
 
+urdf::ModelInterfaceSharedPtr ParseUrdfOrThrow(const std::string& text, const std::string& source) {
+  std::string errors;
+  urdf::ModelInterfaceSharedPtr model = ParseUrdfCapturingErrors(text, &errors);
+  if (!model) {
+    throw ModelError(source + ": not a valid URDF" + (errors.empty() ? std::string() : ": " + errors));
+  }
+  return model;
+}
+
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
   double qx = 0, qy = 0, qz = 0, qw = 1;
   pose.rotation.getQuaternion(qx, qy, qz, qw);
@@ -114,6 +123,81 @@ Inertial ToInertial(const urdf::Inertial& in, const Eigen::Isometry3d& X_LF) {
   out.p_LC = X_LI.translation();
   out.I_C_L = X_LI.linear() * I_I * X_LI.linear().transpose();
   return out;
+}
+
+Inertial Transformed(const Inertial& inertial_F, const Eigen::Isometry3d& X_LF) {
+  Inertial out;
+  out.mass_kg = inertial_F.mass_kg;
+  out.p_LC = X_LF * inertial_F.p_LC;
+  out.I_C_L = X_LF.linear() * inertial_F.I_C_L * X_LF.linear().transpose();
+  return out;
+}
+
+Inertial CombineInertials(const Inertial& a, const Inertial& b) {
+  Inertial out;
+  out.mass_kg = a.mass_kg + b.mass_kg;
+  if (out.mass_kg <= 0) {
+    out.p_LC = a.mass_kg == 0 && b.mass_kg == 0 ? b.p_LC : a.p_LC;
+    out.I_C_L = a.I_C_L + b.I_C_L;
+    return out;
+  }
+  out.p_LC = (a.mass_kg * a.p_LC + b.mass_kg * b.p_LC) / out.mass_kg;
+  const auto shifted = [&out](const Inertial& part) -> Eigen::Matrix3d {
+    const Eigen::Vector3d d = part.p_LC - out.p_LC;
+    return part.I_C_L +
+           part.mass_kg * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  };
+  out.I_C_L = shifted(a) + shifted(b);
+  return out;
+}
+
+void RigidBodyReader::Fail(const std::string& what) const { throw ModelError(source_ + ": " + what); }
+
+urdf::LinkConstSharedPtr RigidBodyReader::FindLink(const std::string& name, const char* role) const {
+  urdf::LinkConstSharedPtr link = model_.getLink(name);
+  if (!link) Fail(std::string(role) + " link '" + name + "' is not in the model");
+  return link;
+}
+
+int RigidBodyReader::MergeLink(const urdf::Link& link, const Eigen::Isometry3d& X_LF, int parent,
+                               const Body& body) const {
+  MergedLink record;
+  record.name = link.name;
+  record.link_index = body.link_index;
+  record.parent = parent;
+  record.X_LF = X_LF;
+  if (link.inertial) {
+    const urdf::Inertial& in = *link.inertial;
+    const std::string where = "link '" + link.name + "': ";
+    if (!std::isfinite(in.mass) || in.mass < 0) {
+      Fail(where + "mass must be finite and >= 0, got " + std::to_string(in.mass));
+    }
+    record.inertial_F = ToInertial(in, Eigen::Isometry3d::Identity());
+    const Inertial added = Transformed(record.inertial_F, X_LF);
+    if (!added.I_C_L.allFinite() || !added.p_LC.allFinite()) Fail(where + "inertia must be finite");
+    body.link->inertial = CombineInertials(body.link->inertial, added);
+  }
+  for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    body.link->collisions.push_back(ToCollisionShape(*collision, X_LF, source_, link.name));
+  }
+  body.merged->push_back(std::move(record));
+  return static_cast<int>(body.merged->size()) - 1;
+}
+
+void RigidBodyReader::MergeFixedSideBranches(const urdf::Link& link, int link_merged,
+                                             const Eigen::Isometry3d& X_LF,
+                                             const std::string& on_path_child,
+                                             const Body& body) const {
+  for (const urdf::JointSharedPtr& joint : link.child_joints) {
+    if (!joint || joint->type != urdf::Joint::FIXED) continue;
+    if (joint->child_link_name == on_path_child) continue;
+    urdf::LinkConstSharedPtr child = model_.getLink(joint->child_link_name);
+    if (!child) continue;
+    const Eigen::Isometry3d X_LC = X_LF * ToIsometry(joint->parent_to_joint_origin_transform);
+    const int child_merged = MergeLink(*child, X_LC, link_merged, body);
+    MergeFixedSideBranches(*child, child_merged, X_LC, /*on_path_child=*/"", body);
+  }
 }
 
 }  // namespace ajar::geometry::internal

@@ -3,10 +3,12 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "ajar/geometry/kinematic_chain.h"
 
@@ -160,6 +162,161 @@ TEST(UrdfLoaderTest, TipInsideALinkKeepsTheFixedFramesBeyondIt) {
       KinematicChain::FromUrdfString(kMergeUrdf, "base", "l2", "merge.urdf");
   EXPECT_DOUBLE_EQ(TotalMass(chain), 7.75);
   EXPECT_TRUE(chain.X_LE().isApprox(Eigen::Isometry3d::Identity()));
+}
+
+// --- frames and payloads ----------------------------------------------------------------------
+
+// base -(j1)- arm; on arm, fixed: a sensor (0.4 m up, turned 90 deg about y, massless) carrying a
+// hand (1 kg, COM 0.1 m out along the sensor's z) carrying a pad (0.5 kg point mass at (0.1, 0, 0.2)
+// in the hand); a finger on a revolute joint off the hand (outside the chain); the tip 0.6 m up.
+constexpr char kPayloadUrdf[] = R"(<robot name="payload">
+  <link name="base"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+    <limit lower="-1" upper="1" effort="10" velocity="1"/>
+  </joint>
+  <link name="arm">
+    <inertial><origin xyz="0 0 0.2"/><mass value="2"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+  </link>
+  <joint name="sensor_joint" type="fixed">
+    <parent link="arm"/><child link="sensor"/><origin xyz="0 0 0.4" rpy="0 1.5707963267948966 0"/>
+  </joint>
+  <link name="sensor"/>
+  <joint name="hand_joint" type="fixed">
+    <parent link="sensor"/><child link="hand"/><origin xyz="0 0 0.05"/>
+  </joint>
+  <link name="hand">
+    <inertial><origin xyz="0 0 0.1"/><mass value="1"/>
+      <inertia ixx="0.004" ixy="0" ixz="0" iyy="0.005" iyz="0" izz="0.002"/></inertial>
+  </link>
+  <joint name="pad_joint" type="fixed">
+    <parent link="hand"/><child link="pad"/><origin xyz="0.1 0 0.2"/>
+  </joint>
+  <link name="pad">
+    <inertial><mass value="0.5"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
+  </link>
+  <joint name="finger_joint" type="revolute">
+    <parent link="hand"/><child link="finger"/><axis xyz="1 0 0"/>
+    <limit lower="-1" upper="1" effort="10" velocity="1"/>
+  </joint>
+  <link name="finger">
+    <inertial><mass value="0.3"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
+  </link>
+  <joint name="tip_joint" type="fixed">
+    <parent link="arm"/><child link="tip"/><origin xyz="0 0 0.6"/>
+  </joint>
+  <link name="tip"/>
+</robot>)";
+
+// The hand (1 kg at (0, 0, 0.1) in its frame, diag(0.004, 0.005, 0.002)) with the pad (0.5 kg at
+// (0.1, 0, 0.2)): 1.5 kg at (0.1/3, 0, 0.4/3) in the hand frame. Parallel axis for two masses a
+// distance r = (0.1, 0, 0.1) apart: the reduced mass 1 * 0.5 / 1.5 = 1/3 times (|r|^2 1 - r r^T)
+// adds 0.01/3 to xx and zz, 0.02/3 to yy, and -0.01/3 to xz.
+void ExpectHandAndPad(const Inertial& inertial_S, const Eigen::Vector3d& p_S_hand) {
+  EXPECT_DOUBLE_EQ(inertial_S.mass_kg, 1.5);
+  const Eigen::Vector3d p_SC = p_S_hand + Eigen::Vector3d(0.1 / 3, 0, 0.4 / 3);
+  EXPECT_LT((inertial_S.p_LC - p_SC).norm(), 1e-15) << inertial_S.p_LC.transpose();
+  Eigen::Matrix3d I;
+  I << 0.004 + 0.01 / 3, 0, -0.01 / 3,  //
+      0, 0.005 + 0.02 / 3, 0,           //
+      -0.01 / 3, 0, 0.002 + 0.01 / 3;
+  EXPECT_LT((inertial_S.I_C_L - I).norm(), 1e-15) << inertial_S.I_C_L;
+}
+
+TEST(UrdfLoaderTest, RemembersEveryMergedLinkWithItsParentAndOwnInertial) {
+  const KinematicChain chain = KinematicChain::FromUrdfString(kPayloadUrdf, "base", "tip", "p.urdf");
+  const std::vector<MergedLink>& merged = chain.merged_links();
+  // Depth first from each chain link: arm's side branch (sensor, hand, pad) before the path's tip.
+  const std::vector<std::string> names{"base", "arm", "sensor", "hand", "pad", "tip"};
+  const std::vector<int> links{0, 1, 1, 1, 1, 1};
+  const std::vector<int> parents{-1, -1, 1, 2, 3, 1};
+  ASSERT_EQ(merged.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    SCOPED_TRACE(names[i]);
+    EXPECT_EQ(merged[i].name, names[i]);
+    EXPECT_EQ(merged[i].link_index, links[i]);
+    EXPECT_EQ(merged[i].parent, parents[i]);
+  }
+  // Own inertials stay in their own frames.
+  EXPECT_DOUBLE_EQ(merged[3].inertial_F.mass_kg, 1);
+  EXPECT_TRUE(merged[3].inertial_F.p_LC.isApprox(Eigen::Vector3d(0, 0, 0.1)));
+  EXPECT_DOUBLE_EQ(merged[2].inertial_F.mass_kg, 0);
+  // The finger is on a movable joint: not part of the chain, nor of the arm's mass (2 + 1 + 0.5).
+  EXPECT_DOUBLE_EQ(chain.links()[1].inertial.mass_kg, 3.5);
+}
+
+TEST(UrdfLoaderTest, FindsTheFramesOfMergedLinks) {
+  const KinematicChain chain = KinematicChain::FromUrdfString(kPayloadUrdf, "base", "tip", "p.urdf");
+  const auto hand = chain.FindFrame("hand");
+  ASSERT_TRUE(hand);
+  EXPECT_EQ(hand->first, 1);
+  // Ry(90 deg) takes the sensor's z onto the arm's x: the hand sits 0.05 m along it.
+  EXPECT_LT((hand->second.translation() - Eigen::Vector3d(0.05, 0, 0.4)).norm(), 1e-15);
+  EXPECT_TRUE(hand->second.linear().isApprox(
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), 1e-15));
+  const auto base = chain.FindFrame("base");
+  ASSERT_TRUE(base);
+  EXPECT_EQ(base->first, 0);
+  EXPECT_TRUE(base->second.isApprox(Eigen::Isometry3d::Identity()));
+  EXPECT_FALSE(chain.FindFrame("finger"));
+  EXPECT_FALSE(chain.FindFrame("nope"));
+}
+
+TEST(UrdfLoaderTest, PayloadBeyondASensorIsTheFixedSubtreeInTheSensorFrame) {
+  const KinematicChain chain = KinematicChain::FromUrdfString(kPayloadUrdf, "base", "tip", "p.urdf");
+  const auto sensor = chain.PayloadBeyond("sensor");
+  ASSERT_TRUE(sensor);
+  EXPECT_EQ(sensor->link_index, 1);
+  EXPECT_LT((sensor->X_LS.translation() - Eigen::Vector3d(0, 0, 0.4)).norm(), 1e-15);
+  EXPECT_TRUE(sensor->X_LS.linear().isApprox(
+      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), 1e-15));
+  // The sensor is massless; the hand's frame is 0.05 m out along its z. Not the finger (movable).
+  ExpectHandAndPad(sensor->inertial_S, Eigen::Vector3d(0, 0, 0.05));
+
+  const auto hand = chain.PayloadBeyond("hand");
+  ASSERT_TRUE(hand);
+  ExpectHandAndPad(hand->inertial_S, Eigen::Vector3d::Zero());
+
+  const auto pad = chain.PayloadBeyond("pad");
+  ASSERT_TRUE(pad);
+  EXPECT_DOUBLE_EQ(pad->inertial_S.mass_kg, 0.5);
+  EXPECT_LT(pad->inertial_S.p_LC.norm(), 1e-15);
+  EXPECT_LT(pad->inertial_S.I_C_L.norm(), 1e-15);
+}
+
+TEST(UrdfLoaderTest, PayloadBeyondTheLastChainLinkIsAllItCarries) {
+  const KinematicChain chain = KinematicChain::FromUrdfString(kPayloadUrdf, "base", "tip", "p.urdf");
+  const auto arm = chain.PayloadBeyond("arm");
+  ASSERT_TRUE(arm);
+  EXPECT_EQ(arm->link_index, 1);
+  EXPECT_TRUE(arm->X_LS.isApprox(Eigen::Isometry3d::Identity()));
+  EXPECT_DOUBLE_EQ(arm->inertial_S.mass_kg, chain.links()[1].inertial.mass_kg);
+  EXPECT_LT((arm->inertial_S.p_LC - chain.links()[1].inertial.p_LC).norm(), 1e-15);
+  EXPECT_LT((arm->inertial_S.I_C_L - chain.links()[1].inertial.I_C_L).norm(), 1e-15);
+  const auto tip = chain.PayloadBeyond("tip");  // massless, on the path
+  ASSERT_TRUE(tip);
+  EXPECT_DOUBLE_EQ(tip->inertial_S.mass_kg, 0);
+  EXPECT_LT((tip->X_LS.translation() - Eigen::Vector3d(0, 0, 0.6)).norm(), 1e-15);
+}
+
+TEST(UrdfLoaderTest, NoPayloadAboveAMovableJointOrOutsideTheChain) {
+  const KinematicChain payload = KinematicChain::FromUrdfString(kPayloadUrdf, "base", "tip", "p.urdf");
+  EXPECT_FALSE(payload.PayloadBeyond("base"));    // j1 below it
+  EXPECT_FALSE(payload.PayloadBeyond("finger"));  // on a movable side branch
+  EXPECT_FALSE(payload.PayloadBeyond("nope"));
+  // In kMergeUrdf, j2 hangs off l1_ext, merged into l1: neither carries a rigid payload; the world
+  // link above the base is not part of the chain.
+  const KinematicChain merge = KinematicChain::FromUrdfString(kMergeUrdf, "base", "tool", "m.urdf");
+  EXPECT_FALSE(merge.PayloadBeyond("l1_ext"));
+  EXPECT_FALSE(merge.PayloadBeyond("l1"));
+  EXPECT_FALSE(merge.PayloadBeyond("world"));
+  // The base's side branch is rigid: the mount, 1 kg at its frame.
+  const auto mount = merge.PayloadBeyond("mount");
+  ASSERT_TRUE(mount);
+  EXPECT_EQ(mount->link_index, 0);
+  EXPECT_DOUBLE_EQ(mount->inertial_S.mass_kg, 1);
+  EXPECT_LT((mount->X_LS.translation() - Eigen::Vector3d(0.2, 0, 0)).norm(), 1e-15);
 }
 
 // Replaces the first occurrence of `from` in `text`.
@@ -342,16 +499,17 @@ TEST(UrdfLwrModelTest, HasTheExpectedStructureAndMass) {
   EXPECT_EQ(chain.links()[7].collisions.size(), 2u);
 }
 
-TEST(UrdfLwrModelTest, EveryLinkHasPhysicalMassPropertiesAndShapes) {
-  const KinematicChain chain = KinematicChain::FromUrdfFile(kLwrPath, "lwr_base", "lwr_ee");
+// Every link of a robot model file: mass, cylinder or sphere shapes of radius in [min, max], a
+// body that could exist, its centre of mass inside its shapes.
+void ExpectPhysicalLinks(const KinematicChain& chain, double min_radius_m, double max_radius_m) {
   for (const ChainLink& link : chain.links()) {
     SCOPED_TRACE(link.name);
     EXPECT_GT(link.inertial.mass_kg, 0.1);
     EXPECT_FALSE(link.collisions.empty());
     for (const CollisionShape& shape : link.collisions) {
       EXPECT_NE(shape.kind, CollisionShape::Kind::kBox);  // cylinders and spheres only
-      EXPECT_GE(shape.radius_m, 0.02);
-      EXPECT_LE(shape.radius_m, 0.07);
+      EXPECT_GE(shape.radius_m, min_radius_m);
+      EXPECT_LE(shape.radius_m, max_radius_m);
     }
     // Positive principal moments obeying the triangle inequality: a body that could exist.
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(link.inertial.I_C_L);
@@ -362,10 +520,10 @@ TEST(UrdfLwrModelTest, EveryLinkHasPhysicalMassPropertiesAndShapes) {
   }
 }
 
-TEST(UrdfLwrModelTest, InertialsAreDiagonalWithoutRotationForBullet) {
-  // Bullet's URDF importer mishandles rotated inertial frames and off-diagonal inertias, so the
-  // file must have neither. Checked on the text, where the loader cannot hide it.
-  const std::string urdf = ReadFile(kLwrPath);
+// Bullet's URDF importer mishandles rotated inertial frames and off-diagonal inertias, so a model
+// file must have neither. Checked on the text, where the loader cannot hide it; returns the count.
+int ExpectInertialsDiagonalWithoutRotation(const std::string& path) {
+  const std::string urdf = ReadFile(path);
   int inertials = 0;
   for (std::size_t at = urdf.find("<inertial>\n"); at != std::string::npos;
        at = urdf.find("<inertial>\n", at + 1)) {
@@ -375,8 +533,141 @@ TEST(UrdfLwrModelTest, InertialsAreDiagonalWithoutRotationForBullet) {
     EXPECT_TRUE(Contains(block, "ixy=\"0\" ixz=\"0\"")) << block;
     EXPECT_TRUE(Contains(block, "iyz=\"0\"")) << block;
   }
-  EXPECT_EQ(inertials, 9);  // base, seven links, the grasp point
   EXPECT_EQ(urdf.find("<mesh"), std::string::npos);
+  return inertials;
+}
+
+TEST(UrdfLwrModelTest, EveryLinkHasPhysicalMassPropertiesAndShapes) {
+  ExpectPhysicalLinks(KinematicChain::FromUrdfFile(kLwrPath, "lwr_base", "lwr_ee"), 0.02, 0.07);
+}
+
+TEST(UrdfLwrModelTest, InertialsAreDiagonalWithoutRotationForBullet) {
+  EXPECT_EQ(ExpectInertialsDiagonalWithoutRotation(kLwrPath), 9);  // base, seven links, grasp point
+}
+
+// --- the UR5 mobile manipulator's model file ---------------------------------------------------
+
+const std::string kUr5Path = std::string(AJAR_SOURCE_DIR) + "/worlds/robots/ur5_mobile.urdf";
+
+constexpr double kDeg = M_PI / 180;
+
+KinematicChain Ur5() { return KinematicChain::FromUrdfFile(kUr5Path, "base_link", "grasp_point"); }
+
+// The ready posture stated at the top of the file, deg.
+VectorJ Ur5Ready() {
+  VectorJ q(6);
+  q << -21, -104, 95, 9, 69, 0;
+  return q * kDeg;
+}
+
+TEST(UrdfUr5ModelTest, HasTheUr5StructureMassesAndLimits) {
+  const KinematicChain chain = Ur5();
+  ASSERT_EQ(chain.num_joints(), 6);
+  const std::vector<std::string> joints{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                        "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+  const std::vector<std::string> links{"base_link",    "shoulder_link", "upper_arm_link",
+                                       "forearm_link", "wrist_1_link",  "wrist_2_link",
+                                       "wrist_3_link"};
+  // UR's link masses; wrist_3_link carries the 0.9 kg hand (ft_sensor and grasp_point are massless).
+  const std::vector<double> masses{4.0, 3.7, 8.393, 2.275, 1.219, 1.219, 0.1879 + 0.9};
+  // Conservative software limits (see the file's header), deg.
+  const std::vector<double> lower{-180, -180, 15, -135, 15, -270};
+  const std::vector<double> upper{180, 0, 165, 135, 165, 270};
+  const std::vector<double> effort{150, 150, 150, 28, 28, 28};
+  ASSERT_EQ(chain.links().size(), links.size());
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    EXPECT_EQ(chain.links()[i].name, links[i]);
+    EXPECT_NEAR(chain.links()[i].inertial.mass_kg, masses[i], 1e-12) << links[i];
+  }
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    SCOPED_TRACE(joints[i]);
+    const ChainJoint& joint = chain.joints()[i];
+    EXPECT_EQ(joint.name, joints[i]);
+    EXPECT_NEAR(joint.lower, lower[i] * kDeg, 1e-15);
+    EXPECT_NEAR(joint.upper, upper[i] * kDeg, 1e-15);
+    EXPECT_DOUBLE_EQ(joint.effort_limit, effort[i]);
+    EXPECT_DOUBLE_EQ(joint.velocity_limit, 3.15);
+  }
+  // The grasp point: d6 = 0.0823 m to the flange, 0.14 m on, along wrist_3's y; its z along it.
+  EXPECT_LT((chain.X_LE().translation() - Eigen::Vector3d(0, 0.2223, 0)).norm(), 1e-15);
+  EXPECT_LT((chain.X_LE().linear().col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  EXPECT_EQ(chain.links()[6].collisions.size(), 2u);  // wrist_3 and the hand
+}
+
+TEST(UrdfUr5ModelTest, ZeroConfigurationIsTheDhOne) {
+  // All joints at 0: upper arm and forearm along +x, a2 + a3 = 0.81725 m out; the wrist offsets
+  // d4 = 0.10915 m along +y; wrist 2's d5 = 0.09465 m down; the flange d6 along +y, the grasp point
+  // 0.14 m beyond. Base frame A at the origin.
+  const KinematicChain chain = Ur5();
+  KinematicsData data(chain);
+  ForwardKinematics(chain, Eigen::Isometry3d::Identity(), VectorJ::Zero(6), &data);
+  const Eigen::Vector3d p_AE(0.425 + 0.39225, 0.10915 + 0.0823 + 0.14, 0.089159 - 0.09465);
+  EXPECT_LT((data.X_WE.translation() - p_AE).norm(), 1e-12) << data.X_WE.translation().transpose();
+}
+
+TEST(UrdfUr5ModelTest, ReadyPostureReachesForwardAtHandleHeightInsideTheLimits) {
+  const KinematicChain chain = Ur5();
+  const VectorJ q = Ur5Ready();
+  for (int i = 0; i < 6; ++i) {
+    const ChainJoint& joint = chain.joints()[static_cast<std::size_t>(i)];
+    EXPECT_GE(std::min(q[i] - joint.lower, joint.upper - q[i]), 54 * kDeg - 1e-14) << joint.name;
+  }
+  // The platform frame P at the origin, the arm's base 0.15 m forward on its 0.38 m top.
+  Eigen::Isometry3d X_PA = Eigen::Isometry3d::Identity();
+  X_PA.translation() = Eigen::Vector3d(0.15, 0, 0.38);
+  KinematicsData data(chain);
+  ForwardKinematics(chain, X_PA, q, &data);
+  // The figures stated in the file, to their last digit.
+  EXPECT_LT((data.X_WE.translation() - Eigen::Vector3d(0.67712, -0.00009, 0.84825)).norm(), 1e-5)
+      << data.X_WE.translation().transpose();
+  // wrist_1 = -(lift + elbow) and wrist_2 = 90 deg + pan: the flange axis exactly along +x.
+  EXPECT_LT((data.X_WE.linear().col(2) - Eigen::Vector3d::UnitX()).norm(), 1e-12);
+  EXPECT_LT((data.a_WJ[4] + Eigen::Vector3d::UnitZ()).norm(), 1e-12);  // wrist 2's axis down
+  EXPECT_NEAR(data.X_WL[3].translation().z(), 0.8815, 1e-4);           // the elbow
+  const Eigen::Vector3d p_wrist = data.X_WL[5].translation();           // from the pan axis
+  EXPECT_NEAR(std::hypot(p_wrist.x() - 0.15, p_wrist.y()), 0.3048, 1e-4);
+}
+
+TEST(UrdfUr5ModelTest, EveryLinkHasPhysicalMassPropertiesAndShapes) {
+  ExpectPhysicalLinks(Ur5(), 0.04, 0.075);
+}
+
+TEST(UrdfUr5ModelTest, InertialsAreDiagonalWithoutRotationForBullet) {
+  // The platform, the arm's base, six links and the hand.
+  EXPECT_EQ(ExpectInertialsDiagonalWithoutRotation(kUr5Path), 9);
+}
+
+TEST(UrdfUr5ModelTest, MergedInertiasStayDiagonalInTheLinkFramesForBullet) {
+  // sim/src/bullet_world.cpp (DiagonalInertia) rejects a merged link whose inertia has off-diagonal
+  // terms above 1e-6 of its norm; the hand's COM on the flange axis keeps wrist_3's exact.
+  const KinematicChain chain = Ur5();
+  for (const ChainLink& link : chain.links()) {
+    const Eigen::Matrix3d& I = link.inertial.I_C_L;
+    const Eigen::Matrix3d off = I - Eigen::Matrix3d(I.diagonal().asDiagonal());
+    EXPECT_LE(off.norm(), 1e-15 * I.norm()) << link.name << "\n" << I;
+  }
+}
+
+TEST(UrdfUr5ModelTest, TheWristSensorCarriesTheHand) {
+  const KinematicChain chain = Ur5();
+  const auto sensor = chain.PayloadBeyond("ft_sensor");
+  ASSERT_TRUE(sensor);
+  EXPECT_EQ(sensor->link_index, 6);
+  // At the flange (d6 along wrist_3's y), its z along the flange axis.
+  EXPECT_LT((sensor->X_LS.translation() - Eigen::Vector3d(0, 0.0823, 0)).norm(), 1e-15);
+  EXPECT_LT((sensor->X_LS.linear().col(2) - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  // The hand: 0.9 kg, COM 0.06 m out, a solid cylinder r = 0.04 m, l = 0.12 m:
+  // I_xx = I_yy = m (3 r^2 + l^2) / 12 = 0.00144, I_zz = m r^2 / 2 = 0.00072 kg m^2.
+  EXPECT_DOUBLE_EQ(sensor->inertial_S.mass_kg, 0.9);
+  EXPECT_LT((sensor->inertial_S.p_LC - Eigen::Vector3d(0, 0, 0.06)).norm(), 1e-15);
+  const Eigen::Matrix3d I = Eigen::Vector3d(0.00144, 0.00144, 0.00072).asDiagonal();
+  EXPECT_LT((sensor->inertial_S.I_C_L - I).norm(), 1e-15) << sensor->inertial_S.I_C_L;
+  // The grasp point is 0.14 m beyond the sensor.
+  const auto grasp = chain.FindFrame("grasp_point");
+  ASSERT_TRUE(grasp);
+  EXPECT_LT(((sensor->X_LS.inverse() * grasp->second).translation() - Eigen::Vector3d(0, 0, 0.14))
+                .norm(),
+            1e-15);
 }
 
 }  // namespace

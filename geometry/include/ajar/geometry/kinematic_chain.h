@@ -9,8 +9,10 @@
 // collision shapes carried over); so are links fixed to a chain link off the base-tip path.
 // Units SI, conventions in ajar/controller/types.h.
 #include <Eigen/Geometry>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ajar/controller/types.h"
@@ -58,6 +60,28 @@ struct ChainJoint {
   double effort_limit = 0;      ///< N m or N
 };
 
+/// A URDF link folded into a chain link: the chain link's own URDF link, and every link fixed to it
+/// (on the way to the next movable joint or off it), each with its own frame and mass.
+struct MergedLink {
+  std::string name;    ///< the URDF link's name
+  int link_index = 0;  ///< the chain link it is part of (KinematicChain::links())
+  /// Index in KinematicChain::merged_links() of the URDF link it hangs from by a fixed joint; -1
+  /// for the chain link's own URDF link (the child of a movable joint, or the base).
+  int parent = -1;
+  Eigen::Isometry3d X_LF = Eigen::Isometry3d::Identity();  ///< its frame F in the chain link's L
+  Inertial inertial_F;  ///< its own <inertial> (zero mass without one); p_LC and I_C_L in F
+};
+
+/// What a frame S of a chain link carries: a wrist force/torque sensor measures the wrench that
+/// holds everything beyond it (the hand), so it must subtract that payload's weight and inertia.
+struct Payload {
+  int link_index = 0;  ///< the chain link L that S is fixed to
+  Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();  ///< the frame S in L
+  /// The combined mass of the URDF link S and every URDF link fixed below it, its centre of mass
+  /// (the field p_LC is p_SC here) and its inertia about that centre (I_C_L is I_C_S): both in S.
+  Inertial inertial_S;
+};
+
 class KinematicChain {
  public:
   /// Reads the chain from `base_link` to `tip_link` of a URDF file. Throws ajar::geometry::
@@ -81,10 +105,24 @@ class KinematicChain {
   VectorJ effort_limits() const;
   VectorJ velocity_limits() const;
 
+  /// Every URDF link merged into the chain's links, parents before their children; links()[i]'s
+  /// own URDF link is the first entry with link_index i.
+  const std::vector<MergedLink>& merged_links() const { return merged_; }
+  /// The chain link that carries URDF link `urdf_link` and the pose X_LF of its frame in that
+  /// link's frame; nullopt if the link is not part of this chain.
+  std::optional<std::pair<int, Eigen::Isometry3d>> FindFrame(const std::string& urdf_link) const;
+  /// The mass beyond the frame of URDF link `urdf_link` (S): that link and every URDF link fixed
+  /// below it, as the chain models them (movable side branches are not part of the chain).
+  /// nullopt if the link is not part of this chain or a movable joint of the chain lies below it
+  /// (then what it carries is not rigid).
+  std::optional<Payload> PayloadBeyond(const std::string& urdf_link) const;
+
  private:
   std::vector<ChainJoint> joints_;
   std::vector<ChainLink> links_;
   Eigen::Isometry3d X_LE_ = Eigen::Isometry3d::Identity();
+  std::vector<MergedLink> merged_;
+  std::vector<int> joint_parent_;  // per movable joint: its URDF parent link's index in merged_
 };
 
 /// Thrown when a robot model cannot be read.
