@@ -6,6 +6,7 @@ add_library(ajar_geometry
   src/articulated_object.cpp
   src/inverse_kinematics.cpp
   src/collision_world.cpp
+  src/platform.cpp
 )
 add_library(ajar::geometry ALIAS ajar_geometry)
 target_include_directories(ajar_geometry PUBLIC
