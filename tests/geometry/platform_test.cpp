@@ -8,8 +8,13 @@
 #include <initializer_list>
 #include <string>
 
+#include "test_text.h"
+
 namespace ajar::geometry {
 namespace {
+
+using test_support::Contains;
+using test_support::ReplaceFirst;
 
 // world -(fixed)- cart: a 40 kg body (COM 0.2 m up) with a 2 kg lidar fixed 0.3 m forward and
 // 0.4 m up, a wheel on a continuous joint (not part of the platform), and a massless mounting plate
@@ -67,12 +72,8 @@ constexpr char kCartUrdf[] = R"(<robot name="cart">
   </link>
 </robot>)";
 
-const Eigen::Matrix3d kRz90 = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+const Eigen::Matrix3d kRz90 =
+    Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 
 TEST(PlatformTest, MergesWhatIsFixedToThePlatformButNotTheArm) {
   const PlatformModel platform = ReadPlatformFromString(kCartUrdf, "cart", "arm_base", "cart.urdf");
@@ -114,14 +115,6 @@ TEST(PlatformTest, ArmBaseSitsAtTheComposedFixedJoints) {
   EXPECT_LT((platform.X_PA.linear() - kRz90).norm(), 1e-15);
 }
 
-// Replaces the first occurrence of `from` in `text`.
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
 void ExpectModelError(const std::string& urdf, const std::string& platform_link,
                       const std::string& arm_base_link, std::initializer_list<std::string> parts) {
   try {
@@ -134,18 +127,20 @@ void ExpectModelError(const std::string& urdf, const std::string& platform_link,
 }
 
 TEST(PlatformTest, RejectsAMovableJointBetweenPlatformAndArm) {
-  const std::string urdf = Replace(kCartUrdf, R"(name="plate_joint" type="fixed")",
-                                   R"(name="plate_joint" type="continuous")");
-  ExpectModelError(urdf, "cart", "arm_base",
-                   {"joint 'plate_joint' between platform link 'cart' and arm base link 'arm_base'",
-                    "movable"});
+  const std::string urdf = ReplaceFirst(kCartUrdf, R"(name="plate_joint" type="fixed")",
+                                        R"(name="plate_joint" type="continuous")");
+  ExpectModelError(
+      urdf, "cart", "arm_base",
+      {"joint 'plate_joint' between platform link 'cart' and arm base link 'arm_base'", "movable"});
 }
 
 TEST(PlatformTest, RejectsMissingOrMisplacedLinks) {
   ExpectModelError(kCartUrdf, "nope", "arm_base", {"platform link 'nope' is not in the model"});
   ExpectModelError(kCartUrdf, "cart", "nope", {"arm base link 'nope' is not in the model"});
-  ExpectModelError(kCartUrdf, "cart", "world", {"arm base link 'world' is not below platform link 'cart'"});
-  ExpectModelError(kCartUrdf, "lidar", "arm_base", {"arm base link 'arm_base' is not below platform link 'lidar'"});
+  ExpectModelError(kCartUrdf, "cart", "world",
+                   {"arm base link 'world' is not below platform link 'cart'"});
+  ExpectModelError(kCartUrdf, "lidar", "arm_base",
+                   {"arm base link 'arm_base' is not below platform link 'lidar'"});
   ExpectModelError(kCartUrdf, "cart", "cart", {"both 'cart'"});
 }
 
@@ -155,10 +150,12 @@ TEST(PlatformTest, RejectsAPlatformWithoutMass) {
 
 TEST(PlatformTest, RejectsBadTextAndBadShapes) {
   ExpectModelError("<robot name=\"x\"><link", "cart", "arm_base", {"not a valid URDF"});
-  const std::string mesh = Replace(kCartUrdf, R"(<sphere radius="0.03"/>)", R"(<mesh filename="c.stl"/>)");
+  const std::string mesh =
+      ReplaceFirst(kCartUrdf, R"(<sphere radius="0.03"/>)", R"(<mesh filename="c.stl"/>)");
   ExpectModelError(mesh, "cart", "arm_base", {"link 'camera'", "box, cylinder or sphere"});
-  const std::string mass = Replace(kCartUrdf, R"(<mass value="2"/>)", R"(<mass value="-2"/>)");
-  ExpectModelError(mass, "cart", "arm_base", {"link 'lidar'", "mass must be finite and >= 0, got -2"});
+  const std::string mass = ReplaceFirst(kCartUrdf, R"(<mass value="2"/>)", R"(<mass value="-2"/>)");
+  ExpectModelError(mass, "cart", "arm_base",
+                   {"link 'lidar'", "mass must be finite and >= 0, got -2"});
 }
 
 TEST(PlatformTest, ErrorsFromAFileNameThePath) {
@@ -180,8 +177,8 @@ TEST(PlatformUr5Test, TheMobileBaseIsTheStatedBoxWithTheArmOnTop) {
   // 60 kg, a solid 0.60 x 0.50 x 0.36 m box centred 0.2 m up: I = m (b^2 + c^2) / 12 etc.
   EXPECT_DOUBLE_EQ(platform.inertial.mass_kg, 60);
   EXPECT_LT((platform.inertial.p_LC - Eigen::Vector3d(0, 0, 0.2)).norm(), 1e-15);
-  const Eigen::Matrix3d I = Eigen::Vector3d(5 * (0.25 + 0.1296), 5 * (0.36 + 0.1296),
-                                            5 * (0.36 + 0.25)).asDiagonal();
+  const Eigen::Matrix3d I =
+      Eigen::Vector3d(5 * (0.25 + 0.1296), 5 * (0.36 + 0.1296), 5 * (0.36 + 0.25)).asDiagonal();
   EXPECT_LT((platform.inertial.I_C_L - I).norm(), 1e-12) << platform.inertial.I_C_L;
   ASSERT_EQ(platform.shapes.size(), 1u);
   EXPECT_EQ(platform.shapes[0].kind, CollisionShape::Kind::kBox);

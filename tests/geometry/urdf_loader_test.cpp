@@ -11,9 +11,13 @@
 #include <vector>
 
 #include "ajar/geometry/kinematic_chain.h"
+#include "test_text.h"
 
 namespace ajar::geometry {
 namespace {
+
+using test_support::Contains;
+using test_support::ReplaceFirst;
 
 const std::string kLwrPath = std::string(AJAR_SOURCE_DIR) + "/worlds/robots/lwr4.urdf";
 
@@ -70,12 +74,6 @@ constexpr char kMergeUrdf[] = R"(<robot name="merge">
     <collision><geometry><sphere radius="0.02"/></geometry></collision>
   </link>
 </robot>)";
-
-// gmock's HasSubstr without the gmock dependency.
-::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
 
 double TotalMass(const KinematicChain& chain) {
   double mass_kg = 0;
@@ -319,14 +317,6 @@ TEST(UrdfLoaderTest, NoPayloadAboveAMovableJointOrOutsideTheChain) {
   EXPECT_LT((mount->X_LS.translation() - Eigen::Vector3d(0.2, 0, 0)).norm(), 1e-15);
 }
 
-// Replaces the first occurrence of `from` in `text`.
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
 // Expects FromUrdfString to throw ModelError with all of `parts` in its message.
 void ExpectModelError(const std::string& urdf, const std::string& base, const std::string& tip,
                       std::initializer_list<std::string> parts) {
@@ -341,20 +331,20 @@ void ExpectModelError(const std::string& urdf, const std::string& base, const st
 }
 
 TEST(UrdfLoaderTest, RejectsMeshCollisionNamingTheLink) {
-  const std::string urdf = Replace(kMergeUrdf, R"(<geometry><cylinder radius="0.05" length="0.4"/>)",
+  const std::string urdf = ReplaceFirst(kMergeUrdf, R"(<geometry><cylinder radius="0.05" length="0.4"/>)",
                                    R"(<geometry><mesh filename="l1.stl"/>)");
   ExpectModelError(urdf, "base", "tool", {"link 'l1'", "box, cylinder or sphere"});
 }
 
 TEST(UrdfLoaderTest, RejectsRevoluteJointWithoutLimit) {
   const std::string urdf =
-      Replace(kMergeUrdf, R"(<limit lower="-0.5" upper="0.5" effort="20" velocity="2"/>)", "");
+      ReplaceFirst(kMergeUrdf, R"(<limit lower="-0.5" upper="0.5" effort="20" velocity="2"/>)", "");
   ExpectModelError(urdf, "base", "tool", {"j2", "limits"});
 }
 
 TEST(UrdfLoaderTest, RejectsEmptyOrInvertedLimits) {
   const std::string urdf =
-      Replace(kMergeUrdf, R"(lower="-0.5" upper="0.5")", R"(lower="0.5" upper="-0.5")");
+      ReplaceFirst(kMergeUrdf, R"(lower="-0.5" upper="0.5")", R"(lower="0.5" upper="-0.5")");
   ExpectModelError(urdf, "base", "tool", {"joint 'j2'", "lower < upper"});
 }
 
@@ -374,14 +364,14 @@ TEST(UrdfLoaderTest, RejectsChainWithoutMovableJoint) {
 }
 
 TEST(UrdfLoaderTest, RejectsContinuousAndFloatingJoints) {
-  const std::string continuous = Replace(kMergeUrdf, R"(name="j2" type="revolute")",
+  const std::string continuous = ReplaceFirst(kMergeUrdf, R"(name="j2" type="revolute")",
                                          R"(name="j2" type="continuous")");
   ExpectModelError(continuous, "base", "tool", {"joint 'j2'", "continuous"});
   const std::string floating =
-      Replace(kMergeUrdf, R"(name="j1" type="revolute")", R"(name="j1" type="floating")");
+      ReplaceFirst(kMergeUrdf, R"(name="j1" type="revolute")", R"(name="j1" type="floating")");
   ExpectModelError(floating, "base", "tool", {"joint 'j1'", "floating"});
   const std::string planar =
-      Replace(kMergeUrdf, R"(name="j1" type="revolute")", R"(name="j1" type="planar")");
+      ReplaceFirst(kMergeUrdf, R"(name="j1" type="revolute")", R"(name="j1" type="planar")");
   ExpectModelError(planar, "base", "tool", {"joint 'j1'", "planar"});
 }
 
