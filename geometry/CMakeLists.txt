@@ -7,6 +7,7 @@ add_library(ajar_geometry
   src/inverse_kinematics.cpp
   src/collision_world.cpp
   src/platform.cpp
+  src/base_zone.cpp
 )
 add_library(ajar::geometry ALIAS ajar_geometry)
 target_include_directories(ajar_geometry PUBLIC

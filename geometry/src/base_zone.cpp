@@ -1,0 +1,245 @@
+// BaseZone on FCL 0.7's narrow-phase solvers, called directly on shapes built once: fcl::distance()
+// on collision objects would allocate its request, result and GJK objects on every query.
+#include "ajar/geometry/base_zone.h"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/detail/gjk_solver_indep.h>
+#include <fcl/narrowphase/detail/gjk_solver_libccd.h>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace ajar::geometry {
+namespace {
+
+// Below this segment distance the nearest points give no usable normal: the signed path decides.
+constexpr double kSegmentContact_m = 1e-6;
+
+std::string Format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// The axis-aligned bounding box, in the frame the shape's pose X_LS is given in, of one shape.
+Eigen::AlignedBox3d BoundingBox(const CollisionShape& shape) {
+  const Eigen::Matrix3d& R = shape.X_LS.linear();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  switch (shape.kind) {
+    case CollisionShape::Kind::kBox:
+      half = R.cwiseAbs() * (shape.box_size_m / 2);
+      break;
+    case CollisionShape::Kind::kCylinder:  // the end discs' extent plus half the axis
+      for (int i = 0; i < 3; ++i) {
+        const double a = R(i, 2);
+        half[i] =
+            shape.radius_m * std::sqrt(std::max(0.0, 1 - a * a)) + shape.length_m / 2 * std::abs(a);
+      }
+      break;
+    case CollisionShape::Kind::kSphere:
+      half.setConstant(shape.radius_m);
+      break;
+  }
+  const Eigen::Vector3d& centre = shape.X_LS.translation();
+  return Eigen::AlignedBox3d(centre - half, centre + half);
+}
+
+// The zone in P (see the header for the rule).
+CollisionShape ZoneShape(const PlatformModel& platform, const BaseZoneParams& params) {
+  Eigen::AlignedBox3d box;  // empty
+  for (const CollisionShape& shape : platform.shapes) box.extend(BoundingBox(shape));
+  const double top = params.height_m > 0 ? params.height_m : box.max().z() + params.margin_m;
+  if (top < box.max().z()) {
+    throw std::invalid_argument("BaseZone: height_m " + Format(params.height_m) +
+                                " is below the top of platform '" + platform.name + "' (" +
+                                Format(box.max().z()) + " m); the zone must cover the platform");
+  }
+  const double bottom = std::min(0.0, box.min().z());
+  CollisionShape zone;
+  zone.X_LS = Eigen::Isometry3d::Identity();
+  if (params.shape == BaseZoneParams::Shape::kBox) {
+    const Eigen::Vector2d lo = box.min().head<2>().array() - params.margin_m;
+    const Eigen::Vector2d hi = box.max().head<2>().array() + params.margin_m;
+    zone.kind = CollisionShape::Kind::kBox;
+    zone.box_size_m = Eigen::Vector3d(hi.x() - lo.x(), hi.y() - lo.y(), top - bottom);
+    zone.X_LS.translation() =
+        Eigen::Vector3d((lo.x() + hi.x()) / 2, (lo.y() + hi.y()) / 2, (bottom + top) / 2);
+  } else {
+    const Eigen::Vector2d far(std::max(std::abs(box.min().x()), std::abs(box.max().x())),
+                              std::max(std::abs(box.min().y()), std::abs(box.max().y())));
+    zone.kind = CollisionShape::Kind::kCylinder;
+    zone.radius_m = far.norm() + params.margin_m;
+    zone.length_m = top - bottom;
+    zone.X_LS.translation() = Eigen::Vector3d(0, 0, (bottom + top) / 2);
+  }
+  return zone;
+}
+
+}  // namespace
+
+std::string ValidateBaseZoneParams(const BaseZoneParams& params) {
+  if (params.shape != BaseZoneParams::Shape::kBox &&
+      params.shape != BaseZoneParams::Shape::kCylinder)
+    return "shape must be kBox or kCylinder, got " + std::to_string(static_cast<int>(params.shape));
+  if (!(std::isfinite(params.margin_m) && params.margin_m >= 0))
+    return "margin_m must be finite and >= 0, got " + Format(params.margin_m);
+  if (!(std::isfinite(params.height_m) && params.height_m >= 0))
+    return "height_m must be finite and >= 0, got " + Format(params.height_m);
+  if (params.first_link < 0)
+    return "first_link must be >= 0, got " + std::to_string(params.first_link);
+  return "";
+}
+
+LinkCapsule EnclosingCapsule(int link_index, const CollisionShape& shape) {
+  LinkCapsule capsule;
+  capsule.link_index = link_index;
+  capsule.X_LC = shape.X_LS;
+  switch (shape.kind) {
+    case CollisionShape::Kind::kCylinder:
+      capsule.radius_m = shape.radius_m;
+      capsule.length_m = shape.length_m;
+      break;
+    case CollisionShape::Kind::kSphere:
+      capsule.radius_m = shape.radius_m;
+      capsule.length_m = 0;
+      break;
+    case CollisionShape::Kind::kBox: {
+      Eigen::Index axis = 0;
+      shape.box_size_m.maxCoeff(&axis);
+      // A rotation of the box's frame that takes z onto its longest axis.
+      if (axis == 0) capsule.X_LC.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+      if (axis == 1) capsule.X_LC.rotate(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));
+      const Eigen::Index a = (axis + 1) % 3, b = (axis + 2) % 3;
+      capsule.radius_m = std::hypot(shape.box_size_m[a], shape.box_size_m[b]) / 2;
+      capsule.length_m = shape.box_size_m[axis];
+      break;
+    }
+  }
+  return capsule;
+}
+
+struct BaseZone::Impl {
+  CollisionShape zone_P;
+  fcl::Boxd box{1, 1, 1};         // the zone, if a box
+  fcl::Cylinderd cylinder{1, 1};  // the zone, if a cylinder
+  std::vector<LinkCapsule> capsules;
+  std::vector<fcl::Capsuled> segments;  // each capsule's segment: radius 0
+  std::vector<fcl::Capsuled> solids;    // each capsule itself
+  std::vector<int> first_capsule;       // per entry, then one past the last capsule
+  fcl::detail::GJKSolver_indep<double> gjk;
+  fcl::detail::GJKSolver_libccd<double> signed_gjk;
+
+  template <typename ZoneGeometry>
+  ZoneDistance Solve(std::size_t c, const Eigen::Isometry3d& X_WC, const ZoneGeometry& zone,
+                     const Eigen::Isometry3d& X_WZ) const {
+    const double r = capsules[c].radius_m;
+    ZoneDistance out;
+    out.link_index = capsules[c].link_index;
+    double d_segment = 0;
+    Eigen::Vector3d p_segment, p_zone;
+    if (gjk.shapeDistance(segments[c], X_WC, zone, X_WZ, &d_segment, &p_segment, &p_zone) &&
+        d_segment > kSegmentContact_m) {
+      out.n_W = (p_segment - p_zone) / d_segment;
+      out.distance_m = d_segment - r;
+      out.p_W_on_zone = p_zone;
+      out.p_W_on_link = p_segment - r * out.n_W;
+      return out;
+    }
+    try {
+      double d = 0;
+      Eigen::Vector3d p_link;
+      signed_gjk.shapeSignedDistance(solids[c], X_WC, zone, X_WZ, &d, &p_link, &p_zone);
+      const Eigen::Vector3d out_of_zone = p_zone - p_link;  // moves the link out
+      if (d < 0 && out_of_zone.norm() > 0) {
+        out.distance_m = d;
+        out.p_W_on_link = p_link;
+        out.p_W_on_zone = p_zone;
+        out.n_W = out_of_zone.normalized();
+        return out;
+      }
+    } catch (const std::exception&) {  // FCL's "failed at this configuration"; bad_alloc
+    }
+    out.distance_m = -r;
+    out.p_W_on_link = out.p_W_on_zone = X_WC.translation();
+    out.n_W = Eigen::Vector3d::UnitZ();
+    return out;
+  }
+};
+
+BaseZone::BaseZone(const KinematicChain& chain, const PlatformModel& platform,
+                   const BaseZoneParams& params) {
+  const std::string error = ValidateBaseZoneParams(params);
+  if (!error.empty()) throw std::invalid_argument("BaseZone: " + error);
+  if (params.first_link > chain.num_joints()) {
+    throw std::invalid_argument("BaseZone: first_link must be at most the chain's last link " +
+                                std::to_string(chain.num_joints()) + ", got " +
+                                std::to_string(params.first_link));
+  }
+  if (platform.shapes.empty()) {
+    throw std::invalid_argument("BaseZone: platform '" + platform.name +
+                                "' has no collision shape to build the zone from");
+  }
+  auto impl = std::make_shared<Impl>();
+  impl->zone_P = ZoneShape(platform, params);
+  if (impl->zone_P.kind == CollisionShape::Kind::kBox) {
+    impl->box = fcl::Boxd(impl->zone_P.box_size_m);
+  } else {
+    impl->cylinder = fcl::Cylinderd(impl->zone_P.radius_m, impl->zone_P.length_m);
+  }
+  for (int i = params.first_link; i <= chain.num_joints(); ++i) {
+    const ChainLink& link = chain.links()[static_cast<std::size_t>(i)];
+    if (link.collisions.empty()) continue;
+    impl->first_capsule.push_back(static_cast<int>(impl->capsules.size()));
+    for (const CollisionShape& shape : link.collisions) {
+      const LinkCapsule capsule = EnclosingCapsule(i, shape);
+      impl->capsules.push_back(capsule);
+      impl->segments.emplace_back(0.0, capsule.length_m);
+      impl->solids.emplace_back(capsule.radius_m, capsule.length_m);
+    }
+  }
+  if (impl->capsules.empty()) {
+    throw std::invalid_argument("BaseZone: no collision shape on chain links " +
+                                std::to_string(params.first_link) + ".." +
+                                std::to_string(chain.num_joints()) + " to check");
+  }
+  impl->first_capsule.push_back(static_cast<int>(impl->capsules.size()));
+  impl_ = std::move(impl);
+}
+
+int BaseZone::num_links() const { return static_cast<int>(impl_->first_capsule.size()) - 1; }
+
+const CollisionShape& BaseZone::zone_P() const { return impl_->zone_P; }
+
+const std::vector<LinkCapsule>& BaseZone::capsules() const { return impl_->capsules; }
+
+int BaseZone::Distances(const KinematicsData& data, const Eigen::Isometry3d& X_WP,
+                        ZoneDistance* out) const {
+  const Impl& m = *impl_;
+  const Eigen::Isometry3d X_WZ = X_WP * m.zone_P.X_LS;
+  const bool box = m.zone_P.kind == CollisionShape::Kind::kBox;
+  const int n = num_links();
+  for (int e = 0; e < n; ++e) {
+    const auto begin = static_cast<std::size_t>(m.first_capsule[static_cast<std::size_t>(e)]);
+    const auto end = static_cast<std::size_t>(m.first_capsule[static_cast<std::size_t>(e) + 1]);
+    ZoneDistance& nearest = out[e];
+    nearest.distance_m = std::numeric_limits<double>::infinity();
+    for (std::size_t c = begin; c < end; ++c) {
+      const auto link = static_cast<std::size_t>(m.capsules[c].link_index);
+      assert(link < data.X_WL.size());
+      const Eigen::Isometry3d X_WC = data.X_WL[link] * m.capsules[c].X_LC;
+      const ZoneDistance d =
+          box ? m.Solve(c, X_WC, m.box, X_WZ) : m.Solve(c, X_WC, m.cylinder, X_WZ);
+      if (d.distance_m < nearest.distance_m) nearest = d;
+    }
+  }
+  return n;
+}
+
+}  // namespace ajar::geometry
