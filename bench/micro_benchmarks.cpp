@@ -12,8 +12,10 @@
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/controller/joint_impedance.h"
 #include "ajar/controller/joint_setpoint.h"
+#include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/collision_world.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/geometry/platform.h"
 #include "ajar/sim/bullet_world.h"
 #include "ajar/sim/episode.h"
 #include "ajar/sim/setpoint_robot_controller.h"
@@ -183,6 +185,49 @@ void BM_ArmDistanceToKitchen(benchmark::State& state) {
       static_cast<double>(state.iterations() * shapes.size()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ArmDistanceToKitchen)->Unit(benchmark::kMicrosecond);
+
+// The FCL part of the mobile manipulator's control cycle (paper Sec. 2.3's critical zone, bar
+// < 10 us): ur5_mobile.urdf at its ready posture on a platform turned 30 deg, forward kinematics
+// and the signed distance of each checked link (forearm to hand: 4 links, 5 capsules) to the zone
+// 0.10 m around the platform; Arg 0 a box zone, 1 a cylinder zone. Counters: the nearest distance,
+// the capsules, capsule queries per second.
+void BM_BaseZoneDistances(benchmark::State& state) {
+  const std::string urdf = std::string(AJAR_SOURCE_DIR) + "/worlds/robots/ur5_mobile.urdf";
+  const auto chain =
+      ajar::geometry::KinematicChain::FromUrdfFile(urdf, "base_link", "grasp_point");
+  const auto platform = ajar::geometry::ReadPlatform(urdf, "mobile_base", "base_link");
+  ajar::geometry::BaseZoneParams params;
+  params.shape = state.range(0) == 0 ? ajar::geometry::BaseZoneParams::Shape::kBox
+                                     : ajar::geometry::BaseZoneParams::Shape::kCylinder;
+  params.margin_m = 0.10;
+  params.height_m = 0;
+  params.first_link = 3;
+  const ajar::geometry::BaseZone zone(chain, platform, params);
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  X_WP.translation() = Eigen::Vector3d(1, 2, 0);
+  X_WP.rotate(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()));
+  VectorJ q(6);
+  q << -21, -104, 95, 9, 69, 0;  // deg, the ready posture of the URDF's header
+  q *= M_PI / 180;
+  ajar::geometry::KinematicsData data(chain);
+  std::vector<ajar::geometry::ZoneDistance> distances(static_cast<std::size_t>(zone.num_links()));
+  double nearest_m = 0;
+  for (auto _ : state) {
+    q[0] += 1e-9;
+    ajar::geometry::ForwardKinematics(chain, X_WP * platform.X_PA, q, &data);
+    const int count = zone.Distances(data, X_WP, distances.data());
+    nearest_m = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < count; ++i)
+      nearest_m = std::min(nearest_m, distances[static_cast<std::size_t>(i)].distance_m);
+    benchmark::DoNotOptimize(nearest_m);
+  }
+  state.SetLabel(state.range(0) == 0 ? "box zone" : "cylinder zone");
+  state.counters["nearest_m"] = nearest_m;
+  state.counters["capsules"] = static_cast<double>(zone.capsules().size());
+  state.counters["capsule_queries_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * zone.capsules().size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BaseZoneDistances)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
