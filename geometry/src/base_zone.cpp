@@ -166,9 +166,11 @@ struct BaseZone::Impl {
       }
     } catch (const std::exception&) {  // FCL's "failed at this configuration"; bad_alloc
     }
+    // FCL failed: at least r deep (the segment touches the zone), out the top.
     out.distance_m = -r;
-    out.p_W_on_link = out.p_W_on_zone = X_WC.translation();
     out.n_W = Eigen::Vector3d::UnitZ();
+    out.p_W_on_link = X_WC.translation();
+    out.p_W_on_zone = out.p_W_on_link + r * out.n_W;
     return out;
   }
 };

@@ -33,7 +33,8 @@
 //   heap: 179 allocations measured for a capsule in a box) and costs tens of microseconds; the
 //   repelling field keeps links out long before.
 // - should FCL fail on a degenerate pair (it throws), the entry reads -r (the least depth a
-//   touching segment implies) with n_W straight up: Distances never throws.
+//   touching segment implies), n_W straight up, p_W_on_link the capsule's centre: Distances
+//   never throws.
 // Either way, for each entry: p_W_on_link - p_W_on_zone = distance_m * n_W, with n_W the unit
 // direction from the zone towards the link. Separated: the nearest points, the gap pointing from
 // the zone to the link. Penetrating: p_W_on_link is the link's point deepest in the zone,
