@@ -1,5 +1,5 @@
 # The ajar command-line program and the micro-benchmarks. No physics and no control law here.
-add_executable(ajar ajar_main.cpp result_json.cpp)
+add_executable(ajar ajar_main.cpp result_json.cpp trace_writer.cpp)
 target_link_libraries(ajar PRIVATE ajar::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ajar PRIVATE
   AJAR_DEFAULT_WORLD="${PROJECT_SOURCE_DIR}/worlds/kitchen.yaml"

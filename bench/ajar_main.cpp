@@ -1,6 +1,6 @@
 // ajar: run episodes of compliant robots opening unknown mechanisms, headless.
 //   ajar run [--world FILE] [--mechanism NAME | --random-mechanism SEED [--describe]]
-//            [--controller joint|follow] [--params FILE] [--json]
+//            [--controller joint|follow|cartesian] [--hold-base] [--params FILE] [--json]
 //   ajar list [--world FILE]
 // Exit codes: 0 ran (a failed episode is a result, not an error), 1 unusable input file,
 // 2 bad command line.
@@ -10,13 +10,16 @@
 #include <cstdint>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/sim/episode.h"
 #include "ajar/sim/random_mechanism.h"
+#include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
 #include "result_json.h"
+#include "trace_writer.h"
 
 namespace {
 
@@ -36,6 +39,11 @@ void PrintSummary(const ajar::sim::EpisodeResult& r) {
   std::printf("  peak handle force %.1f N, force across the motion %.1f%%, "
               "estimate error at most %.2f deg\n",
               r.peak_force_N, 100.0 * r.perp_force_ratio, r.max_estimate_error_deg);
+  if (r.has_base)
+    std::printf("  base travelled %.3f m and turned %.1f deg; arm at least %.3f m from the base, "
+                "%.3f m from its critical zone\n",
+                r.base_travel_m, r.base_rotation_deg, r.min_arm_base_distance_m,
+                r.min_arm_zone_distance_m);
 }
 
 }  // namespace
@@ -47,7 +55,9 @@ int main(int argc, char** argv) {
 
   std::string world_path = AJAR_DEFAULT_WORLD;
   std::string mechanism_name;
-  std::string controller_name = "joint";
+  std::string controller_name;  // empty: the robot's own
+  bool hold_base = false;
+  std::string trace_path;
   std::string params_path;
   bool json = false;
   std::string random_seed;
@@ -62,10 +72,17 @@ int main(int argc, char** argv) {
                       "Draw a mechanism from this seed (0 .. 2^64-1) and run it with the world's "
                       "robot alone (worlds/README.md, \"Random mechanisms\")")
           ->excludes(mechanism_option);
-  run->add_option("--controller", controller_name, "Set-point law: joint (eqs. 6-7) or follow")
-      ->check(CLI::IsMember({"joint", "follow"}));
+  run->add_option("--controller", controller_name,
+                  "Set-point law: joint (eqs. 6-7) or follow (the baseline) for a torque-controlled "
+                  "arm, cartesian (eqs. 4-5 under admittance) for the mobile manipulator; default: "
+                  "the robot's own")
+      ->check(CLI::IsMember({"joint", "follow", "cartesian"}));
+  run->add_flag("--hold-base", hold_base,
+                "Mobile manipulator: the base holds still (the arm alone; Sec. 2.3 switched off)");
   run->add_option("--params", params_path, "Controller parameter file (default: the world's)")
       ->check(CLI::ExistingFile);
+  run->add_option("--trace", trace_path,
+                  "Write one CSV row per simulated step to this file (columns: bench/trace_writer.h)");
   CLI::Option* json_option = run->add_flag("--json", json, "Print the result as one JSON object");
   run->add_flag("--describe", describe,
                 "With --random-mechanism: print the ranges and the drawn mechanism (world-file "
@@ -84,7 +101,29 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(world_path, params_path);
+    ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(world_path, params_path);
+    ajar::sim::EpisodeOptions options;
+    if (!controller_name.empty()) {
+      options.controller = *ajar::sim::ControllerKindFromString(controller_name);
+      const std::string mismatch = ajar::sim::ControllerMismatch(world, *options.controller);
+      if (!mismatch.empty()) {
+        std::cerr << "ajar run: --controller: " << mismatch << "\n";
+        return kExitUsage;
+      }
+    }
+    std::unique_ptr<ajar::bench::TraceWriter> trace;
+    if (!trace_path.empty()) {
+      trace = std::make_unique<ajar::bench::TraceWriter>(trace_path,
+                                                         ajar::sim::LoadRobotChain(world).num_joints());
+      options.observer = [&trace](const ajar::sim::StepSample& sample) { trace->Write(sample); };
+    }
+    if (hold_base) {
+      if (!world.robot.mobile_base || !world.params.mobile) {
+        std::cerr << "ajar run: --hold-base: the robot of " << world_path << " has no mobile base\n";
+        return kExitUsage;
+      }
+      world.params.mobile->base_enabled = false;
+    }
     if (list->parsed()) {
       for (const auto& m : world.mechanisms)
         std::printf("%s %s\n", m.name.c_str(), ajar::sim::ToString(m.type));
@@ -104,8 +143,6 @@ int main(int argc, char** argv) {
         std::cout << ajar::sim::DescribeRanges(ranges) << ajar::sim::DescribeMechanism(drawn);
         return 0;
       }
-      ajar::sim::EpisodeOptions options;
-      options.controller = *ajar::sim::ControllerKindFromString(controller_name);
       const ajar::sim::EpisodeResult result =
           ajar::sim::RunEpisode(ajar::sim::RandomMechanismWorld(world, drawn), 0, options);
       if (json) {
@@ -127,8 +164,6 @@ int main(int argc, char** argv) {
       }
       index = *found;
     }
-    ajar::sim::EpisodeOptions options;
-    options.controller = *ajar::sim::ControllerKindFromString(controller_name);
     const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(world, index, options);
     if (json) std::cout << ajar::bench::ToJson(result).dump() << "\n";
     else PrintSummary(result);
@@ -137,6 +172,9 @@ int main(int argc, char** argv) {
     std::cerr << "ajar: " << e.what() << "\n";
     return kExitInputError;
   } catch (const ajar::geometry::ModelError& e) {
+    std::cerr << "ajar: " << e.what() << "\n";
+    return kExitInputError;
+  } catch (const std::runtime_error& e) {  // an output file that cannot be written
     std::cerr << "ajar: " << e.what() << "\n";
     return kExitInputError;
   }

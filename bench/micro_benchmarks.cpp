@@ -84,11 +84,11 @@ void BM_ControlCycle(benchmark::State& state) {
   robot.q = SomePosture();
   robot.qdot = VectorJ::Constant(7, 0.01);
   controller.Start(robot, ajar::sim::TaskHint{});
-  VectorJ tau(7);
+  ajar::sim::RobotCommand command;
   for (auto _ : state) {
     robot.q[0] += 1e-7;
-    controller.Update(robot, &tau);
-    benchmark::DoNotOptimize(tau.data());
+    controller.Update(robot, &command);
+    benchmark::DoNotOptimize(command.tau_Nm.data());
   }
   state.SetLabel(ajar::sim::ToString(kind));
 }

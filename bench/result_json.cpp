@@ -3,7 +3,7 @@
 namespace ajar::bench {
 
 nlohmann::json ToJson(const sim::EpisodeResult& r) {
-  return nlohmann::json{
+  nlohmann::json j{
       {"world", r.world},
       {"mechanism", r.mechanism},
       {"controller", r.controller},
@@ -26,6 +26,13 @@ nlohmann::json ToJson(const sim::EpisodeResult& r) {
       {"sim_time_s", r.sim_time_s},
       {"wall_time_s", r.wall_time_s},
   };
+  if (r.has_base) {
+    j["min_arm_base_distance_m"] = r.min_arm_base_distance_m;
+    j["min_arm_zone_distance_m"] = r.min_arm_zone_distance_m;
+    j["base_travel_m"] = r.base_travel_m;
+    j["base_rotation_deg"] = r.base_rotation_deg;
+  }
+  return j;
 }
 
 }  // namespace ajar::bench

@@ -5,6 +5,8 @@ add_library(ajar_sim
   src/world_file.cpp
   src/bullet_world.cpp
   src/setpoint_robot_controller.cpp
+  src/mobile_robot_controller.cpp
+  src/joint_servo.cpp
   src/episode.cpp
   src/start_grasp.cpp
   src/random_mechanism.cpp

@@ -8,6 +8,7 @@ robot:
   urdf: robots/lwr4.urdf
   base_link: lwr_base
   ee_link: lwr_ee
+  actuation: torque
   base_pose: {xyz_m: [0, 0, 0], rpy_deg: [0, 0, 0]}
   seed_posture_deg: [0, 40, 0, 70, 0, -20, 0]   # IK seed for the grasped start
 

@@ -12,6 +12,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <vector>
@@ -72,6 +73,7 @@ struct PairFilter : public btOverlapFilterCallback {
 struct BulletWorld::Impl {
   double dt = 0;
   double time = 0;
+  Eigen::Vector3d gravity_W = Eigen::Vector3d::Zero();
   // Declaration order is destruction order reversed: the world goes before what it points to.
   std::unique_ptr<btDefaultCollisionConfiguration> config;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
@@ -85,9 +87,20 @@ struct BulletWorld::Impl {
   std::vector<std::unique_ptr<btMultiBodyConstraint>> constraints;
   std::vector<std::unique_ptr<btMultiBody>> bodies;
 
-  // The arm.
+  // The arm (and its platform, for a mobile robot).
   btMultiBody* arm = nullptr;
   int arm_dofs = 0;
+  int arm_link0 = -1;  // Bullet link index of the chain's link 0 (-1: the multibody's base)
+  btMultiBodyJointMotor* base_drives[3] = {nullptr, nullptr, nullptr};  // x, y, yaw
+  // Chain joint i is Bullet link arm_link0 + 1 + i.
+  int ArmJointLink(int i) const { return arm_link0 + 1 + i; }
+  int LastArmLink() const { return ArmJointLink(arm_dofs - 1); }
+
+  // The wrist sensor: its payload and the payload COM's last positions (for its acceleration).
+  std::optional<geometry::Payload> sensor;
+  Eigen::Vector3d sensor_p_WC[3];  // [0] now, [1] one step ago, [2] two steps ago
+  int sensor_history = 0;          // valid entries of sensor_p_WC
+  WrenchReading wrench;
   std::vector<Eigen::Vector3d> arm_p_LC;  // COM of each link in its URDF frame (base first)
   btVector3 arm_pivot_in_last;            // end-effector point in the last link's COM frame
 
@@ -149,6 +162,108 @@ struct BulletWorld::Impl {
     body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
   }
 
+  // The wrench that holds the sensor's payload (Newton's second law for the payload): it carries
+  // the grasp force f_WH on to the handle, resists the contacts on the hand, and accelerates and
+  // holds up the payload's mass. Contacts count on the whole last link (the hand is most of it).
+  void UpdateWrench() {
+    const int last = LastArmLink();
+    const Eigen::Isometry3d X_WL = ToEigen(btTransform(
+        arm->localFrameToWorld(last, btMatrix3x3::getIdentity()), arm->localPosToWorld(last, btVector3(0, 0, 0))));
+    // Bullet's link frame is the link's COM frame: shift to the chain link frame L.
+    Eigen::Isometry3d X_WLchain = X_WL;
+    X_WLchain.translation() -= X_WL.linear() * arm_p_LC.back();
+    const Eigen::Isometry3d X_WS = X_WLchain * sensor->X_LS;
+    const Eigen::Vector3d p_WS = X_WS.translation();
+    const Eigen::Vector3d p_WC = X_WS * sensor->inertial_S.p_LC;
+    for (int k = 2; k > 0; --k) sensor_p_WC[k] = sensor_p_WC[k - 1];
+    sensor_p_WC[0] = p_WC;
+    sensor_history = std::min(sensor_history + 1, 3);
+    const Eigen::Vector3d a_WC =
+        sensor_history < 3 ? Eigen::Vector3d::Zero()
+                           : Eigen::Vector3d((sensor_p_WC[0] - 2 * sensor_p_WC[1] + sensor_p_WC[2]) / (dt * dt));
+    const Eigen::Vector3d inertial_W = sensor->inertial_S.mass_kg * (a_WC - gravity_W);
+    Eigen::Vector3d f_W = inertial_W;
+    Eigen::Vector3d m_W = (p_WC - p_WS).cross(inertial_W);
+    if (grasp != nullptr) {
+      Eigen::Vector3d impulse;
+      for (int i = 0; i < 3; ++i) impulse[i] = grasp->getAppliedImpulse(i);
+      const Eigen::Vector3d f_WH = impulse / dt;
+      const Eigen::Vector3d p_WE = ToEigen(arm->localPosToWorld(last, arm_pivot_in_last));
+      f_W += f_WH;
+      m_W += (p_WE - p_WS).cross(f_WH);
+    }
+    const btCollisionObject* hand = arm->getLinkCollider(last);
+    for (int i = 0; hand != nullptr && i < dispatcher->getNumManifolds(); ++i) {
+      const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(i);
+      const bool hand_is_a = manifold->getBody0() == hand;
+      if (!hand_is_a && manifold->getBody1() != hand) continue;
+      for (int j = 0; j < manifold->getNumContacts(); ++j) {
+        const btManifoldPoint& point = manifold->getContactPoint(j);
+        const btVector3 impulse_on_a = point.m_normalWorldOnB * point.getAppliedImpulse() +
+                                       point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
+                                       point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2;
+        const Eigen::Vector3d f_on_hand = ToEigen(hand_is_a ? impulse_on_a : -impulse_on_a) / dt;
+        const Eigen::Vector3d p_Wk = ToEigen(hand_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB());
+        f_W -= f_on_hand;
+        m_W -= (p_Wk - p_WS).cross(f_on_hand);
+      }
+    }
+    wrench.f_S = X_WS.linear().transpose() * f_W;
+    wrench.m_S = X_WS.linear().transpose() * m_W;
+  }
+
+  // Adds the chain's joints and links after Bullet link arm_link0 (set by the caller, with the
+  // chain's base already set up), its colliders and joint limits, and adds the body to the world.
+  void BuildArm(const geometry::KinematicChain& chain, const VectorJ& q0,
+                std::unique_ptr<btMultiBody> body) {
+    const int n = chain.num_joints();
+    const auto& links = chain.links();
+    const auto& joints = chain.joints();
+    arm_p_LC.clear();
+    for (const auto& link : links) arm_p_LC.push_back(link.inertial.p_LC);
+    for (int i = 0; i < n; ++i) {
+      const geometry::ChainJoint& joint = joints[i];
+      const Eigen::Vector3d& c_parent = links[i].inertial.p_LC;
+      const Eigen::Vector3d& c_child = links[i + 1].inertial.p_LC;
+      const btQuaternion rot_parent_to_this =
+          ToBtQuat(Eigen::Matrix3d(joint.X_PJ.linear().transpose()));
+      const btVector3 parent_com_to_pivot = ToBt(Eigen::Vector3d(joint.X_PJ.translation() - c_parent));
+      const btVector3 pivot_to_com = ToBt(c_child);
+      const double mass = links[i + 1].inertial.mass_kg;
+      const int link = arm_link0 + 1 + i;
+      if (joint.type == geometry::JointType::kRevolute) {
+        body->setupRevolute(link, mass, DiagonalInertia(links[i + 1]), link - 1, rot_parent_to_this,
+                            ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
+      } else {
+        body->setupPrismatic(link, mass, DiagonalInertia(links[i + 1]), link - 1, rot_parent_to_this,
+                             ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
+      }
+    }
+    body->finalizeMultiDof();
+    Configure(body.get());
+    world->addMultiBody(body.get(), kGroupArm, kGroupMechanism | kGroupFurniture);
+    for (int i = 0; i < n; ++i) {
+      body->setJointPos(arm_link0 + 1 + i, q0[i]);
+      body->setJointVel(arm_link0 + 1 + i, 0);
+    }
+    for (int k = 0; k <= n; ++k) {
+      if (links[k].collisions.empty()) continue;
+      const Eigen::Isometry3d X_CL(Eigen::Translation3d(-links[k].inertial.p_LC));  // same axes
+      AddCollider(body.get(), arm_link0 + k, MakeCompound(links[k].collisions, X_CL), kGroupArm,
+                  kGroupMechanism | kGroupFurniture, 0.5, "arm/" + links[k].name);
+    }
+    for (int i = 0; i < n; ++i) {
+      constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
+          body.get(), arm_link0 + 1 + i, joints[i].lower, joints[i].upper));
+      world->addMultiBodyConstraint(constraints.back().get());
+    }
+    arm_pivot_in_last = ToBt(Eigen::Vector3d(chain.X_LE().translation() - links[n].inertial.p_LC));
+    arm = body.get();
+    arm_dofs = n;
+    SyncTransforms(arm);
+    bodies.push_back(std::move(body));
+  }
+
   void Configure(btMultiBody* body) {
     // Bullet's hidden defaults: link damping 0.04 and a 100 rad/s joint speed clamp.
     body->setLinearDamping(0);
@@ -164,6 +279,7 @@ BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.dt = time_step_s;
+  m.gravity_W = gravity_W;
   m.config = std::make_unique<btDefaultCollisionConfiguration>();
   m.dispatcher = std::make_unique<btCollisionDispatcher>(m.config.get());
   m.broadphase = std::make_unique<btDbvtBroadphase>();
@@ -190,56 +306,83 @@ BulletWorld::~BulletWorld() {
 void BulletWorld::AddArm(const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB,
                          const VectorJ& q0) {
   Impl& m = *impl_;
-  const int n = chain.num_joints();
   const auto& links = chain.links();
-  const auto& joints = chain.joints();
-  m.arm_p_LC.clear();
-  for (const auto& link : links) m.arm_p_LC.push_back(link.inertial.p_LC);
-
-  auto body = std::make_unique<btMultiBody>(n, links[0].inertial.mass_kg, DiagonalInertia(links[0]),
-                                            /*fixedBase=*/true, /*canSleep=*/false);
+  auto body = std::make_unique<btMultiBody>(chain.num_joints(), links[0].inertial.mass_kg,
+                                            DiagonalInertia(links[0]), /*fixedBase=*/true,
+                                            /*canSleep=*/false);
   Eigen::Isometry3d X_WBc = X_WB;  // base COM frame
   X_WBc.translation() += X_WB.linear() * links[0].inertial.p_LC;
   body->setBaseWorldTransform(ToBtTransform(X_WBc));
-  for (int i = 0; i < n; ++i) {
-    const geometry::ChainJoint& joint = joints[i];
-    const Eigen::Vector3d& c_parent = links[i].inertial.p_LC;
-    const Eigen::Vector3d& c_child = links[i + 1].inertial.p_LC;
-    const btQuaternion rot_parent_to_this = ToBtQuat(Eigen::Matrix3d(joint.X_PJ.linear().transpose()));
-    const btVector3 parent_com_to_pivot = ToBt(Eigen::Vector3d(joint.X_PJ.translation() - c_parent));
-    const btVector3 pivot_to_com = ToBt(c_child);
-    const double mass = links[i + 1].inertial.mass_kg;
-    if (joint.type == geometry::JointType::kRevolute) {
-      body->setupRevolute(i, mass, DiagonalInertia(links[i + 1]), i - 1, rot_parent_to_this,
-                          ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
-    } else {
-      body->setupPrismatic(i, mass, DiagonalInertia(links[i + 1]), i - 1, rot_parent_to_this,
-                           ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
-    }
+  m.arm_link0 = -1;  // the arm's base is the multibody's base
+  m.BuildArm(chain, q0, std::move(body));
+}
+
+void BulletWorld::AddMobileArm(const geometry::KinematicChain& chain,
+                               const geometry::PlatformModel& platform, const MobileBaseSpec& base,
+                               const VectorJ& q0) {
+  Impl& m = *impl_;
+  const auto& links = chain.links();
+  // A fixed massless root at the world origin, two carriages (x, y in W) and the platform (yaw
+  // about P's z), then the arm's base link fixed to the platform at X_PA and the arm's joints.
+  // Light carriages: the platform's mass is what the drives move.
+  constexpr double kCarriageMass_kg = 1.0;
+  const btVector3 carriage_inertia(0.01, 0.01, 0.01);
+  auto body = std::make_unique<btMultiBody>(3 + 1 + chain.num_joints(), 0.0, btVector3(0, 0, 0),
+                                            /*fixedBase=*/true, /*canSleep=*/false);
+  body->setBaseWorldTransform(btTransform::getIdentity());
+  const btQuaternion none = btQuaternion::getIdentity();
+  body->setupPrismatic(0, kCarriageMass_kg, carriage_inertia, -1, none, btVector3(1, 0, 0),
+                       btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+  body->setupPrismatic(1, kCarriageMass_kg, carriage_inertia, 0, none, btVector3(0, 1, 0),
+                       btVector3(0, 0, 0), btVector3(0, 0, 0), true);
+  const geometry::ChainLink platform_link{platform.name, platform.inertial, platform.shapes};
+  const Eigen::Vector3d& p_PC = platform.inertial.p_LC;
+  body->setupRevolute(2, platform.inertial.mass_kg, DiagonalInertia(platform_link), 1, none,
+                      btVector3(0, 0, 1), btVector3(0, 0, 0), ToBt(p_PC), true);
+  const Eigen::Isometry3d& X_PA = platform.X_PA;
+  body->setupFixed(3, links[0].inertial.mass_kg, DiagonalInertia(links[0]), 2,
+                   ToBtQuat(Eigen::Matrix3d(X_PA.linear().transpose())),
+                   ToBt(Eigen::Vector3d(X_PA.translation() - p_PC)), ToBt(links[0].inertial.p_LC),
+                   true);
+  m.arm_link0 = 3;
+  btMultiBody* raw = body.get();
+  m.BuildArm(chain, q0, std::move(body));
+
+  const Eigen::Vector3d p_WP = base.X_WP.translation();
+  const Eigen::Vector3d x_W = base.X_WP.linear().col(0);
+  raw->setJointPos(0, p_WP.x());
+  raw->setJointPos(1, p_WP.y());
+  raw->setJointPos(2, std::atan2(x_W.y(), x_W.x()));
+  for (int axis = 0; axis < 3; ++axis) raw->setJointVel(axis, 0);
+  if (!platform.shapes.empty()) {
+    const Eigen::Isometry3d X_CP(Eigen::Translation3d(-p_PC));
+    m.AddCollider(raw, 2, m.MakeCompound(platform.shapes, X_CP), kGroupArm,
+                  kGroupMechanism | kGroupFurniture, 0.5, "base/" + platform.name);
   }
-  body->finalizeMultiDof();
-  m.Configure(body.get());
-  m.world->addMultiBody(body.get(), kGroupArm, kGroupMechanism | kGroupFurniture);
-  for (int i = 0; i < n; ++i) {
-    body->setJointPos(i, q0[i]);
-    body->setJointVel(i, 0);
+  // Bullet solves a joint motor only in the island of its link's own collider: the carriages get
+  // a small one that collides with nothing.
+  for (int carriage = 0; carriage < 2; ++carriage) {
+    geometry::CollisionShape point;
+    point.kind = geometry::CollisionShape::Kind::kSphere;
+    point.radius_m = 0.01;
+    m.AddCollider(raw, carriage, m.MakeShape(point), 0, 0, 0.0,
+                  "base/" + platform.name + (carriage == 0 ? "/x_drive" : "/y_drive"));
   }
-  for (int k = 0; k <= n; ++k) {
-    if (links[k].collisions.empty()) continue;
-    const Eigen::Isometry3d X_CL(Eigen::Translation3d(-links[k].inertial.p_LC));  // same axes
-    m.AddCollider(body.get(), k - 1, m.MakeCompound(links[k].collisions, X_CL),
-                  kGroupArm, kGroupMechanism | kGroupFurniture, 0.5, "arm/" + links[k].name);
+  const double max_impulse[3] = {base.max_force_N * m.dt, base.max_force_N * m.dt,
+                                 base.max_torque_Nm * m.dt};
+  for (int axis = 0; axis < 3; ++axis) {
+    auto motor = std::make_unique<btMultiBodyJointMotor>(raw, axis, 0.0, max_impulse[axis]);
+    m.base_drives[axis] = motor.get();
+    m.world->addMultiBodyConstraint(motor.get());
+    m.constraints.push_back(std::move(motor));
   }
-  for (int i = 0; i < n; ++i) {
-    m.constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
-        body.get(), i, joints[i].lower, joints[i].upper));
-    m.world->addMultiBodyConstraint(m.constraints.back().get());
-  }
-  m.arm_pivot_in_last = ToBt(Eigen::Vector3d(chain.X_LE().translation() - links[n].inertial.p_LC));
-  m.arm = body.get();
-  m.arm_dofs = n;
-  m.SyncTransforms(m.arm);
-  m.bodies.push_back(std::move(body));
+  m.SyncTransforms(raw);
+}
+
+void BulletWorld::AddWristSensor(const geometry::Payload& payload) {
+  Impl& m = *impl_;
+  m.sensor = payload;
+  m.sensor_history = 0;
 }
 
 int BulletWorld::AddMechanism(const MechanismSpec& spec) {
@@ -321,7 +464,7 @@ void BulletWorld::AddFurniture(const FurnitureSpec& spec) {
 void BulletWorld::Grasp(int mechanism_index) {
   Impl& m = *impl_;
   Impl::Mechanism& mech = m.mechanisms.at(mechanism_index);
-  const int last = m.arm_dofs - 1;
+  const int last = m.LastArmLink();
   auto p2p = std::make_unique<btMultiBodyPoint2Point>(m.arm, last, mech.body, 0, m.arm_pivot_in_last,
                                                       mech.handle_in_link);
   p2p->setMaxAppliedImpulse(1e9);
@@ -335,7 +478,7 @@ void BulletWorld::Grasp(int mechanism_index) {
   // The broadphase pairs overlapping objects as soon as they are added (btDbvtBroadphase::
   // createProxy), before the filter knew of this pair, so a pair already made is removed too.
   btCollisionObject* target = mech.body->getLinkCollider(0);
-  for (int link = std::max(0, last - 1); link <= last; ++link) {
+  for (int link = std::max(m.arm_link0 + 1, last - 1); link <= last; ++link) {
     btMultiBodyLinkCollider* hand = m.arm->getLinkCollider(link);
     if (hand == nullptr || target == nullptr) continue;
     m.pair_filter.Ignore(hand, target);
@@ -346,7 +489,7 @@ void BulletWorld::Grasp(int mechanism_index) {
 
 void BulletWorld::SetArmTorques(const VectorJ& tau_Nm) {
   Impl& m = *impl_;
-  for (int i = 0; i < m.arm_dofs; ++i) m.arm->addJointTorque(i, tau_Nm[i]);
+  for (int i = 0; i < m.arm_dofs; ++i) m.arm->addJointTorque(m.ArmJointLink(i), tau_Nm[i]);
 }
 
 void BulletWorld::Step() {
@@ -362,6 +505,34 @@ void BulletWorld::Step() {
   // maxSubSteps = 0: one internal step of exactly dt (the default would take 1/60 s steps).
   m.world->stepSimulation(m.dt, 0);
   m.time += m.dt;
+  if (m.sensor) m.UpdateWrench();
+}
+
+void BulletWorld::SetBaseVelocity(const Eigen::Vector3d& velocity_W) {
+  Impl& m = *impl_;
+  for (int axis = 0; axis < 3; ++axis)
+    if (m.base_drives[axis] != nullptr) m.base_drives[axis]->setVelocityTarget(velocity_W[axis]);
+}
+
+WrenchReading BulletWorld::ReadWrench() const { return impl_->wrench; }
+
+BaseReading BulletWorld::ReadBase() const {
+  const Impl& m = *impl_;
+  BaseReading r;
+  if (m.base_drives[0] == nullptr) return r;
+  for (int axis = 0; axis < 3; ++axis) {
+    r.pose_W[axis] = m.arm->getJointPos(axis);
+    r.velocity_W[axis] = m.arm->getJointVel(axis);
+  }
+  return r;
+}
+
+Eigen::Isometry3d BulletWorld::PlatformPose() const {
+  const BaseReading r = ReadBase();
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  X_WP.translation() = Eigen::Vector3d(r.pose_W.x(), r.pose_W.y(), 0);
+  X_WP.linear() = Eigen::AngleAxisd(r.pose_W.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return X_WP;
 }
 
 double BulletWorld::time_s() const { return impl_->time; }
@@ -373,8 +544,8 @@ ArmReading BulletWorld::ReadArm() const {
   r.q.resize(m.arm_dofs);
   r.qdot.resize(m.arm_dofs);
   for (int i = 0; i < m.arm_dofs; ++i) {
-    r.q[i] = m.arm->getJointPos(i);
-    r.qdot[i] = m.arm->getJointVel(i);
+    r.q[i] = m.arm->getJointPos(m.ArmJointLink(i));
+    r.qdot[i] = m.arm->getJointVel(m.ArmJointLink(i));
   }
   return r;
 }
@@ -408,7 +579,7 @@ double BulletWorld::GraspError_m() const {
   const Impl& m = *impl_;
   if (m.grasp == nullptr) return 0;
   const Impl::Mechanism& mech = m.mechanisms.at(m.grasped);
-  const btVector3 p_hand = m.arm->localPosToWorld(m.arm_dofs - 1, m.arm_pivot_in_last);
+  const btVector3 p_hand = m.arm->localPosToWorld(m.LastArmLink(), m.arm_pivot_in_last);
   const btVector3 p_handle = mech.body->localPosToWorld(0, mech.handle_in_link);
   return (p_hand - p_handle).length();
 }
@@ -440,11 +611,12 @@ std::vector<ContactReport> BulletWorld::Contacts() const {
 Eigen::Isometry3d BulletWorld::ArmLinkPose(int index) const {
   const Impl& m = *impl_;
   btTransform X_WC;
-  if (index == 0) {
+  const int link = m.arm_link0 + index;
+  if (link < 0) {
     X_WC = m.arm->getBaseWorldTransform();
   } else {
-    const btVector3 origin = m.arm->localPosToWorld(index - 1, btVector3(0, 0, 0));
-    const btMatrix3x3 R = m.arm->localFrameToWorld(index - 1, btMatrix3x3::getIdentity());
+    const btVector3 origin = m.arm->localPosToWorld(link, btVector3(0, 0, 0));
+    const btMatrix3x3 R = m.arm->localFrameToWorld(link, btMatrix3x3::getIdentity());
     X_WC = btTransform(R, origin);
   }
   Eigen::Isometry3d X = ToEigen(X_WC);

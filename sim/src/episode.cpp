@@ -2,10 +2,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 
+#include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/inverse_kinematics.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/sim/bullet_world.h"
+#include "ajar/sim/joint_servo.h"
+#include "ajar/sim/mobile_robot_controller.h"
 #include "ajar/sim/setpoint_robot_controller.h"
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
@@ -18,53 +22,190 @@ constexpr double kEstimateTravel_m = 0.02;    // estimate error counts after 2 c
 constexpr double kMinForceForRatio_N = 1.0;   // below this the force direction is noise
 constexpr double kMaxGraspError_m = 0.05;     // a grasp this far apart has failed numerically
 
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The robot's side of an episode: its model, its low-level servo and its controller.
+struct Robot {
+  geometry::KinematicChain chain;
+  std::optional<geometry::PlatformModel> platform;
+  std::optional<geometry::Payload> sensor;
+  std::unique_ptr<JointServo> servo;
+  std::unique_ptr<RobotController> controller;
+};
+
+// Ground truth of the platform and the arm's distances to it (the robot's geometry at the true
+// configuration: the simulator's bodies are built from the same model).
+class BaseMetrics {
+ public:
+  BaseMetrics(const geometry::KinematicChain& chain, const geometry::PlatformModel& platform,
+              const geometry::BaseZoneParams& zone)
+      : chain_(chain),
+        platform_(platform),
+        zone_(chain, platform, zone),
+        body_(chain, platform, BodyOnly(zone)),
+        data_(chain),
+        distances_(static_cast<std::size_t>(std::max(zone_.num_links(), body_.num_links()))) {}
+
+  void Observe(const Eigen::Isometry3d& X_WP, const VectorJ& q, EpisodeResult* result) {
+    geometry::ForwardKinematics(chain_, X_WP * platform_.X_PA, q, &data_);
+    const auto smallest = [&](const geometry::BaseZone& zone) {
+      const int count = zone.Distances(data_, X_WP, distances_.data());
+      double d = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < count; ++i) d = std::min(d, distances_[i].distance_m);
+      return d;
+    };
+    const double zone_m = smallest(zone_);
+    const double body_m = smallest(body_);
+    if (first_) {
+      result->min_arm_zone_distance_m = zone_m;
+      result->min_arm_base_distance_m = body_m;
+    } else {
+      result->min_arm_zone_distance_m = std::min(result->min_arm_zone_distance_m, zone_m);
+      result->min_arm_base_distance_m = std::min(result->min_arm_base_distance_m, body_m);
+      result->base_travel_m += (X_WP.translation() - last_.translation()).norm();
+      const Eigen::AngleAxisd turn(last_.linear().transpose() * X_WP.linear());
+      result->base_rotation_deg += std::abs(turn.angle()) * 180.0 / M_PI;
+    }
+    first_ = false;
+    last_ = X_WP;
+  }
+
+ private:
+  // The platform's own boxes: a box zone with no margin, no higher than the platform.
+  static geometry::BaseZoneParams BodyOnly(geometry::BaseZoneParams zone) {
+    zone.shape = geometry::BaseZoneParams::Shape::kBox;
+    zone.margin_m = 0;
+    zone.height_m = 0;
+    return zone;
+  }
+
+  const geometry::KinematicChain& chain_;
+  const geometry::PlatformModel& platform_;
+  geometry::BaseZone zone_;
+  geometry::BaseZone body_;
+  geometry::KinematicsData data_;
+  std::vector<geometry::ZoneDistance> distances_;
+  Eigen::Isometry3d last_ = Eigen::Isometry3d::Identity();
+  bool first_ = true;
+};
+
 }  // namespace
+
+std::string ControllerMismatch(const WorldSpec& world, ControllerKind kind) {
+  const RobotSpec& robot = world.robot;
+  const bool mobile_ready = robot.actuation == Actuation::kVelocity && robot.mobile_base &&
+                            !robot.ft_sensor_link.empty();
+  if (kind == ControllerKind::kCartesian && !mobile_ready)
+    return "controller 'cartesian' needs a velocity-controlled robot on a mobile base with a wrist "
+           "force/torque sensor (model ur5_mobile)";
+  if (kind != ControllerKind::kCartesian && robot.actuation != Actuation::kTorque)
+    return std::string("controller '") + ToString(kind) +
+           "' needs a torque-controlled robot (model lwr4); this robot takes joint velocities: use "
+           "'cartesian'";
+  if (kind == ControllerKind::kCartesian && !world.params.mobile)
+    return "controller 'cartesian' needs the parameter file's 'mobile' section (" +
+           world.params_path + ")";
+  return "";
+}
+
+ControllerKind DefaultController(const RobotSpec& robot) {
+  return robot.actuation == Actuation::kVelocity ? ControllerKind::kCartesian : ControllerKind::kJoint;
+}
 
 EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const EpisodeOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const MechanismSpec& mech = world.mechanisms.at(mechanism_index);
+  const ControllerKind kind = options.controller.value_or(DefaultController(world.robot));
+  if (const std::string mismatch = ControllerMismatch(world, kind); !mismatch.empty())
+    throw ConfigError(world.path + ": " + mismatch);
   EpisodeResult result;
   result.world = world.path;
   result.mechanism = mech.name;
-  result.controller = ToString(options.controller);
+  result.controller = ToString(kind);
   result.target = mech.target;
   result.opening_unit = mech.rotates() ? "rad" : "m";
 
-  const geometry::KinematicChain chain = LoadRobotChain(world);
+  Robot robot{LoadRobotChain(world), std::nullopt, std::nullopt, nullptr, nullptr};
+  const geometry::KinematicChain& chain = robot.chain;
   const int n = chain.num_joints();
   const VectorJ seed = StartGraspSeed(chain, world.robot, mech.p_WH);
   const auto start = SolveStartGrasp(chain, world.robot, mech.p_WH, seed);
   if (!start) {
     result.reason = "no-ik";
-    result.wall_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    result.wall_time_s = Seconds(wall_start);
     return result;
   }
+  if (world.robot.mobile_base) robot.platform = LoadRobotPlatform(world);
+  if (!world.robot.ft_sensor_link.empty()) robot.sensor = LoadWristSensor(world, chain);
 
   BulletWorld sim(world.gravity_W, world.time_step_s);
-  sim.AddArm(chain, world.robot.X_WB, start->q);
+  if (robot.platform) {
+    sim.AddMobileArm(chain, *robot.platform, *world.robot.mobile_base, start->q);
+  } else {
+    sim.AddArm(chain, world.robot.X_WB, start->q);
+  }
+  if (robot.sensor) sim.AddWristSensor(*robot.sensor);
   for (const auto& furniture : world.furniture) sim.AddFurniture(furniture);
   for (const auto& m : world.mechanisms) sim.AddMechanism(m);
   sim.Grasp(mechanism_index);
 
-  SetpointRobotController controller(options.controller, world.params, chain, world.robot.X_WB,
-                                     world.gravity_W, world.time_step_s);
+  if (kind == ControllerKind::kCartesian) {
+    robot.controller = std::make_unique<MobileRobotController>(
+        world.params, chain, *robot.platform, *world.robot.mobile_base, *robot.sensor,
+        world.gravity_W, world.time_step_s);
+  } else {
+    robot.controller = std::make_unique<SetpointRobotController>(
+        kind, world.params, chain, world.robot.X_WB, world.gravity_W, world.time_step_s);
+  }
+  if (world.robot.actuation == Actuation::kVelocity)
+    robot.servo = std::make_unique<JointServo>(chain, world.robot.servo, world.gravity_W,
+                                               world.time_step_s);
+  std::optional<BaseMetrics> base_metrics;
+  if (robot.platform && world.params.mobile)
+    base_metrics.emplace(chain, *robot.platform, world.params.mobile->zone);
+  result.has_base = robot.platform.has_value();
+
+  // The robot's sensors, read after every step.
   RobotState state;
-  {
+  Eigen::Isometry3d X_WB = world.robot.X_WB;  // the arm base now (it moves with a platform)
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  const auto read_sensors = [&]() {
     const ArmReading reading = sim.ReadArm();
+    state.time_s = sim.time_s();
     state.q = reading.q;
     state.qdot = reading.qdot;
-  }
+    if (robot.sensor) {
+      const WrenchReading wrench = sim.ReadWrench();
+      state.has_wrench = true;
+      state.f_S = wrench.f_S;
+      state.m_S = wrench.m_S;
+    }
+    if (robot.platform) {
+      const BaseReading base = sim.ReadBase();
+      state.has_base = true;
+      state.base_pose_W = base.pose_W;
+      state.base_velocity_W = base.velocity_W;
+      X_WP = sim.PlatformPose();
+      X_WB = X_WP * robot.platform->X_PA;
+    }
+  };
+  read_sensors();
   TaskHint hint;
   hint.initial_direction_W = mech.initial_direction_W;
-  controller.Start(state, hint);
+  robot.controller->Start(state, hint);
+  if (robot.servo) robot.servo->Reset(state.q);
 
-  VectorJ tau(n);
+  RobotCommand command;
+  command.tau_Nm = VectorJ::Zero(n);
+  command.qdot_rad_per_s = VectorJ::Zero(n);
   const controller::JointLimits limits = chain.limits();
   const auto limit_margin_rad = [&limits](const VectorJ& q) {
     return std::min((q - limits.lower).minCoeff(), (limits.upper - q).minCoeff());
   };
   double min_limit_margin_rad = limit_margin_rad(state.q);
+  if (base_metrics) base_metrics->Observe(X_WP, state.q, &result);
   MechanismState truth = sim.ReadMechanism(mechanism_index);
   Eigen::Vector3d p_WH_prev = truth.p_WH;
   double perp_sum = 0;
@@ -72,18 +213,24 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   const long max_steps = static_cast<long>(std::ceil(mech.time_limit_s / world.time_step_s));
   result.reason = "time-limit";
   for (long step = 0; step < max_steps; ++step) {
-    controller.Update(state, &tau);
-    if (!tau.allFinite()) {
-      result.reason = "diverged: non-finite joint torque";
-      break;
+    robot.controller->Update(state, &command);
+    if (robot.servo) {
+      if (!command.qdot_rad_per_s.allFinite() || !command.base_velocity_W.allFinite()) {
+        result.reason = "diverged: non-finite velocity command";
+        break;
+      }
+      sim.SetArmTorques(robot.servo->Update(state.q, state.qdot, command.qdot_rad_per_s, X_WB));
+      sim.SetBaseVelocity(command.base_velocity_W);
+    } else {
+      if (!command.tau_Nm.allFinite()) {
+        result.reason = "diverged: non-finite joint torque";
+        break;
+      }
+      sim.SetArmTorques(command.tau_Nm);
     }
-    sim.SetArmTorques(tau);
     sim.Step();
     ++result.steps;
-    const ArmReading reading = sim.ReadArm();
-    state.time_s = sim.time_s();
-    state.q = reading.q;
-    state.qdot = reading.qdot;
+    read_sensors();
     truth = sim.ReadMechanism(mechanism_index);
     const Eigen::Vector3d f_WH = sim.GraspForce_W();
 
@@ -92,6 +239,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
       break;
     }
     min_limit_margin_rad = std::min(min_limit_margin_rad, limit_margin_rad(state.q));
+    if (base_metrics) base_metrics->Observe(X_WP, state.q, &result);
     const double grasp_error_m = sim.GraspError_m();
     result.max_grasp_error_m = std::max(result.max_grasp_error_m, grasp_error_m);
     if (grasp_error_m > kMaxGraspError_m) {
@@ -117,7 +265,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
         ++perp_count;
       }
     }
-    const ControllerTelemetry& telemetry = controller.telemetry();
+    const ControllerTelemetry& telemetry = robot.controller->telemetry();
     if (result.handle_travel_m >= kEstimateTravel_m) {
       const double cosine = std::clamp(telemetry.d_hat_W.dot(truth.tangent_W), -1.0, 1.0);
       result.max_estimate_error_deg =
@@ -130,6 +278,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
       sample.f_WH = f_WH;
       sample.tangent_W = truth.tangent_W;
       sample.p_WH = truth.p_WH;
+      sample.X_WP = X_WP;
       sample.state = &state;
       sample.telemetry = &telemetry;
       options.observer(sample);
@@ -145,8 +294,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   result.time_s = sim.time_s();
   result.sim_time_s = sim.time_s();
   result.perp_force_ratio = perp_count > 0 ? perp_sum / static_cast<double>(perp_count) : 0.0;
-  result.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.wall_time_s = Seconds(wall_start);
   return result;
 }
 

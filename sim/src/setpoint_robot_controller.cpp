@@ -58,7 +58,7 @@ void SetpointRobotController::Start(const RobotState& state, const TaskHint& hin
   telemetry_.d_hat_W = hint.initial_direction_W.normalized();
 }
 
-void SetpointRobotController::Update(const RobotState& state, VectorJ* tau_Nm) noexcept {
+void SetpointRobotController::Update(const RobotState& state, RobotCommand* command) noexcept {
   geometry::ForwardKinematics(chain_, X_WB_, state.q, &data_);
   geometry::EndEffectorJacobian(chain_, data_, &J_);
   const Eigen::Vector3d v_WE = J_.topRows<3>() * state.qdot;
@@ -82,7 +82,7 @@ void SetpointRobotController::Update(const RobotState& state, VectorJ* tau_Nm) n
   geometry::GravityTorques(chain_, data_, gravity_W_, &g_);
   geometry::MassMatrix(chain_, data_, &M_);
   controller::JointImpedance(state.q, state.qdot, q_d_, g_, M_, impedance_, &impedance_command_);
-  *tau_Nm = impedance_command_.tau_Nm;
+  command->tau_Nm = impedance_command_.tau_Nm;
 
   telemetry_.q_d = q_d_;
   telemetry_.d_hat_W = estimate.d_hat_W;

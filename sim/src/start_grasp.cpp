@@ -20,6 +20,22 @@ geometry::KinematicChain LoadRobotChain(const WorldSpec& world) {
   return chain;
 }
 
+geometry::PlatformModel LoadRobotPlatform(const WorldSpec& world) {
+  if (!world.robot.mobile_base)
+    throw ConfigError(world.path + ": field 'robot': the robot has no mobile base");
+  return geometry::ReadPlatform(world.robot.urdf_path, world.robot.mobile_base->platform_link,
+                                world.robot.base_link);
+}
+
+geometry::Payload LoadWristSensor(const WorldSpec& world, const geometry::KinematicChain& chain) {
+  const std::string& link = world.robot.ft_sensor_link;
+  const std::optional<geometry::Payload> payload = chain.PayloadBeyond(link);
+  if (!payload || payload->link_index != chain.num_joints())
+    throw ConfigError(world.path + ": field 'robot': the wrist sensor link '" + link + "' of " +
+                      world.robot.urdf_path + " is not rigidly part of the chain's last link");
+  return *payload;
+}
+
 geometry::IkTarget StartGraspTarget(const RobotSpec& robot, const Eigen::Vector3d& p_WH) {
   geometry::IkTarget target;
   target.p_WE = p_WH;

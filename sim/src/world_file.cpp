@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "ajar/geometry/articulated_object.h"
+#include "ajar/geometry/platform.h"
 #include "yaml_reader.h"
 
 namespace ajar::sim {
@@ -269,14 +270,40 @@ struct ShippedRobot {
   const char* urdf;
   const char* base_link;
   const char* ee_link;
+  Actuation actuation;
+  const char* ft_sensor_link;  // "" for none
+  const char* platform_link;   // "" for a stationary arm
 };
-constexpr ShippedRobot kShippedRobots[] = {{"lwr4", "lwr4.urdf", "lwr_base", "lwr_ee"}};
+constexpr ShippedRobot kShippedRobots[] = {
+    {"lwr4", "lwr4.urdf", "lwr_base", "lwr_ee", Actuation::kTorque, "", ""},
+    {"ur5_mobile", "ur5_mobile.urdf", "base_link", "grasp_point", Actuation::kVelocity, "ft_sensor",
+     "mobile_base"},
+};
+
+// The platform's drives and their limits (`mobile_base:`); X_WP from the robot's base_pose.
+MobileBaseSpec ReadMobileBase(YamlMap b, const std::string& platform_link, const Eigen::Isometry3d& X_WP) {
+  MobileBaseSpec base;
+  base.platform_link = platform_link;
+  base.X_WP = X_WP;
+  base.max_speed_m_per_s = b.Number("max_speed_m_per_s", 1e-3, 10);
+  constexpr double kDegToRad = M_PI / 180.0;
+  base.max_yaw_rate_rad_per_s = b.Number("max_yaw_rate_deg_per_s", 0.1, 600) * kDegToRad;
+  base.max_accel_m_per_s2 = b.Number("max_accel_m_per_s2", 1e-3, 100);
+  base.max_yaw_accel_rad_per_s2 = b.Number("max_yaw_accel_deg_per_s2", 0.1, 6000) * kDegToRad;
+  base.max_force_N = b.Number("max_force_N", 1, 1e5);
+  base.max_torque_Nm = b.Number("max_torque_Nm", 1, 1e5);
+  b.Finish();
+  return base;
+}
+
+constexpr double kServoMaxTimeStep_s = 0.001;  // the servo's bandwidth bound assumes 1 kHz at most
 
 RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
   RobotSpec robot;
+  std::string platform_link;
   if (r.Has("model")) {
     robot.model = r.String("model");
-    for (const char* key : {"urdf", "base_link", "ee_link"})
+    for (const char* key : {"urdf", "base_link", "ee_link", "actuation", "ft_sensor_link", "platform_link"})
       if (r.Has(key))
         r.Fail(key, "give 'model' (a shipped robot) or 'urdf' with 'base_link' and 'ee_link', not both");
     std::string known;
@@ -286,6 +313,9 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
       robot.urdf_path = (fs::path(AJAR_ROBOTS_DIR) / shipped.urdf).lexically_normal().string();
       robot.base_link = shipped.base_link;
       robot.ee_link = shipped.ee_link;
+      robot.actuation = shipped.actuation;
+      robot.ft_sensor_link = shipped.ft_sensor_link;
+      platform_link = shipped.platform_link;
     }
     if (robot.urdf_path.empty())
       r.Fail("model", "unknown robot model '" + robot.model + "', expected one of " + known +
@@ -294,8 +324,42 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
     robot.urdf_path = ResolvePath(world_path, r.String("urdf"));
     robot.base_link = r.String("base_link");
     robot.ee_link = r.String("ee_link");
+    const std::string actuation = r.String("actuation");
+    if (actuation == "torque") robot.actuation = Actuation::kTorque;
+    else if (actuation == "velocity") robot.actuation = Actuation::kVelocity;
+    else r.Fail("actuation", "expected 'torque' or 'velocity', got '" + actuation + "'");
+    if (r.Has("ft_sensor_link")) robot.ft_sensor_link = r.String("ft_sensor_link");
+    if (r.Has("platform_link")) platform_link = r.String("platform_link");
   }
-  robot.X_WB = r.Pose("base_pose");
+  const Eigen::Isometry3d X_W_root = r.Pose("base_pose");
+  robot.X_WB = X_W_root;
+  if (!platform_link.empty()) {
+    // The platform frame stands on the floor and turns about z only.
+    const Eigen::Vector3d z_W = X_W_root.linear().col(2);
+    if (std::abs(X_W_root.translation().z()) > 1e-9 || (z_W - Eigen::Vector3d::UnitZ()).norm() > 1e-9)
+      r.Fail("base_pose", "a mobile robot's platform stands on the floor: expected z 0 and a rotation "
+                          "about z only (rpy_deg [0, 0, yaw])");
+    geometry::PlatformModel platform;
+    try {
+      platform = geometry::ReadPlatform(robot.urdf_path, platform_link, robot.base_link);
+    } catch (const geometry::ModelError& e) {
+      r.Fail(robot.model.empty() ? "urdf" : "model", e.what());
+    }
+    robot.mobile_base = ReadMobileBase(r.Map("mobile_base"), platform_link, X_W_root);
+    robot.X_WB = X_W_root * platform.X_PA;
+  } else if (r.Has("mobile_base")) {
+    r.Fail("mobile_base", "this robot has no platform (give 'platform_link' with a URDF robot)");
+  }
+  if (robot.actuation == Actuation::kVelocity) {
+    YamlMap s = r.Map("servo");
+    // Explicit integration of the servo is stable for w dt well under 1.
+    robot.servo.bandwidth_hz = s.Number("bandwidth_hz", 0.1, 0.1 / (2 * M_PI * kServoMaxTimeStep_s));
+    robot.servo.damping_ratio = s.Number("damping_ratio", 1e-3, 10);
+    robot.servo.max_tracking_error_rad = s.Angle("max_tracking_error", 1e-6, 1);
+    s.Finish();
+  } else if (r.Has("servo")) {
+    r.Fail("servo", "a torque-controlled robot has no joint servo: remove it");
+  }
   robot.seed_posture_rad = r.Angles("seed_posture");
   r.Finish();
   return robot;
@@ -326,6 +390,7 @@ const char* ToString(ControllerKind kind) {
   switch (kind) {
     case ControllerKind::kJoint: return "joint";
     case ControllerKind::kFollow: return "follow";
+    case ControllerKind::kCartesian: return "cartesian";
   }
   return "?";
 }
@@ -333,6 +398,7 @@ const char* ToString(ControllerKind kind) {
 std::optional<ControllerKind> ControllerKindFromString(const std::string& name) {
   if (name == "joint") return ControllerKind::kJoint;
   if (name == "follow") return ControllerKind::kFollow;
+  if (name == "cartesian") return ControllerKind::kCartesian;
   return std::nullopt;
 }
 
@@ -341,6 +407,82 @@ std::optional<int> WorldSpec::FindMechanism(const std::string& name) const {
     if (mechanisms[i].name == name) return static_cast<int>(i);
   return std::nullopt;
 }
+
+namespace {
+
+// The mobile manipulator's section (`mobile:`).
+MobileControllerParams ReadMobileParams(YamlMap m) {
+  MobileControllerParams p;
+  {
+    YamlMap a = m.Map("admittance");
+    p.admittance.mass_kg = a.Number("mass_kg", 1e-3, 1e4);
+    p.admittance.damping_Ns_per_m = a.Number("damping_Ns_per_m", 1e-3, 1e6);
+    p.admittance.stiffness_N_per_m = a.Number("stiffness_N_per_m", 1e-3, 1e6);
+    p.admittance.rot_inertia_kgm2 = a.Number("rot_inertia_kgm2", 1e-6, 1e3);
+    p.admittance.rot_damping_Nms_per_rad = a.Number("rot_damping_Nms_per_rad", 1e-6, 1e5);
+    a.Finish();
+  }
+  {
+    YamlMap c = m.Map("cartesian");
+    p.cartesian.nu_d_m_per_s = c.Number("nu_d_m_per_s", 1e-6, 10);
+    p.cartesian.k_cor_per_s = c.Number("k_cor_per_s", 0, 1e4);
+    c.Finish();
+  }
+  {
+    YamlMap f = m.Map("force_limit");
+    p.force_limit.limit_N = f.Number("limit_N", 1e-3, 1e4);
+    p.force_limit.band_N = f.Number("band_N", 1e-3, 1e4);
+    f.Finish();
+  }
+  {
+    YamlMap t = m.Map("tracking");
+    p.tracking_gain_per_s = t.Number("gain_per_s", 0, 1e4);
+    p.max_tracking_error_m = t.Number("max_error_m", 1e-4, 1);
+    p.max_speed_m_per_s = t.Number("max_speed_m_per_s", 1e-3, 10);
+    p.max_rate_rad_per_s = t.Number("max_rate_deg_per_s", 0.1, 3600) * M_PI / 180.0;
+    t.Finish();
+  }
+  {
+    YamlMap b = m.Map("base");
+    p.base_enabled = b.Boolean("enabled");
+    {
+      YamlMap q = b.Map("workspace");
+      const std::string mode = q.String("mode");
+      if (mode == "always") p.base.quality.mode = controller::QualityMode::kAlways;
+      else if (mode == "near_limits") p.base.quality.mode = controller::QualityMode::kNearLimits;
+      else q.Fail("mode", "expected 'always' or 'near_limits', got '" + mode + "'");
+      p.base.quality.gain_xy_m2_per_s = q.Number("gain_m2_per_s", 0, 1e6);
+      p.base.quality.gain_yaw_rad2_per_s = q.Number("yaw_gain_rad2_per_s", 0, 1e6);
+      if (p.base.quality.mode == controller::QualityMode::kNearLimits) {
+        p.base.quality.threshold = q.Number("threshold", -0.125, 0);
+        p.base.quality.band = q.Number("band", 1e-6, 0.125);
+      }
+      q.Finish();
+    }
+    {
+      YamlMap z = b.Map("repulsion");
+      p.base.zone.influence_m = z.Number("influence_m", 1e-3, 10);
+      p.base.zone.gain_m_per_s = z.Number("gain_m_per_s", 0, 10);
+      z.Finish();
+    }
+    b.Finish();
+  }
+  {
+    YamlMap z = m.Map("zone");
+    const std::string shape = z.String("shape");
+    if (shape == "box") p.zone.shape = geometry::BaseZoneParams::Shape::kBox;
+    else if (shape == "cylinder") p.zone.shape = geometry::BaseZoneParams::Shape::kCylinder;
+    else z.Fail("shape", "expected 'box' or 'cylinder', got '" + shape + "'");
+    p.zone.margin_m = z.Number("margin_m", 0, 2);
+    p.zone.height_m = z.Number("height_m", 0, 5);
+    p.zone.first_link = z.Integer("first_link", 1, controller::kMaxJoints);
+    z.Finish();
+  }
+  m.Finish();
+  return p;
+}
+
+}  // namespace
 
 ControllerParams LoadParamsFile(const std::string& path) {
   YamlMap top(internal::LoadYamlFile(path), path, "");
@@ -402,6 +544,11 @@ ControllerParams LoadParamsFile(const std::string& path) {
   p.follow.cartesian.pinv_damping = pinv_damping;
   p.follow.force_limit = force_limit;
   p.follow.null_space = null_space;
+  if (top.Has("mobile")) {
+    p.mobile = ReadMobileParams(top.Map("mobile"));
+    p.mobile->cartesian.pinv_damping = pinv_damping;
+    p.mobile->base.pinv_damping = pinv_damping;
+  }
   top.Finish();
   return p;
 }

@@ -32,8 +32,9 @@ TEST_P(SetpointRobotControllerTest, StartsWithGravityCompensation) {
   TaskHint hint;
   hint.initial_direction_W = Eigen::Vector3d(-1, 0, 0);
   controller.Start(state, hint);
-  VectorJ tau(7);
-  controller.Update(state, &tau);
+  RobotCommand command;
+  controller.Update(state, &command);
+  const VectorJ& tau = command.tau_Nm;
   geometry::KinematicsData data(chain_);
   geometry::ForwardKinematics(chain_, world_.robot.X_WB, state.q, &data);
   VectorJ g(7);
@@ -55,15 +56,16 @@ TEST_P(SetpointRobotControllerTest, ControlCycleDoesNotAllocate) {
   state.qdot.resize(7);
   state.qdot << 0.01, -0.02, 0.03, 0.01, 0.0, 0.02, -0.01;
   controller.Start(state, TaskHint{});
-  VectorJ tau(7);
+  RobotCommand command;
+  command.tau_Nm.resize(7);
   test_support::AllocationCounter counter;
   for (int cycle = 0; cycle < 200; ++cycle) {
     state.time_s += 0.001;
     state.q += 0.001 * state.qdot;
-    controller.Update(state, &tau);
+    controller.Update(state, &command);
   }
   EXPECT_EQ(counter.Stop(), 0);
-  EXPECT_TRUE(tau.allFinite());
+  EXPECT_TRUE(command.tau_Nm.allFinite());
   EXPECT_GT(controller.telemetry().exploration_scale, 0);  // it really explored
 }
 

@@ -29,3 +29,35 @@ joint:                        # eqs. (6)-(7)
 follow:                       # the baseline: eqs. (4)-(5) on the Cartesian set-point, q_d by IK
   nu_d_m_per_s: 0.1
   k_cor_per_s: 50
+mobile:                       # the mobile manipulator (Sec. 2.3, 3.1): admittance, eqs. (4)-(5), the base
+  admittance:                 # eq. (3), isotropic; rotational stiffness zero (a damped force-follow)
+    mass_kg: 4.0              # M_p
+    damping_Ns_per_m: 120     # D_p (critical for K_p would be 2 sqrt(K_p M_p) = 80)
+    stiffness_N_per_m: 400    # K_p: 60 N at 0.15 m of p_d - p
+    rot_inertia_kgm2: 0.05    # M_r
+    rot_damping_Nms_per_rad: 2  # D_r
+  cartesian:                  # eqs. (4)-(5) on the set-point p_d
+    nu_d_m_per_s: 0.1
+    k_cor_per_s: 20
+  force_limit:                # on the commanded static force K_p |p_d - p|
+    limit_N: 60
+    band_N: 5
+  tracking:                   # the arm follows the admittance frame: its velocity plus gain x position error
+    gain_per_s: 20
+    max_error_m: 0.05         # C is held this close to the hand (a blocked arm does not wind it up)
+    max_speed_m_per_s: 0.5    # the hand's commanded speed and angular rate, at most
+    max_rate_deg_per_s: 90
+  base:                       # Sec. 2.3
+    enabled: true
+    workspace:                # ascend eq. (9) by moving the base, the hand held still (eq. 8)
+      mode: always            # always | near_limits (then also threshold and band)
+      gain_m2_per_s: 20
+      yaw_gain_rad2_per_s: 5
+    repulsion:                # the critical zone's field: highest priority
+      influence_m: 0.15
+      gain_m_per_s: 0.3
+  zone:                       # the critical zone around the platform the arm must not enter
+    shape: box                # box | cylinder
+    margin_m: 0.10
+    height_m: 0               # 0: the platform's top + margin
+    first_link: 3             # links checked from the forearm on (the upper arm starts inside the zone)

@@ -12,6 +12,7 @@
 
 #include "ajar/controller/types.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/geometry/platform.h"
 #include "ajar/sim/config.h"
 
 namespace ajar::sim {
@@ -22,6 +23,19 @@ using controller::VectorJ;
 struct ArmReading {
   VectorJ q;     ///< joint positions, rad (n x 1)
   VectorJ qdot;  ///< joint velocities, rad/s (n x 1)
+};
+
+/// A wrist force/torque sensor's reading (RobotState::f_S, m_S: the robot's push on what lies
+/// beyond the sensor, in the sensor frame S, about S's origin).
+struct WrenchReading {
+  Eigen::Vector3d f_S = Eigen::Vector3d::Zero();  ///< N
+  Eigen::Vector3d m_S = Eigen::Vector3d::Zero();  ///< N m
+};
+
+/// The platform's odometry: the planar pose of its frame P and its velocity, in W.
+struct BaseReading {
+  Eigen::Vector3d pose_W = Eigen::Vector3d::Zero();      ///< x, y (m), yaw (rad)
+  Eigen::Vector3d velocity_W = Eigen::Vector3d::Zero();  ///< m/s, m/s, rad/s
 };
 
 /// A touching pair of bodies in the last step.
@@ -53,6 +67,18 @@ class BulletWorld {
   /// hard stops. Throws geometry::ModelError if a link's inertia is not diagonal in its frame.
   void AddArm(const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB,
               const VectorJ& q0);
+  /// The same arm mounted on an omnidirectional platform (`platform` from the robot's URDF) whose
+  /// frame P starts at base.X_WP: three stiff drives (x, y in W, yaw) under velocity targets
+  /// (SetBaseVelocity), each bounded by base.max_force_N / max_torque_Nm, carry the platform
+  /// (its footprint collides with furniture and mechanisms), the arm's base sits at X_PA on it.
+  /// The floor is not simulated: the drives hold the platform level.
+  void AddMobileArm(const geometry::KinematicChain& chain, const geometry::PlatformModel& platform,
+                    const MobileBaseSpec& base, const VectorJ& q0);
+  /// Gives the arm a wrist force/torque sensor with frame S at payload.X_LS in the last link; the
+  /// payload (hand) beyond it is payload.inertial_S. ReadWrench() then reports, each step, the
+  /// wrench that holds the payload: grasp force, hand contacts, weight and inertia (linear
+  /// acceleration by finite differences; the hand's rotational inertia is neglected).
+  void AddWristSensor(const geometry::Payload& payload);
   /// Adds a mechanism (closed); returns its index. Its moving link's frame is the principal frame
   /// of spec.inertial (Bullet needs a diagonal inertia); a continuous joint gets no limit.
   int AddMechanism(const MechanismSpec& spec);
@@ -65,12 +91,18 @@ class BulletWorld {
 
   /// Joint torques for the next step (n x 1, N m). Cleared after each step.
   void SetArmTorques(const VectorJ& tau_Nm);
+  /// The platform's velocity target for the next steps (W: m/s, m/s, rad/s), held until changed.
+  void SetBaseVelocity(const Eigen::Vector3d& velocity_W);
   /// Advances one fixed time step (stepSimulation(dt, 0): exactly one internal step).
   void Step();
   double time_s() const;
   double time_step_s() const;
 
   ArmReading ReadArm() const;
+  WrenchReading ReadWrench() const;  ///< zero without AddWristSensor()
+  BaseReading ReadBase() const;      ///< zero pose for a stationary arm
+  /// The platform frame P in W (truth); identity for a stationary arm.
+  Eigen::Isometry3d PlatformPose() const;
   MechanismState ReadMechanism(int index) const;
   /// Force the robot applies to the handle through the grasp in the last step, N, in W.
   Eigen::Vector3d GraspForce_W() const;

@@ -11,7 +11,11 @@
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/controller/direction_search.h"
 #include "ajar/controller/follow_setpoint.h"
+#include "ajar/controller/admittance.h"
+#include "ajar/controller/cartesian_setpoint.h"
 #include "ajar/controller/joint_setpoint.h"
+#include "ajar/controller/mobile_base.h"
+#include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/kinematic_chain.h"
 
 namespace ajar::sim {
@@ -20,9 +24,27 @@ namespace ajar::sim {
 enum class ControllerKind {
   kJoint,   ///< eqs. (6)-(7), the paper's joint-compliance law
   kFollow,  ///< the baseline: Cartesian set-point along the estimate, q_d by IK (Jain & Kemp)
+  kCartesian,  ///< eqs. (4)-(5) on an admittance-controlled arm's p_d (the mobile manipulator)
 };
 const char* ToString(ControllerKind kind);
 std::optional<ControllerKind> ControllerKindFromString(const std::string& name);
+
+/// The mobile manipulator's controller (Sec. 2.3 and 3.1): admittance from the wrist force/torque
+/// sensor around a Cartesian set-point moved by eqs. (4)-(5), and the base law of Sec. 2.3.
+struct MobileControllerParams {
+  controller::AdmittanceParams admittance;             ///< eq. (3)
+  controller::CartesianSetpointParams cartesian;       ///< eqs. (4)-(5) on p_d
+  controller::ForceLimitParams force_limit;            ///< on f_hat = K_p (p_d - p)
+  /// The arm tracks the admittance frame C: its translational command is C's velocity plus this
+  /// gain times the hand's position error to C (1/s).
+  double tracking_gain_per_s = 0;
+  double max_tracking_error_m = 0;  ///< C is kept this close to the hand (> 0)
+  double max_speed_m_per_s = 0;     ///< the hand's commanded speed, at most (> 0)
+  double max_rate_rad_per_s = 0;    ///< the hand's commanded angular rate, at most (> 0)
+  bool base_enabled = false;  ///< false: the base holds still (the arm alone)
+  controller::BaseLawParams base;                      ///< Sec. 2.3: eq. (9) gradient + zone field
+  geometry::BaseZoneParams zone;                       ///< the critical zone around the platform
+};
 
 /// The controller parameter set (worlds/params/*.yaml). One set serves every world.
 struct ControllerParams {
@@ -34,6 +56,38 @@ struct ControllerParams {
   double setpoint_limit_margin_rad = 0;     ///< q_d stays this far inside the joint limits
   /// Start-up search of the joint law (ajar's addition; the baseline follows the paper without it).
   controller::DirectionSearchParams startup_search;
+  /// The mobile manipulator's section (`mobile:`); required by a world whose robot has a base.
+  std::optional<MobileControllerParams> mobile;
+};
+
+/// How the robot's joints take commands.
+enum class Actuation {
+  kTorque,    ///< joint torques (the LWR under joint impedance control)
+  kVelocity,  ///< joint velocities to a stiff servo (an industrial arm under admittance control)
+};
+
+/// An omnidirectional platform carrying the arm: planar x, y and yaw. The platform frame P sits on
+/// the floor under the footprint's centre (z up); its shape and mass come from the robot's URDF.
+struct MobileBaseSpec {
+  std::string platform_link;  ///< the URDF link of the platform (the URDF's root)
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< platform start pose (z = 0, yaw only)
+  double max_speed_m_per_s = 0;        ///< floor-plane speed of P's origin
+  double max_yaw_rate_rad_per_s = 0;
+  double max_accel_m_per_s2 = 0;
+  double max_yaw_accel_rad_per_s2 = 0;
+  double max_force_N = 0;      ///< drive force of each planar axis (the simulated servo's bound)
+  double max_torque_Nm = 0;    ///< drive torque about z
+};
+
+/// The stiff joint servo of a velocity-controlled arm (the robot's own low-level control): it
+/// integrates the velocity command into a reference q_ref and tracks it by computed torque,
+///   tau = M(q) (w^2 (q_ref - q) + 2 zeta w (qdot_cmd - qdot)) + g(q),  w = 2 pi bandwidth,
+/// so every joint's tracking error decays like a spring-damper of that bandwidth whatever its
+/// inertia; q_ref is held within max_tracking_error of q (a real servo's following-error bound).
+struct JointServoSpec {
+  double bandwidth_hz = 0;
+  double damping_ratio = 0;
+  double max_tracking_error_rad = 0;
 };
 
 /// A robot: its model file and where it stands.
@@ -42,7 +96,14 @@ struct RobotSpec {
   std::string urdf_path;  ///< absolute, resolved against the world file (or the shipped model's)
   std::string base_link;
   std::string ee_link;
+  Actuation actuation = Actuation::kTorque;
+  /// The URDF link whose frame is the wrist force/torque sensor's S; empty: no sensor.
+  std::string ft_sensor_link;
+  /// The arm base's start pose: given in the world file for a stationary arm; for a mobile one
+  /// X_WP * X_PA, the platform's start pose times the arm mount from the URDF.
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  std::optional<MobileBaseSpec> mobile_base;
+  JointServoSpec servo;  ///< Actuation::kVelocity only
   std::vector<double> seed_posture_rad;  ///< IK seed for the grasped start (n values)
 };
 

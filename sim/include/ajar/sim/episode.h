@@ -3,6 +3,7 @@
 // controller until the mechanism reaches the target opening, the time limit passes, or the run
 // fails. Outcomes are measured from ground truth the controller never sees.
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "ajar/sim/config.h"
@@ -38,6 +39,15 @@ struct EpisodeResult {
   double arm_contact_time_s = 0;
   double max_contact_force_N = 0;
   std::string first_contact;  ///< "<body> ~ <body>" of the first contact, empty if none
+  // A mobile robot's platform (has_base false for a stationary arm: the fields stay 0).
+  bool has_base = false;
+  /// Smallest signed distance of the arm's checked links (those of the critical zone, Sec. 2.3)
+  /// to the platform's own shapes, and to the critical zone around it (its margin from the
+  /// parameters), from the true configuration; < 0: inside.
+  double min_arm_base_distance_m = 0;
+  double min_arm_zone_distance_m = 0;
+  double base_travel_m = 0;        ///< path length of the platform frame's origin
+  double base_rotation_deg = 0;    ///< summed |yaw change|
   double sim_time_s = 0;
   double wall_time_s = 0;
   long steps = 0;
@@ -50,15 +60,25 @@ struct StepSample {
   Eigen::Vector3d f_WH = Eigen::Vector3d::Zero();      ///< true handle force by the robot
   Eigen::Vector3d tangent_W = Eigen::Vector3d::Zero();  ///< true motion direction
   Eigen::Vector3d p_WH = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< platform (mobile robots)
   const RobotState* state = nullptr;
   const ControllerTelemetry* telemetry = nullptr;
 };
 
 struct EpisodeOptions {
-  ControllerKind controller = ControllerKind::kJoint;
+  /// The set-point law; nullopt: the robot's own (joint for a torque-controlled arm, cartesian for
+  /// the admittance-controlled mobile manipulator).
+  std::optional<ControllerKind> controller;
   /// Called after every step when set (no allocation is asked of it).
   std::function<void(const StepSample&)> observer;
 };
+
+/// Why `kind` cannot drive the world's robot ("" when it can): the joint-space laws need a
+/// torque-controlled arm, the Cartesian admittance law the mobile manipulator.
+std::string ControllerMismatch(const WorldSpec& world, ControllerKind kind);
+
+/// The controller a robot runs when none is asked for.
+ControllerKind DefaultController(const RobotSpec& robot);
 
 /// Runs the episode on mechanism `mechanism_index` of `world`. Never throws for a failed
 /// episode (that is a result); throws ConfigError / geometry::ModelError for unusable input.

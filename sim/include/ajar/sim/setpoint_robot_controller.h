@@ -27,7 +27,7 @@ class SetpointRobotController final : public RobotController {
                           const Eigen::Vector3d& gravity_W, double control_period_s);
 
   void Start(const RobotState& state, const TaskHint& hint) override;
-  void Update(const RobotState& state, VectorJ* tau_Nm) noexcept override;
+  void Update(const RobotState& state, RobotCommand* command) noexcept override;
   const ControllerTelemetry& telemetry() const override { return telemetry_; }
 
  private:

@@ -6,9 +6,18 @@
 
 #include "ajar/geometry/inverse_kinematics.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/geometry/platform.h"
 #include "ajar/sim/config.h"
 
 namespace ajar::sim {
+
+/// The platform of a mobile robot (robot.mobile_base set), from its URDF. Throws
+/// geometry::ModelError for a URDF it cannot use.
+geometry::PlatformModel LoadRobotPlatform(const WorldSpec& world);
+
+/// The wrist sensor's frame and the payload beyond it, for a robot with robot.ft_sensor_link;
+/// throws ConfigError if that link is not rigidly part of the chain's last link.
+geometry::Payload LoadWristSensor(const WorldSpec& world, const geometry::KinematicChain& chain);
 
 /// The robot's own model of itself, from the world's robot entry. Throws geometry::ModelError for
 /// a URDF it cannot use, ConfigError when robot.seed_posture does not have one angle per joint.

@@ -1,0 +1,49 @@
+#include "trace_writer.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ajar::bench {
+namespace {
+
+void Header3(std::FILE* f, const char* name) { std::fprintf(f, ",%s_x,%s_y,%s_z", name, name, name); }
+void Row3(std::FILE* f, const Eigen::Vector3d& v) { std::fprintf(f, ",%.9g,%.9g,%.9g", v.x(), v.y(), v.z()); }
+
+}  // namespace
+
+TraceWriter::TraceWriter(const std::string& path, int num_joints) : num_joints_(num_joints) {
+  file_ = std::fopen(path.c_str(), "w");
+  if (file_ == nullptr) throw std::runtime_error("cannot write the trace file '" + path + "'");
+  std::fprintf(file_, "time_s,opening");
+  for (const char* name : {"f_WH_N", "tangent_W", "p_WH_m", "d_hat_W", "explore_W", "f_hat_WE_N"})
+    Header3(file_, name);
+  std::fprintf(file_, ",exploration_scale,searching");
+  for (int i = 0; i < num_joints; ++i) std::fprintf(file_, ",q%d_rad", i);
+  for (int i = 0; i < num_joints; ++i) std::fprintf(file_, ",q_d%d_rad", i);
+  std::fprintf(file_, ",base_x_m,base_y_m,base_yaw_rad,quality,min_zone_distance_m");
+  Header3(file_, "base_command_W");
+  Header3(file_, "quality_gradient");
+  std::fprintf(file_, "\n");
+}
+
+TraceWriter::~TraceWriter() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void TraceWriter::Write(const sim::StepSample& s) {
+  const sim::ControllerTelemetry& t = *s.telemetry;
+  std::fprintf(file_, "%.6f,%.9g", s.time_s, s.opening);
+  for (const Eigen::Vector3d* v : {&s.f_WH, &s.tangent_W, &s.p_WH, &t.d_hat_W, &t.explore_W, &t.f_hat_WE})
+    Row3(file_, *v);
+  std::fprintf(file_, ",%.6g,%d", t.exploration_scale, t.searching ? 1 : 0);
+  for (int i = 0; i < num_joints_; ++i) std::fprintf(file_, ",%.9g", s.state->q[i]);
+  for (int i = 0; i < num_joints_; ++i) std::fprintf(file_, ",%.9g", t.q_d[i]);
+  const Eigen::Vector3d x_W = s.X_WP.linear().col(0);
+  std::fprintf(file_, ",%.9g,%.9g,%.9g,%.9g,%.9g", s.X_WP.translation().x(), s.X_WP.translation().y(),
+               std::atan2(x_W.y(), x_W.x()), t.quality, t.min_zone_distance_m);
+  Row3(file_, t.base_command_W);
+  Row3(file_, t.quality_gradient);
+  std::fprintf(file_, "\n");
+}
+
+}  // namespace ajar::bench
