@@ -9,5 +9,6 @@ inline std::string SourcePath(const std::string& relative) {
 }
 inline std::string DefaultWorldPath() { return SourcePath("worlds/default.yaml"); }
 inline std::string KitchenWorldPath() { return SourcePath("worlds/kitchen.yaml"); }
+inline std::string MobileWorldPath() { return SourcePath("worlds/mobile.yaml"); }
 
 }  // namespace ajar::sim::testing

@@ -43,6 +43,27 @@ TEST(WorldFileTest, ReadsTheDefaultWorld) {
   EXPECT_FALSE(world.FindMechanism("oven"));
 }
 
+TEST(WorldFileTest, ReadsTheMobileWorld) {
+  const WorldSpec world = LoadWorldFile(testing::MobileWorldPath());
+  const RobotSpec& robot = world.robot;
+  EXPECT_EQ(robot.model, "ur5_mobile");
+  EXPECT_EQ(robot.actuation, Actuation::kVelocity);
+  EXPECT_EQ(robot.ft_sensor_link, "ft_sensor");
+  ASSERT_TRUE(robot.mobile_base);
+  EXPECT_EQ(robot.mobile_base->platform_link, "mobile_base");
+  EXPECT_DOUBLE_EQ(robot.mobile_base->max_speed_m_per_s, 0.3);
+  EXPECT_NEAR(robot.mobile_base->max_yaw_rate_rad_per_s, 30 * M_PI / 180, 1e-12);
+  EXPECT_DOUBLE_EQ(robot.servo.bandwidth_hz, 15);
+  // The arm's base is the platform's start pose times the mount (0.15, 0, 0.38) of the URDF.
+  EXPECT_LT((robot.mobile_base->X_WP.translation() - Eigen::Vector3d(-0.10, -0.35, 0)).norm(), 1e-12);
+  EXPECT_LT((robot.X_WB.translation() - Eigen::Vector3d(0.05, -0.35, 0.38)).norm(), 1e-12);
+  ASSERT_TRUE(world.params.mobile);
+  EXPECT_DOUBLE_EQ(world.params.mobile->admittance.stiffness_N_per_m, 400);
+  EXPECT_EQ(world.params.mobile->base.quality.mode, controller::QualityMode::kAlways);
+  EXPECT_EQ(world.params.mobile->zone.first_link, 3);
+  EXPECT_TRUE(world.params.mobile->base_enabled);
+}
+
 // Writes the default world with one text substitution into a temporary file and loads it,
 // returning the error message ("" if it loaded).
 class BadWorldTest : public ::testing::Test {
@@ -409,6 +430,33 @@ TEST(ParamsFileTest, RejectsAnUnknownFallback) {
     EXPECT_NE(std::string(e.what()).find("'last_valid' or 'initial_axis'"), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
+}
+
+TEST_F(BadWorldTest, MobilePlatformOffTheFloor) {
+  const std::string msg = LoadWith("base_pose: {xyz_m: [-0.10, -0.35, 0]", "base_pose: {xyz_m: [-0.10, -0.35, 0.2]",
+                                   testing::MobileWorldPath());
+  ExpectMessage(msg, path_, LineOf("base_pose:"), "robot.base_pose", "stands on the floor");
+}
+
+TEST_F(BadWorldTest, MobileBaseMissing) {
+  const std::string msg = LoadWith("  mobile_base:\n    max_speed_m_per_s: 0.3\n", "  drive:\n    max_speed_m_per_s: 0.3\n",
+                                   testing::MobileWorldPath());
+  ExpectMessage(msg, path_, LineOf("model: ur5_mobile"), "robot.mobile_base", "missing");
+}
+
+TEST_F(BadWorldTest, ServoOnATorqueControlledArm) {
+  const std::string msg = LoadWith("  actuation: torque\n", "  actuation: torque\n  servo: {bandwidth_hz: 10}\n");
+  ExpectMessage(msg, path_, LineOf("servo:"), "robot.servo", "no joint servo");
+}
+
+TEST_F(BadWorldTest, UnknownActuation) {
+  const std::string msg = LoadWith("  actuation: torque\n", "  actuation: hydraulic\n");
+  ExpectMessage(msg, path_, LineOf("hydraulic"), "robot.actuation", "expected 'torque' or 'velocity'");
+}
+
+TEST_F(BadWorldTest, ServoBandwidthTooHighForTheTimeStep) {
+  const std::string msg = LoadWith("bandwidth_hz: 15 ", "bandwidth_hz: 500 ", testing::MobileWorldPath());
+  ExpectMessage(msg, path_, LineOf("bandwidth_hz"), "robot.servo.bandwidth_hz", "out of range");
 }
 
 }  // namespace

@@ -1,0 +1,79 @@
+// End-to-end episodes of the mobile manipulator (Sec. 2.3, 3.1) in worlds/mobile.yaml, with the
+// one shipped parameter set: what a user asks of it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ajar/sim/episode.h"
+#include "ajar/sim/world_file.h"
+#include "test_worlds.h"
+
+namespace ajar::sim {
+namespace {
+
+constexpr double kForceBound_N = 66;       // the force limit (60 N) plus 10 %
+constexpr double kMinLimitMargin_deg = 5;  // the bar for every joint
+
+class MobileEpisodeTest : public ::testing::Test {
+ protected:
+  MobileEpisodeTest() : world_(LoadWorldFile(testing::MobileWorldPath())) {}
+  EpisodeResult Run(const std::string& mechanism, const WorldSpec& world) const {
+    return RunEpisode(world, *world.FindMechanism(mechanism), EpisodeOptions{});
+  }
+  WorldSpec world_;
+};
+
+// Both tasks open with the base moving, the arm outside the critical zone and its joints clear of
+// their limits all the way.
+TEST_F(MobileEpisodeTest, OpensTheWideDoorAndPullsTheDeepDrawer) {
+  for (const char* name : {"cupboard_door", "drawer"}) {
+    SCOPED_TRACE(name);
+    const EpisodeResult r = Run(name, world_);
+    EXPECT_TRUE(r.success) << r.reason;
+    EXPECT_EQ(r.controller, "cartesian");
+    ASSERT_TRUE(r.has_base);
+    EXPECT_GT(r.min_arm_zone_distance_m, 0.0);
+    EXPECT_GT(r.min_arm_base_distance_m, r.min_arm_zone_distance_m);
+    EXPECT_GT(r.min_joint_limit_margin_deg, kMinLimitMargin_deg);
+    EXPECT_LT(r.peak_force_N, kForceBound_N);
+    EXPECT_EQ(r.arm_contact_time_s, 0.0) << r.first_contact;
+    EXPECT_GT(r.base_travel_m, 0.3);  // the base did the work the arm could not
+    EXPECT_LT(r.max_estimate_error_deg, 5.0);
+  }
+}
+
+// The base is what makes it work: held still, the arm's elbow reaches its limit with the door at
+// about 60 deg, and the drawer comes out only with the arm folded into the critical zone.
+TEST_F(MobileEpisodeTest, WithTheBaseHeldStillTheArmAloneFails) {
+  WorldSpec held = world_;
+  held.params.mobile->base_enabled = false;
+  const EpisodeResult door = Run("cupboard_door", held);
+  EXPECT_FALSE(door.success);
+  EXPECT_LT(door.opening, 80 * M_PI / 180);
+  EXPECT_LT(door.base_travel_m, 0.01);  // the drives hold it (up to their 2000 N bound)
+  const EpisodeResult drawer = Run("drawer", held);
+  EXPECT_LT(drawer.min_arm_zone_distance_m, 0.0);
+}
+
+TEST_F(MobileEpisodeTest, JointLawsNeedATorqueControlledArm) {
+  EpisodeOptions options;
+  options.controller = ControllerKind::kJoint;
+  EXPECT_NE(ControllerMismatch(world_, ControllerKind::kJoint).find("torque-controlled"), std::string::npos);
+  EXPECT_THROW(RunEpisode(world_, 0, options), ConfigError);
+  const WorldSpec kitchen = LoadWorldFile(testing::KitchenWorldPath());
+  EXPECT_NE(ControllerMismatch(kitchen, ControllerKind::kCartesian).find("mobile base"), std::string::npos);
+  EXPECT_EQ(ControllerMismatch(kitchen, ControllerKind::kFollow), "");
+}
+
+TEST_F(MobileEpisodeTest, RunsAreBitIdentical) {
+  const EpisodeResult a = Run("drawer", world_);
+  const EpisodeResult b = Run("drawer", world_);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.opening, b.opening);
+  EXPECT_EQ(a.peak_force_N, b.peak_force_N);
+  EXPECT_EQ(a.base_travel_m, b.base_travel_m);
+  EXPECT_EQ(a.min_arm_zone_distance_m, b.min_arm_zone_distance_m);
+}
+
+}  // namespace
+}  // namespace ajar::sim
