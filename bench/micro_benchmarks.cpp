@@ -18,6 +18,8 @@
 #include "ajar/geometry/platform.h"
 #include "ajar/sim/bullet_world.h"
 #include "ajar/sim/episode.h"
+#include "ajar/sim/mobile_robot_controller.h"
+#include "ajar/sim/start_grasp.h"
 #include "ajar/sim/setpoint_robot_controller.h"
 #include "ajar/sim/world_file.h"
 #include "ajar/sim/world_model.h"
@@ -132,6 +134,55 @@ void BM_DoorEpisode(benchmark::State& state) {
   state.counters["sim_s_per_episode"] = sim_time / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_DoorEpisode)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+const ajar::sim::WorldSpec& MobileWorld() {
+  static const ajar::sim::WorldSpec world =
+      ajar::sim::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/mobile.yaml");
+  return world;
+}
+
+// One episode of the mobile manipulator (worlds/mobile.yaml; arg 0: the 0.9 m door to 90 deg,
+// 1: the drawer 0.45 m), its real-time factor as counter "real_time_factor" (must be >= 30).
+void BM_MobileEpisode(benchmark::State& state) {
+  const auto& world = MobileWorld();
+  const int index = static_cast<int>(state.range(0));
+  double sim_time = 0, wall_time = 0;
+  for (auto _ : state) {
+    const ajar::sim::EpisodeResult r = ajar::sim::RunEpisode(world, index, {});
+    if (!r.success) state.SkipWithError(("mobile episode failed: " + r.reason).c_str());
+    sim_time += r.sim_time_s;
+    wall_time += r.wall_time_s;
+  }
+  state.counters["real_time_factor"] = sim_time / wall_time;
+  state.SetLabel(world.mechanisms[static_cast<std::size_t>(index)].name);
+}
+BENCHMARK(BM_MobileEpisode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// One control cycle of the mobile manipulator: model, estimator, eqs. (4)-(5), admittance, the
+// zone's FCL distances and the base law, compensation and the posture term.
+void BM_MobileControlCycle(benchmark::State& state) {
+  const auto& world = MobileWorld();
+  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(world);
+  const ajar::geometry::PlatformModel platform = ajar::sim::LoadRobotPlatform(world);
+  const ajar::geometry::Payload sensor = ajar::sim::LoadWristSensor(world, chain);
+  ajar::sim::MobileRobotController controller(world.params, chain, platform,
+                                              *world.robot.mobile_base, sensor, world.gravity_W,
+                                              world.time_step_s);
+  ajar::sim::RobotState robot;
+  robot.q.resize(6);
+  for (int i = 0; i < 6; ++i) robot.q[i] = world.robot.seed_posture_rad[i];
+  robot.qdot = VectorJ::Constant(6, 0.01);
+  robot.has_wrench = robot.has_base = true;
+  robot.base_pose_W = Eigen::Vector3d(-0.1, -0.35, 0.0);
+  controller.Start(robot, ajar::sim::TaskHint{});
+  ajar::sim::RobotCommand command;
+  for (auto _ : state) {
+    robot.q[0] += 1e-7;
+    controller.Update(robot, &command);
+    benchmark::DoNotOptimize(command.qdot_rad_per_s.data());
+  }
+}
+BENCHMARK(BM_MobileControlCycle);
 
 // Reading worlds/kitchen.yaml (its parameter file, the LWR's and the cabinet's URDF) and building
 // its whole Bullet scene: the arm, the furniture and every mechanism, the grasp closed. Must stay
