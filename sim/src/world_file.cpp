@@ -420,6 +420,8 @@ MobileControllerParams ReadMobileParams(YamlMap m) {
     p.admittance.stiffness_N_per_m = a.Number("stiffness_N_per_m", 1e-3, 1e6);
     p.admittance.rot_inertia_kgm2 = a.Number("rot_inertia_kgm2", 1e-6, 1e3);
     p.admittance.rot_damping_Nms_per_rad = a.Number("rot_damping_Nms_per_rad", 1e-6, 1e5);
+    if (const std::string why = controller::ValidateAdmittanceParams(p.admittance); !why.empty())
+      a.Fail("mass_kg", why);
     a.Finish();
   }
   {
@@ -457,12 +459,16 @@ MobileControllerParams ReadMobileParams(YamlMap m) {
         p.base.quality.threshold = q.Number("threshold", -0.125, 0);
         p.base.quality.band = q.Number("band", 1e-6, 0.125);
       }
+      if (const std::string why = controller::ValidateBaseQualityParams(p.base.quality); !why.empty())
+        q.Fail("mode", why);
       q.Finish();
     }
     {
       YamlMap z = b.Map("repulsion");
       p.base.zone.influence_m = z.Number("influence_m", 1e-3, 10);
       p.base.zone.gain_m_per_s = z.Number("gain_m_per_s", 0, 10);
+      if (const std::string why = controller::ValidateZoneRepulsionParams(p.base.zone); !why.empty())
+        z.Fail("influence_m", why);
       z.Finish();
     }
     b.Finish();
@@ -476,6 +482,8 @@ MobileControllerParams ReadMobileParams(YamlMap m) {
     p.zone.margin_m = z.Number("margin_m", 0, 2);
     p.zone.height_m = z.Number("height_m", 0, 5);
     p.zone.first_link = z.Integer("first_link", 1, controller::kMaxJoints);
+    if (const std::string why = geometry::ValidateBaseZoneParams(p.zone); !why.empty())
+      z.Fail("shape", why);
     z.Finish();
   }
   m.Finish();
@@ -581,6 +589,15 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
   if (w.mechanisms.empty()) top.Fail("mechanisms", "expected at least one mechanism");
   top.Finish();
   w.params = LoadParamsFile(w.params_path);
+  if (w.params.mobile) {
+    // Eq. (3)'s explicit integration is stable only below a step size set by M, D and K.
+    const double limit_s = controller::AdmittanceStableStepLimit(w.params.mobile->admittance);
+    if (!(w.time_step_s < limit_s))
+      throw ConfigError(w.params_path + ": field 'mobile.admittance': at time_step_s " +
+                        std::to_string(w.time_step_s) + " of " + path +
+                        " the admittance's integration is unstable (it needs a step below " +
+                        std::to_string(limit_s) + " s: more mass or less stiffness)");
+  }
   return w;
 }
 
