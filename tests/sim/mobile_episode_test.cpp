@@ -55,6 +55,23 @@ TEST_F(MobileEpisodeTest, WithTheBaseHeldStillTheArmAloneFails) {
   EXPECT_LT(drawer.min_arm_zone_distance_m, 0.0);
 }
 
+// The paper's second behaviour: the base moves only when the joints near their limits (F below
+// a threshold). It still opens the door, with the base travelling less than under "always".
+TEST_F(MobileEpisodeTest, NearLimitsModeMovesTheBaseOnlyWhenNeeded) {
+  WorldSpec lazy = world_;
+  controller::BaseQualityParams& quality = lazy.params.mobile->base.quality;
+  quality.mode = controller::QualityMode::kNearLimits;
+  quality.threshold = -0.01;
+  quality.band = 0.01;
+  const EpisodeResult always = Run("cupboard_door", world_);
+  const EpisodeResult near_limits = Run("cupboard_door", lazy);
+  EXPECT_TRUE(near_limits.success) << near_limits.reason;
+  EXPECT_GT(near_limits.min_arm_zone_distance_m, 0.0);
+  EXPECT_GT(near_limits.min_joint_limit_margin_deg, kMinLimitMargin_deg);
+  EXPECT_LT(near_limits.base_travel_m, 0.5 * always.base_travel_m);
+  EXPECT_GT(near_limits.base_travel_m, 0.1);  // but it did move
+}
+
 TEST_F(MobileEpisodeTest, JointLawsNeedATorqueControlledArm) {
   EpisodeOptions options;
   options.controller = ControllerKind::kJoint;
