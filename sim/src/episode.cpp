@@ -57,13 +57,17 @@ class BaseMetrics {
       return d;
     };
     const double zone_m = smallest(zone_);
-    const double body_m = smallest(body_);
+    // The zone holds the platform, so no link is nearer the platform than the zone: a step whose
+    // zone distance is no smaller than the closest approach to the platform so far cannot set a
+    // new one, and its platform distance is not computed (the minimum stays exact).
+    if (first_ || zone_m < result->min_arm_base_distance_m) {
+      const double body_m = smallest(body_);
+      result->min_arm_base_distance_m = first_ ? body_m : std::min(result->min_arm_base_distance_m, body_m);
+    }
     if (first_) {
       result->min_arm_zone_distance_m = zone_m;
-      result->min_arm_base_distance_m = body_m;
     } else {
       result->min_arm_zone_distance_m = std::min(result->min_arm_zone_distance_m, zone_m);
-      result->min_arm_base_distance_m = std::min(result->min_arm_base_distance_m, body_m);
       result->base_travel_m += (X_WP.translation() - last_.translation()).norm();
       const Eigen::AngleAxisd turn(last_.linear().transpose() * X_WP.linear());
       result->base_rotation_deg += std::abs(turn.angle()) * 180.0 / M_PI;

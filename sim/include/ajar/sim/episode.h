@@ -41,9 +41,9 @@ struct EpisodeResult {
   std::string first_contact;  ///< "<body> ~ <body>" of the first contact, empty if none
   // A mobile robot's platform (has_base false for a stationary arm: the fields stay 0).
   bool has_base = false;
-  /// Smallest signed distance of the arm's checked links (those of the critical zone, Sec. 2.3)
-  /// to the platform's own shapes, and to the critical zone around it (its margin from the
-  /// parameters), from the true configuration; < 0: inside.
+  /// Smallest signed distance of the arm's checked links (those of the critical zone, Sec. 2.3,
+  /// as capsules) to the platform's own shapes (their bounding box), and to the critical zone
+  /// around it (its margin from the parameters), from the true configuration; < 0: inside.
   double min_arm_base_distance_m = 0;
   double min_arm_zone_distance_m = 0;
   double base_travel_m = 0;        ///< path length of the platform frame's origin
