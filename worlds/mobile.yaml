@@ -1,6 +1,6 @@
 # The paper's first robot (Sec. 2.3, 3.1): an admittance-controlled UR5-class arm with a wrist
-# force/torque sensor on an omnidirectional base, before a wide cupboard door and a deep bottom
-# drawer. With the base held still the arm alone cannot open the door (its elbow reaches its limit
+# force/torque sensor on an omnidirectional base, before a wide cupboard door, a deep bottom drawer
+# and a microwave (the three kinds Sec. 3.1 names). With the base held still the arm alone cannot open the door (its elbow reaches its limit
 # at about 65 deg) and pulls the drawer only by folding into the critical zone around the base.
 # Field reference: worlds/README.md.
 gravity_m_per_s2: [0, 0, -9.81]
@@ -27,6 +27,12 @@ furniture:
   - name: cupboard_carcass            # behind the door, 5 mm clear of the closed panel
     size_m: [0.40, 0.92, 0.72]
     pose: {xyz_m: [0.985, 0.40, 0.85], rpy_deg: [0, 0, 0]}
+  - name: microwave_carcass           # on the counter left of the cupboard, 5 mm behind its door
+    size_m: [0.35, 0.45, 0.30]
+    pose: {xyz_m: [0.955, 1.525, 0.95], rpy_deg: [0, 0, 0]}
+  - name: counter                     # under the microwave
+    size_m: [0.50, 0.60, 0.80]
+    pose: {xyz_m: [1.00, 1.525, 0.40], rpy_deg: [0, 0, 0]}
   - name: drawer_cabinet              # under the drawer, to the robot's right
     size_m: [0.50, 0.50, 0.25]
     pose: {xyz_m: [1.035, -0.75, 0.25], rpy_deg: [0, 0, 0]}
@@ -65,3 +71,24 @@ mechanisms:
     lower_m: 0
     upper_m: 0.50
     task: {target_m: 0.45, time_limit_s: 30, initial_direction: [-1, 0, 0]}
+
+  - name: microwave                   # hinged on the left, 0.30 m to the handle, the robot beside it
+    type: revolute
+    axis_point_m: [0.76, 1.75, 0.95]
+    axis: [0, 0, -1]
+    handle:
+      point_m: [0.70, 1.46, 0.95]
+      shape: {radius_m: 0.010, length_m: 0.12, pose: {xyz_m: [0.70, 1.46, 0.95], rpy_deg: [0, 0, 0]}}
+    body: {size_m: [0.02, 0.45, 0.30], pose: {xyz_m: [0.77, 1.525, 0.95], rpy_deg: [0, 0, 0]}}
+    mass_kg: 1.5
+    damping_Nms_per_rad: 0.1
+    friction_Nm: 0.2
+    spring_Nm_per_rad: 0
+    preload_Nm: 0
+    lower_deg: 0
+    upper_deg: 110
+    task:
+      target_deg: 80
+      time_limit_s: 20
+      initial_direction: [-1, 0, 0]
+      robot_base_pose: {xyz_m: [-0.10, 1.10, 0], rpy_deg: [0, 0, 0]}

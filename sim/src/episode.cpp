@@ -121,7 +121,8 @@ ControllerKind DefaultController(const RobotSpec& robot) {
 EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const EpisodeOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const MechanismSpec& mech = world.mechanisms.at(mechanism_index);
-  const ControllerKind kind = options.controller.value_or(DefaultController(world.robot));
+  const RobotSpec spec = world.RobotForTask(mechanism_index);  // where it starts for this task
+  const ControllerKind kind = options.controller.value_or(DefaultController(spec));
   if (const std::string mismatch = ControllerMismatch(world, kind); !mismatch.empty())
     throw ConfigError(world.path + ": " + mismatch);
   EpisodeResult result;
@@ -134,21 +135,21 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   Robot robot{LoadRobotChain(world), std::nullopt, std::nullopt, nullptr, nullptr};
   const geometry::KinematicChain& chain = robot.chain;
   const int n = chain.num_joints();
-  const VectorJ seed = StartGraspSeed(chain, world.robot, mech.p_WH);
-  const auto start = SolveStartGrasp(chain, world.robot, mech.p_WH, seed);
+  const VectorJ seed = StartGraspSeed(chain, spec, mech.p_WH);
+  const auto start = SolveStartGrasp(chain, spec, mech.p_WH, seed);
   if (!start) {
     result.reason = "no-ik";
     result.wall_time_s = Seconds(wall_start);
     return result;
   }
-  if (world.robot.mobile_base) robot.platform = LoadRobotPlatform(world);
-  if (!world.robot.ft_sensor_link.empty()) robot.sensor = LoadWristSensor(world, chain);
+  if (spec.mobile_base) robot.platform = LoadRobotPlatform(world);
+  if (!spec.ft_sensor_link.empty()) robot.sensor = LoadWristSensor(world, chain);
 
   BulletWorld sim(world.gravity_W, world.time_step_s);
   if (robot.platform) {
-    sim.AddMobileArm(chain, *robot.platform, *world.robot.mobile_base, start->q);
+    sim.AddMobileArm(chain, *robot.platform, *spec.mobile_base, start->q);
   } else {
-    sim.AddArm(chain, world.robot.X_WB, start->q);
+    sim.AddArm(chain, spec.X_WB, start->q);
   }
   if (robot.sensor) sim.AddWristSensor(*robot.sensor);
   for (const auto& furniture : world.furniture) sim.AddFurniture(furniture);
@@ -157,14 +158,14 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
 
   if (kind == ControllerKind::kCartesian) {
     robot.controller = std::make_unique<MobileRobotController>(
-        world.params, chain, *robot.platform, *world.robot.mobile_base, *robot.sensor,
+        world.params, chain, *robot.platform, *spec.mobile_base, *robot.sensor,
         world.gravity_W, world.time_step_s);
   } else {
     robot.controller = std::make_unique<SetpointRobotController>(
-        kind, world.params, chain, world.robot.X_WB, world.gravity_W, world.time_step_s);
+        kind, world.params, chain, spec.X_WB, world.gravity_W, world.time_step_s);
   }
-  if (world.robot.actuation == Actuation::kVelocity)
-    robot.servo = std::make_unique<JointServo>(chain, world.robot.servo, world.gravity_W,
+  if (spec.actuation == Actuation::kVelocity)
+    robot.servo = std::make_unique<JointServo>(chain, spec.servo, world.gravity_W,
                                                world.time_step_s);
   std::optional<BaseMetrics> base_metrics;
   if (robot.platform && world.params.mobile)
@@ -173,7 +174,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
 
   // The robot's sensors, read after every step.
   RobotState state;
-  Eigen::Isometry3d X_WB = world.robot.X_WB;  // the arm base now (it moves with a platform)
+  Eigen::Isometry3d X_WB = spec.X_WB;  // the arm base now (it moves with a platform)
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   const auto read_sensors = [&]() {
     const ArmReading reading = sim.ReadArm();

@@ -166,6 +166,7 @@ void ReadTask(YamlMap task, const Eigen::Matrix3d& R_WG, MechanismSpec* s) {
   }
   s->time_limit_s = task.Number("time_limit_s", 1e-3, 3600);
   s->initial_direction_W = R_WG * task.UnitVector3("initial_direction");
+  if (task.Has("robot_base_pose")) s->robot_base_pose = task.Pose("robot_base_pose");
   task.Finish();
 }
 
@@ -296,7 +297,16 @@ MobileBaseSpec ReadMobileBase(YamlMap b, const std::string& platform_link, const
   return base;
 }
 
-constexpr double kServoMaxTimeStep_s = 0.001;  // the servo's bandwidth bound assumes 1 kHz at most
+constexpr double kServoMaxTimeStep_s = 0.001;
+
+// A platform frame stands on the floor and turns about z only.
+bool OnTheFloor(const Eigen::Isometry3d& X_WP) {
+  return std::abs(X_WP.translation().z()) <= 1e-9 &&
+         (X_WP.linear().col(2) - Eigen::Vector3d::UnitZ()).norm() <= 1e-9;
+}
+constexpr const char* kNotOnTheFloor =
+    "a mobile robot's platform stands on the floor: expected z 0 and a rotation about z only "
+    "(rpy_deg [0, 0, yaw])";  // the servo's bandwidth bound assumes 1 kHz at most
 
 RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
   RobotSpec robot;
@@ -334,11 +344,7 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
   const Eigen::Isometry3d X_W_root = r.Pose("base_pose");
   robot.X_WB = X_W_root;
   if (!platform_link.empty()) {
-    // The platform frame stands on the floor and turns about z only.
-    const Eigen::Vector3d z_W = X_W_root.linear().col(2);
-    if (std::abs(X_W_root.translation().z()) > 1e-9 || (z_W - Eigen::Vector3d::UnitZ()).norm() > 1e-9)
-      r.Fail("base_pose", "a mobile robot's platform stands on the floor: expected z 0 and a rotation "
-                          "about z only (rpy_deg [0, 0, yaw])");
+    if (!OnTheFloor(X_W_root)) r.Fail("base_pose", kNotOnTheFloor);
     geometry::PlatformModel platform;
     try {
       platform = geometry::ReadPlatform(robot.urdf_path, platform_link, robot.base_link);
@@ -346,6 +352,7 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
       r.Fail(robot.model.empty() ? "urdf" : "model", e.what());
     }
     robot.mobile_base = ReadMobileBase(r.Map("mobile_base"), platform_link, X_W_root);
+    robot.mobile_base->X_PA = platform.X_PA;
     robot.X_WB = X_W_root * platform.X_PA;
   } else if (r.Has("mobile_base")) {
     r.Fail("mobile_base", "this robot has no platform (give 'platform_link' with a URDF robot)");
@@ -400,6 +407,19 @@ std::optional<ControllerKind> ControllerKindFromString(const std::string& name) 
   if (name == "follow") return ControllerKind::kFollow;
   if (name == "cartesian") return ControllerKind::kCartesian;
   return std::nullopt;
+}
+
+RobotSpec WorldSpec::RobotForTask(int index) const {
+  RobotSpec r = robot;
+  const std::optional<Eigen::Isometry3d>& pose = mechanisms.at(static_cast<std::size_t>(index)).robot_base_pose;
+  if (!pose) return r;
+  if (r.mobile_base) {
+    r.mobile_base->X_WP = *pose;
+    r.X_WB = *pose * r.mobile_base->X_PA;
+  } else {
+    r.X_WB = *pose;
+  }
+  return r;
 }
 
 std::optional<int> WorldSpec::FindMechanism(const std::string& name) const {
@@ -583,6 +603,8 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
   }
   for (YamlMap m : top.List("mechanisms")) {
     MechanismSpec s = ReadMechanism(m, &w.furniture);
+    if (s.robot_base_pose && w.robot.mobile_base && !OnTheFloor(*s.robot_base_pose))
+      m.Fail("task", std::string("robot_base_pose: ") + kNotOnTheFloor);
     if (w.FindMechanism(s.name)) m.Fail("name", "mechanism name '" + s.name + "' is used twice");
     w.mechanisms.push_back(std::move(s));
   }

@@ -23,10 +23,11 @@ class MobileEpisodeTest : public ::testing::Test {
   WorldSpec world_;
 };
 
-// Both tasks open with the base moving, the arm outside the critical zone and its joints clear of
-// their limits all the way.
-TEST_F(MobileEpisodeTest, OpensTheWideDoorAndPullsTheDeepDrawer) {
-  for (const char* name : {"cupboard_door", "drawer"}) {
+// Sec. 3.1's three kinds (a cupboard door, a drawer, a microwave) open with one program and one
+// parameter set, the base moving, the arm outside the critical zone and its joints clear of their
+// limits all the way.
+TEST_F(MobileEpisodeTest, OpensTheDoorTheDrawerAndTheMicrowave) {
+  for (const char* name : {"cupboard_door", "drawer", "microwave"}) {
     SCOPED_TRACE(name);
     const EpisodeResult r = Run(name, world_);
     EXPECT_TRUE(r.success) << r.reason;

@@ -62,6 +62,11 @@ TEST(WorldFileTest, ReadsTheMobileWorld) {
   EXPECT_EQ(world.params.mobile->base.quality.mode, controller::QualityMode::kAlways);
   EXPECT_EQ(world.params.mobile->zone.first_link, 3);
   EXPECT_TRUE(world.params.mobile->base_enabled);
+  // The microwave's task starts the platform elsewhere; the others where the robot stands.
+  const RobotSpec at_microwave = world.RobotForTask(*world.FindMechanism("microwave"));
+  EXPECT_LT((at_microwave.mobile_base->X_WP.translation() - Eigen::Vector3d(-0.10, 1.10, 0)).norm(), 1e-12);
+  EXPECT_LT((at_microwave.X_WB.translation() - Eigen::Vector3d(0.05, 1.10, 0.38)).norm(), 1e-12);
+  EXPECT_EQ(world.RobotForTask(0).X_WB.matrix(), robot.X_WB.matrix());
 }
 
 // Writes the default world with one text substitution into a temporary file and loads it,

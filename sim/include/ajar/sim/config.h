@@ -71,6 +71,7 @@ enum class Actuation {
 struct MobileBaseSpec {
   std::string platform_link;  ///< the URDF link of the platform (the URDF's root)
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< platform start pose (z = 0, yaw only)
+  Eigen::Isometry3d X_PA = Eigen::Isometry3d::Identity();  ///< the arm's base on the platform (URDF)
   double max_speed_m_per_s = 0;        ///< floor-plane speed of P's origin
   double max_yaw_rate_rad_per_s = 0;
   double max_accel_m_per_s2 = 0;
@@ -151,6 +152,9 @@ struct MechanismSpec {
   double target = 0;        ///< opening to reach, rad or m (a crank's in rad, from turns)
   double time_limit_s = 0;  ///< simulated time allowed
   Eigen::Vector3d initial_direction_W = Eigen::Vector3d::UnitX();  ///< first guess, unit
+  /// Where the robot starts for this task (the meaning of robot.base_pose: the arm's base, or a
+  /// mobile robot's platform on the floor); none: the world's robot.base_pose.
+  std::optional<Eigen::Isometry3d> robot_base_pose;
 
   bool rotates() const { return type != Type::kPrismatic; }
   /// Makes the moving body one solid box of `size_m` (full edges) and `mass_kg`, frame M = the
@@ -171,6 +175,9 @@ struct WorldSpec {
   std::string params_path;
   /// The index of the mechanism called `name`, or nullopt.
   std::optional<int> FindMechanism(const std::string& name) const;
+  /// The robot as it starts on mechanism `index`: robot, with the task's own base pose if it has
+  /// one (X_WB, and a mobile robot's X_WP).
+  RobotSpec RobotForTask(int index) const;
 };
 
 }  // namespace ajar::sim
