@@ -2,8 +2,10 @@
 //   ajar run [--world FILE] [--mechanism NAME | --random-mechanism SEED [--describe]]
 //            [--controller joint|follow|cartesian] [--hold-base] [--params FILE] [--json]
 //   ajar list [--world FILE]
-// Exit codes: 0 ran (a failed episode is a result, not an error), 1 unusable input file,
-// 2 bad command line.
+//   ajar plot quality ...   (bench/plot_quality.h)
+//   ajar tune-zone ...      (bench/tune_zone.h)
+// Exit codes (cli_conventions.h): 0 ran (a failed episode is a result, not an error), 1 unusable
+// input file, 2 bad command line.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -18,13 +20,16 @@
 #include "ajar/sim/random_mechanism.h"
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
+#include "cli_conventions.h"
+#include "plot_quality.h"
 #include "result_json.h"
 #include "trace_writer.h"
+#include "tune_zone.h"
 
 namespace {
 
-constexpr int kExitInputError = 1;
-constexpr int kExitUsage = 2;
+using ajar::bench::kExitInputError;
+using ajar::bench::kExitUsage;
 
 void PrintSummary(const ajar::sim::EpisodeResult& r) {
   const bool rad = r.opening_unit == "rad";
@@ -58,6 +63,8 @@ int main(int argc, char** argv) {
   std::string controller_name;  // empty: the robot's own
   bool hold_base = false;
   std::string trace_path;
+  std::string faults_path;
+  std::uint64_t noise_seed = 0;
   std::string params_path;
   bool json = false;
   std::string random_seed;
@@ -81,6 +88,11 @@ int main(int argc, char** argv) {
                 "Mobile manipulator: the base holds still (the arm alone; Sec. 2.3 switched off)");
   run->add_option("--params", params_path, "Controller parameter file (default: the world's)")
       ->check(CLI::ExistingFile);
+  run->add_option("--faults", faults_path,
+                  "Sensor and actuator faults (a file with a 'faults:' section, e.g. "
+                  "worlds/faults/realistic.yaml), replacing the parameter file's")
+      ->check(CLI::ExistingFile);
+  run->add_option("--seed", noise_seed, "Seed of the sensor noise (default 0)");
   run->add_option("--trace", trace_path,
                   "Write one CSV row per simulated step to this file (columns: bench/trace_writer.h)");
   CLI::Option* json_option = run->add_flag("--json", json, "Print the result as one JSON object");
@@ -93,6 +105,9 @@ int main(int argc, char** argv) {
   CLI::App* list = app.add_subcommand("list", "List the mechanisms of a world, one a line");
   list->add_option("--world", world_path, "World file (YAML)")->check(CLI::ExistingFile);
 
+  const ajar::bench::PlotQualityCommand plot_quality(&app);
+  const ajar::bench::TuneZoneCommand tune_zone(&app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -101,6 +116,8 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (plot_quality.parsed()) return plot_quality.Run();
+    if (tune_zone.parsed()) return tune_zone.Run();
     ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(world_path, params_path);
     ajar::sim::EpisodeOptions options;
     if (!controller_name.empty()) {
@@ -111,6 +128,8 @@ int main(int argc, char** argv) {
         return kExitUsage;
       }
     }
+    if (!faults_path.empty()) world.params.faults = ajar::sim::LoadFaultsFile(faults_path);
+    options.seed = noise_seed;
     std::unique_ptr<ajar::bench::TraceWriter> trace;
     if (!trace_path.empty()) {
       trace = std::make_unique<ajar::bench::TraceWriter>(trace_path,
@@ -158,8 +177,7 @@ int main(int argc, char** argv) {
     if (!mechanism_name.empty()) {
       const auto found = world.FindMechanism(mechanism_name);
       if (!found) {
-        std::cerr << "ajar run: world " << world_path << " has no mechanism '" << mechanism_name
-                  << "' (see: ajar list --world " << world_path << ")\n";
+        std::cerr << "ajar run: " << ajar::bench::NoSuchMechanism(world_path, mechanism_name) << "\n";
         return kExitUsage;
       }
       index = *found;

@@ -81,7 +81,7 @@ BENCHMARK(BM_JointSetpointLaw);
 void BM_ControlCycle(benchmark::State& state) {
   const auto kind = static_cast<ajar::sim::ControllerKind>(state.range(0));
   ajar::sim::SetpointRobotController controller(kind, World().params, Chain(), World().robot.X_WB,
-                                                World().gravity_W, World().time_step_s);
+                                                World().time_step_s);
   ajar::sim::RobotState robot;
   robot.q = SomePosture();
   robot.qdot = VectorJ::Constant(7, 0.01);
@@ -90,7 +90,7 @@ void BM_ControlCycle(benchmark::State& state) {
   for (auto _ : state) {
     robot.q[0] += 1e-7;
     controller.Update(robot, &command);
-    benchmark::DoNotOptimize(command.tau_Nm.data());
+    benchmark::DoNotOptimize(command.q_d_rad.data());
   }
   state.SetLabel(ajar::sim::ToString(kind));
 }

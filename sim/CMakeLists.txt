@@ -6,7 +6,8 @@ add_library(ajar_sim
   src/bullet_world.cpp
   src/setpoint_robot_controller.cpp
   src/mobile_robot_controller.cpp
-  src/joint_servo.cpp
+  src/joint_layers.cpp
+  src/sensor_faults.cpp
   src/episode.cpp
   src/start_grasp.cpp
   src/random_mechanism.cpp

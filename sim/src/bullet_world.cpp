@@ -487,6 +487,20 @@ void BulletWorld::Grasp(int mechanism_index) {
   }
 }
 
+void BulletWorld::ReleaseGrasp() {
+  Impl& m = *impl_;
+  if (m.grasp == nullptr) return;
+  m.world->removeMultiBodyConstraint(m.grasp);
+  for (auto it = m.constraints.begin(); it != m.constraints.end(); ++it) {
+    if (it->get() != m.grasp) continue;
+    m.constraints.erase(it);
+    break;
+  }
+  m.grasp = nullptr;
+}
+
+bool BulletWorld::grasping() const { return impl_->grasp != nullptr; }
+
 void BulletWorld::SetArmTorques(const VectorJ& tau_Nm) {
   Impl& m = *impl_;
   for (int i = 0; i < m.arm_dofs; ++i) m.arm->addJointTorque(m.ArmJointLink(i), tau_Nm[i]);

@@ -8,8 +8,9 @@
 #include "ajar/geometry/inverse_kinematics.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/sim/bullet_world.h"
-#include "ajar/sim/joint_servo.h"
+#include "ajar/sim/joint_layers.h"
 #include "ajar/sim/mobile_robot_controller.h"
+#include "ajar/sim/sensor_faults.h"
 #include "ajar/sim/setpoint_robot_controller.h"
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
@@ -21,6 +22,7 @@ constexpr double kForceSettleTime_s = 0.02;   // peak force and perp ratio ignor
 constexpr double kEstimateTravel_m = 0.02;    // estimate error counts after 2 cm of handle travel
 constexpr double kMinForceForRatio_N = 1.0;   // below this the force direction is noise
 constexpr double kMaxGraspError_m = 0.05;     // a grasp this far apart has failed numerically
+constexpr int kMaxSpeedFactor = 3;             // joint speed beyond this times its limit: diverged
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -31,7 +33,8 @@ struct Robot {
   geometry::KinematicChain chain;
   std::optional<geometry::PlatformModel> platform;
   std::optional<geometry::Payload> sensor;
-  std::unique_ptr<JointServo> servo;
+  std::unique_ptr<JointServo> servo;                   // a velocity-controlled arm's
+  std::unique_ptr<JointImpedanceLayer> impedance;      // a torque-controlled arm's
   std::unique_ptr<RobotController> controller;
 };
 
@@ -132,7 +135,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   result.target = mech.target;
   result.opening_unit = mech.rotates() ? "rad" : "m";
 
-  Robot robot{LoadRobotChain(world), std::nullopt, std::nullopt, nullptr, nullptr};
+  Robot robot{LoadRobotChain(world), std::nullopt, std::nullopt, nullptr, nullptr, nullptr};
   const geometry::KinematicChain& chain = robot.chain;
   const int n = chain.num_joints();
   const VectorJ seed = StartGraspSeed(chain, spec, mech.p_WH);
@@ -162,18 +165,24 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
         world.gravity_W, world.time_step_s);
   } else {
     robot.controller = std::make_unique<SetpointRobotController>(
-        kind, world.params, chain, spec.X_WB, world.gravity_W, world.time_step_s);
+        kind, world.params, chain, spec.X_WB, world.time_step_s);
   }
   if (spec.actuation == Actuation::kVelocity)
     robot.servo = std::make_unique<JointServo>(chain, spec.servo, world.gravity_W,
                                                world.time_step_s);
+  else
+    robot.impedance = std::make_unique<JointImpedanceLayer>(chain, world.params, world.gravity_W);
   std::optional<BaseMetrics> base_metrics;
   if (robot.platform && world.params.mobile)
     base_metrics.emplace(chain, *robot.platform, world.params.mobile->zone);
   result.has_base = robot.platform.has_value();
 
-  // The robot's sensors, read after every step.
+  // The robot's sensors, read after every step: `state` is the truth (metrics, the servo's own
+  // encoders), `seen` what the controller gets through the faults (sensor_faults.h).
   RobotState state;
+  FaultySensors faults(world.params.faults, options.seed);
+  const bool faulty = world.params.faults.any();
+  const RobotState* seen = &state;
   Eigen::Isometry3d X_WB = spec.X_WB;  // the arm base now (it moves with a platform)
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   const auto read_sensors = [&]() {
@@ -197,15 +206,19 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
     }
   };
   read_sensors();
+  if (faulty) seen = &faults.Measure(state);
   TaskHint hint;
   hint.initial_direction_W = mech.initial_direction_W;
-  robot.controller->Start(state, hint);
+  robot.controller->Start(*seen, hint);
   if (robot.servo) robot.servo->Reset(state.q);
 
   RobotCommand command;
   command.tau_Nm = VectorJ::Zero(n);
+  command.q_d_rad = state.q;
   command.qdot_rad_per_s = VectorJ::Zero(n);
   const controller::JointLimits limits = chain.limits();
+  const VectorJ motor_limit_Nm = world.params.faults.torque_limit_scale * chain.effort_limits();
+  const VectorJ speed_limit = chain.velocity_limits();
   const auto limit_margin_rad = [&limits](const VectorJ& q) {
     return std::min((q - limits.lower).minCoeff(), (limits.upper - q).minCoeff());
   };
@@ -218,29 +231,61 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   const long max_steps = static_cast<long>(std::ceil(mech.time_limit_s / world.time_step_s));
   result.reason = "time-limit";
   for (long step = 0; step < max_steps; ++step) {
-    robot.controller->Update(state, &command);
-    if (robot.servo) {
-      if (!command.qdot_rad_per_s.allFinite() || !command.base_velocity_W.allFinite()) {
-        result.reason = "diverged: non-finite velocity command";
+    robot.controller->Update(*seen, &command);
+    // The robot's low-level layer turns the command into motor torques, on its own encoders.
+    VectorJ tau_Nm(n);
+    const char* non_finite = nullptr;
+    const char* unsupported = nullptr;
+    switch (command.mode) {
+      case CommandMode::kJointTorque:
+        if (spec.actuation != Actuation::kTorque) unsupported = "joint torques";
+        else if (!command.tau_Nm.allFinite()) non_finite = "joint torque";
+        tau_Nm = command.tau_Nm;
         break;
-      }
-      sim.SetArmTorques(robot.servo->Update(state.q, state.qdot, command.qdot_rad_per_s, X_WB));
-      sim.SetBaseVelocity(command.base_velocity_W);
-    } else {
-      if (!command.tau_Nm.allFinite()) {
-        result.reason = "diverged: non-finite joint torque";
+      case CommandMode::kJointSetpoint:
+        if (!robot.impedance) unsupported = "joint set-points";
+        else if (!command.q_d_rad.allFinite()) non_finite = "joint set-point";
+        else tau_Nm = robot.impedance->Update(state.q, state.qdot, command.q_d_rad, X_WB);
         break;
-      }
-      sim.SetArmTorques(command.tau_Nm);
+      case CommandMode::kJointVelocity:
+        if (!robot.servo) unsupported = "joint velocities";
+        else if (!command.qdot_rad_per_s.allFinite() || !command.base_velocity_W.allFinite())
+          non_finite = "velocity command";
+        else tau_Nm = robot.servo->Update(state.q, state.qdot, command.qdot_rad_per_s, X_WB);
+        sim.SetBaseVelocity(command.base_velocity_W);
+        break;
     }
+    if (unsupported != nullptr) {
+      result.reason = std::string("controller-error: this robot does not take ") + unsupported;
+      break;
+    }
+    if (non_finite != nullptr) {
+      result.reason = std::string("diverged: non-finite ") + non_finite;
+      break;
+    }
+    // The motors deliver what they can (SensorFaults::torque_limit_scale of the model's limits).
+    sim.SetArmTorques(tau_Nm.cwiseMax(-motor_limit_Nm).cwiseMin(motor_limit_Nm));
     sim.Step();
     ++result.steps;
     read_sensors();
+    if (faulty) seen = &faults.Measure(state);
     truth = sim.ReadMechanism(mechanism_index);
     const Eigen::Vector3d f_WH = sim.GraspForce_W();
 
     if (!state.q.allFinite() || !state.qdot.allFinite() || !std::isfinite(truth.q)) {
       result.reason = "diverged: non-finite state";
+      break;
+    }
+    // A joint far beyond its speed limit has been flung by the solver, not driven by a motor.
+    if ((state.qdot.cwiseAbs() - kMaxSpeedFactor * speed_limit).maxCoeff() > 0) {
+      result.reason = "diverged: joint speed beyond " + std::to_string(kMaxSpeedFactor) + "x its limit";
+      break;
+    }
+    // A caging grasp holds only so much: above it the hand lets go and the episode ends.
+    if (spec.grasp_max_force_N && f_WH.norm() > *spec.grasp_max_force_N) {
+      sim.ReleaseGrasp();
+      result.reason = "grasp-lost";
+      result.peak_force_N = std::max(result.peak_force_N, f_WH.norm());
       break;
     }
     min_limit_margin_rad = std::min(min_limit_margin_rad, limit_margin_rad(state.q));

@@ -178,6 +178,7 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
   // Within the joints' speed limits, direction kept.
   double over = 1;
   for (int i = 0; i < qdot.size(); ++i) over = std::max(over, std::abs(qdot[i]) / qdot_limit_[i]);
+  command->mode = CommandMode::kJointVelocity;
   command->qdot_rad_per_s = qdot / over;
   command->base_velocity_W = b_dot_W_;
 

@@ -16,6 +16,13 @@
 #include "ajar/sim/world_file.h"
 
 namespace ajar::sim {
+
+double PortableRandom::Gaussian() {
+  const double u1 = 1.0 - Uniform01();  // in (0, 1]: log(u1) is finite
+  const double u2 = Uniform01();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;

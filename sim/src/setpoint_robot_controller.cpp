@@ -20,13 +20,11 @@ controller::DirectionSearchParams SearchFor(ControllerKind kind, controller::Dir
 SetpointRobotController::SetpointRobotController(ControllerKind kind, const ControllerParams& params,
                                                  const geometry::KinematicChain& chain,
                                                  const Eigen::Isometry3d& X_WB,
-                                                 const Eigen::Vector3d& gravity_W,
                                                  double control_period_s)
     : kind_(kind),
       params_(params),
       chain_(chain),
       X_WB_(X_WB),
-      gravity_W_(gravity_W),
       dt_(control_period_s),
       limits_(chain.limits()),
       estimator_(params.estimator),
@@ -36,13 +34,8 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind, const Cont
       data_(chain),
       data_d_(chain) {
   const int n = chain.num_joints();
-  impedance_.stiffness_Nm_per_rad = Uniform(n, params.stiffness_Nm_per_rad);
-  impedance_.damping_ratio = params.damping_ratio;
-  impedance_.torque_limit_Nm = chain.effort_limits();
   J_.resize(6, n);
   J_d_.resize(6, n);
-  M_.resize(n, n);
-  g_.resize(n);
   q_d_.resize(n);
 }
 
@@ -78,11 +71,8 @@ void SetpointRobotController::Update(const RobotState& state, RobotCommand* comm
                         data_d_.X_WE.translation(), explore_W, &command_);
   }
   controller::IntegrateSetpoint(command_.u, dt_, limits_, params_.setpoint_limit_margin_rad, &q_d_);
-
-  geometry::GravityTorques(chain_, data_, gravity_W_, &g_);
-  geometry::MassMatrix(chain_, data_, &M_);
-  controller::JointImpedance(state.q, state.qdot, q_d_, g_, M_, impedance_, &impedance_command_);
-  command->tau_Nm = impedance_command_.tau_Nm;
+  command->mode = CommandMode::kJointSetpoint;
+  command->q_d_rad = q_d_;
 
   telemetry_.q_d = q_d_;
   telemetry_.d_hat_W = estimate.d_hat_W;
@@ -91,7 +81,6 @@ void SetpointRobotController::Update(const RobotState& state, RobotCommand* comm
   telemetry_.searching = search_.phase() == controller::SearchPhase::kSearching;
   telemetry_.f_hat_WE = command_.f_hat_WE;
   telemetry_.exploration_scale = command_.exploration_scale;
-  telemetry_.saturated_joints = impedance_command_.saturated_joints;
 }
 
 }  // namespace ajar::sim

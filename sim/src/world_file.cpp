@@ -368,6 +368,7 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
     r.Fail("servo", "a torque-controlled robot has no joint servo: remove it");
   }
   robot.seed_posture_rad = r.Angles("seed_posture");
+  if (r.Has("grasp_max_force_N")) robot.grasp_max_force_N = r.Number("grasp_max_force_N", 1e-3, 1e6);
   r.Finish();
   return robot;
 }
@@ -429,6 +430,22 @@ std::optional<int> WorldSpec::FindMechanism(const std::string& name) const {
 }
 
 namespace {
+
+// The simulated robot's imperfections (`faults:`).
+SensorFaults ReadFaults(YamlMap f) {
+  SensorFaults faults;
+  faults.encoder_noise_rad = f.Angle("encoder_noise", 0, 0.1);
+  faults.encoder_resolution_rad = f.Angle("encoder_resolution", 0, 0.1);
+  faults.velocity_noise_rad_per_s = f.Number("velocity_noise_deg_per_s", 0, 100) * M_PI / 180.0;
+  faults.ft_force_noise_N = f.Number("ft_force_noise_N", 0, 1000);
+  faults.ft_torque_noise_Nm = f.Number("ft_torque_noise_Nm", 0, 100);
+  faults.ft_force_bias_N = f.Number("ft_force_bias_N", 0, 1000);
+  faults.ft_torque_bias_Nm = f.Number("ft_torque_bias_Nm", 0, 100);
+  faults.control_delay_cycles = f.Integer("control_delay_cycles", 0, 1000);
+  faults.torque_limit_scale = f.Number("torque_limit_scale", 0.01, 1);
+  f.Finish();
+  return faults;
+}
 
 // The mobile manipulator's section (`mobile:`).
 MobileControllerParams ReadMobileParams(YamlMap m) {
@@ -510,10 +527,7 @@ MobileControllerParams ReadMobileParams(YamlMap m) {
   return p;
 }
 
-}  // namespace
-
-ControllerParams LoadParamsFile(const std::string& path) {
-  YamlMap top(internal::LoadYamlFile(path), path, "");
+ControllerParams ReadParams(YamlMap top) {
   ControllerParams p;
   const double pinv_damping = top.Number("pinv_damping", 0, 1);
   p.setpoint_limit_margin_rad = top.Angle("setpoint_limit_margin", 0, 0.5);
@@ -572,6 +586,7 @@ ControllerParams LoadParamsFile(const std::string& path) {
   p.follow.cartesian.pinv_damping = pinv_damping;
   p.follow.force_limit = force_limit;
   p.follow.null_space = null_space;
+  if (top.Has("faults")) p.faults = ReadFaults(top.Map("faults"));
   if (top.Has("mobile")) {
     p.mobile = ReadMobileParams(top.Map("mobile"));
     p.mobile->cartesian.pinv_damping = pinv_damping;
@@ -579,6 +594,40 @@ ControllerParams LoadParamsFile(const std::string& path) {
   }
   top.Finish();
   return p;
+}
+
+}  // namespace
+
+ControllerParams LoadParamsFile(const std::string& path) {
+  return ReadParams(YamlMap(internal::LoadYamlFile(path), path, ""));
+}
+
+ControllerParams LoadParamsFromYaml(const std::string& yaml_text, const std::string& source_name) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source_name + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  return ReadParams(YamlMap(node, source_name, ""));
+}
+
+void CheckParamsFitWorld(const WorldSpec& w) {
+  if (!w.params.mobile) return;
+  // Eq. (3)'s explicit integration is stable only below a step size set by M, D and K.
+  const double limit_s = controller::AdmittanceStableStepLimit(w.params.mobile->admittance);
+  if (!(w.time_step_s < limit_s))
+    throw ConfigError(w.params_path + ": field 'mobile.admittance': at time_step_s " +
+                      std::to_string(w.time_step_s) + " of " + w.path +
+                      " the admittance's integration is unstable (it needs a step below " +
+                      std::to_string(limit_s) + " s: more mass or less stiffness)");
+}
+
+SensorFaults LoadFaultsFile(const std::string& path) {
+  YamlMap top(internal::LoadYamlFile(path), path, "");
+  SensorFaults faults = ReadFaults(top.Map("faults"));
+  top.Finish();
+  return faults;
 }
 
 WorldSpec LoadWorldFile(const std::string& path, const std::string& params_override_path) {
@@ -611,15 +660,7 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
   if (w.mechanisms.empty()) top.Fail("mechanisms", "expected at least one mechanism");
   top.Finish();
   w.params = LoadParamsFile(w.params_path);
-  if (w.params.mobile) {
-    // Eq. (3)'s explicit integration is stable only below a step size set by M, D and K.
-    const double limit_s = controller::AdmittanceStableStepLimit(w.params.mobile->admittance);
-    if (!(w.time_step_s < limit_s))
-      throw ConfigError(w.params_path + ": field 'mobile.admittance': at time_step_s " +
-                        std::to_string(w.time_step_s) + " of " + path +
-                        " the admittance's integration is unstable (it needs a step below " +
-                        std::to_string(limit_s) + " s: more mass or less stiffness)");
-  }
+  CheckParamsFitWorld(w);
   return w;
 }
 

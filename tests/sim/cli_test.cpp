@@ -5,9 +5,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
+#include "ajar/controller/joint_limit_quality.h"
+#include "ajar/sim/start_grasp.h"
+#include "ajar/sim/world_file.h"
 #include "test_worlds.h"
 
 namespace {
@@ -17,8 +23,9 @@ struct Output {
   std::string text;  // stdout and stderr
 };
 
-Output Ajar(const std::string& args) {
-  const std::string command = std::string(AJAR_BINARY) + " " + args + " 2>&1";
+// `environment`: "NAME=value ..." put before the command.
+Output Ajar(const std::string& args, const std::string& environment = "") {
+  const std::string command = environment + " " + std::string(AJAR_BINARY) + " " + args + " 2>&1";
   Output out;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return out;
@@ -145,6 +152,235 @@ TEST(CliTest, BadWorldFileNamesFileAndFieldAndExits1) {
   EXPECT_EQ(out.exit_code, 1) << out.text;
   EXPECT_NE(out.text.find(path.string() + ":2: field 'time_step_s'"), std::string::npos) << out.text;
   std::filesystem::remove(path);
+}
+
+// A CSV as `ajar plot quality` and `ajar tune-zone` write it: '# key: value' lines, a header row,
+// then rows whose fields hold no comma (a quoted field loses its quotes).
+struct Csv {
+  std::map<std::string, std::string> meta;
+  std::vector<std::string> columns;
+  std::vector<std::map<std::string, std::string>> rows;
+};
+
+Csv ReadCsv(const std::filesystem::path& path) {
+  Csv csv;
+  std::ifstream in(path);
+  std::string line;
+  const auto fields = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream stream(text);
+    std::string field;
+    while (std::getline(stream, field, ',')) {
+      if (field.size() >= 2 && field.front() == '"' && field.back() == '"')
+        field = field.substr(1, field.size() - 2);
+      out.push_back(field);
+    }
+    if (!text.empty() && text.back() == ',') out.emplace_back();
+    return out;
+  };
+  while (std::getline(in, line)) {
+    if (line.rfind("# ", 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos)
+        csv.meta[line.substr(2, colon - 2)] = line.substr(std::min(colon + 2, line.size()));
+    } else if (csv.columns.empty()) {
+      csv.columns = fields(line);
+    } else {
+      const std::vector<std::string> values = fields(line);
+      std::map<std::string, std::string> row;
+      for (std::size_t i = 0; i < csv.columns.size() && i < values.size(); ++i)
+        row[csv.columns[i]] = values[i];
+      csv.rows.push_back(row);
+    }
+  }
+  return csv;
+}
+
+// A fresh scratch folder for one test.
+std::filesystem::path ScratchDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ajar_cli_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+bool IsPng(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::array<char, 4> magic{};
+  in.read(magic.data(), magic.size());
+  return in && std::string(magic.data(), 4) == "\x89PNG" && std::filesystem::file_size(path) > 1000;
+}
+
+// matplotlib absent: the CSV is there, the figure cannot be; CI installs it (scripts/install-deps.sh).
+bool MatplotlibMissing(const Output& out) {
+  return out.exit_code == 1 && out.text.find("matplotlib is missing") != std::string::npos;
+}
+
+TEST(CliTest, PlotQualityMapsFAroundTheStartGraspOfTheMobileRobot) {
+  const std::filesystem::path dir = ScratchDir("plot_quality");
+  const Output out = Ajar("plot quality --world " + ajar::sim::testing::MobileWorldPath() +
+                          " --mechanism drawer --range 0.1 --resolution 0.02 --csv " +
+                          (dir / "map.csv").string() + " --out " + (dir / "map.png").string());
+  const Csv csv = ReadCsv(dir / "map.csv");
+  const std::vector<std::string> columns{"dx_m", "dy_m", "x_m", "y_m", "reachable", "F",
+                                         "min_limit_margin_deg", "q0_rad", "q1_rad", "q2_rad",
+                                         "q3_rad", "q4_rad", "q5_rad"};
+  EXPECT_EQ(csv.columns, columns) << out.text;
+  ASSERT_EQ(csv.rows.size(), 11u * 11u) << out.text;  // -0.1 .. 0.1 m in 0.02 m steps, both axes
+  EXPECT_EQ(csv.meta.at("mechanism"), "drawer");
+  EXPECT_EQ(csv.meta.at("has_base"), "1");
+  EXPECT_EQ(csv.meta.count("outline platform"), 1u);
+  EXPECT_EQ(csv.meta.count("outline zone"), 1u);
+
+  // The centre cell is the start grasp: F there is eq. (9) at the episode's own start.
+  const ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(ajar::sim::testing::MobileWorldPath());
+  const ajar::sim::MechanismSpec& drawer = world.mechanisms[*world.FindMechanism("drawer")];
+  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(world);
+  const auto start = ajar::sim::SolveStartGrasp(
+      chain, world.robot, drawer.p_WH, ajar::sim::StartGraspSeed(chain, world.robot, drawer.p_WH));
+  ASSERT_TRUE(start.has_value());
+  const double F_start = ajar::controller::JointLimitQuality(start->q, chain.limits());
+  const std::map<std::string, std::string>& centre = csv.rows[5 * 11 + 5];
+  EXPECT_EQ(std::stod(centre.at("dx_m")), 0.0);
+  EXPECT_EQ(std::stod(centre.at("dy_m")), 0.0);
+  EXPECT_NEAR(std::stod(centre.at("x_m")), drawer.p_WH.x(), 1e-6);
+  EXPECT_EQ(centre.at("reachable"), "1");
+  EXPECT_NEAR(std::stod(centre.at("F")), F_start, 1e-8);
+  EXPECT_NEAR(std::stod(csv.meta.at("F_start")), F_start, 1e-8);
+  // Every cell of this small map is in reach, and F is eq. (9)'s range.
+  for (const auto& row : csv.rows) {
+    EXPECT_EQ(row.at("reachable"), "1") << row.at("dx_m") << " " << row.at("dy_m");
+    EXPECT_LE(std::stod(row.at("F")), 0.0);
+    EXPECT_GE(std::stod(row.at("F")), -0.125);
+  }
+
+  if (MatplotlibMissing(out)) GTEST_SKIP() << "matplotlib is missing: " << out.text;
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_TRUE(IsPng(dir / "map.png"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, PlotQualityMapsTheStationaryArmWithoutABase) {
+  const std::filesystem::path dir = ScratchDir("plot_quality_lwr");
+  const Output out = Ajar("plot quality --world " + ajar::sim::testing::KitchenWorldPath() +
+                          " --range 0.04 --out " + (dir / "lwr.png").string());
+  const Csv csv = ReadCsv(dir / "lwr.csv");  // next to --out without --csv
+  EXPECT_EQ(csv.meta.at("mechanism"), "cupboard_left") << out.text;
+  EXPECT_EQ(csv.meta.at("has_base"), "0");
+  EXPECT_EQ(csv.meta.count("outline zone"), 0u);
+  EXPECT_EQ(csv.rows.size(), 25u);
+  EXPECT_EQ(csv.columns.back(), "q6_rad");  // seven joints
+  if (MatplotlibMissing(out)) GTEST_SKIP() << "matplotlib is missing: " << out.text;
+  EXPECT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_TRUE(IsPng(dir / "lwr.png"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, PlotQualityWithoutPythonSaysSoAndExits1AfterWritingTheCsv) {
+  const std::filesystem::path dir = ScratchDir("plot_quality_nopython");
+  const Output out = Ajar("plot quality --range 0.02 --out " + (dir / "q.png").string(),
+                          "AJAR_PYTHON=/nonexistent/python3");
+  EXPECT_EQ(out.exit_code, 1) << out.text;
+  EXPECT_NE(out.text.find("cannot run the Python interpreter '/nonexistent/python3'"),
+            std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("python3-matplotlib"), std::string::npos) << out.text;
+  EXPECT_TRUE(std::filesystem::exists(dir / "q.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "q.png"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, BadPlotQualityArgumentsExit2NamingTheFlag) {
+  const std::string mobile = " --world " + ajar::sim::testing::MobileWorldPath();
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"plot", "subcommand"},
+           {"plot quality --range -1", "--range: expected a half-width in (0, 2] m, got -1"},
+           {"plot quality --range nan", "--range"},
+           {"plot quality --resolution 0", "--resolution: expected a spacing"},
+           {"plot quality --resolution 0.5", "--resolution"},
+           {"plot quality --resolution 0.001", "more than 100 cells"},
+           {"plot quality --range abc", "--range"},
+           {"plot quality" + mobile + " --mechanism oven", "no mechanism 'oven'"}}) {
+    const Output out = Ajar(args);
+    EXPECT_EQ(out.exit_code, 2) << "ajar " << args << ": " << out.text;
+    EXPECT_NE(out.text.find(says), std::string::npos) << "ajar " << args << ": " << out.text;
+  }
+}
+
+// The field of a JSON object printed on one line, as text ("true", "4.886").
+std::string JsonField(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return "";
+  const std::size_t begin = at + key.size() + 3;
+  return json.substr(begin, json.find_first_of(",}", begin) - begin);
+}
+
+TEST(CliTest, TuneZoneWritesOneRowPerSettingThatAgreesWithRun) {
+  const std::filesystem::path dir = ScratchDir("tune_zone");
+  const Output out = Ajar("tune-zone --world " + ajar::sim::testing::MobileWorldPath() +
+                          " --mechanisms drawer --margins 0.1 --gains 0.3,0 --jobs 2 --out-dir " +
+                          dir.string());
+  const Csv csv = ReadCsv(dir / "tune_zone.csv");
+  const std::vector<std::string> columns{
+      "margin_m", "gain_m_per_s", "tasks", "successes", "success_rate", "min_arm_base_distance_m",
+      "min_arm_zone_distance_m", "mean_base_travel_m", "mean_time_to_open_s",
+      "min_joint_limit_margin_deg", "recommended", "failed"};
+  EXPECT_EQ(csv.columns, columns) << out.text;
+  ASSERT_EQ(csv.rows.size(), 2u) << out.text;
+  // In setting order: the gains as given.
+  EXPECT_EQ(std::stod(csv.rows[0].at("gain_m_per_s")), 0.3);
+  EXPECT_EQ(std::stod(csv.rows[1].at("gain_m_per_s")), 0.0);
+  for (const auto& row : csv.rows) {
+    EXPECT_EQ(std::stod(row.at("margin_m")), 0.1);
+    EXPECT_EQ(row.at("tasks"), "1");
+  }
+  EXPECT_TRUE(out.text.find("Recommended: ") != std::string::npos ||
+              out.text.find("No setting qualifies") != std::string::npos)
+      << out.text;
+
+  // margin 0.1 m and gain 0.3 m/s are the shipped parameters: `ajar run` is the same episode.
+  const Output run = Ajar("run --world " + ajar::sim::testing::MobileWorldPath() +
+                          " --mechanism drawer --json");
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  const std::map<std::string, std::string>& shipped = csv.rows[0];
+  EXPECT_EQ(shipped.at("successes"), JsonField(run.text, "success") == "true" ? "1" : "0");
+  if (JsonField(run.text, "success") == "true") {
+    EXPECT_NEAR(std::stod(shipped.at("mean_time_to_open_s")),
+                std::stod(JsonField(run.text, "time_s")), 1e-6);
+  }
+  EXPECT_NEAR(std::stod(shipped.at("min_arm_base_distance_m")),
+              std::stod(JsonField(run.text, "min_arm_base_distance_m")), 1e-6);
+  EXPECT_NEAR(std::stod(shipped.at("mean_base_travel_m")),
+              std::stod(JsonField(run.text, "base_travel_m")), 1e-6);
+
+  if (MatplotlibMissing(out)) GTEST_SKIP() << "matplotlib is missing: " << out.text;
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_TRUE(IsPng(dir / "tune_zone.png"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, BadTuneZoneArgumentsExit2NamingTheFlagAndValue) {
+  const std::string mobile = "tune-zone --world " + ajar::sim::testing::MobileWorldPath();
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {mobile + " --margins -0.1", "--margins: expected a comma-separated list of numbers "
+                                        "in [0, 2] m, got '-0.1'"},
+           {mobile + " --margins ''", "--margins: expected a comma-separated list of numbers in "
+                                      "[0, 2] m, got an empty list"},
+           {mobile + " --margins 0.1,,0.2", "--margins"},
+           {mobile + " --margins 0.1,0.1", "--margins: '0.1' appears twice"},
+           {mobile + " --gains abc", "--gains: expected a comma-separated list of numbers in [0, "
+                                     "10] m/s, got 'abc'"},
+           {mobile + " --gains nan", "got 'nan'"},
+           {mobile + " --gains 0.3,inf", "got 'inf'"},
+           {mobile + " --min-clearance -1", "--min-clearance"},
+           {mobile + " --jobs 0", "--jobs"},
+           {mobile + " --mechanisms drawer,oven", "--mechanisms: world "},
+           {mobile + " --mechanisms drawer,", "--mechanisms: expected a comma-separated list of "
+                                              "names, got an empty entry"},
+           {"tune-zone --world " + ajar::sim::testing::KitchenWorldPath(), "has no mobile base"}}) {
+    const Output out = Ajar(args);
+    EXPECT_EQ(out.exit_code, 2) << "ajar " << args << ": " << out.text;
+    EXPECT_NE(out.text.find(says), std::string::npos) << "ajar " << args << ": " << out.text;
+  }
 }
 
 }  // namespace

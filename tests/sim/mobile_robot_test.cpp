@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "ajar/sim/bullet_world.h"
-#include "ajar/sim/joint_servo.h"
+#include "ajar/sim/joint_layers.h"
 #include "ajar/sim/mobile_robot_controller.h"
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/joint_layers.h"
 #include "ajar/sim/world_file.h"
 #include "allocation_counter.h"
 #include "test_worlds.h"
@@ -20,11 +21,12 @@ class SetpointRobotControllerTest : public ::testing::TestWithParam<ControllerKi
   geometry::KinematicChain chain_;
 };
 
-// At rest with no deflection the first command is gravity compensation plus the tiny set-point
-// step of one cycle: |tau - g| <= K |u| dt with |u| bounded by kappa_d / K * |J| (~0.5 rad/s).
-TEST_P(SetpointRobotControllerTest, StartsWithGravityCompensation) {
+// At rest the first command is the measured posture plus the tiny set-point step of one cycle,
+// |q_d - q| <= |u| dt with |u| bounded by kappa_d / K * |J| (~0.5 rad/s), to the robot's
+// impedance layer; under it the layer's torque is gravity compensation plus K (q_d - q).
+TEST_P(SetpointRobotControllerTest, StartsAtTheMeasuredPosture) {
   SetpointRobotController controller(GetParam(), world_.params, chain_, world_.robot.X_WB,
-                                     world_.gravity_W, world_.time_step_s);
+                                     world_.time_step_s);
   RobotState state;
   state.q.resize(7);
   state.q << 0.1, 0.6, -0.2, 1.1, 0.3, -0.5, 0.2;
@@ -34,14 +36,18 @@ TEST_P(SetpointRobotControllerTest, StartsWithGravityCompensation) {
   controller.Start(state, hint);
   RobotCommand command;
   controller.Update(state, &command);
-  const VectorJ& tau = command.tau_Nm;
+  EXPECT_EQ(command.mode, CommandMode::kJointSetpoint);
+  const VectorJ step = command.q_d_rad - state.q;
+  EXPECT_LT(step.cwiseAbs().maxCoeff(), 1.0 * world_.time_step_s) << step.transpose();
+  EXPECT_GT(step.norm(), 0.0);  // it did start exploring
+  JointImpedanceLayer layer(chain_, world_.params, world_.gravity_W);
+  const VectorJ& tau = layer.Update(state.q, state.qdot, command.q_d_rad, world_.robot.X_WB);
   geometry::KinematicsData data(chain_);
   geometry::ForwardKinematics(chain_, world_.robot.X_WB, state.q, &data);
   VectorJ g(7);
   geometry::GravityTorques(chain_, data, world_.gravity_W, &g);
-  const double bound = world_.params.stiffness_Nm_per_rad * 1.0 * world_.time_step_s;
-  EXPECT_LT((tau - g).cwiseAbs().maxCoeff(), bound) << (tau - g).transpose();
-  EXPECT_GT((tau - g).norm(), 0.0);  // it did start exploring
+  const VectorJ expected = g + world_.params.stiffness_Nm_per_rad * step;
+  EXPECT_LT((tau - expected).cwiseAbs().maxCoeff(), 1e-9) << (tau - expected).transpose();
   EXPECT_FALSE(controller.telemetry().estimate_valid);
   EXPECT_EQ(controller.telemetry().d_hat_W, Eigen::Vector3d(-1, 0, 0));
 }
@@ -49,7 +55,7 @@ TEST_P(SetpointRobotControllerTest, StartsWithGravityCompensation) {
 // The whole robot-side cycle (model, estimator, set-point law, impedance) allocates nothing.
 TEST_P(SetpointRobotControllerTest, ControlCycleDoesNotAllocate) {
   SetpointRobotController controller(GetParam(), world_.params, chain_, world_.robot.X_WB,
-                                     world_.gravity_W, world_.time_step_s);
+                                     world_.time_step_s);
   RobotState state;
   state.q.resize(7);
   state.q << 0.1, 0.6, -0.2, 1.1, 0.3, -0.5, 0.2;
@@ -57,7 +63,7 @@ TEST_P(SetpointRobotControllerTest, ControlCycleDoesNotAllocate) {
   state.qdot << 0.01, -0.02, 0.03, 0.01, 0.0, 0.02, -0.01;
   controller.Start(state, TaskHint{});
   RobotCommand command;
-  command.tau_Nm.resize(7);
+  command.q_d_rad.resize(7);
   test_support::AllocationCounter counter;
   for (int cycle = 0; cycle < 200; ++cycle) {
     state.time_s += 0.001;
@@ -65,7 +71,7 @@ TEST_P(SetpointRobotControllerTest, ControlCycleDoesNotAllocate) {
     controller.Update(state, &command);
   }
   EXPECT_EQ(counter.Stop(), 0);
-  EXPECT_TRUE(command.tau_Nm.allFinite());
+  EXPECT_TRUE(command.q_d_rad.allFinite());
   EXPECT_GT(controller.telemetry().exploration_scale, 0);  // it really explored
 }
 

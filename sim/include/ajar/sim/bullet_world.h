@@ -89,6 +89,11 @@ class BulletWorld {
   /// with that mechanism's body.
   void Grasp(int mechanism_index);
 
+  /// Opens the grasp (the hand lets go of the handle; no-op without one). The hand keeps ignoring
+  /// the body it held, so letting go does not throw the two apart.
+  void ReleaseGrasp();
+  bool grasping() const;
+
   /// Joint torques for the next step (n x 1, N m). Cleared after each step.
   void SetArmTorques(const VectorJ& tau_Nm);
   /// The platform's velocity target for the next steps (W: m/s, m/s, rad/s), held until changed.

@@ -46,6 +46,28 @@ struct MobileControllerParams {
   geometry::BaseZoneParams zone;                       ///< the critical zone around the platform
 };
 
+/// The simulated robot's imperfections (the `faults:` section of a parameter file; absent: ideal
+/// sensors and actuators). Not controller parameters: the controller never reads them, it only
+/// suffers them. Noise is Gaussian (standard deviations), drawn from the episode's seed; a bias
+/// has the given magnitude in a direction drawn once per episode.
+struct SensorFaults {
+  double encoder_noise_rad = 0;          ///< on each measured joint position
+  double encoder_resolution_rad = 0;     ///< positions are rounded to multiples of this (0: none)
+  double velocity_noise_rad_per_s = 0;   ///< on each measured joint velocity
+  double ft_force_noise_N = 0;           ///< on each force axis of the wrist sensor
+  double ft_torque_noise_Nm = 0;         ///< on each torque axis
+  double ft_force_bias_N = 0;            ///< magnitude of the sensor's force offset
+  double ft_torque_bias_Nm = 0;          ///< magnitude of its torque offset
+  int control_delay_cycles = 0;          ///< the controller sees the sensors this many cycles late
+  /// The motors deliver at most this share of the model's effort limits (1: what the URDF says).
+  double torque_limit_scale = 1;
+  bool any() const {
+    return encoder_noise_rad > 0 || encoder_resolution_rad > 0 || velocity_noise_rad_per_s > 0 ||
+           ft_force_noise_N > 0 || ft_torque_noise_Nm > 0 || ft_force_bias_N > 0 ||
+           ft_torque_bias_Nm > 0 || control_delay_cycles > 0 || torque_limit_scale < 1;
+  }
+};
+
 /// The controller parameter set (worlds/params/*.yaml). One set serves every world.
 struct ControllerParams {
   controller::ConstraintEstimatorParams estimator;
@@ -58,6 +80,8 @@ struct ControllerParams {
   controller::DirectionSearchParams startup_search;
   /// The mobile manipulator's section (`mobile:`); required by a world whose robot has a base.
   std::optional<MobileControllerParams> mobile;
+  /// The simulated robot's sensor and actuator faults (`faults:`), applied by the episode.
+  SensorFaults faults;
 };
 
 /// How the robot's joints take commands.
@@ -105,6 +129,9 @@ struct RobotSpec {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
   std::optional<MobileBaseSpec> mobile_base;
   JointServoSpec servo;  ///< Actuation::kVelocity only
+  /// The hand's grasp lets go above this force (a caging grasp holds only so much); none: it
+  /// holds any force.
+  std::optional<double> grasp_max_force_N;
   std::vector<double> seed_posture_rad;  ///< IK seed for the grasped start (n values)
 };
 

@@ -2,6 +2,7 @@
 // One episode: the arm starts holding the handle of one mechanism of a world and runs its
 // controller until the mechanism reaches the target opening, the time limit passes, or the run
 // fails. Outcomes are measured from ground truth the controller never sees.
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -17,7 +18,9 @@ struct EpisodeResult {
   std::string mechanism;
   std::string controller;
   bool success = false;
-  /// "target-reached", "time-limit", "no-ik", "diverged: <what>".
+  /// "target-reached", "time-limit", "no-ik", "grasp-lost" (the grasp let go above
+  /// robot.grasp_max_force_N), "diverged: <what>" (a non-finite command or state, the grasp drifting
+  /// apart, a joint beyond 3x its speed limit).
   std::string reason;
   double opening = 0;  ///< final opening, rad or m
   double target = 0;   ///< rad or m
@@ -71,6 +74,8 @@ struct EpisodeOptions {
   std::optional<ControllerKind> controller;
   /// Called after every step when set (no allocation is asked of it).
   std::function<void(const StepSample&)> observer;
+  /// Seeds the sensor noise (params.faults); the same seed gives the same episode.
+  std::uint64_t seed = 0;
 };
 
 /// Why `kind` cannot drive the world's robot ("" when it can): the joint-space laws need a

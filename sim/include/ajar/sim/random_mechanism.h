@@ -36,6 +36,9 @@ class PortableRandom {
   double Uniform(double min, double max) { return min + (max - min) * Uniform01(); }
   /// Uniform01() < p.
   bool Bernoulli(double p) { return Uniform01() < p; }
+  /// A standard normal draw by Box-Muller from two Uniform01() draws (uses log, sqrt and cos: on
+  /// another libm the last bit may differ).
+  double Gaussian();
 
  private:
   std::mt19937_64 engine_;

@@ -32,10 +32,21 @@ struct RobotState {
   Eigen::Vector3d base_velocity_W = Eigen::Vector3d::Zero();
 };
 
-/// What the controller commands; which fields count depends on the robot's actuation.
+/// How a command drives the arm: which field of RobotCommand counts.
+enum class CommandMode {
+  kJointTorque,    ///< tau_Nm straight to the motors (a torque-controlled arm)
+  kJointSetpoint,  ///< q_d_rad to the robot's own joint impedance layer (a torque-controlled arm)
+  kJointVelocity,  ///< qdot_rad_per_s to the robot's own joint servo (a velocity-controlled arm)
+};
+
+/// What the controller commands. As on a real arm the low-level layer (the LWR's joint
+/// impedance, an industrial arm's servo) runs inside the robot, at its rate, on its own encoders:
+/// a set-point or velocity command is not delayed by the controller's loop.
 struct RobotCommand {
-  VectorJ tau_Nm;          ///< Actuation::kTorque: joint torques, N m (n x 1)
-  VectorJ qdot_rad_per_s;  ///< Actuation::kVelocity: joint velocity targets, rad/s (n x 1)
+  CommandMode mode = CommandMode::kJointTorque;
+  VectorJ tau_Nm;          ///< kJointTorque: joint torques, N m (n x 1)
+  VectorJ q_d_rad;         ///< kJointSetpoint: the impedance layer's set-point, rad (n x 1)
+  VectorJ qdot_rad_per_s;  ///< kJointVelocity: joint velocity targets, rad/s (n x 1)
   /// Mobile robots: the platform's velocity target in W (m/s, m/s, rad/s).
   Eigen::Vector3d base_velocity_W = Eigen::Vector3d::Zero();
 };
@@ -55,7 +66,7 @@ struct ControllerTelemetry {
   bool searching = false;  ///< the start-up direction search is sweeping
   Eigen::Vector3d f_hat_WE = Eigen::Vector3d::Zero();  ///< force the controller believes it applies
   double exploration_scale = 0;
-  int saturated_joints = 0;
+  int saturated_joints = 0;  ///< joints the impedance layer saturated last cycle (the episode's)
   // Mobile robots (Sec. 2.3).
   double quality = 0;              ///< F(q) of eq. (9)
   double min_zone_distance_m = 0;  ///< the arm's smallest distance to the critical zone (belief)

@@ -21,4 +21,16 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
 /// Reads a controller parameter file.
 ControllerParams LoadParamsFile(const std::string& path);
 
+/// Reads a controller parameter set from YAML text, exactly as LoadParamsFile reads a file (the
+/// same checks and messages, naming `source_name` where they would name the file): for a
+/// parameter file edited in memory (`ajar bench`'s parameter grids).
+ControllerParams LoadParamsFromYaml(const std::string& yaml_text, const std::string& source_name);
+
+/// Throws ConfigError if `world.params` cannot run at the world's time step (the mobile
+/// manipulator's admittance, eq. (3), integrated explicitly). LoadWorldFile checks it.
+void CheckParamsFitWorld(const WorldSpec& world);
+
+/// Reads a file holding only a `faults:` section (worlds/faults/*.yaml), for `ajar run --faults`.
+SensorFaults LoadFaultsFile(const std::string& path);
+
 }  // namespace ajar::sim

@@ -1,5 +1,14 @@
 #pragma once
-// The joint servo of a velocity-controlled arm: the robot's own stiff low-level control under
+// The robot's own low-level joint layers, which run inside the simulated robot between the
+// controller's command and the motors, on the robot's encoders, at every step (as in a real arm's
+// controller cabinet): a controller's loop delay does not reach them.
+//
+// JointImpedanceLayer: a torque-controlled arm's joint impedance (the LWR's), taking joint
+// set-points q_d (CommandMode::kJointSetpoint):
+//   tau = K_q (q_d - q) - D_q qdot + g(q), saturated at the effort limits
+// (controller/joint_impedance.h; K_q and zeta from the parameter file's `impedance:`).
+//
+// JointServo: the joint servo of a velocity-controlled arm: the robot's own stiff low-level control under
 // whatever commands its joint velocities (an industrial arm's "speedj"). Not the user's controller:
 // the simulated robot runs it between the command and the motors, as the real one does in its
 // cabinet. Law (JointServoSpec in config.h):
@@ -14,10 +23,32 @@
 // Real-time contract: Update() neither allocates nor throws.
 #include <Eigen/Geometry>
 
+#include "ajar/controller/joint_impedance.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/sim/config.h"
 
 namespace ajar::sim {
+
+class JointImpedanceLayer {
+ public:
+  /// `chain` must outlive the layer; stiffness and damping ratio from `params`.
+  JointImpedanceLayer(const geometry::KinematicChain& chain, const ControllerParams& params,
+                      const Eigen::Vector3d& gravity_W);
+  /// Torques (n x 1, N m) for measured q, qdot, the set-point q_d (n x 1) and the arm base's pose.
+  const controller::VectorJ& Update(const controller::VectorJ& q, const controller::VectorJ& qdot,
+                                    const controller::VectorJ& q_d,
+                                    const Eigen::Isometry3d& X_WB) noexcept;
+  int saturated_joints() const { return command_.saturated_joints; }
+
+ private:
+  const geometry::KinematicChain& chain_;
+  Eigen::Vector3d gravity_W_;
+  controller::JointImpedanceParams impedance_;
+  geometry::KinematicsData data_;
+  controller::VectorJ g_;
+  controller::MatrixJ M_;
+  controller::JointImpedanceCommand command_;
+};
 
 class JointServo {
  public:

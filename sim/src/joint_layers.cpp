@@ -1,9 +1,32 @@
-#include "ajar/sim/joint_servo.h"
+#include "ajar/sim/joint_layers.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace ajar::sim {
+
+JointImpedanceLayer::JointImpedanceLayer(const geometry::KinematicChain& chain,
+                                         const ControllerParams& params,
+                                         const Eigen::Vector3d& gravity_W)
+    : chain_(chain), gravity_W_(gravity_W), data_(chain) {
+  const int n = chain.num_joints();
+  impedance_.stiffness_Nm_per_rad = controller::VectorJ::Constant(n, params.stiffness_Nm_per_rad);
+  impedance_.damping_ratio = params.damping_ratio;
+  impedance_.torque_limit_Nm = chain.effort_limits();
+  g_.resize(n);
+  M_.resize(n, n);
+}
+
+const controller::VectorJ& JointImpedanceLayer::Update(const controller::VectorJ& q,
+                                                       const controller::VectorJ& qdot,
+                                                       const controller::VectorJ& q_d,
+                                                       const Eigen::Isometry3d& X_WB) noexcept {
+  geometry::ForwardKinematics(chain_, X_WB, q, &data_);
+  geometry::GravityTorques(chain_, data_, gravity_W_, &g_);
+  geometry::MassMatrix(chain_, data_, &M_);
+  controller::JointImpedance(q, qdot, q_d, g_, M_, impedance_, &command_);
+  return command_.tau_Nm;
+}
 
 JointServo::JointServo(const geometry::KinematicChain& chain, const JointServoSpec& spec,
                        const Eigen::Vector3d& gravity_W, double time_step_s)
