@@ -211,7 +211,7 @@ bool IsPng(const std::filesystem::path& path) {
   return in && std::string(magic.data(), 4) == "\x89PNG" && std::filesystem::file_size(path) > 1000;
 }
 
-// matplotlib absent: the CSV is there, the figure cannot be; CI installs it (scripts/install-deps.sh).
+// matplotlib absent: the CSV is there, the figure cannot be. CI has it (scripts/install-deps.sh).
 bool MatplotlibMissing(const Output& out) {
   return out.exit_code == 1 && out.text.find("matplotlib is missing") != std::string::npos;
 }
@@ -233,7 +233,8 @@ TEST(CliTest, PlotQualityMapsFAroundTheStartGraspOfTheMobileRobot) {
   EXPECT_EQ(csv.meta.count("outline zone"), 1u);
 
   // The centre cell is the start grasp: F there is eq. (9) at the episode's own start.
-  const ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(ajar::sim::testing::MobileWorldPath());
+  const ajar::sim::WorldSpec world =
+      ajar::sim::LoadWorldFile(ajar::sim::testing::MobileWorldPath());
   const ajar::sim::MechanismSpec& drawer = world.mechanisms[*world.FindMechanism("drawer")];
   const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(world);
   const auto start = ajar::sim::SolveStartGrasp(
