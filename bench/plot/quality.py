@@ -28,6 +28,7 @@ def main(argv):
     X, Y = np.meshgrid(xs, ys)
     unreachable = np.ma.masked_where(~np.isnan(F), np.ones_like(F))
     ax.pcolormesh(X, Y, unreachable, cmap="Greys", vmin=0, vmax=5, shading="nearest")
+    ax.fill([], [], color=plt.get_cmap("Greys")(0.2), label="mapped, out of reach on this branch")
     masked = np.ma.masked_invalid(F)
     if masked.count() >= 4:
         filled = ax.contourf(X, Y, masked, levels=20, cmap="viridis")
@@ -78,8 +79,8 @@ def main(argv):
     ax.set_xlabel("hand x in W (m)")
     ax.set_ylabel("hand y in W (m)")
     ax.set_title(f"Eq. (9)'s F over the hand's floor-plane position (the paper's Fig. 1)\n"
-                 f"{meta.get('robot', '')}, start grasp on '{meta.get('mechanism', '')}', hand at "
-                 f"z = {hand[2]:.3f} m; grey: mapped but unreachable", fontsize=10)
+                 f"{meta.get('robot', '')}, start grasp on '{meta.get('mechanism', '')}', "
+                 f"hand at z = {hand[2]:.3f} m", fontsize=10)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), fontsize=8, frameon=False)
     fig.tight_layout()
     fig.savefig(png_path, dpi=110)
