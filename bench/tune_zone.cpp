@@ -42,9 +42,10 @@ std::string Trimmed(const std::string& text) {
   return text.substr(first, text.find_last_not_of(" \t") - first + 1);
 }
 
-// Every task opened, the arm never closer to the platform than min_clearance_m.
-bool Qualifies(const SettingSummary& s, double min_clearance_m) {
-  return s.tasks > 0 && s.successes == s.tasks && s.min_arm_base_distance_m >= min_clearance_m;
+bool Qualifies(const SettingSummary& s, const SafetyBounds& bounds) {
+  return s.tasks > 0 && s.successes == s.tasks &&
+         s.min_arm_base_distance_m >= bounds.min_clearance_m &&
+         s.min_joint_limit_margin_deg >= bounds.min_joint_margin_deg;
 }
 
 // The episodes of every setting (a world each) on every mechanism, on `jobs` threads:
@@ -116,32 +117,36 @@ void PrintTable(const std::vector<SettingSummary>& summaries) {
 }
 
 void PrintRecommendation(const std::vector<SettingSummary>& summaries,
-                         const std::optional<std::size_t>& recommended, double min_clearance_m) {
+                         const std::optional<std::size_t>& recommended,
+                         const SafetyBounds& bounds) {
   if (!recommended) {
     std::printf(
         "No setting qualifies: none opened every task with the arm at least %.3f m from the "
-        "platform throughout (--min-clearance).\n",
-        min_clearance_m);
+        "platform (--min-clearance) and every joint at least %.1f deg from its limits "
+        "(--min-joint-margin).\n",
+        bounds.min_clearance_m, bounds.min_joint_margin_deg);
     return;
   }
   const SettingSummary& s = summaries[*recommended];
   int qualify = 0, as_fast = 0;
   for (const SettingSummary& other : summaries) {
-    if (!Qualifies(other, min_clearance_m)) continue;
+    if (!Qualifies(other, bounds)) continue;
     ++qualify;
     if (std::abs(*other.mean_time_to_open_s - *s.mean_time_to_open_s) <= kTimeTie_s) ++as_fast;
   }
   std::printf(
-      "Recommended: margin %.3f m, gain %.3f m/s: every task opened, the arm at least "
-      "%.3f m from the platform (--min-clearance %.3f m), mean time to open %.3f s.\n",
-      s.setting.margin_m, s.setting.gain_m_per_s, s.min_arm_base_distance_m, min_clearance_m,
-      *s.mean_time_to_open_s);
-  std::printf("  %d of %zu settings qualify; %d of those are as fast", qualify, summaries.size(),
-              as_fast);
+      "Recommended: margin %.3f m, gain %.3f m/s: every task opened in %.3f s on average, the arm "
+      "at least %.3f m from the platform, every joint %.1f deg from its limits.\n",
+      s.setting.margin_m, s.setting.gain_m_per_s, *s.mean_time_to_open_s, s.min_arm_base_distance_m,
+      s.min_joint_limit_margin_deg);
+  std::printf(
+      "  %d of %zu settings are within --min-clearance %.3f m and --min-joint-margin %.1f "
+      "deg; %d of those are as fast",
+      qualify, summaries.size(), bounds.min_clearance_m, bounds.min_joint_margin_deg, as_fast);
   if (as_fast > 1)
     std::printf(
-        " (the recommendation is the one with the most clearance, then the widest margin "
-        "and the strongest field)");
+        " (of those: a zone the arm never entered, then the most clearance, the widest margin, "
+        "the strongest field)");
   std::printf(".\n");
 }
 
@@ -223,21 +228,25 @@ SettingSummary Summarize(const ZoneSetting& setting,
 }
 
 std::optional<std::size_t> Recommend(const std::vector<SettingSummary>& summaries,
-                                     double min_clearance_m) {
+                                     const SafetyBounds& bounds) {
+  // Larger is better, in this order, among settings as fast as each other.
+  const auto preference = [](const SettingSummary& x) {
+    return std::tuple(x.min_arm_zone_distance_m >= 0, x.min_arm_base_distance_m, x.setting.margin_m,
+                      x.setting.gain_m_per_s);
+  };
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < summaries.size(); ++i) {
     const SettingSummary& s = summaries[i];
-    if (!Qualifies(s, min_clearance_m)) continue;
+    if (!Qualifies(s, bounds)) continue;
     if (!best) {
       best = i;
       continue;
     }
     const SettingSummary& b = summaries[*best];
     const double faster_s = *b.mean_time_to_open_s - *s.mean_time_to_open_s;
-    const auto key = [](const SettingSummary& x) {
-      return std::tuple(x.min_arm_base_distance_m, x.setting.margin_m, x.setting.gain_m_per_s);
-    };
-    if (faster_s > kTimeTie_s || (std::abs(faster_s) <= kTimeTie_s && key(s) > key(b))) best = i;
+    if (faster_s > kTimeTie_s ||
+        (std::abs(faster_s) <= kTimeTie_s && preference(s) > preference(b)))
+      best = i;
   }
   return best;
 }
@@ -264,6 +273,10 @@ TuneZoneCommand::TuneZoneCommand(CLI::App* app) : world_path_(AJAR_MOBILE_WORLD)
       ->add_option("--min-clearance", min_clearance_m_,
                    "The recommendation's least arm-platform distance, m")
       ->capture_default_str();
+  command_
+      ->add_option("--min-joint-margin", min_joint_margin_deg_,
+                   "The recommendation's least distance of every joint from its limits, deg")
+      ->capture_default_str();
   command_->add_option("--jobs", jobs_, "Episodes run at once (default: the hardware's threads)")
       ->check(CLI::Range(1, 1024));
   command_->add_option("--out-dir", out_dir_, "Where tune_zone.csv and tune_zone.png go")
@@ -282,6 +295,9 @@ int TuneZoneCommand::Run() const {
   if (!std::isfinite(min_clearance_m_) || min_clearance_m_ < 0)
     return usage("--min-clearance: expected a distance >= 0 m, got " +
                  Formatted("%g", min_clearance_m_));
+  if (!std::isfinite(min_joint_margin_deg_))
+    return usage("--min-joint-margin: expected a finite angle in deg, got " +
+                 Formatted("%g", min_joint_margin_deg_));
 
   const sim::WorldSpec world = sim::LoadWorldFile(world_path_, params_path_);
   if (!world.robot.mobile_base || !world.params.mobile)
@@ -335,10 +351,11 @@ int TuneZoneCommand::Run() const {
         Summarize(settings[s], std::vector<sim::EpisodeResult>(
                                    first, first + static_cast<std::ptrdiff_t>(mechanisms.size()))));
   }
-  const std::optional<std::size_t> recommended = Recommend(summaries, min_clearance_m_);
+  const SafetyBounds bounds{min_clearance_m_, min_joint_margin_deg_};
+  const std::optional<std::size_t> recommended = Recommend(summaries, bounds);
 
   PrintTable(summaries);
-  PrintRecommendation(summaries, recommended, min_clearance_m_);
+  PrintRecommendation(summaries, recommended, bounds);
   std::fprintf(stderr, "tune-zone: %zu episodes on %d threads in %.1f s wall\n", results.size(),
                jobs, wall_s);
 

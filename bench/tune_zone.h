@@ -4,7 +4,8 @@
 // (mobile.base.repulsion.gain_m_per_s, Sec. 2.3) over a set of tasks of a mobile robot's world.
 //
 //   ajar tune-zone [--world FILE] [--params FILE] [--mechanisms a,b,...] [--margins 0.05,0.1,0.15]
-//                  [--gains 0.1,0.3,0.6] [--min-clearance M] [--jobs N] [--out-dir DIR]
+//                  [--gains 0.1,0.3,0.6] [--min-clearance M] [--min-joint-margin DEG] [--jobs N]
+//                  [--out-dir DIR]
 //
 //   $ ajar tune-zone --mechanisms drawer --margins 0.05,0.1 --gains 0,0.3 --out-dir /tmp/zone
 //
@@ -20,9 +21,10 @@
 // time to open over the successful tasks (empty when none); the closest any joint came to a
 // limit; the failed tasks and why. DIR/tune_zone.png (bench/plot/tune_zone.py): heat maps over
 // margin x gain of the success rate, the smallest arm-base distance and the mean time to open.
-// The recommendation (Recommend): the setting that opens every task with the arm at least
-// --min-clearance (default 0.05 m) from the platform in every one, and the lowest mean time to
-// open among those; or that none qualifies.
+// The recommendation (Recommend): among the settings that open every task with the arm at least
+// --min-clearance (default 0.05 m) from the platform and every joint at least --min-joint-margin
+// (default 5 deg, issue 4's bound) from its limits, the lowest mean time to open; or that none
+// qualifies.
 //
 // Usage errors (exit 2): a world whose robot has no mobile base (or whose base law is off), an
 // unknown mechanism, a list that is empty, has an entry that is not a number, is not finite, is
@@ -59,6 +61,7 @@ class TuneZoneCommand {
   std::string margins_ = "0.05,0.1,0.15";
   std::string gains_ = "0.1,0.3,0.6";
   double min_clearance_m_ = 0.05;
+  double min_joint_margin_deg_ = 5;
   int jobs_ = 0;  // 0: the hardware's concurrency
   std::string out_dir_ = ".";
 };
@@ -104,13 +107,23 @@ struct SettingSummary {
 SettingSummary Summarize(const ZoneSetting& setting,
                          const std::vector<sim::EpisodeResult>& results);
 
-/// The index of the recommended setting: among those whose every task succeeded with
-/// min_arm_base_distance_m >= min_clearance_m, the lowest mean time to open. Ties (times within
-/// kTimeTie_s) go to the larger arm-base distance, then to the most protective zone: the larger
-/// margin, then the larger gain (a zone that costs nothing on these tasks is kept in reserve for
-/// others), then to the earlier setting. nullopt when none qualifies.
+/// What a setting must show to be recommended: every task opened, and throughout every task
+/// the arm this far from the platform and every joint this far from its limits.
+struct SafetyBounds {
+  double min_clearance_m = 0;       ///< on SettingSummary::min_arm_base_distance_m
+  double min_joint_margin_deg = 0;  ///< on SettingSummary::min_joint_limit_margin_deg
+};
+
+/// Two mean times closer than this are the same (a step is 1 ms).
 inline constexpr double kTimeTie_s = 1e-9;
+
+/// The index of the recommended setting: of those within `bounds`, the lowest mean time to open.
+/// Ties (within kTimeTie_s; base motion is compensated at the hand, eq. (8), so the zone often
+/// leaves the time unchanged) go to, in turn: a zone the arm never entered
+/// (min_arm_zone_distance_m >= 0: a zone it starts in or enters is not doing its job), the larger
+/// arm-platform distance, the wider margin, the stronger field, the earlier setting. nullopt when
+/// none is within the bounds.
 std::optional<std::size_t> Recommend(const std::vector<SettingSummary>& summaries,
-                                     double min_clearance_m);
+                                     const SafetyBounds& bounds);
 
 }  // namespace ajar::bench

@@ -105,42 +105,53 @@ SettingSummary Setting(int successes, double clearance_m, double time_s) {
   s.tasks = 2;
   s.successes = successes;
   s.min_arm_base_distance_m = clearance_m;
+  s.min_arm_zone_distance_m = 0.1;
+  s.min_joint_limit_margin_deg = 30;
   if (successes > 0) s.mean_time_to_open_s = time_s;
   return s;
 }
 
-TEST(RecommendTest, TheFastestSettingThatOpensEverythingWithClearance) {
-  const std::vector<SettingSummary> summaries{
-      Setting(2, 0.20, 5.0),   // qualifies
+constexpr SafetyBounds kBounds{0.05, 5.0};
+
+TEST(RecommendTest, TheFastestSettingThatOpensEverythingWithinTheBounds) {
+  std::vector<SettingSummary> summaries{
+      Setting(2, 0.20, 5.0),   // within the bounds
       Setting(2, 0.04, 3.0),   // faster, but the arm came within 4 cm of the platform
       Setting(1, 0.30, 2.0),   // fastest, but a task failed
-      Setting(2, 0.10, 4.5),   // qualifies, faster than the first
-      Setting(2, 0.05, 4.8)};  // exactly at the clearance: qualifies, but slower
-  EXPECT_EQ(Recommend(summaries, 0.05), 3u);
-  // Asking for less clearance admits the 3 s setting.
-  EXPECT_EQ(Recommend(summaries, 0.04), 1u);
+      Setting(2, 0.10, 4.5),   // within, faster than the first
+      Setting(2, 0.05, 4.8),   // exactly at the clearance: within, but slower
+      Setting(2, 0.30, 4.0)};  // the fastest within the clearance, but a joint reached its limit
+  summaries[5].min_joint_limit_margin_deg = -0.1;
+  EXPECT_EQ(Recommend(summaries, kBounds), 3u);
+  // Asking for less clearance admits the 3 s setting; no joint margin, the 4 s one.
+  EXPECT_EQ(Recommend(summaries, {0.04, 5.0}), 1u);
+  EXPECT_EQ(Recommend(summaries, {0.05, -1.0}), 5u);
   // Asking for more than any setting kept leaves none.
-  EXPECT_FALSE(Recommend(summaries, 0.5).has_value());
+  EXPECT_FALSE(Recommend(summaries, {0.5, 5.0}).has_value());
+  EXPECT_FALSE(Recommend(summaries, {0.05, 45.0}).has_value());
 }
 
-TEST(RecommendTest, TiesGoToTheLargerClearanceThenToTheMostProtectiveZone) {
-  EXPECT_EQ(Recommend({Setting(2, 0.10, 4.0), Setting(2, 0.30, 4.0), Setting(2, 0.20, 4.0)}, 0.05),
-            1u);
-  // Equally fast and clear (the zone never acted): the wider margin, then the stronger field.
-  std::vector<SettingSummary> same{Setting(2, 0.3, 4.0), Setting(2, 0.3, 4.0), Setting(2, 0.3, 4.0),
-                                   Setting(2, 0.3, 4.0)};
+TEST(RecommendTest, TiesGoToAZoneKeptThenClearanceThenTheWidestMarginAndStrongestField) {
+  EXPECT_EQ(
+      Recommend({Setting(2, 0.10, 4.0), Setting(2, 0.30, 4.0), Setting(2, 0.20, 4.0)}, kBounds),
+      1u);
+  // Equally fast and clear (the zone never changed the hand's motion): the wider margin, then the
+  // stronger field, unless the arm was inside that zone.
+  std::vector<SettingSummary> same(5, Setting(2, 0.3, 4.0));
   same[0].setting = {0.05, 0.6};
   same[1].setting = {0.15, 0.1};
   same[2].setting = {0.15, 0.3};
   same[3].setting = {0.10, 0.6};
-  EXPECT_EQ(Recommend(same, 0.05), 2u);
+  same[4].setting = {0.30, 1.0};
+  same[4].min_arm_zone_distance_m = -0.16;  // the arm starts inside a zone that wide
+  EXPECT_EQ(Recommend(same, kBounds), 2u);
   // A time shorter by more than kTimeTie_s wins whatever the zone.
   same[0].mean_time_to_open_s = 4.0 - 1e-3;
-  EXPECT_EQ(Recommend(same, 0.05), 0u);
+  EXPECT_EQ(Recommend(same, kBounds), 0u);
   // Exactly equal settings: the earlier.
-  EXPECT_EQ(Recommend({Setting(2, 0.3, 4.0), Setting(2, 0.3, 4.0)}, 0.05), 0u);
-  EXPECT_FALSE(Recommend({}, 0.05).has_value());
-  EXPECT_FALSE(Recommend({Setting(0, 0.3, 0)}, 0.05).has_value());
+  EXPECT_EQ(Recommend({Setting(2, 0.3, 4.0), Setting(2, 0.3, 4.0)}, kBounds), 0u);
+  EXPECT_FALSE(Recommend({}, kBounds).has_value());
+  EXPECT_FALSE(Recommend({Setting(0, 0.3, 0)}, kBounds).has_value());
 }
 
 }  // namespace

@@ -373,6 +373,7 @@ TEST(CliTest, BadTuneZoneArgumentsExit2NamingTheFlagAndValue) {
            {mobile + " --gains nan", "got 'nan'"},
            {mobile + " --gains 0.3,inf", "got 'inf'"},
            {mobile + " --min-clearance -1", "--min-clearance"},
+           {mobile + " --min-joint-margin nan", "--min-joint-margin: expected a finite angle"},
            {mobile + " --jobs 0", "--jobs"},
            {mobile + " --mechanisms drawer,oven", "--mechanisms: world "},
            {mobile + " --mechanisms drawer,", "--mechanisms: expected a comma-separated list of "
