@@ -10,6 +10,7 @@ add_library(ajar_controller
   src/follow_setpoint.cpp
   src/joint_impedance.cpp
   src/direction_search.cpp
+  src/stall_monitor.cpp
   src/admittance.cpp
   src/mobile_base.cpp
 )

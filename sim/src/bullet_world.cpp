@@ -68,6 +68,49 @@ struct PairFilter : public btOverlapFilterCallback {
   void Ignore(const void* a, const void* b) { ignored.insert({std::min(a, b), std::max(a, b)}); }
 };
 
+// A joint limit that never bounces. Bullet's own adds its rows only once the joint has crossed the
+// limit and then pushes it back out with a position correction (ERP): a mechanism pressed into
+// its stop (by a spring stronger than the robot, or by the robot itself) leaves and re-enters the
+// stop every ~0.15 s, and each re-entry jolts the grasp (135 N spikes on a 60 N limit). This one
+// keeps its row while the joint is within kSpeculativeGap_m of the limit or would reach it within
+// the step, and only limits the approach speed to what closes the gap exactly: it lands on the
+// limit and rests there. A penetration (from elsewhere) is still pushed out at the solver's ERP.
+class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
+ public:
+  using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
+
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    static constexpr btScalar kSpeculativeGap = 1e-3;  // rad or m
+    if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
+    const btScalar q = m_bodyA->getJointPos(m_linkA);
+    const btScalar qdot = m_bodyA->getJointVel(m_linkA);
+    const btScalar dt = info.m_timeStep;
+    const btScalar gap[2] = {q - getLowerBound(), getUpperBound() - q};
+    const btScalar closing[2] = {-qdot, qdot};  // speed towards each limit
+    for (int row = 0; row < 2; ++row) {
+      if (gap[row] > kSpeculativeGap && gap[row] > closing[row] * dt) continue;
+      btMultiBodySolverConstraint& c = rows.expandNonInitializing();
+      c.m_orgConstraint = this;
+      c.m_orgDofIndex = row;
+      c.m_multiBodyA = m_bodyA;
+      c.m_multiBodyB = m_bodyB;
+      const btVector3 zero(0, 0, 0);
+      const btScalar rel_vel = fillMultiBodyConstraint(c, data, jacobianA(row), jacobianB(row), zero,
+                                                       zero, zero, zero, 0, info, 0, m_maxAppliedImpulse);
+      c.m_contactNormal1.setZero();
+      c.m_contactNormal2.setZero();
+      c.m_relpos1CrossNormal.setZero();
+      c.m_relpos2CrossNormal.setZero();
+      // rel_vel > 0 moves away from this limit. Allowed: approaching no faster than the gap closes
+      // in one step; inside the limit, leaving at the ERP's rate.
+      const btScalar target = gap[row] >= 0 ? -gap[row] / dt : -gap[row] * info.m_erp / dt;
+      c.m_rhs = (target - rel_vel) * c.m_jacDiagABInv;
+      c.m_rhsPenetration = 0;
+    }
+  }
+};
+
 }  // namespace
 
 struct BulletWorld::Impl {
@@ -430,7 +473,7 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
 
   if (spec.type != MechanismSpec::Type::kContinuous) {  // a crank turns without end
     m.constraints.push_back(
-        std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), 0, spec.lower, spec.upper));
+        std::make_unique<SpeculativeJointLimit>(body.get(), 0, spec.lower, spec.upper));
     m.world->addMultiBodyConstraint(m.constraints.back().get());
   }
   if (spec.friction > 0) {

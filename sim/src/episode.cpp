@@ -338,6 +338,10 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
       result.reason = "target-reached";
       break;
     }
+    if (telemetry.verdict != controller::StallVerdict::kWorking) {  // the robot gave up
+      result.reason = controller::ToString(telemetry.verdict);
+      break;
+    }
   }
   result.min_joint_limit_margin_deg = min_limit_margin_rad * 180.0 / M_PI;
   result.opening = truth.q;

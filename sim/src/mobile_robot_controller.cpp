@@ -57,6 +57,8 @@ MobileRobotController::MobileRobotController(const ControllerParams& params,
       qdot_limit_(chain.velocity_limits()),
       estimator_(params.estimator),
       search_(params.startup_search),
+      give_up_(params.give_up),
+      limit_margin_rad_(params.setpoint_limit_margin_rad),
       admittance_(mobile_.admittance),
       base_law_(WithLimits(mobile_.base, base, chain.limits())),
       zone_(chain, platform, mobile_.zone),
@@ -76,6 +78,7 @@ void MobileRobotController::Start(const RobotState& state, const TaskHint& hint)
   admittance_.Reset(data_.X_WE);
   p_d_W_ = data_.X_WE.translation();  // no offset: no force at the start
   p_WE_start_ = p_d_W_;
+  give_up_.Reset(p_WE_start_);
   b_dot_W_.setZero();
   exploration_scale_ = 1;
   telemetry_ = ControllerTelemetry{};
@@ -119,7 +122,8 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
   // A hand that cannot follow C (a joint at its limit, an obstacle) must not let C run away: C is
   // pulled back to within max_error of the hand, and comes to rest there.
   const Eigen::Vector3d lag_W = admittance_.X_WC().translation() - p_WE;
-  if (lag_W.norm() > mobile_.max_tracking_error_m) {
+  const bool lagging = lag_W.norm() > mobile_.max_tracking_error_m;
+  if (lagging) {
     Eigen::Isometry3d X_WC = admittance_.X_WC();
     X_WC.translation() = p_WE + mobile_.max_tracking_error_m * lag_W.normalized();
     admittance_.Reset(X_WC);
@@ -182,6 +186,10 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
   command->qdot_rad_per_s = qdot / over;
   command->base_velocity_W = b_dot_W_;
 
+  // Pinned: a joint at its limit margin, or the hand unable to follow C.
+  const bool pinned = lagging || (state.q - limits_.lower).minCoeff() <= limit_margin_rad_ ||
+                      (limits_.upper - state.q).minCoeff() <= limit_margin_rad_;
+  telemetry_.verdict = give_up_.Update(exploration_scale_, p_WE, pinned, dt_);
   telemetry_.q_d = state.q;
   telemetry_.p_d_W = p_d_W_;
   telemetry_.d_hat_W = estimate.d_hat_W;

@@ -29,6 +29,7 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind, const Cont
       limits_(chain.limits()),
       estimator_(params.estimator),
       search_(SearchFor(kind, params.startup_search)),
+      give_up_(params.give_up),
       joint_law_(params.joint, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
       follow_law_(params.follow, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
       data_(chain),
@@ -46,6 +47,7 @@ void SetpointRobotController::Start(const RobotState& state, const TaskHint& hin
   command_.exploration_scale = 1;  // nothing has stalled yet
   geometry::ForwardKinematics(chain_, X_WB_, state.q, &data_);
   p_WE_start_ = data_.X_WE.translation();
+  give_up_.Reset(p_WE_start_);
   telemetry_ = ControllerTelemetry{};
   telemetry_.q_d = q_d_;
   telemetry_.d_hat_W = hint.initial_direction_W.normalized();
@@ -73,6 +75,11 @@ void SetpointRobotController::Update(const RobotState& state, RobotCommand* comm
   controller::IntegrateSetpoint(command_.u, dt_, limits_, params_.setpoint_limit_margin_rad, &q_d_);
   command->mode = CommandMode::kJointSetpoint;
   command->q_d_rad = q_d_;
+  // Pinned: some joint's set-point on its bound (IntegrateSetpoint keeps it there).
+  const double margin = params_.setpoint_limit_margin_rad + 1e-9;
+  const bool pinned = ((q_d_ - limits_.lower).minCoeff() <= margin) ||
+                      ((limits_.upper - q_d_).minCoeff() <= margin);
+  telemetry_.verdict = give_up_.Update(command_.exploration_scale, data_.X_WE.translation(), pinned, dt_);
 
   telemetry_.q_d = q_d_;
   telemetry_.d_hat_W = estimate.d_hat_W;

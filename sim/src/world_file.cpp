@@ -583,6 +583,15 @@ ControllerParams ReadParams(YamlMap top) {
     p.startup_search.handover_travel_m = d.Number("handover_travel_m", 1e-4, 1);
     d.Finish();
   }
+  double g_travel_m = 0;
+  {
+    YamlMap g = top.Map("give_up");
+    p.give_up.time_s = g.Number("time_s", 1e-3, 3600);
+    g_travel_m = g.Number("travel_m", 1e-4, 1);
+    g.Finish();
+  }
+  p.give_up.stall_scale = p.startup_search.stall_scale;
+  p.give_up.travel_m = g_travel_m;
   p.follow.cartesian.pinv_damping = pinv_damping;
   p.follow.force_limit = force_limit;
   p.follow.null_space = null_space;

@@ -12,6 +12,7 @@ ajar_add_test(controller_tests
     follow_setpoint_test.cpp
     joint_impedance_test.cpp
     direction_search_test.cpp
+    stall_monitor_test.cpp
     admittance_test.cpp
     mobile_base_test.cpp
     control_cycle_alloc_test.cpp

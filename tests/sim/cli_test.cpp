@@ -54,7 +54,7 @@ TEST(CliTest, AFailedEpisodeIsAResultNotAnError) {
   const Output out = Ajar("run --world " + World() + " --mechanism sash --controller follow --json");
   EXPECT_EQ(out.exit_code, 0) << out.text;
   EXPECT_NE(out.text.find("\"success\":false"), std::string::npos) << out.text;
-  EXPECT_NE(out.text.find("\"reason\":\"time-limit\""), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("\"reason\":\"blocked\""), std::string::npos) << out.text;
 }
 
 TEST(CliTest, HumanSummarySaysWhatHappened) {

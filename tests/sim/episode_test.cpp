@@ -82,7 +82,9 @@ TEST_F(EpisodeTest, BaselineFailsOnTheSashBecauseItsForceIsMisaligned) {
   });
   ASSERT_GT(samples, 0);
   EXPECT_FALSE(follow.success);
-  EXPECT_EQ(follow.reason, "time-limit");
+  // Its force sits at the limit with nothing moving: the robot gives up (within 5 s, issue 7).
+  EXPECT_EQ(follow.reason, "blocked");
+  EXPECT_LT(follow.time_s, 5.0);
   EXPECT_LT(follow.opening, 0.01);
   // It did push as hard as it may: the failure is direction, not effort.
   EXPECT_GT(follow.peak_force_N, 0.95 * ForceLimit());

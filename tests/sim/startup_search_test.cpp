@@ -35,11 +35,11 @@ double ForceLimit() { return LoadWorldFile(testing::DefaultWorldPath()).params.j
 
 // The sash moves along +z; a horizontal guess towards the robot is 90 degrees off. Without the
 // search the force reaches its limit pointing sideways, nothing moves, and the dead-band keeps the
-// wrong guess for ever.
+// wrong guess for ever: the robot gives up (`blocked`).
 TEST(StartupSearchTest, WithoutTheSearchASashGuessed90DegreesOffNeverMoves) {
   const SearchRun run = RunWithGuess("sash", Eigen::Vector3d(0, 1, 0), 10.0, /*search_enabled=*/false);
   EXPECT_FALSE(run.result.success);
-  EXPECT_EQ(run.result.reason, "time-limit");
+  EXPECT_EQ(run.result.reason, "blocked");
   EXPECT_LT(run.result.opening, 0.005);
   EXPECT_FALSE(run.searched);
 }

@@ -38,7 +38,9 @@ TEST(WorldFileTest, ReadsTheDefaultWorld) {
   EXPECT_DOUBLE_EQ(world.params.stiffness_Nm_per_rad, 500);
   EXPECT_TRUE(world.params.startup_search.enabled);
   EXPECT_NEAR(world.params.startup_search.max_cone_rad, 150 * M_PI / 180, 1e-12);
-  EXPECT_NEAR(world.params.startup_search.cone_rate_rad_per_s, 10 * M_PI / 180, 1e-12);
+  EXPECT_NEAR(world.params.startup_search.cone_rate_rad_per_s, 30 * M_PI / 180, 1e-12);
+  EXPECT_DOUBLE_EQ(world.params.give_up.time_s, 4.0);
+  EXPECT_DOUBLE_EQ(world.params.give_up.travel_m, 0.02);
   EXPECT_EQ(world.FindMechanism("sash"), 2);
   EXPECT_FALSE(world.FindMechanism("oven"));
 }

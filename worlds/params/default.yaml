@@ -19,10 +19,13 @@ startup_search:               # ajar's addition to eqs. (6)-(7): a stalled start
   enabled: true
   stall_time_s: 0.5           # force held at its limit this long with nothing moving...
   stall_scale: 0.1            # ...where "at its limit" is an exploration scale s <= this
-  cone_rate_deg_per_s: 10     # ...then the direction leaves the guess on a cone widening this fast
+  cone_rate_deg_per_s: 30     # ...then the direction leaves the guess on a cone widening this fast
   max_cone_deg: 150           # up to this half-angle
   azimuth_rate_deg_per_s: 90  # while turning around the guess this fast
   handover_travel_m: 0.02     # after this much hand travel the estimator leads for good
+give_up:                      # ajar's addition: a robot that pushes and nothing moves stops
+  time_s: 4.0                 # the hand within travel_m of one spot this long, and the force at its
+  travel_m: 0.02              # limit (blocked) or the set-point at a joint limit (at-limit): give up
 joint:                        # eqs. (6)-(7)
   kappa_d_N_per_s: 200
   k_cor_per_s: 50

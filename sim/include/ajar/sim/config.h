@@ -15,6 +15,7 @@
 #include "ajar/controller/cartesian_setpoint.h"
 #include "ajar/controller/joint_setpoint.h"
 #include "ajar/controller/mobile_base.h"
+#include "ajar/controller/stall_monitor.h"
 #include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/kinematic_chain.h"
 
@@ -78,6 +79,10 @@ struct ControllerParams {
   double setpoint_limit_margin_rad = 0;     ///< q_d stays this far inside the joint limits
   /// Start-up search of the joint law (ajar's addition; the baseline follows the paper without it).
   controller::DirectionSearchParams startup_search;
+  /// When the robot gives up (ajar's addition): the hand not moving for give_up.time_s with the
+  /// force at its limit (`blocked`) or the set-point at a joint limit (`at-limit`). Its
+  /// stall_scale is startup_search's.
+  controller::StallMonitorParams give_up;
   /// The mobile manipulator's section (`mobile:`); required by a world whose robot has a base.
   std::optional<MobileControllerParams> mobile;
   /// The simulated robot's sensor and actuator faults (`faults:`), applied by the episode.

@@ -60,6 +60,8 @@ class MobileRobotController final : public RobotController {
   controller::VectorJ qdot_limit_;
   controller::ConstraintEstimator estimator_;
   controller::DirectionSearch search_;
+  controller::StallMonitor give_up_;
+  double limit_margin_rad_;
   controller::CartesianAdmittance admittance_;
   controller::BaseLawParams base_law_;
   geometry::BaseZone zone_;

@@ -8,6 +8,7 @@
 // block or throw, and must return a finite command of the robot's kind. Start() may allocate.
 #include <Eigen/Core>
 
+#include "ajar/controller/stall_monitor.h"
 #include "ajar/controller/types.h"
 
 namespace ajar::sim {
@@ -66,7 +67,8 @@ struct ControllerTelemetry {
   bool searching = false;  ///< the start-up direction search is sweeping
   Eigen::Vector3d f_hat_WE = Eigen::Vector3d::Zero();  ///< force the controller believes it applies
   double exploration_scale = 0;
-  int saturated_joints = 0;  ///< joints the impedance layer saturated last cycle (the episode's)
+  /// The robot's own verdict: kBlocked or kAtLimit when it has given up (stall_monitor.h).
+  controller::StallVerdict verdict = controller::StallVerdict::kWorking;
   // Mobile robots (Sec. 2.3).
   double quality = 0;              ///< F(q) of eq. (9)
   double min_zone_distance_m = 0;  ///< the arm's smallest distance to the critical zone (belief)

@@ -11,6 +11,7 @@
 
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/controller/direction_search.h"
+#include "ajar/controller/stall_monitor.h"
 #include "ajar/controller/follow_setpoint.h"
 #include "ajar/controller/joint_setpoint.h"
 #include "ajar/geometry/kinematic_chain.h"
@@ -38,6 +39,7 @@ class SetpointRobotController final : public RobotController {
   controller::JointLimits limits_;
   controller::ConstraintEstimator estimator_;
   controller::DirectionSearch search_;
+  controller::StallMonitor give_up_;
   controller::JointSetpointController joint_law_;
   controller::FollowSetpointController follow_law_;
   // Workspaces, allocated once.

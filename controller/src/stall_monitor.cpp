@@ -1,0 +1,48 @@
+#include "ajar/controller/stall_monitor.h"
+
+#include "param_checks.h"
+
+namespace ajar::controller {
+
+const char* ToString(StallVerdict verdict) {
+  switch (verdict) {
+    case StallVerdict::kWorking: return "working";
+    case StallVerdict::kBlocked: return "blocked";
+    case StallVerdict::kAtLimit: return "at-limit";
+  }
+  return "?";
+}
+
+void StallMonitor::Reset(const Eigen::Vector3d& p_WE) {
+  anchor_W_ = p_WE;
+  still_s_ = 0;
+  pushed_ = pinned_ = false;
+  verdict_ = StallVerdict::kWorking;
+}
+
+StallVerdict StallMonitor::Update(double exploration_scale, const Eigen::Vector3d& p_WE,
+                                  bool at_joint_limit, double dt_s) noexcept {
+  if (verdict_ != StallVerdict::kWorking) return verdict_;
+  if ((p_WE - anchor_W_).norm() > params_.travel_m) {  // it moved: the clock starts again here
+    anchor_W_ = p_WE;
+    still_s_ = 0;
+    pushed_ = pinned_ = false;
+    return verdict_;
+  }
+  still_s_ += dt_s;
+  pushed_ = pushed_ || exploration_scale <= params_.stall_scale;
+  pinned_ = pinned_ || at_joint_limit;
+  if (still_s_ < params_.time_s) return verdict_;
+  if (pushed_) verdict_ = StallVerdict::kBlocked;
+  else if (pinned_) verdict_ = StallVerdict::kAtLimit;
+  return verdict_;
+}
+
+std::string StallMonitor::Validate(const StallMonitorParams& params) {
+  if (std::string why = internal::CheckPositive("time_s", params.time_s); !why.empty()) return why;
+  if (!(params.stall_scale >= -1 && params.stall_scale < 1))
+    return "stall_scale must be in [-1, 1), got " + internal::FormatValue(params.stall_scale);
+  return internal::CheckPositive("travel_m", params.travel_m);
+}
+
+}  // namespace ajar::controller
