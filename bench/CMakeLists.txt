@@ -22,12 +22,39 @@ target_compile_definitions(ajar_cli_tools PRIVATE
   AJAR_PYTHON="${AJAR_PYTHON}")
 ajar_set_warnings(ajar_cli_tools)
 
-add_executable(ajar ajar_main.cpp result_json.cpp trace_writer.cpp)
+add_executable(ajar ajar_main.cpp trace_writer.cpp)
 target_link_libraries(ajar PRIVATE ajar_cli_tools ajar::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ajar PRIVATE
   AJAR_DEFAULT_WORLD="${AJAR_DEFAULT_WORLD}"
   AJAR_VERSION="${PROJECT_VERSION}")
 ajar_set_warnings(ajar)
+
+# `ajar bench` and `ajar summary` (bench_command.h), a library so that tests/bench/ reaches their
+# parts. The JSON lines name the commit HEAD was at when CMake last ran; CMake runs again after
+# every commit or checkout (.git/logs/HEAD changes), so the name stays current.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE ajar_git_commit OUTPUT_STRIP_TRAILING_WHITESPACE
+                RESULT_VARIABLE ajar_git_result ERROR_QUIET)
+if(NOT ajar_git_result EQUAL 0 OR ajar_git_commit STREQUAL "")
+  set(ajar_git_commit unknown)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
+endif()
+find_package(Threads REQUIRED)
+add_library(ajar_sweep STATIC
+  suite.cpp suite_runner.cpp summary.cpp progress.cpp bench_command.cpp result_json.cpp)
+target_include_directories(ajar_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ajar_sweep
+  PUBLIC ajar::sim CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE yaml-cpp)
+target_compile_definitions(ajar_sweep PRIVATE
+  AJAR_DEFAULT_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/suites/default.yaml"
+  AJAR_VERSION="${PROJECT_VERSION}")
+# Only this file sees the commit: a new one recompiles it alone.
+set_source_files_properties(suite_runner.cpp PROPERTIES COMPILE_DEFINITIONS AJAR_GIT_COMMIT="${ajar_git_commit}")
+ajar_set_warnings(ajar_sweep)
+target_link_libraries(ajar PRIVATE ajar_sweep)
 
 if(AJAR_BUILD_BENCHMARKS)
   add_executable(ajar_benchmarks micro_benchmarks.cpp)

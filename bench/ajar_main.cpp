@@ -4,6 +4,7 @@
 //   ajar list [--world FILE]
 //   ajar plot quality ...   (bench/plot_quality.h)
 //   ajar tune-zone ...      (bench/tune_zone.h)
+//   ajar bench, ajar summary (bench/bench_command.h)
 // Exit codes (cli_conventions.h): 0 ran (a failed episode is a result, not an error), 1 unusable
 // input file, 2 bad command line.
 #include <CLI/CLI.hpp>
@@ -20,6 +21,7 @@
 #include "ajar/sim/random_mechanism.h"
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
+#include "bench_command.h"
 #include "cli_conventions.h"
 #include "plot_quality.h"
 #include "result_json.h"
@@ -107,6 +109,8 @@ int main(int argc, char** argv) {
 
   const ajar::bench::PlotQualityCommand plot_quality(&app);
   const ajar::bench::TuneZoneCommand tune_zone(&app);
+  const ajar::bench::BenchCommand bench(&app);
+  const ajar::bench::SummaryCommand summary(&app);
 
   try {
     app.parse(argc, argv);
@@ -118,6 +122,8 @@ int main(int argc, char** argv) {
   try {
     if (plot_quality.parsed()) return plot_quality.Run();
     if (tune_zone.parsed()) return tune_zone.Run();
+    if (bench.parsed()) return bench.Run();
+    if (summary.parsed()) return summary.Run();
     ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(world_path, params_path);
     ajar::sim::EpisodeOptions options;
     if (!controller_name.empty()) {

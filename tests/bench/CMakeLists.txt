@@ -4,3 +4,15 @@ ajar_add_test(cli_tools_tests
   SOURCES plot_quality_test.cpp tune_zone_test.cpp
   LIBS ajar_cli_tools
   LABELS unit)
+# `ajar bench` and `ajar summary`: the suite reader and the summary (no episode runs), the sweeps
+# (four short episodes each), and the commands run as the real binary.
+ajar_add_test(sweep_tests
+  SOURCES suite_test.cpp summary_test.cpp
+  LIBS ajar_sweep ajar_test_support
+  LABELS unit)
+ajar_add_test(sweep_e2e_tests
+  SOURCES suite_runner_test.cpp bench_command_test.cpp
+  LIBS ajar_sweep ajar_test_support
+  LABELS e2e)
+target_compile_definitions(sweep_e2e_tests PRIVATE AJAR_BINARY="$<TARGET_FILE:ajar>")
+add_dependencies(sweep_e2e_tests ajar)

@@ -1,0 +1,166 @@
+#include "bench_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include "cli_conventions.h"
+#include "suite.h"
+#include "suite_runner.h"
+#include "summary.h"
+
+namespace ajar::bench {
+namespace {
+
+// `--speedup` times this many of the suite's first episodes, after one untimed to warm the caches.
+constexpr long kSpeedupEpisodes = 30;
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using File = std::unique_ptr<std::FILE, FileCloser>;
+
+int DefaultJobs() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+std::string ShardText(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
+
+}  // namespace
+
+BenchCommand::BenchCommand(CLI::App* app) : suite_path_(AJAR_DEFAULT_SUITE), jobs_(DefaultJobs()) {
+  command_ = app->add_subcommand(
+      "bench", "Run a suite of episodes (bench/suites/README.md) in parallel, one JSON line per "
+               "episode, and print its summary table");
+  command_->add_option("suite", suite_path_, "Suite file (default: " AJAR_DEFAULT_SUITE ")")
+      ->check(CLI::ExistingFile);
+  command_->add_option("--out", out_path_,
+                       "JSON-lines output (default: bench-<suite name>.jsonl in the current "
+                       "directory, bench-<suite name>.shard-<i>-of-<N>.jsonl for a shard); "
+                       "overwritten unless --resume");
+  command_->add_option("--jobs", jobs_, "Episodes run at once (default: the cores, here " +
+                                            std::to_string(DefaultJobs()) + ")")
+      ->check(CLI::Range(1, 4096));
+  CLI::Option* speedup = command_->add_flag(
+      "--speedup", speedup_,
+      "Time the suite's first " + std::to_string(kSpeedupEpisodes) +
+          " episodes with 1 job, then with --jobs (at least 2); print episodes/s and the ratio");
+  command_->add_flag("--resume", resume_,
+                     "Keep the output's episodes and run only the others (after a crash or kill)")
+      ->excludes(speedup);
+  command_->add_option("--shard", shard_,
+                       "Run only the episodes with id mod N == i (default from SLURM_ARRAY_TASK_ID "
+                       "and SLURM_ARRAY_TASK_COUNT when set)")
+      ->type_name("i/N")
+      ->check([](const std::string& text) {
+        return ParseShard(text) ? std::string()
+                                : "expected i/N with whole numbers 0 <= i < N, got '" + text + "'";
+      })
+      ->excludes(speedup);
+  command_->add_flag("--quiet", quiet_, "No progress on stderr");
+}
+
+int BenchCommand::Run() const {
+  try {
+    Shard shard;
+    if (!shard_.empty()) shard = *ParseShard(shard_);
+    else if (const std::optional<Shard> slurm = ShardFromSlurm(std::getenv)) shard = *slurm;
+    const Suite suite = LoadSuite(suite_path_);
+    if (speedup_) return RunSpeedup(suite);
+    const std::string out_path = out_path_.empty() ? DefaultOutputPath(suite, shard) : out_path_;
+    bool cut_torn_line = false;
+    const std::set<long> done =
+        resume_ ? PrepareResume(out_path, suite, shard, &cut_torn_line) : std::set<long>{};
+    std::vector<long> ids;
+    long in_shard = 0;
+    for (const SuiteEpisode& e : suite.episodes) {
+      if (!shard.Holds(e.id)) continue;
+      ++in_shard;
+      if (done.count(e.id) == 0) ids.push_back(e.id);
+    }
+    const File out(std::fopen(out_path.c_str(), resume_ ? "ab" : "wb"));
+    if (!out) throw std::runtime_error(out_path + ": cannot open for writing");
+    if (!quiet_) {
+      std::fprintf(stderr, "ajar bench: suite %s (%s): %ld episodes%s, %zu to run on %d jobs, to %s\n",
+                   suite.name.c_str(), suite.path.c_str(), in_shard,
+                   shard.count > 1 ? (" in shard " + ShardText(shard) + " of " +
+                                      std::to_string(suite.episodes.size())).c_str()
+                                   : "",
+                   ids.size(), std::min<int>(jobs_, static_cast<int>(std::max<std::size_t>(1, ids.size()))),
+                   out_path.c_str());
+      if (resume_)
+        std::fprintf(stderr, "ajar bench: resuming: %zu episodes already there%s\n", done.size(),
+                     cut_torn_line ? "; a torn last line cut off (its episode runs again)" : "");
+    }
+    Progress progress(in_shard, in_shard - static_cast<long>(ids.size()),
+                      Progress::ModeFor(stderr, quiet_));
+    const SweepStats stats = RunSweep(suite, ids, jobs_, out.get(), &progress);
+    if (!quiet_ && stats.episodes > 0)
+      std::fprintf(stderr,
+                   "ajar bench: %ld episodes in %.1f s (%.2f/s); JSON lines %.2f ms, %.3f%% of the "
+                   "episodes' time\n",
+                   stats.episodes, stats.wall_s, stats.episodes / stats.wall_s, 1e3 * stats.writing_s,
+                   100 * stats.writing_s / stats.episodes_s);
+    std::cout << FormatSummary(Summarize(ReadJsonLines(out_path).records));
+    return 0;
+  } catch (const UsageError& e) {
+    std::cerr << "ajar bench: " << e.what() << "\n";
+    return kExitUsage;
+  }
+}
+
+int BenchCommand::RunSpeedup(const Suite& suite) const {
+  const long count = std::min<long>(kSpeedupEpisodes, static_cast<long>(suite.episodes.size()));
+  std::vector<long> ids;
+  for (long id = 0; id < count; ++id) ids.push_back(id);
+  const File sink(std::tmpfile());
+  if (!sink) throw std::runtime_error("cannot open a temporary file for the JSON lines");
+  RunSweep(suite, {0}, 1, sink.get(), nullptr);  // warm-up: file caches, first allocations
+  const int many = std::max(2, jobs_);
+  double rate[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const int jobs = k == 0 ? 1 : many;
+    double load[1] = {0};
+    getloadavg(load, 1);
+    const SweepStats stats = RunSweep(suite, ids, jobs, sink.get(), nullptr);
+    rate[k] = stats.episodes / stats.wall_s;
+    std::printf("%d job%s: %ld episodes of suite %s in %.2f s, %.3f episodes/s (CPU %.1f ms an "
+                "episode; load average %.2f before)\n",
+                jobs, jobs == 1 ? "" : "s", stats.episodes, suite.name.c_str(), stats.wall_s, rate[k],
+                1e3 * stats.episodes_cpu_s / stats.episodes, load[0]);
+  }
+  std::printf("speed-up from 1 to %d jobs: %.2fx\n", many, rate[1] / rate[0]);
+  return 0;
+}
+
+SummaryCommand::SummaryCommand(CLI::App* app) {
+  command_ = app->add_subcommand(
+      "summary", "Print the summary table of `ajar bench` JSON lines: one run's, or its shards' together");
+  command_->add_option("files", paths_, "JSON-lines files of one suite")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command_->add_flag("--json", json_, "Print the table as one JSON object");
+}
+
+int SummaryCommand::Run() const {
+  std::vector<nlohmann::ordered_json> records;
+  for (const std::string& path : paths_) {
+    JsonLines lines = ReadJsonLines(path);
+    if (lines.torn_tail)
+      std::cerr << "ajar summary: " << path << ": its last line is incomplete (a run killed while "
+                   "writing it): left out\n";
+    for (auto& r : lines.records) records.push_back(std::move(r));
+  }
+  if (records.empty()) {
+    std::cerr << "ajar summary: no episodes in the files given\n";
+    return kExitInputError;
+  }
+  const Summary summary = Summarize(std::move(records));
+  if (json_) std::cout << SummaryToJson(summary).dump() << "\n";
+  else std::cout << FormatSummary(summary);
+  return 0;
+}
+
+}  // namespace ajar::bench

@@ -1,0 +1,67 @@
+#pragma once
+// `ajar bench` and `ajar summary`: headless sweeps over a suite file (bench/suites/README.md).
+//
+//   ajar bench [SUITE.yaml] [--out FILE.jsonl] [--jobs N] [--resume] [--shard i/N] [--quiet]
+//   ajar bench [SUITE.yaml] --speedup [--jobs N]
+//   ajar summary FILE.jsonl... [--json]
+//
+// `ajar bench` runs the suite's episodes (without SUITE, bench/suites/default.yaml) on N threads
+// (default: all cores), appends one JSON line per episode to the output as it finishes, shows its
+// progress on stderr and prints the summary table (bench/summary.h) of the whole output file on
+// stdout. `--speedup` runs the suite's first episodes with 1 job and then with N (at least 2) and
+// prints the episodes per second of each and their ratio. `ajar summary` prints the table of one
+// suite's JSON lines, from one run or from its shards' files together.
+// Exit codes (cli_conventions.h): 1 an unusable suite, world or output file; 2 a bad command line,
+// including a --shard that is no shard and a --resume of another suite's or shard's file.
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace ajar::bench {
+
+class BenchCommand {
+ public:
+  /// Adds `bench` to `app` (which must outlive this object).
+  explicit BenchCommand(CLI::App* app);
+  BenchCommand(const BenchCommand&) = delete;
+  BenchCommand& operator=(const BenchCommand&) = delete;
+
+  bool parsed() const { return command_->parsed(); }
+  /// Runs the parsed command; returns the exit code. Throws sim::ConfigError or
+  /// geometry::ModelError for an unusable suite or world, std::runtime_error for an unwritable
+  /// output.
+  int Run() const;
+
+ private:
+  int RunSpeedup(const struct Suite& suite) const;
+
+  CLI::App* command_ = nullptr;
+  std::string suite_path_;
+  std::string out_path_;
+  int jobs_ = 1;
+  bool resume_ = false;
+  std::string shard_;
+  bool quiet_ = false;
+  bool speedup_ = false;
+};
+
+class SummaryCommand {
+ public:
+  /// Adds `summary` to `app` (which must outlive this object).
+  explicit SummaryCommand(CLI::App* app);
+  SummaryCommand(const SummaryCommand&) = delete;
+  SummaryCommand& operator=(const SummaryCommand&) = delete;
+
+  bool parsed() const { return command_->parsed(); }
+  /// Runs the parsed command; returns the exit code. Throws sim::ConfigError for files that are
+  /// not one suite's JSON lines, std::runtime_error for an unreadable one.
+  int Run() const;
+
+ private:
+  CLI::App* command_ = nullptr;
+  std::vector<std::string> paths_;
+  bool json_ = false;
+};
+
+}  // namespace ajar::bench

@@ -1,0 +1,117 @@
+#pragma once
+// A benchmark suite (format: bench/suites/README.md): groups of episodes, each the cross product of
+// one world's mechanisms (named, or random ones drawn by seed), controllers, parameter settings and
+// seeds; seed k perturbs the mechanism's physical parameters. LoadSuite reads and checks the whole
+// suite before anything runs (every override through the parameter file's own reader, every
+// controller against its robot, every random mechanism drawn), then numbers the episodes 0..M-1 in
+// one fixed order. Nothing about an episode depends on which shard or thread runs it.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ajar/sim/config.h"
+#include "ajar/sim/episode.h"
+
+namespace ajar::bench {
+
+/// Relative half-widths of the uniform perturbation of a mechanism's physical parameters: each is
+/// multiplied by 1 + r (2u - 1), u uniform in [0, 1), so 0.2 is +-20 %. 0 leaves it as it is.
+struct PerturbRanges {
+  double mass = 0;      ///< the moving body's mass and inertia tensor alike (same shape, density scaled)
+  double damping = 0;
+  double friction = 0;
+  double spring = 0;    ///< spring stiffness
+  double preload = 0;   ///< spring preload
+};
+
+/// The physical parameters an episode's mechanism ran with (SI; N m and rad, or N and m, by joint).
+struct MechanismValues {
+  double mass_kg = 0;
+  double damping = 0;
+  double friction = 0;
+  double spring_stiffness = 0;
+  double spring_preload = 0;
+};
+
+/// One value of the parameter grid: a dotted path into the parameter file and its YAML scalar.
+struct ParamOverride {
+  std::string path;   ///< "joint.kappa_d_N_per_s"
+  std::string value;  ///< as written in the suite: "100", "near_limits", "false"
+};
+
+/// One point of a group's parameter grid and the parameter set it makes.
+struct ParamSetting {
+  std::vector<ParamOverride> overrides;  ///< in the suite's order; empty: the file as it is
+  sim::ControllerParams params;
+};
+
+/// A mechanism of a group and the world it runs in (for a random mechanism, its own world:
+/// sim::RandomMechanismWorld).
+struct SuiteMechanism {
+  std::string name;
+  std::shared_ptr<const sim::WorldSpec> world;
+  int index = 0;  ///< in world->mechanisms
+};
+
+struct SuiteGroup {
+  std::string name;
+  std::string world;  ///< the world file as the suite names it (relative to the suite file)
+  std::vector<SuiteMechanism> mechanisms;
+  std::vector<sim::ControllerKind> controllers;
+  std::vector<ParamSetting> settings;  ///< the grid's cross product; one empty setting without a grid
+  std::vector<std::uint64_t> seeds;
+  PerturbRanges perturb;
+};
+
+/// One episode of the expansion.
+struct SuiteEpisode {
+  long id = 0;
+  int group = 0;      ///< index into Suite::groups
+  int mechanism = 0;  ///< index into the group's mechanisms
+  int setting = 0;    ///< index into the group's settings
+  sim::ControllerKind controller = sim::ControllerKind::kJoint;
+  std::uint64_t seed = 0;
+  /// The stream the seed's perturbation is drawn from: a stable hash of (group index, world as
+  /// written, mechanism name, seed). The same for every controller and setting of the group, so
+  /// they are compared on the same perturbed mechanisms.
+  std::uint64_t stream = 0;
+  /// The episode's sensor noise seed (sim::EpisodeOptions::seed, `ajar run --seed`): a hash of the
+  /// same key, apart from `stream` so that noise and perturbation are not the same draws.
+  std::uint64_t sensor_seed = 0;
+  MechanismValues values;  ///< the perturbed mechanism
+};
+
+struct Suite {
+  std::string path;
+  std::string name;
+  /// 16 hex digits identifying the episodes: a hash of the expansion (every episode's group,
+  /// world, mechanism, controller, overrides, seed and perturbed values) and of the text of every
+  /// world and parameter file it reads. `--resume` refuses an output file with another hash.
+  std::string hash;
+  std::vector<SuiteGroup> groups;
+  std::vector<SuiteEpisode> episodes;  ///< episodes[i].id == i
+};
+
+/// Reads, checks and expands a suite file. Throws sim::ConfigError naming the suite file, the
+/// line and the field (and, for a parameter override, the parameter reader's objection), or the
+/// world file's own error.
+Suite LoadSuite(const std::string& path);
+
+/// The world episode `e` runs in (its group's world or random mechanism's, with its setting's
+/// parameters and its perturbed mechanism), and the mechanism's index in it.
+std::pair<sim::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEpisode& e);
+
+/// Runs episode `e` (wall-clock fields aside, the same result on every run and thread).
+sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e);
+
+/// The perturbation of `nominal` by `ranges` drawn from `stream` (sim::PortableRandom; the five
+/// factors are drawn in the order of PerturbRanges whatever their ranges).
+MechanismValues Perturb(const MechanismValues& nominal, const PerturbRanges& ranges,
+                        std::uint64_t stream);
+
+/// 64-bit FNV-1a: stable across machines and builds, unlike std::hash.
+std::uint64_t StableHash(const std::string& bytes);
+
+}  // namespace ajar::bench

@@ -1,0 +1,103 @@
+// `ajar bench` and `ajar summary` as a user meets them: exit codes, messages, the table.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+
+#include "suite_files.h"
+#include "test_text.h"
+
+namespace ajar::bench {
+namespace {
+
+using test_support::Contains;
+using testing::ReadFile;
+using testing::TestDir;
+using testing::WriteFile;
+
+struct Output {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+// Runs `ajar <args>` in `dir` with `env` ("NAME=value ..." or "") before it.
+Output Ajar(const std::filesystem::path& dir, const std::string& args, const std::string& env = "") {
+  const std::string err_path = (dir / "stderr.txt").string();
+  const std::string command = "cd '" + dir.string() + "' && " + env + " " + AJAR_BINARY + " " + args +
+                              " 2>'" + err_path + "'";
+  Output result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.out += buffer.data();
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.err = ReadFile(err_path);
+  return result;
+}
+
+TEST(BenchCliTest, MisuseIsExitTwoWithTheFlagNamed) {
+  const std::filesystem::path dir = TestDir();
+  const std::string suite = WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  for (const char* shard : {"3/2", "a/b", "-1/2", "1/0", "2"}) {
+    const Output out = Ajar(dir, "bench tiny.yaml --shard " + std::string(shard));
+    EXPECT_EQ(out.exit_code, 2) << shard;
+    EXPECT_TRUE(Contains(out.err, "--shard")) << shard;
+  }
+  for (const char* args : {"bench tiny.yaml --jobs 0", "bench tiny.yaml --jobs many", "bench missing.yaml",
+                           "bench tiny.yaml --speedup --resume", "summary", "summary missing.jsonl",
+                           "bench tiny.yaml --colour"})
+    EXPECT_EQ(Ajar(dir, args).exit_code, 2) << args;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bench-tiny.jsonl")) << "nothing runs on misuse";
+}
+
+TEST(BenchCliTest, SlurmVariablesThatMakeNoShardAreMisuse) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  const Output out = Ajar(dir, "bench tiny.yaml", "SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_COUNT=2");
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_TRUE(Contains(out.err, "SLURM_ARRAY_TASK_ID=5, SLURM_ARRAY_TASK_COUNT=2"));
+}
+
+TEST(BenchCliTest, ABadSuiteIsExitOneNamingFileLineAndField) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "bad.yaml", test_support::ReplaceFirst(testing::TinySuite(), "[joint]", "[cartesian]"));
+  const Output out = Ajar(dir, "bench bad.yaml");
+  EXPECT_EQ(out.exit_code, 1);
+  EXPECT_TRUE(Contains(out.err, "bad.yaml:6: field 'groups[0].controllers[0]': controller 'cartesian'"));
+}
+
+TEST(BenchCliTest, ResumingAnotherSuitesFileIsRefused) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  const std::string old = "{\"suite\":\"tiny\",\"suite_hash\":\"0123456789abcdef\",\"id\":0}\n";
+  WriteFile(dir / "old.jsonl", old);
+  const Output out = Ajar(dir, "bench tiny.yaml --out old.jsonl --resume --quiet");
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_TRUE(Contains(out.err, "old.jsonl:1: this file holds episodes of another suite"));
+  EXPECT_EQ(ReadFile((dir / "old.jsonl").string()), old) << "the file is left as it was";
+}
+
+TEST(BenchCliTest, BenchPrintsTheTableThatSummaryPrintsOfItsFile) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "two.yaml", test_support::ReplaceFirst(testing::TinySuite(), "[200, 300]", "[200]"));
+  const Output bench = Ajar(dir, "bench two.yaml --quiet --jobs 2");
+  ASSERT_EQ(bench.exit_code, 0) << bench.err;
+  EXPECT_EQ(bench.err, "");
+  EXPECT_TRUE(Contains(bench.out, "suite tiny ("));
+  EXPECT_TRUE(Contains(bench.out, ": 2 of 2 episodes"));
+  EXPECT_TRUE(Contains(bench.out, "joint.kappa_d_N_per_s=200"));
+  const Output summary = Ajar(dir, "summary bench-tiny.jsonl");
+  EXPECT_EQ(summary.exit_code, 0);
+  EXPECT_EQ(summary.out, bench.out);
+  const Output json = Ajar(dir, "summary bench-tiny.jsonl --json");
+  EXPECT_EQ(json.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(json.out)["rows"][0]["n"], 2);
+}
+
+}  // namespace
+}  // namespace ajar::bench
