@@ -83,13 +83,13 @@ int BenchCommand::Run() const {
     const File out(std::fopen(out_path.c_str(), resume_ ? "ab" : "wb"));
     if (!out) throw std::runtime_error(out_path + ": cannot open for writing");
     if (!quiet_) {
-      std::fprintf(stderr, "ajar bench: suite %s (%s): %ld episodes%s, %zu to run on %d jobs, to %s\n",
+      const int threads = std::min<int>(jobs_, static_cast<int>(std::max<std::size_t>(1, ids.size())));
+      std::fprintf(stderr, "ajar bench: suite %s (%s): %ld episodes%s, %zu to run on %d job%s, to %s\n",
                    suite.name.c_str(), suite.path.c_str(), in_shard,
                    shard.count > 1 ? (" in shard " + ShardText(shard) + " of " +
                                       std::to_string(suite.episodes.size())).c_str()
                                    : "",
-                   ids.size(), std::min<int>(jobs_, static_cast<int>(std::max<std::size_t>(1, ids.size()))),
-                   out_path.c_str());
+                   ids.size(), threads, threads == 1 ? "" : "s", out_path.c_str());
       if (resume_)
         std::fprintf(stderr, "ajar bench: resuming: %zu episodes already there%s\n", done.size(),
                      cut_torn_line ? "; a torn last line cut off (its episode runs again)" : "");
@@ -103,7 +103,9 @@ int BenchCommand::Run() const {
                    "episodes' time\n",
                    stats.episodes, stats.wall_s, stats.episodes / stats.wall_s, 1e3 * stats.writing_s,
                    100 * stats.writing_s / stats.episodes_s);
-    std::cout << FormatSummary(Summarize(ReadJsonLines(out_path).records));
+    std::vector<nlohmann::ordered_json> records = ReadJsonLines(out_path).records;
+    if (records.empty()) std::cerr << "ajar bench: no episodes in " << out_path << ": no table\n";
+    else std::cout << FormatSummary(Summarize(std::move(records)));
     return 0;
   } catch (const UsageError& e) {
     std::cerr << "ajar bench: " << e.what() << "\n";
