@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -17,6 +16,7 @@
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
 #include "cli_conventions.h"
+#include "plot_command.h"
 #include "plot_script.h"
 
 namespace ajar::bench {
@@ -268,10 +268,7 @@ std::vector<int> ContinueFromCentre(int side,
 }
 
 PlotQualityCommand::PlotQualityCommand(CLI::App* app) : world_path_(AJAR_DEFAULT_WORLD) {
-  CLI::App* plot =
-      app->add_subcommand("plot", "Draw a figure (PNG, with the CSV it is drawn from)");
-  plot->require_subcommand(1);
-  quality_ = plot->add_subcommand(
+  quality_ = PlotCommand(app)->add_subcommand(
       "quality",
       "The paper's Figure 1: eq. (9)'s F over the hand's floor-plane position around "
       "the start grasp (bench/plot_quality.h)");
@@ -317,11 +314,7 @@ int PlotQualityCommand::Run() const {
               << " is out of the robot's reach (no-ik): there is no configuration to map\n";
     return kExitInputError;
   }
-  std::string csv_path = csv_path_;
-  if (csv_path.empty()) {
-    csv_path = std::filesystem::path(out_path_).replace_extension(".csv").string();
-    if (csv_path == out_path_) csv_path += ".csv";
-  }
+  const std::string csv_path = CsvPathFor(out_path_, csv_path_);
   WriteCsv(csv_path, *map, world, mechanism);
   PrintSummary(*map, mechanism, world_path_);
   std::fflush(stdout);

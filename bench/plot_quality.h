@@ -44,7 +44,7 @@ namespace ajar::bench {
 
 class PlotQualityCommand {
  public:
-  /// Adds `plot` and its subcommand `quality` to `app` (which must outlive this object).
+  /// Adds the subcommand `quality` to `app`'s `plot` (PlotCommand; `app` must outlive this object).
   explicit PlotQualityCommand(CLI::App* app);
   PlotQualityCommand(const PlotQualityCommand&) = delete;
   PlotQualityCommand& operator=(const PlotQualityCommand&) = delete;
