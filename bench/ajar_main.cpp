@@ -168,8 +168,9 @@ int main(int argc, char** argv) {
         std::cout << ajar::sim::DescribeRanges(ranges) << ajar::sim::DescribeMechanism(drawn);
         return 0;
       }
-      const ajar::sim::EpisodeResult result =
-          ajar::sim::RunEpisode(ajar::sim::RandomMechanismWorld(world, drawn), 0, options);
+      const ajar::sim::WorldSpec drawn_world = ajar::sim::RandomMechanismWorld(world, drawn);
+      if (trace) trace->Describe(drawn_world, 0, options);
+      const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(drawn_world, 0, options);
       if (json) {
         std::cout << ajar::bench::ToJson(result).dump() << "\n";
       } else {
@@ -188,6 +189,7 @@ int main(int argc, char** argv) {
       }
       index = *found;
     }
+    if (trace) trace->Describe(world, index, options);
     const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(world, index, options);
     if (json) std::cout << ajar::bench::ToJson(result).dump() << "\n";
     else PrintSummary(result);

@@ -14,23 +14,46 @@ void Row3(std::FILE* f, const Eigen::Vector3d& v) { std::fprintf(f, ",%.9g,%.9g,
 TraceWriter::TraceWriter(const std::string& path, int num_joints) : num_joints_(num_joints) {
   file_ = std::fopen(path.c_str(), "w");
   if (file_ == nullptr) throw std::runtime_error("cannot write the trace file '" + path + "'");
+}
+
+void TraceWriter::Describe(const sim::WorldSpec& world, int mechanism_index,
+                           const sim::EpisodeOptions& options) {
+  const sim::MechanismSpec& mechanism = world.mechanisms.at(mechanism_index);
+  const sim::RobotSpec robot = world.RobotForTask(mechanism_index);
+  const sim::ControllerKind kind = options.controller.value_or(sim::DefaultController(robot));
+  double force_limit_N = world.params.joint.force_limit.limit_N;
+  if (kind == sim::ControllerKind::kFollow) force_limit_N = world.params.follow.force_limit.limit_N;
+  if (kind == sim::ControllerKind::kCartesian && world.params.mobile)
+    force_limit_N = world.params.mobile->force_limit.limit_N;
+  std::fprintf(file_, "# world: %s\n# mechanism: %s\n# controller: %s\n", world.path.c_str(),
+               mechanism.name.c_str(), sim::ToString(kind));
+  std::fprintf(file_, "# opening_unit: %s\n# target: %.9g\n# force_limit_N: %.9g\n# has_base: %d\n",
+               mechanism.rotates() ? "rad" : "m", mechanism.target, force_limit_N,
+               robot.mobile_base ? 1 : 0);
+}
+
+void TraceWriter::WriteColumnNames() {
+  wrote_column_names_ = true;
   std::fprintf(file_, "time_s,opening");
   for (const char* name : {"f_WH_N", "tangent_W", "p_WH_m", "d_hat_W", "explore_W", "f_hat_WE_N"})
     Header3(file_, name);
   std::fprintf(file_, ",exploration_scale,searching");
-  for (int i = 0; i < num_joints; ++i) std::fprintf(file_, ",q%d_rad", i);
-  for (int i = 0; i < num_joints; ++i) std::fprintf(file_, ",q_d%d_rad", i);
+  for (int i = 0; i < num_joints_; ++i) std::fprintf(file_, ",q%d_rad", i);
+  for (int i = 0; i < num_joints_; ++i) std::fprintf(file_, ",q_d%d_rad", i);
   std::fprintf(file_, ",base_x_m,base_y_m,base_yaw_rad,quality,min_zone_distance_m");
   Header3(file_, "base_command_W");
   Header3(file_, "quality_gradient");
-  std::fprintf(file_, "\n");
+  std::fprintf(file_, ",estimate_valid\n");
 }
 
 TraceWriter::~TraceWriter() {
-  if (file_ != nullptr) std::fclose(file_);
+  if (file_ == nullptr) return;
+  if (!wrote_column_names_) WriteColumnNames();
+  std::fclose(file_);
 }
 
 void TraceWriter::Write(const sim::StepSample& s) {
+  if (!wrote_column_names_) WriteColumnNames();
   const sim::ControllerTelemetry& t = *s.telemetry;
   std::fprintf(file_, "%.6f,%.9g", s.time_s, s.opening);
   for (const Eigen::Vector3d* v : {&s.f_WH, &s.tangent_W, &s.p_WH, &t.d_hat_W, &t.explore_W, &t.f_hat_WE})
@@ -43,7 +66,7 @@ void TraceWriter::Write(const sim::StepSample& s) {
                std::atan2(x_W.y(), x_W.x()), t.quality, t.min_zone_distance_m);
   Row3(file_, t.base_command_W);
   Row3(file_, t.quality_gradient);
-  std::fprintf(file_, "\n");
+  std::fprintf(file_, ",%d\n", t.estimate_valid ? 1 : 0);
 }
 
 }  // namespace ajar::bench
