@@ -3,6 +3,7 @@
 //            [--controller joint|follow|cartesian] [--hold-base] [--params FILE] [--json]
 //   ajar list [--world FILE]
 //   ajar plot quality ...   (bench/plot_quality.h)
+//   ajar plot trace ...     (bench/plot_trace.h)
 //   ajar tune-zone ...      (bench/tune_zone.h)
 //   ajar bench, ajar summary (bench/bench_command.h)
 // Exit codes (cli_conventions.h): 0 ran (a failed episode is a result, not an error), 1 unusable
@@ -24,6 +25,7 @@
 #include "bench_command.h"
 #include "cli_conventions.h"
 #include "plot_quality.h"
+#include "plot_trace.h"
 #include "result_json.h"
 #include "trace_writer.h"
 #include "tune_zone.h"
@@ -108,6 +110,7 @@ int main(int argc, char** argv) {
   list->add_option("--world", world_path, "World file (YAML)")->check(CLI::ExistingFile);
 
   const ajar::bench::PlotQualityCommand plot_quality(&app);
+  const ajar::bench::PlotTraceCommand plot_trace(&app);
   const ajar::bench::TuneZoneCommand tune_zone(&app);
   const ajar::bench::BenchCommand bench(&app);
   const ajar::bench::SummaryCommand summary(&app);
@@ -121,6 +124,7 @@ int main(int argc, char** argv) {
 
   try {
     if (plot_quality.parsed()) return plot_quality.Run();
+    if (plot_trace.parsed()) return plot_trace.Run();
     if (tune_zone.parsed()) return tune_zone.Run();
     if (bench.parsed()) return bench.Run();
     if (summary.parsed()) return summary.Run();

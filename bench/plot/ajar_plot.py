@@ -1,7 +1,8 @@
 """What ajar's plot scripts share: the matplotlib import and the CSV reader.
 
-The scripts are run by `ajar plot quality` and `ajar tune-zone` (bench/plot_script.h) and can be
-run by hand on a CSV those commands wrote: `python3 bench/plot/quality.py quality.csv out.png`.
+The scripts are run by `ajar plot quality|trace|deadband` and `ajar tune-zone` (bench/plot_script.h)
+and can be run by hand on a CSV those commands wrote: `python3 bench/plot/quality.py quality.csv
+out.png`, `python3 bench/plot/trace.py trace.csv OUT_DIR PREFIX`.
 """
 import csv
 import math
@@ -47,13 +48,19 @@ def read_csv(path):
     return meta, list(csv.DictReader(body))
 
 
-def start(argv, what):
-    """The start every script makes: its two arguments (CSV in, PNG out; exits 2 with a usage line
-    else), pyplot and numpy, and the CSV. Returns (plt, np, meta, rows, png_path)."""
-    if len(argv) != 3:
-        sys.stderr.write(f"usage: {argv[0]} IN.csv OUT.png   ({what})\n")
+def column(np, rows, name):
+    """One column of read_csv's rows as a float array (nan for an empty field)."""
+    return np.array([number(r[name]) for r in rows])
+
+
+def start(argv, what, usage="IN.csv OUT.png"):
+    """The start every script makes: its arguments (`usage` names them, the CSV in first; exits 2
+    with a usage line else), pyplot and numpy, and the CSV. Returns (plt, np, meta, rows) followed
+    by the arguments after the CSV (by default the PNG's path)."""
+    if len(argv) != 1 + len(usage.split()):
+        sys.stderr.write(f"usage: {argv[0]} {usage}   ({what})\n")
         sys.exit(2)
     plt = pyplot()
     import numpy as np
     meta, rows = read_csv(argv[1])
-    return plt, np, meta, rows, argv[2]
+    return (plt, np, meta, rows, *argv[2:])

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <tuple>
 #include <vector>
 
 #include "ajar/controller/joint_limit_quality.h"
@@ -383,6 +384,63 @@ TEST(CliTest, BadTuneZoneArgumentsExit2NamingTheFlagAndValue) {
     EXPECT_EQ(out.exit_code, 2) << "ajar " << args << ": " << out.text;
     EXPECT_NE(out.text.find(says), std::string::npos) << "ajar " << args << ": " << out.text;
   }
+}
+
+// `ajar run --trace` then `ajar plot trace`: the trace says what it is of, the four figures.
+TEST(CliTest, PlotTraceDrawsTheFourFiguresOfARunsTrace) {
+  const std::filesystem::path dir = ScratchDir("plot_trace");
+  const std::string trace = (dir / "sash.csv").string();
+  const Output run = Ajar("run --world " + World() + " --mechanism sash --trace " + trace);
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  const Csv csv = ReadCsv(trace);
+  EXPECT_EQ(csv.meta.at("mechanism"), "sash");
+  EXPECT_EQ(csv.meta.at("opening_unit"), "m");  // a sash slides
+  EXPECT_EQ(csv.meta.at("controller"), "joint");
+  EXPECT_EQ(std::stod(csv.meta.at("target")), 0.25);
+  EXPECT_EQ(std::stod(csv.meta.at("force_limit_N")), 60.0);  // worlds/params/default.yaml
+  EXPECT_EQ(csv.meta.at("has_base"), "0");
+  EXPECT_EQ(csv.columns.front(), "time_s");
+  EXPECT_EQ(csv.columns.back(), "estimate_valid");
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_EQ(csv.rows.back().at("estimate_valid"), "1");  // moving when it reached the target
+
+  const Output out = Ajar("plot trace " + trace + " --out-dir " + (dir / "figures").string() +
+                          " --prefix s");
+  if (MatplotlibMissing(out)) GTEST_SKIP() << "matplotlib is missing: " << out.text;
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  for (const char* figure : {"opening", "force", "estimate", "top_view"})
+    EXPECT_TRUE(IsPng(dir / "figures" / (std::string("s_") + figure + ".png"))) << figure;
+  // Without --out-dir and --prefix: next to the trace, named after it.
+  const Output beside = Ajar("plot trace " + trace);
+  ASSERT_EQ(beside.exit_code, 0) << beside.text;
+  EXPECT_TRUE(IsPng(dir / "sash_top_view.png")) << beside.text;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, PlotTraceRejectsWhatIsNotATraceNamingIt) {
+  const std::filesystem::path dir = ScratchDir("plot_trace_bad");
+  const std::string not_trace = (dir / "not_trace.csv").string();
+  std::ofstream(not_trace) << "# opening_unit: m\ntime_s,opening,x\n0.001,0,1\n";
+  // Every column the figures need, but no row.
+  const std::string header_only = (dir / "header_only.csv").string();
+  std::string columns = "time_s,opening";
+  for (const char* vector : {"f_WH_N", "tangent_W", "p_WH_m", "d_hat_W", "explore_W"})
+    for (const char* axis : {"_x", "_y", "_z"}) columns += std::string(",") + vector + axis;
+  std::ofstream(header_only) << "# opening_unit: m\n" << columns << ",base_x_m,base_y_m\n";
+  for (const auto& [args, code, says] : std::vector<std::tuple<std::string, int, std::string>>{
+           {"plot trace /nonexistent/trace.csv", 1, "/nonexistent/trace.csv: no such file"},
+           {"plot trace " + not_trace, 1,
+            "not a trace of `ajar run --trace` (bench/trace_writer.h): it lacks the columns "
+            "f_WH_N_x, f_WH_N_y"},
+           {"plot trace " + header_only, 1, "has no rows"},
+           {"plot trace", 2, "trace is required"},
+           {"plot trace " + not_trace + " --bogus", 2, "--bogus"},
+           {"plot trace " + not_trace + " --prefix a/b", 2, "--prefix: expected a file-name"}}) {
+    const Output out = Ajar(args);
+    EXPECT_EQ(out.exit_code, code) << "ajar " << args << ": " << out.text;
+    EXPECT_NE(out.text.find(says), std::string::npos) << "ajar " << args << ": " << out.text;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
