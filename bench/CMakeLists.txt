@@ -13,12 +13,13 @@ set(AJAR_PYTHON "${ajar_python_default}" CACHE STRING
 # The subcommands beyond `run` and `list`, a library so that their pure parts are unit-tested
 # (tests/bench/).
 add_library(ajar_cli_tools STATIC plot_quality.cpp plot_script.cpp tune_zone.cpp
-  plot_trace.cpp)
+  plot_trace.cpp plot_deadband.cpp)
 target_include_directories(ajar_cli_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ajar_cli_tools PUBLIC ajar::sim CLI11::CLI11)
 target_compile_definitions(ajar_cli_tools PRIVATE
   AJAR_DEFAULT_WORLD="${AJAR_DEFAULT_WORLD}"
   AJAR_MOBILE_WORLD="${PROJECT_SOURCE_DIR}/worlds/mobile.yaml"
+  AJAR_REALISTIC_FAULTS="${PROJECT_SOURCE_DIR}/worlds/faults/realistic.yaml"
   AJAR_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot"
   AJAR_PYTHON="${AJAR_PYTHON}")
 ajar_set_warnings(ajar_cli_tools)

@@ -4,6 +4,7 @@
 //   ajar list [--world FILE]
 //   ajar plot quality ...   (bench/plot_quality.h)
 //   ajar plot trace ...     (bench/plot_trace.h)
+//   ajar plot deadband ...  (bench/plot_deadband.h)
 //   ajar tune-zone ...      (bench/tune_zone.h)
 //   ajar bench, ajar summary (bench/bench_command.h)
 // Exit codes (cli_conventions.h): 0 ran (a failed episode is a result, not an error), 1 unusable
@@ -24,6 +25,7 @@
 #include "ajar/sim/world_file.h"
 #include "bench_command.h"
 #include "cli_conventions.h"
+#include "plot_deadband.h"
 #include "plot_quality.h"
 #include "plot_trace.h"
 #include "result_json.h"
@@ -111,6 +113,7 @@ int main(int argc, char** argv) {
 
   const ajar::bench::PlotQualityCommand plot_quality(&app);
   const ajar::bench::PlotTraceCommand plot_trace(&app);
+  const ajar::bench::PlotDeadbandCommand plot_deadband(&app);
   const ajar::bench::TuneZoneCommand tune_zone(&app);
   const ajar::bench::BenchCommand bench(&app);
   const ajar::bench::SummaryCommand summary(&app);
@@ -125,6 +128,7 @@ int main(int argc, char** argv) {
   try {
     if (plot_quality.parsed()) return plot_quality.Run();
     if (plot_trace.parsed()) return plot_trace.Run();
+    if (plot_deadband.parsed()) return plot_deadband.Run();
     if (tune_zone.parsed()) return tune_zone.Run();
     if (bench.parsed()) return bench.Run();
     if (summary.parsed()) return summary.Run();

@@ -443,4 +443,65 @@ TEST(CliTest, PlotTraceRejectsWhatIsNotATraceNamingIt) {
   std::filesystem::remove_all(dir);
 }
 
+// The dead-band on the 5 kg sash under realistic noise: with it the estimate is held until the
+// sash moves, without it the estimate follows the noise (always "valid") and the sash stays shut.
+TEST(CliTest, PlotDeadbandRunsWithAndWithoutTheDeadbandAndReplaysTheEstimator) {
+  const std::filesystem::path dir = ScratchDir("plot_deadband");
+  const Output out = Ajar("plot deadband --world " + World() + " --mechanism sash --out " +
+                          (dir / "db.png").string());
+  const Csv csv = ReadCsv(dir / "db.csv");
+  ASSERT_EQ(csv.meta.count("run deadband"), 1u) << out.text;
+  EXPECT_EQ(csv.meta.at("deadband_m_per_s"), "0.003");
+  EXPECT_NE(csv.meta.at("faults").find("realistic.yaml"), std::string::npos);
+  const auto run_field = [&](const std::string& run, const std::string& key) {
+    std::stringstream items(csv.meta.at("run " + run));
+    std::string item;
+    while (items >> item)
+      if (item.rfind(key + "=", 0) == 0) return item.substr(key.size() + 1);
+    return std::string();
+  };
+  std::map<std::string, long> rows, valid;
+  const double deadband_m_per_s = 0.003;
+  for (const auto& row : csv.rows) {
+    const std::string& run = row.at("run");
+    ++rows[run];
+    valid[run] += row.at("estimate_valid") == "1";
+    // The replayed estimator is the controller's, on every step.
+    EXPECT_EQ(row.at("replay_agrees"), "1") << run << " at " << row.at("time_s");
+    // Its filtered speed decides validity against the dead-band (away from the rounding).
+    const double speed = std::stod(row.at("speed_m_per_s"));
+    if (run == "deadband" && std::abs(speed - deadband_m_per_s) > 1e-6) {
+      EXPECT_EQ(row.at("estimate_valid") == "1", speed > deadband_m_per_s) << row.at("time_s");
+    }
+  }
+  for (const std::string run : {"deadband", "no_deadband"}) {
+    EXPECT_EQ(std::stol(run_field(run, "steps")), rows[run]) << run;
+    EXPECT_EQ(std::stol(run_field(run, "valid_steps")), valid[run]) << run;
+    EXPECT_EQ(std::stol(run_field(run, "replay_agreement")), rows[run]) << run;
+  }
+  EXPECT_EQ(valid["no_deadband"], rows["no_deadband"]);  // noise is never exactly zero
+  EXPECT_GE(valid["no_deadband"], valid["deadband"]);
+  EXPECT_LT(valid["deadband"], rows["deadband"]);  // at rest at the start, the estimate is held
+  EXPECT_EQ(run_field("deadband", "success"), "1");
+  EXPECT_EQ(run_field("no_deadband", "reason"), "time-limit");
+  EXPECT_NE(out.text.find("equals the controller's on " + std::to_string(rows["deadband"]) +
+                          " of " + std::to_string(rows["deadband"]) + " steps"),
+            std::string::npos) << out.text;
+  if (MatplotlibMissing(out)) GTEST_SKIP() << "matplotlib is missing: " << out.text;
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_TRUE(IsPng(dir / "db.png"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliTest, BadPlotDeadbandArgumentsExit2NamingTheFlag) {
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"plot deadband --world " + World() + " --mechanism oven", "no mechanism 'oven'"},
+           {"plot deadband --faults /nonexistent.yaml", "--faults"},
+           {"plot deadband --seed abc", "--seed"}}) {
+    const Output out = Ajar(args);
+    EXPECT_EQ(out.exit_code, 2) << "ajar " << args << ": " << out.text;
+    EXPECT_NE(out.text.find(says), std::string::npos) << "ajar " << args << ": " << out.text;
+  }
+}
+
 }  // namespace
