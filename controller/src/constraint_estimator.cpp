@@ -42,11 +42,15 @@ const ConstraintEstimate& ConstraintEstimator::Update(const Eigen::Vector3d& v_W
   count_ = std::min(count_ + 1, params_.window_size);
 
   // The samples held are slots [0, count_): the window fills from slot 0 after Reset() and is
-  // full once it wraps. Summing them afresh each cycle (N <= a few hundred) costs little and,
-  // unlike a running sum, cannot drift by rounding over a long episode.
+  // full once it wraps; the slots not yet written hold zeros, the hand at rest before the start.
+  // Always the mean of N slots: a mean over the few samples of the first cycles would not average
+  // the sensor noise down, and with 0.3 deg/s of velocity noise it read a random direction as
+  // valid at the start (pushing 16 of 100 noisy kitchen episodes into their closed stops).
+  // Summing afresh each cycle (N <= a few hundred) costs little and, unlike a running sum,
+  // cannot drift by rounding over a long episode.
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < count_; ++k) sum += window_[static_cast<std::size_t>(k)];
-  const Eigen::Vector3d mean = sum / static_cast<double>(count_);
+  const Eigen::Vector3d mean = sum / static_cast<double>(params_.window_size);
 
   // Normalise after filtering (Sec. 2.1): fast samples weigh more than slow ones.
   const double speed = mean.norm();

@@ -431,18 +431,26 @@ std::optional<int> WorldSpec::FindMechanism(const std::string& name) const {
 
 namespace {
 
-// The simulated robot's imperfections (`faults:`).
+// The simulated robot's imperfections (`faults:`). Each is optional: a fault not named is not
+// there (ideal sensors are what a file without the section gets too).
 SensorFaults ReadFaults(YamlMap f) {
   SensorFaults faults;
-  faults.encoder_noise_rad = f.Angle("encoder_noise", 0, 0.1);
-  faults.encoder_resolution_rad = f.Angle("encoder_resolution", 0, 0.1);
-  faults.velocity_noise_rad_per_s = f.Number("velocity_noise_deg_per_s", 0, 100) * M_PI / 180.0;
-  faults.ft_force_noise_N = f.Number("ft_force_noise_N", 0, 1000);
-  faults.ft_torque_noise_Nm = f.Number("ft_torque_noise_Nm", 0, 100);
-  faults.ft_force_bias_N = f.Number("ft_force_bias_N", 0, 1000);
-  faults.ft_torque_bias_Nm = f.Number("ft_torque_bias_Nm", 0, 100);
-  faults.control_delay_cycles = f.Integer("control_delay_cycles", 0, 1000);
-  faults.torque_limit_scale = f.Number("torque_limit_scale", 0.01, 1);
+  const auto angle = [&f](const char* key, double max_rad) {
+    const std::string deg = std::string(key) + "_deg", rad = std::string(key) + "_rad";
+    return f.Has(deg) || f.Has(rad) ? f.Angle(key, 0, max_rad) : 0.0;
+  };
+  const auto number = [&f](const char* key, double max, double absent) {
+    return f.Has(key) ? f.Number(key, 0, max) : absent;
+  };
+  faults.encoder_noise_rad = angle("encoder_noise", 0.1);
+  faults.encoder_resolution_rad = angle("encoder_resolution", 0.1);
+  faults.velocity_noise_rad_per_s = number("velocity_noise_deg_per_s", 100, 0) * M_PI / 180.0;
+  faults.ft_force_noise_N = number("ft_force_noise_N", 1000, 0);
+  faults.ft_torque_noise_Nm = number("ft_torque_noise_Nm", 100, 0);
+  faults.ft_force_bias_N = number("ft_force_bias_N", 1000, 0);
+  faults.ft_torque_bias_Nm = number("ft_torque_bias_Nm", 100, 0);
+  faults.control_delay_cycles = f.Has("control_delay_cycles") ? f.Integer("control_delay_cycles", 0, 1000) : 0;
+  faults.torque_limit_scale = f.Has("torque_limit_scale") ? f.Number("torque_limit_scale", 0.01, 1) : 1.0;
   f.Finish();
   return faults;
 }

@@ -49,17 +49,30 @@ TEST(ConstraintEstimatorTest, NormalisesAfterFiltering) {
   EXPECT_GT((estimate.d_hat_W - Eigen::Vector3d(1, 1, 0) / std::sqrt(2.0)).norm(), 0.1);
 }
 
-TEST(ConstraintEstimatorTest, MeanIsOverTheSamplesSoFarUntilTheWindowIsFull) {
+// Until N samples have arrived the missing ones count as rest (zero velocity): the mean is always
+// over N slots, so the first noisy samples are averaged down like all later ones.
+TEST(ConstraintEstimatorTest, MissingSamplesCountAsRestUntilTheWindowIsFull) {
   ConstraintEstimator estimator(Params(4, 0.0, Fallback::kLastValid));
-  // One sample of four: mean = (0, 0, 2) / 1, not (0, 0, 2) / 4.
+  // One sample of four: mean = (0, 0, 2) / 4 = (0, 0, 0.5).
   const ConstraintEstimate& estimate = estimator.Update(Eigen::Vector3d(0, 0, 2));
-  EXPECT_EQ(estimate.speed_m_per_s, 2.0);
+  EXPECT_EQ(estimate.speed_m_per_s, 0.5);
   EXPECT_TRUE(NearEach(estimate.d_hat_W, Eigen::Vector3d::UnitZ(), 0));
-  // Two samples: ((0,0,2) + (0,4,0)) / 2 = (0, 2, 1), |.| = sqrt(5).
+  // Two samples: ((0,0,2) + (0,4,0)) / 4 = (0, 1, 0.5), |.| = sqrt(1.25).
   estimator.Update(Eigen::Vector3d(0, 4, 0));
-  EXPECT_NEAR(estimator.estimate().speed_m_per_s, std::sqrt(5.0), 1e-15);
+  EXPECT_NEAR(estimator.estimate().speed_m_per_s, std::sqrt(1.25), 1e-15);
   EXPECT_TRUE(
       NearEach(estimator.estimate().d_hat_W, Eigen::Vector3d(0, 2, 1) / std::sqrt(5.0), 1e-15));
+}
+
+// A sample that alone would pass the dead-band does not, one cycle after the start: noise in the
+// first cycles no longer reads as a direction.
+TEST(ConstraintEstimatorTest, AFirstNoisySampleStaysInsideTheDeadBand) {
+  ConstraintEstimator estimator(Params(100, 0.003, Fallback::kLastValid));
+  estimator.Reset(Eigen::Vector3d(-1, 0, 0));
+  const ConstraintEstimate& estimate = estimator.Update(Eigen::Vector3d(0, 0.004, 0));  // 4 mm/s
+  EXPECT_FALSE(estimate.valid());
+  EXPECT_NEAR(estimate.speed_m_per_s, 4e-5, 1e-18);
+  EXPECT_EQ(estimate.d_hat_W, Eigen::Vector3d(-1, 0, 0));
 }
 
 TEST(ConstraintEstimatorTest, OldestSampleLeavesTheWindow) {
@@ -182,9 +195,9 @@ TEST(ConstraintEstimatorTest, ResetEmptiesWindowAndForgetsLastValid) {
   ASSERT_TRUE(estimator.estimate().valid());
 
   estimator.Reset(Eigen::Vector3d(0, 2, 0));
-  // Window empty: the one new sample is the whole mean, (0, 0, 3), not ((1,0,0)*2 + (0,0,3))/3.
+  // Window emptied: the mean is (0, 0, 3) / 3, not ((1,0,0)*2 + (0,0,3))/3.
   estimator.Update(Eigen::Vector3d(0, 0, 3));
-  EXPECT_EQ(estimator.estimate().speed_m_per_s, 3.0);
+  EXPECT_EQ(estimator.estimate().speed_m_per_s, 1.0);
   EXPECT_TRUE(NearEach(estimator.estimate().d_hat_W, Eigen::Vector3d::UnitZ(), 0));
 
   // Last valid forgotten: a dropped mean right after Reset gives the new axis (0, 1, 0).

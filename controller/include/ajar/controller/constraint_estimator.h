@@ -47,7 +47,9 @@ class ConstraintEstimator {
   void Reset(const Eigen::Vector3d& initial_axis_W);
 
   /// Adds one velocity sample v_WE (m/s, in W) and returns the new estimate.
-  /// Before N samples have arrived the mean is over the samples so far.
+  /// Before N samples have arrived the missing ones count as zero velocity (the hand at rest
+  /// before the start): the mean is always over N slots, so sensor noise is averaged down from
+  /// the first cycle.
   const ConstraintEstimate& Update(const Eigen::Vector3d& v_WE);
 
   const ConstraintEstimate& estimate() const { return estimate_; }
