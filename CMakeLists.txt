@@ -16,6 +16,15 @@ option(AJAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(AJAR_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 # OFF builds only controller/ and geometry/ (and their tests): for working on those layers alone.
 option(AJAR_BUILD_SIM "Build sim/ and the ajar program" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything ajar compiles (CMakePresets.json,
+# preset `sanitize`; scripts/sanitizers.sh). Any report fails the test that triggered it.
+option(AJAR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(AJAR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(AJAR_SANITIZE)
+endif()
 
 include(cmake/AjarDependencies.cmake)
 include(cmake/AjarWarnings.cmake)

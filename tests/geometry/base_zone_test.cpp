@@ -123,7 +123,7 @@ TEST(BaseZoneTest, BoxZoneIsTheWidenedBoundingBoxFromTheFloor) {
 
   BaseZoneParams high = BoxZone();
   high.height_m = 1.5;  // an explicit top
-  const CollisionShape& h = BaseZone(TestChain({kRod}), BoxPlatform(), high).zone_P();
+  const CollisionShape h = BaseZone(TestChain({kRod}), BoxPlatform(), high).zone_P();  // a copy: the zone is a temporary
   ExpectPoint({1.4, 2.4, 1.5}, h.box_size_m, 1e-15, "size");
   ExpectPoint({0, 0, 0.75}, h.X_LS.translation(), 1e-15, "centre");
 }
@@ -140,7 +140,7 @@ TEST(BaseZoneTest, BoundingBoxHoldsRotatedCylindersAndSpheres) {
   platform.shapes[1].X_LS = At(-0.4, 0.1, 0.3);
   BaseZoneParams params = BoxZone();
   params.margin_m = 0;
-  const CollisionShape& z = BaseZone(TestChain({kRod}), platform, params).zone_P();
+  const CollisionShape z = BaseZone(TestChain({kRod}), platform, params).zone_P();  // a copy: the zone is a temporary
   ExpectPoint({0.75, 0.6, 0.6}, z.box_size_m, 1e-15, "size");
   ExpectPoint({-0.075, 0, 0.3}, z.X_LS.translation(), 1e-15, "centre");
 }
@@ -151,7 +151,7 @@ TEST(BaseZoneTest, CylinderZoneReachesTheFarthestFootprintCorner) {
   BaseZoneParams params = BoxZone();
   params.shape = BaseZoneParams::Shape::kCylinder;
   params.height_m = 1.0;
-  const CollisionShape& z = BaseZone(TestChain({kRod}), BoxPlatform(0.1), params).zone_P();
+  const CollisionShape z = BaseZone(TestChain({kRod}), BoxPlatform(0.1), params).zone_P();  // a copy: the zone is a temporary
   EXPECT_EQ(z.kind, CollisionShape::Kind::kCylinder);
   EXPECT_NEAR(z.radius_m, std::sqrt(1.36) + 0.2, 1e-15);
   EXPECT_NEAR(z.length_m, 1.0, 1e-15);

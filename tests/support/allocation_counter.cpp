@@ -12,7 +12,7 @@ void CountAllocation() {
 }
 }  // namespace
 
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(AJAR_SANITIZE)
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
@@ -35,7 +35,7 @@ void* realloc(void* p, std::size_t size) noexcept {
 namespace ajar::test_support {
 
 bool CountsAllocations() {
-#if defined(__GLIBC__)
+#if defined(__GLIBC__) && !defined(AJAR_SANITIZE)
   return true;
 #else
   return false;

@@ -9,7 +9,9 @@
 // library into a test executable changes nothing else: the hooks only count.
 namespace ajar::test_support {
 
-/// False where the allocator cannot be interposed (not glibc): counts are then always 0.
+/// False where the allocator cannot be interposed (not glibc, or a sanitizer build, whose runtime
+/// owns malloc): counts are then always 0, and the allocation checks prove nothing there (the
+/// normal build runs them).
 bool CountsAllocations();
 
 /// Counts from construction until Stop() and forbids Eigen's heap meanwhile (in builds where
