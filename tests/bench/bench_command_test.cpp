@@ -5,7 +5,13 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <csignal>
+#include <random>
+#include <set>
+#include <sstream>
 #include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 
 #include "suite_files.h"
 #include "test_text.h"
@@ -97,6 +103,52 @@ TEST(BenchCliTest, BenchPrintsTheTableThatSummaryPrintsOfItsFile) {
   const Output json = Ajar(dir, "summary bench-tiny.jsonl --json");
   EXPECT_EQ(json.exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(json.out)["rows"][0]["n"], 2);
+}
+
+// Issue 7, "Sweep integrity": a sweep killed with SIGKILL at a random moment (seeded) and resumed
+// ends with exactly one line per episode and the same summary as an uninterrupted run.
+TEST(BenchCliTest, ASweepKilledAtRandomAndResumedEqualsAnUninterruptedOne) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "kill.yaml", test_support::ReplaceFirst(testing::TinySuite(), "seeds: 2", "seeds: 6"));
+  const Output whole = Ajar(dir, "bench kill.yaml --quiet --jobs 2 --out whole.jsonl");
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const int episodes = 12;  // 2 settings x 6 seeds
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<int> delay_ms(20, 600);
+  int interrupted = 0;  // trials the kill caught mid-sweep (the test must bite)
+  for (int trial = 0; trial < 3; ++trial) {
+    SCOPED_TRACE(trial);
+    const std::string out = "killed" + std::to_string(trial) + ".jsonl";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      if (chdir(dir.c_str()) != 0) _exit(127);
+      execl(AJAR_BINARY, AJAR_BINARY, "bench", "kill.yaml", "--quiet", "--jobs", "2", "--out",
+            out.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+    kill(pid, SIGKILL);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    std::istringstream before(ReadFile((dir / out).string()));
+    int lines_before = 0;
+    for (std::string line; std::getline(before, line);) ++lines_before;
+    if (lines_before < episodes) ++interrupted;
+    const Output resumed = Ajar(dir, "bench kill.yaml --quiet --jobs 2 --resume --out " + out);
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    std::istringstream lines(ReadFile((dir / out).string()));
+    std::set<int> ids;
+    int count = 0;
+    for (std::string line; std::getline(lines, line);) {
+      ++count;
+      ids.insert(nlohmann::json::parse(line)["id"].get<int>());
+    }
+    EXPECT_EQ(count, episodes);
+    EXPECT_EQ(static_cast<int>(ids.size()), episodes);
+    EXPECT_EQ(Ajar(dir, "summary " + out).out, Ajar(dir, "summary whole.jsonl").out);
+  }
+  EXPECT_GT(interrupted, 0);
 }
 
 }  // namespace
