@@ -1,5 +1,7 @@
 #include "suite.h"
 
+#include <stdexcept>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -522,7 +524,18 @@ sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e) {
   sim::EpisodeOptions options;
   options.controller = e.controller;
   options.seed = e.sensor_seed;
-  return sim::RunEpisode(world, index, options);
+  try {
+    return sim::RunEpisode(world, index, options);
+  } catch (const std::exception& error) {
+    // One episode that cannot run (a perturbed mechanism a URDF or a check rejects, say) is a
+    // result of its own: the sweep goes on with the next.
+    sim::EpisodeResult failed;
+    failed.world = world.path;
+    failed.mechanism = world.mechanisms.at(static_cast<std::size_t>(index)).name;
+    failed.controller = sim::ToString(e.controller);
+    failed.reason = std::string("error: ") + error.what();
+    return failed;
+  }
 }
 
 }  // namespace ajar::bench

@@ -104,6 +104,8 @@ Suite LoadSuite(const std::string& path);
 std::pair<sim::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEpisode& e);
 
 /// Runs episode `e` (wall-clock fields aside, the same result on every run and thread).
+/// An episode that throws (it cannot run at all) comes back as a failed result whose reason is
+/// "error: <what>", so a sweep never aborts on one episode.
 sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e);
 
 /// The perturbation of `nominal` by `ranges` drawn from `stream` (sim::PortableRandom; the five
