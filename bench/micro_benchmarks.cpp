@@ -119,19 +119,24 @@ void BM_BulletStepLwrAndDoor(benchmark::State& state) {
 }
 BENCHMARK(BM_BulletStepLwrAndDoor);
 
-// A whole door episode (set-up, IK, 1 kHz loop until 80 degrees); reports the real-time factor.
-void BM_DoorEpisode(benchmark::State& state) {
-  const auto& world = World();
-  const int door = *world.FindMechanism("cupboard_door");
+// Runs mechanism `index` of `world` once per iteration (set-up, IK, the 1 kHz loop to the target)
+// and reports the real-time factor (counter "real_time_factor") and the simulated time.
+void RunEpisodes(benchmark::State& state, const ajar::sim::WorldSpec& world, int index) {
   double sim_time = 0, wall_time = 0;
   for (auto _ : state) {
-    const ajar::sim::EpisodeResult r = ajar::sim::RunEpisode(world, door, {});
-    if (!r.success) state.SkipWithError(("door episode failed: " + r.reason).c_str());
+    const ajar::sim::EpisodeResult r = ajar::sim::RunEpisode(world, index, {});
+    if (!r.success) state.SkipWithError((r.mechanism + " episode failed: " + r.reason).c_str());
     sim_time += r.sim_time_s;
     wall_time += r.wall_time_s;
   }
   state.counters["real_time_factor"] = sim_time / wall_time;
   state.counters["sim_s_per_episode"] = sim_time / static_cast<double>(state.iterations());
+  state.SetLabel(world.mechanisms[static_cast<std::size_t>(index)].name);
+}
+
+// The default world's door to 80 degrees (must stay >= 50x real time).
+void BM_DoorEpisode(benchmark::State& state) {
+  RunEpisodes(state, World(), *World().FindMechanism("cupboard_door"));
 }
 BENCHMARK(BM_DoorEpisode)->Unit(benchmark::kMillisecond)->Iterations(5);
 
@@ -142,19 +147,9 @@ const ajar::sim::WorldSpec& MobileWorld() {
 }
 
 // One episode of the mobile manipulator (worlds/mobile.yaml; arg 0: the 0.9 m door to 90 deg,
-// 1: the drawer 0.45 m), its real-time factor as counter "real_time_factor" (must be >= 30).
+// 1: the drawer 0.45 m; must stay >= 30x real time).
 void BM_MobileEpisode(benchmark::State& state) {
-  const auto& world = MobileWorld();
-  const int index = static_cast<int>(state.range(0));
-  double sim_time = 0, wall_time = 0;
-  for (auto _ : state) {
-    const ajar::sim::EpisodeResult r = ajar::sim::RunEpisode(world, index, {});
-    if (!r.success) state.SkipWithError(("mobile episode failed: " + r.reason).c_str());
-    sim_time += r.sim_time_s;
-    wall_time += r.wall_time_s;
-  }
-  state.counters["real_time_factor"] = sim_time / wall_time;
-  state.SetLabel(world.mechanisms[static_cast<std::size_t>(index)].name);
+  RunEpisodes(state, MobileWorld(), static_cast<int>(state.range(0)));
 }
 BENCHMARK(BM_MobileEpisode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
