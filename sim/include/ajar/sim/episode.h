@@ -18,9 +18,10 @@ struct EpisodeResult {
   std::string mechanism;
   std::string controller;
   bool success = false;
-  /// "target-reached", "time-limit", "no-ik", "grasp-lost" (the grasp let go above
-  /// robot.grasp_max_force_N), "diverged: <what>" (a non-finite command or state, the grasp drifting
-  /// apart, a joint beyond 3x its speed limit).
+  /// "target-reached", "time-limit", "no-ik", "blocked" / "at-limit" (the robot gave up:
+  /// controller/stall_monitor.h), "grasp-lost" (the grasp let go above robot.grasp_max_force_N),
+  /// "diverged: <what>" (a non-finite command or state, the grasp drifting apart, a joint beyond 3x
+  /// its speed limit), "controller-error: <what>" (a command the robot cannot take).
   std::string reason;
   double opening = 0;  ///< final opening, rad or m
   double target = 0;   ///< rad or m
