@@ -45,10 +45,11 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
 endif()
 find_package(Threads REQUIRED)
 add_library(ajar_sweep STATIC
-  suite.cpp suite_runner.cpp summary.cpp progress.cpp bench_command.cpp result_json.cpp)
+  suite.cpp suite_runner.cpp summary.cpp progress.cpp bench_command.cpp result_json.cpp
+  plot_sweep.cpp)
 target_include_directories(ajar_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ajar_sweep
-  PUBLIC ajar::sim CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC ajar::sim ajar_cli_tools CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE yaml-cpp)
 target_compile_definitions(ajar_sweep PRIVATE
   AJAR_DEFAULT_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/suites/default.yaml"

@@ -5,6 +5,7 @@
 //   ajar plot quality ...   (bench/plot_quality.h)
 //   ajar plot trace ...     (bench/plot_trace.h)
 //   ajar plot deadband ...  (bench/plot_deadband.h)
+//   ajar plot sweep ...     (bench/plot_sweep.h)
 //   ajar tune-zone ...      (bench/tune_zone.h)
 //   ajar bench, ajar summary (bench/bench_command.h)
 // Exit codes (cli_conventions.h): 0 ran (a failed episode is a result, not an error), 1 unusable
@@ -27,6 +28,7 @@
 #include "cli_conventions.h"
 #include "plot_deadband.h"
 #include "plot_quality.h"
+#include "plot_sweep.h"
 #include "plot_trace.h"
 #include "result_json.h"
 #include "trace_writer.h"
@@ -114,6 +116,7 @@ int main(int argc, char** argv) {
   const ajar::bench::PlotQualityCommand plot_quality(&app);
   const ajar::bench::PlotTraceCommand plot_trace(&app);
   const ajar::bench::PlotDeadbandCommand plot_deadband(&app);
+  const ajar::bench::PlotSweepCommand plot_sweep(&app);
   const ajar::bench::TuneZoneCommand tune_zone(&app);
   const ajar::bench::BenchCommand bench(&app);
   const ajar::bench::SummaryCommand summary(&app);
@@ -129,6 +132,7 @@ int main(int argc, char** argv) {
     if (plot_quality.parsed()) return plot_quality.Run();
     if (plot_trace.parsed()) return plot_trace.Run();
     if (plot_deadband.parsed()) return plot_deadband.Run();
+    if (plot_sweep.parsed()) return plot_sweep.Run();
     if (tune_zone.parsed()) return tune_zone.Run();
     if (bench.parsed()) return bench.Run();
     if (summary.parsed()) return summary.Run();

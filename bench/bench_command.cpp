@@ -147,14 +147,7 @@ SummaryCommand::SummaryCommand(CLI::App* app) {
 }
 
 int SummaryCommand::Run() const {
-  std::vector<nlohmann::ordered_json> records;
-  for (const std::string& path : paths_) {
-    JsonLines lines = ReadJsonLines(path);
-    if (lines.torn_tail)
-      std::cerr << "ajar summary: " << path << ": its last line is incomplete (a run killed while "
-                   "writing it): left out\n";
-    for (auto& r : lines.records) records.push_back(std::move(r));
-  }
+  std::vector<nlohmann::ordered_json> records = ReadSweepRecords(paths_, "ajar summary", std::cerr);
   if (records.empty()) {
     std::cerr << "ajar summary: no episodes in the files given\n";
     return kExitInputError;

@@ -94,6 +94,8 @@ std::string DefaultOutputPath(const Suite& suite, const Shard& shard) {
 
 ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e, const sim::EpisodeResult& result) {
   const SuiteGroup& group = suite.groups.at(static_cast<std::size_t>(e.group));
+  const SuiteMechanism& mechanism = group.mechanisms.at(static_cast<std::size_t>(e.mechanism));
+  const sim::MechanismSpec& spec = mechanism.world->mechanisms.at(static_cast<std::size_t>(mechanism.index));
   ordered_json overrides = ordered_json::object();
   for (const ParamOverride& o : group.settings.at(static_cast<std::size_t>(e.setting)).overrides)
     overrides[o.path] = OverrideValue(o.value);
@@ -109,8 +111,10 @@ ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e, const sim:
       {"sensor_seed", e.sensor_seed},
       {"group", group.name},
       {"world", group.world},
-      {"mechanism", group.mechanisms.at(static_cast<std::size_t>(e.mechanism)).name},
+      {"mechanism", mechanism.name},
       {"controller", sim::ToString(e.controller)},
+      {"mechanism_type", sim::ToString(spec.type)},
+      {"handle_radius_m", spec.handle_radius_m()},
       {"overrides", overrides},
       {"perturbed",
        {{"mass_kg", e.values.mass_kg},

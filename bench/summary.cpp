@@ -43,8 +43,7 @@ long NeedId(const ordered_json& r) {
 std::string SettingText(const ordered_json& overrides) {
   std::string text;
   for (const auto& [path, value] : overrides.items())
-    text += (text.empty() ? "" : ", ") + path + "=" +
-            (value.is_string() ? value.get<std::string>() : value.dump());
+    text += (text.empty() ? "" : ", ") + path + "=" + OverrideValueText(value);
   return text.empty() ? "-" : text;
 }
 
@@ -95,6 +94,23 @@ std::optional<double> Median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t mid = v.size() / 2;
   return v.size() % 2 == 1 ? v[mid] : (v[mid - 1] + v[mid]) / 2;
+}
+
+std::vector<ordered_json> ReadSweepRecords(const std::vector<std::string>& paths,
+                                           const std::string& command, std::ostream& warnings) {
+  std::vector<ordered_json> records;
+  for (const std::string& path : paths) {
+    JsonLines lines = ReadJsonLines(path);
+    if (lines.torn_tail)
+      warnings << command << ": " << path << ": its last line is incomplete (a run killed while "
+                  "writing it): left out\n";
+    for (auto& r : lines.records) records.push_back(std::move(r));
+  }
+  return records;
+}
+
+std::string OverrideValueText(const ordered_json& value) {
+  return value.is_string() ? value.get<std::string>() : value.dump();
 }
 
 Summary Summarize(std::vector<ordered_json> records) {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,13 @@ struct JsonLines {
 /// Reads `path`. Throws sim::ConfigError naming file and line for a whole line that is not a JSON
 /// object, std::runtime_error if it cannot be read.
 JsonLines ReadJsonLines(const std::string& path);
+
+/// The records of the files `paths` of one sweep, file after file, for the command `command`
+/// ("ajar summary"): a torn last line is left out with a warning on `warnings`. Throws as
+/// ReadJsonLines.
+std::vector<nlohmann::ordered_json> ReadSweepRecords(const std::vector<std::string>& paths,
+                                                     const std::string& command,
+                                                     std::ostream& warnings);
 
 /// A binomial proportion's confidence interval.
 struct Interval {
@@ -60,6 +68,9 @@ struct Summary {
   int successes = 0;
   std::vector<SummaryRow> rows;  ///< in the suite's order (by the rows' first episode id)
 };
+
+/// A grid setting's value as the suite wrote it: a string as it is, a number or true/false as JSON.
+std::string OverrideValueText(const nlohmann::ordered_json& value);
 
 /// Summarizes the records of one suite (in any order). Throws sim::ConfigError for records of
 /// different suites, an episode id given twice, or a record without the fields it needs.

@@ -375,6 +375,12 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
 
 }  // namespace
 
+double MechanismSpec::handle_radius_m() const {
+  if (!rotates()) return 0;
+  const Eigen::Vector3d r_W = p_WH - p_WA;
+  return (r_W - r_W.dot(axis_W) * axis_W).norm();
+}
+
 void MechanismSpec::SetBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WM_box,
                            double mass_kg) {
   geometry::CollisionShape box;

@@ -7,7 +7,7 @@ ajar_add_test(cli_tools_tests
 # `ajar bench` and `ajar summary`: the suite reader and the summary (no episode runs), the sweeps
 # (four short episodes each), and the commands run as the real binary.
 ajar_add_test(sweep_tests
-  SOURCES suite_test.cpp summary_test.cpp
+  SOURCES suite_test.cpp summary_test.cpp plot_sweep_test.cpp
   LIBS ajar_sweep ajar_test_support
   LABELS unit)
 ajar_add_test(sweep_e2e_tests

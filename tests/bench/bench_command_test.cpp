@@ -105,6 +105,31 @@ TEST(BenchCliTest, BenchPrintsTheTableThatSummaryPrintsOfItsFile) {
   EXPECT_EQ(nlohmann::json::parse(json.out)["rows"][0]["n"], 2);
 }
 
+// `ajar plot sweep` over a real sweep's file: the CSVs and a figure per group; a group it does not
+// have is an input error, a file that is not there a misuse.
+TEST(BenchCliTest, PlotSweepDrawsAFigurePerGroupOfTheSweepsFile) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  ASSERT_EQ(Ajar(dir, "bench tiny.yaml --quiet --jobs 2").exit_code, 0);
+  const Output plot = Ajar(dir, "plot sweep bench-tiny.jsonl --out-dir figures --prefix t");
+  if (plot.exit_code == 1 && Contains(plot.err, "matplotlib is missing"))
+    GTEST_SKIP() << "matplotlib is missing: " << plot.err;
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_TRUE(test_support::IsPng(dir / "figures" / "t_sash.png")) << plot.out;
+  const std::string cells = ReadFile((dir / "figures" / "t_cells.csv").string());
+  EXPECT_TRUE(Contains(cells, "# group sash: axes=joint.kappa_d_N_per_s; fixed=\n"));
+  EXPECT_TRUE(Contains(cells, "\nsash,sash,sash,joint,joint.kappa_d_N_per_s,200,,,2,"));
+  const std::string episodes = ReadFile((dir / "figures" / "t_episodes.csv").string());
+  EXPECT_TRUE(Contains(episodes, "\n3,sash,sash,sash,joint,prismatic,"));
+
+  const Output unknown = Ajar(dir, "plot sweep bench-tiny.jsonl --group door");
+  EXPECT_EQ(unknown.exit_code, 1);
+  EXPECT_TRUE(Contains(unknown.err, "--group: no group 'door' in the sweep (it has sash)"));
+  const Output missing = Ajar(dir, "plot sweep none.jsonl");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_TRUE(Contains(missing.err, "none.jsonl")) << missing.err;
+}
+
 // Issue 7, "Sweep integrity": a sweep killed with SIGKILL at a random moment (seeded) and resumed
 // ends with exactly one line per episode and the same summary as an uninterrupted run.
 TEST(BenchCliTest, ASweepKilledAtRandomAndResumedEqualsAnUninterruptedOne) {

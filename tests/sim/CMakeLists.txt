@@ -18,7 +18,7 @@ ajar_add_test(episode_tests
   LABELS e2e)
 ajar_add_test(cli_tests
   SOURCES cli_test.cpp
-  LIBS ajar::sim
+  LIBS ajar::sim ajar_test_support
   LABELS e2e)
 target_compile_definitions(cli_tests PRIVATE AJAR_BINARY="$<TARGET_FILE:ajar>")
 add_dependencies(cli_tests ajar)

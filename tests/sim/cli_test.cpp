@@ -15,9 +15,12 @@
 #include "ajar/controller/joint_limit_quality.h"
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
+#include "test_text.h"
 #include "test_worlds.h"
 
 namespace {
+
+using ajar::test_support::IsPng;
 
 struct Output {
   int exit_code = -1;
@@ -203,13 +206,6 @@ std::filesystem::path ScratchDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
-}
-
-bool IsPng(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::array<char, 4> magic{};
-  in.read(magic.data(), magic.size());
-  return in && std::string(magic.data(), 4) == "\x89PNG" && std::filesystem::file_size(path) > 1000;
 }
 
 // matplotlib absent: the CSV is there, the figure cannot be. CI has it (scripts/install-deps.sh).

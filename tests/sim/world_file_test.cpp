@@ -45,6 +45,19 @@ TEST(WorldFileTest, ReadsTheDefaultWorld) {
   EXPECT_FALSE(world.FindMechanism("oven"));
 }
 
+TEST(MechanismSpecTest, HandleRadiusIsTheHandlesDistanceFromTheJointAxis) {
+  MechanismSpec spec;
+  spec.type = MechanismSpec::Type::kRevolute;
+  spec.p_WA = Eigen::Vector3d(1, 2, 0);
+  spec.axis_W = Eigen::Vector3d(0, 0, 1);
+  spec.p_WH = Eigen::Vector3d(1.3, 2.4, 0.9);  // 0.3, 0.4 off the axis: 0.5 m; its height is along it
+  EXPECT_NEAR(spec.handle_radius_m(), 0.5, 1e-15);
+  spec.type = MechanismSpec::Type::kContinuous;
+  EXPECT_NEAR(spec.handle_radius_m(), 0.5, 1e-15);
+  spec.type = MechanismSpec::Type::kPrismatic;  // a slide has no lever arm
+  EXPECT_EQ(spec.handle_radius_m(), 0.0);
+}
+
 TEST(WorldFileTest, ReadsTheMobileWorld) {
   const WorldSpec world = LoadWorldFile(testing::MobileWorldPath());
   const RobotSpec& robot = world.robot;

@@ -1,7 +1,10 @@
 #pragma once
-// Text helpers for tests of readers and their error messages.
+// Text and file helpers for tests of readers, their error messages and the commands' output files.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace ajar::test_support {
@@ -18,6 +21,14 @@ inline std::string ReplaceFirst(std::string text, const std::string& from, const
   EXPECT_NE(at, std::string::npos) << from;
   if (at != std::string::npos) text.replace(at, from.size(), to);
   return text;
+}
+
+/// Whether `path` is a PNG file with more than a header in it (the figure commands' output).
+inline bool IsPng(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::array<char, 4> magic{};
+  in.read(magic.data(), magic.size());
+  return in && std::string(magic.data(), 4) == "\x89PNG" && std::filesystem::file_size(path) > 1000;
 }
 
 }  // namespace ajar::test_support

@@ -189,6 +189,9 @@ struct MechanismSpec {
   std::optional<Eigen::Isometry3d> robot_base_pose;
 
   bool rotates() const { return type != Type::kPrismatic; }
+  /// The closed handle point's distance from the joint axis, m (a rotating joint's lever arm); 0
+  /// for a slide.
+  double handle_radius_m() const;
   /// Makes the moving body one solid box of `size_m` (full edges) and `mass_kg`, frame M = the
   /// box frame X_WM (centre of mass at its centre).
   void SetBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WM_box, double mass_kg);
