@@ -71,8 +71,9 @@ struct SweepStats {
 
 /// Runs the episodes `ids` of `suite` on `jobs` threads (the next id to the next free thread, in
 /// order) and appends each one's line to `out`, flushed, as it finishes: a kill loses at most the
-/// episodes running. Throws what an episode threw (an unusable input), after the other threads
-/// have finished theirs.
+/// episodes running. An episode that throws is a failed line of its own (RunSuiteEpisode); what
+/// else throws (an output file that cannot be written) is thrown again once the other threads have
+/// finished their episodes.
 SweepStats RunSweep(const Suite& suite, const std::vector<long>& ids, int jobs, std::FILE* out,
                     Progress* progress);
 

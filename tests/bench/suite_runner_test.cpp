@@ -123,6 +123,28 @@ TEST(SweepTest, JobsAndShardsChangeNothingButTheWallClock) {
   EXPECT_EQ(SummaryToJson(Summarize(both)).dump(), SummaryToJson(Summarize(ReadJsonLines(one).records)).dump());
 }
 
+// Issue 7: an episode that cannot run at all (here its robot's URDF is gone once the suite was read)
+// is a failed line of its own, `error: ...`, and the sweep goes on to the next episode.
+TEST(SweepTest, AnEpisodeThatThrowsIsAFailedLineAndTheSweepGoesOn) {
+  const std::filesystem::path dir = TestDir();
+  Suite suite = LoadSuite(WriteFile(dir / "tiny.yaml", testing::TinySuite()));
+  SuiteMechanism& mechanism = suite.groups.at(0).mechanisms.at(0);
+  auto broken = std::make_shared<sim::WorldSpec>(*mechanism.world);
+  broken->robot.urdf_path = (dir / "gone.urdf").string();
+  mechanism.world = broken;
+  const std::string path = (dir / "out.jsonl").string();
+  Sweep(suite, path, 2);
+  const std::vector<ordered_json> records = ReadJsonLines(path).records;
+  ASSERT_EQ(records.size(), 4u);
+  for (const ordered_json& r : records) {
+    EXPECT_FALSE(r["success"].get<bool>());
+    const std::string reason = r["reason"].get<std::string>();
+    EXPECT_EQ(reason.rfind("error: ", 0), 0u) << reason;
+    EXPECT_TRUE(Contains(reason, "gone.urdf"));
+  }
+  EXPECT_EQ(Summarize(records).successes, 0);
+}
+
 TEST(SweepTest, ResumeAfterAKillRunsTheTornAndTheMissingEpisodesOnce) {
   const std::filesystem::path dir = TestDir();
   const Suite suite = LoadSuite(WriteFile(dir / "tiny.yaml", testing::TinySuite()));
