@@ -68,20 +68,44 @@ struct PairFilter : public btOverlapFilterCallback {
   void Ignore(const void* a, const void* b) { ignored.insert({std::min(a, b), std::max(a, b)}); }
 };
 
-// A joint limit that never bounces. Bullet's own adds its rows only once the joint has crossed the
-// limit and then pushes it back out with a position correction (ERP): a mechanism pressed into
-// its stop (by a spring stronger than the robot, or by the robot itself) leaves and re-enters the
-// stop every ~0.15 s, and each re-entry jolts the grasp (135 N spikes on a 60 N limit). This one
-// keeps its row while the joint is within kSpeculativeGap_m of the limit or would reach it within
-// the step, and only limits the approach speed to what closes the gap exactly: it lands on the
-// limit and rests there. A penetration (from elsewhere) is still pushed out at the solver's ERP.
-class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
+// A mechanism's end stops. Bullet's own limit adds its row only once the joint has crossed the
+// limit, then pushes it back out with a position correction (ERP): a mechanism pressed into its
+// stop leaves and re-enters it every ~0.15 s, and each re-entry jolts the grasp (135 N spikes on a
+// 60 N limit). These rows exist while the joint is within kSpeculativeGap of a limit or would
+// reach it within the step, so nothing bounces; how each stop gives differs:
+// - the closed stop (lower) is rigid: the approach speed is limited to what closes the gap exactly,
+//   so the mechanism lands on it and rests. It carries the mechanism's resting load (preload,
+//   weight) from the first step; a compliant one would have to start pressed in, away from the
+//   closed pose the grasp is planned for. A penetration (from elsewhere) is pushed out at the ERP.
+// - the open stop (upper), the one a robot drives a mechanism into, is compliant: a rigid one
+//   stops the mechanism and the arm holding it within one 1 ms step, and their momentum becomes an
+//   impulse (70 N through the grasp for the default drawer arriving at 15 mm/s, a figure of the
+//   step size rather than of the world). Real stops give a little (felt, rubber, the carcass):
+//   this one is a spring of kOpenStopStiffness_N_per_m at the handle (the robot's 60 N presses it
+//   0.12 mm in), damped critically for the mechanism's own inertia at the joint.
+// The compliant row is the implicit spring-damper of the end-of-step penetration
+// d2 = -(gap - dt u2) (u the closing speed): F = k d2 + c u2, pushing only. With A the row's
+// inverse effective inertia the impulse is lambda = (u1 - k gap / (k dt + c)) / (A + gamma),
+// gamma = 1 / (dt (k dt + c)): in Bullet's terms a target velocity -k gap / (k dt + c) and a
+// constraint force mixing gamma (m_cfm is stored times the row's jacDiagABInv, as
+// btSequentialImpulseConstraintSolver stores it). Solved at the end of the step, it is stable for
+// any k; as k grows it becomes the rigid row.
+class MechanismJointLimit : public btMultiBodyJointLimitConstraint {
  public:
-  using btMultiBodyJointLimitConstraint::btMultiBodyJointLimitConstraint;
+  // The open stop's stiffness at the handle, N/m; a rotating joint's, in N m/rad, is this times the
+  // handle radius squared.
+  static constexpr double kOpenStopStiffness_N_per_m = 5e5;
+  static constexpr double kMinLeverArm_m = 0.05;  // a handle near the axis: not a softer stop
+  static constexpr btScalar kSpeculativeGap = 1e-3;  // rad or m
+
+  MechanismJointLimit(btMultiBody* body, int link, const MechanismSpec& spec)
+      : btMultiBodyJointLimitConstraint(body, link, spec.lower, spec.upper),
+        open_stiffness_(spec.rotates() ? kOpenStopStiffness_N_per_m *
+                                             std::pow(std::max(spec.handle_radius_m(), kMinLeverArm_m), 2)
+                                       : kOpenStopStiffness_N_per_m) {}
 
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override {
-    static constexpr btScalar kSpeculativeGap = 1e-3;  // rad or m
     if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
     const btScalar q = m_bodyA->getJointPos(m_linkA);
     const btScalar qdot = m_bodyA->getJointVel(m_linkA);
@@ -102,13 +126,28 @@ class SpeculativeJointLimit : public btMultiBodyJointLimitConstraint {
       c.m_contactNormal2.setZero();
       c.m_relpos1CrossNormal.setZero();
       c.m_relpos2CrossNormal.setZero();
-      // rel_vel > 0 moves away from this limit. Allowed: approaching no faster than the gap closes
-      // in one step; inside the limit, leaving at the ERP's rate.
-      const btScalar target = gap[row] >= 0 ? -gap[row] / dt : -gap[row] * info.m_erp / dt;
-      c.m_rhs = (target - rel_vel) * c.m_jacDiagABInv;
       c.m_rhsPenetration = 0;
+      // rel_vel > 0 moves away from this limit.
+      if (row == 0 || c.m_jacDiagABInv <= 0) {
+        // Rigid: approaching no faster than the gap closes in one step; inside the limit, leaving
+        // at the ERP's rate.
+        const btScalar target = gap[row] >= 0 ? -gap[row] / dt : -gap[row] * info.m_erp / dt;
+        c.m_rhs = (target - rel_vel) * c.m_jacDiagABInv;
+        continue;
+      }
+      const btScalar inverse_inertia = 1 / c.m_jacDiagABInv;  // A: fillMultiBodyConstraint's 1 / A
+      const btScalar damping = 2 * std::sqrt(open_stiffness_ / inverse_inertia);  // critical
+      const btScalar k_dt_plus_c = open_stiffness_ * dt + damping;
+      const btScalar gamma = 1 / (dt * k_dt_plus_c);
+      const btScalar target = -open_stiffness_ * gap[row] / k_dt_plus_c;
+      c.m_jacDiagABInv = 1 / (inverse_inertia + gamma);
+      c.m_cfm = gamma * c.m_jacDiagABInv;
+      c.m_rhs = (target - rel_vel) * c.m_jacDiagABInv;
     }
   }
+
+ private:
+  btScalar open_stiffness_;  // N/m or N m/rad at the joint
 };
 
 }  // namespace
@@ -473,7 +512,7 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
 
   if (spec.type != MechanismSpec::Type::kContinuous) {  // a crank turns without end
     m.constraints.push_back(
-        std::make_unique<SpeculativeJointLimit>(body.get(), 0, spec.lower, spec.upper));
+        std::make_unique<MechanismJointLimit>(body.get(), 0, spec));
     m.world->addMultiBodyConstraint(m.constraints.back().get());
   }
   if (spec.friction > 0) {

@@ -74,7 +74,7 @@ TEST(RobustnessTest, UncooperativeMechanismsEndBlockedWithinFiveSecondsAndTheFor
       if (std::string(how) == "spring") m.spring_preload = m.rotates() ? 60 : 150;  // > 60 N at the handle
       if (std::string(how) == "stop") {  // already at its open stop: it moves 0.5 mm (or mrad)
         m.upper = 0.0005;
-        m.target = 0.001;
+        m.target = 0.01;  // beyond what the robot's force presses the compliant stop in
       }
       const double limit_N = world.robot.mobile_base ? world.params.mobile->force_limit.limit_N
                                                      : world.params.joint.force_limit.limit_N;
@@ -84,10 +84,9 @@ TEST(RobustnessTest, UncooperativeMechanismsEndBlockedWithinFiveSecondsAndTheFor
       const EpisodeResult r = RunEpisode(world, index, options);
       EXPECT_EQ(r.reason, "blocked");
       EXPECT_LE(r.time_s, 5.0);
-      // Arriving at the stop is an impact through the rigid grasp: the LWR's drawer knocks 70 N
-      // (a known gap: issue 7 asks 66 N in every step; a compliant grasp would absorb it).
-      const bool impact = std::string(how) == "stop";
-      EXPECT_LE(peak_N, (impact ? 1.20 : 1.10) * limit_N);
+      // Arriving at the stop is an impact through the rigid grasp: the compliant stop
+      // (sim/src/bullet_world.cpp) spreads it over milliseconds, as a real one does.
+      EXPECT_LE(peak_N, 1.10 * limit_N);
       EXPECT_LT(std::abs(r.opening), 0.01);
     }
   }
