@@ -234,7 +234,7 @@ Eigen::Vector3d EstimatorReplay::HandVelocity_W(const sim::RobotState& state) {
   Eigen::Isometry3d X_WB = robot_.X_WB;
   std::optional<Eigen::Isometry3d> X_WP;
   if (robot_.mobile_base && state.has_base) {
-    X_WP = sim::PlatformPoseFromPlanar(state.base_pose_W);
+    X_WP = geometry::PlatformPoseFromPlanar(state.base_pose_W);
     X_WB = *X_WP * robot_.mobile_base->X_PA;
   }
   geometry::ForwardKinematics(chain_, X_WB, state.q, &data_);

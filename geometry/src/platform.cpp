@@ -69,4 +69,11 @@ PlatformModel ReadPlatformFromString(const std::string& urdf, const std::string&
   return out;
 }
 
+Eigen::Isometry3d PlatformPoseFromPlanar(const Eigen::Vector3d& pose_W) {
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+  X_WP.linear() = Eigen::AngleAxisd(pose_W.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WP.translation() = Eigen::Vector3d(pose_W.x(), pose_W.y(), 0);
+  return X_WP;
+}
+
 }  // namespace ajar::geometry

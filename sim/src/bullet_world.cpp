@@ -624,11 +624,7 @@ BaseReading BulletWorld::ReadBase() const {
 }
 
 Eigen::Isometry3d BulletWorld::PlatformPose() const {
-  const BaseReading r = ReadBase();
-  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
-  X_WP.translation() = Eigen::Vector3d(r.pose_W.x(), r.pose_W.y(), 0);
-  X_WP.linear() = Eigen::AngleAxisd(r.pose_W.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return X_WP;
+  return geometry::PlatformPoseFromPlanar(ReadBase().pose_W);
 }
 
 double BulletWorld::time_s() const { return impl_->time; }

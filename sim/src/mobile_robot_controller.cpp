@@ -31,13 +31,6 @@ controller::BaseLawParams WithLimits(controller::BaseLawParams law, const Mobile
 
 }  // namespace
 
-Eigen::Isometry3d PlatformPoseFromPlanar(const Eigen::Vector3d& pose_W) {
-  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
-  X_WP.linear() = Eigen::AngleAxisd(pose_W.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  X_WP.translation() = Eigen::Vector3d(pose_W.x(), pose_W.y(), 0);
-  return X_WP;
-}
-
 MobileRobotController::MobileRobotController(const ControllerParams& params,
                                              const geometry::KinematicChain& chain,
                                              const geometry::PlatformModel& platform,
@@ -73,7 +66,7 @@ MobileRobotController::MobileRobotController(const ControllerParams& params,
 void MobileRobotController::Start(const RobotState& state, const TaskHint& hint) {
   estimator_.Reset(hint.initial_direction_W);
   search_.Reset(hint.initial_direction_W);
-  const Eigen::Isometry3d X_WB = PlatformPoseFromPlanar(state.base_pose_W) * platform_.X_PA;
+  const Eigen::Isometry3d X_WB = geometry::PlatformPoseFromPlanar(state.base_pose_W) * platform_.X_PA;
   geometry::ForwardKinematics(chain_, X_WB, state.q, &data_);
   admittance_.Reset(data_.X_WE);
   p_d_W_ = data_.X_WE.translation();  // no offset: no force at the start
@@ -88,7 +81,7 @@ void MobileRobotController::Start(const RobotState& state, const TaskHint& hint)
 }
 
 void MobileRobotController::Update(const RobotState& state, RobotCommand* command) noexcept {
-  const Eigen::Isometry3d X_WP = PlatformPoseFromPlanar(state.base_pose_W);
+  const Eigen::Isometry3d X_WP = geometry::PlatformPoseFromPlanar(state.base_pose_W);
   geometry::ForwardKinematics(chain_, X_WP * platform_.X_PA, state.q, &data_);
   geometry::EndEffectorJacobian(chain_, data_, &J_);
   const Eigen::Vector3d p_WE = data_.X_WE.translation();

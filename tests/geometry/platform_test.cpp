@@ -75,6 +75,15 @@ constexpr char kCartUrdf[] = R"(<robot name="cart">
 const Eigen::Matrix3d kRz90 =
     Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 
+TEST(PlatformTest, PlanarPoseIsOnTheFloorTurnedAboutZ) {
+  // (1, 2, 90 deg): P's origin at (1, 2, 0), its x axis along W's y, its y axis along W's -x.
+  const Eigen::Isometry3d X_WP = PlatformPoseFromPlanar(Eigen::Vector3d(1, 2, M_PI / 2));
+  EXPECT_LT((X_WP.translation() - Eigen::Vector3d(1, 2, 0)).norm(), 1e-15);
+  EXPECT_LT((X_WP.linear().col(0) - Eigen::Vector3d::UnitY()).norm(), 1e-15);
+  EXPECT_LT((X_WP.linear().col(1) + Eigen::Vector3d::UnitX()).norm(), 1e-15);
+  EXPECT_LT((X_WP * Eigen::Vector3d(1, 0, 0.5) - Eigen::Vector3d(1, 3, 0.5)).norm(), 1e-15);
+}
+
 TEST(PlatformTest, MergesWhatIsFixedToThePlatformButNotTheArm) {
   const PlatformModel platform = ReadPlatformFromString(kCartUrdf, "cart", "arm_base", "cart.urdf");
   EXPECT_EQ(platform.name, "cart");

@@ -27,6 +27,10 @@ struct PlatformModel {
   Eigen::Isometry3d X_PA = Eigen::Isometry3d::Identity();  ///< the arm's base link frame A in P
 };
 
+/// The platform frame P in W from its planar pose (x, y in m, yaw in rad, in W): on the floor,
+/// turned about W's z axis (the odometry of an omnidirectional base).
+Eigen::Isometry3d PlatformPoseFromPlanar(const Eigen::Vector3d& pose_W);
+
 /// Reads the platform link `platform_link` of a URDF file and the arm base link
 /// `arm_base_link` below it. Throws ModelError naming the file and what is wrong: unparsable, a
 /// link missing, the arm's base not below the platform (or the same link), a movable joint between

@@ -29,9 +29,6 @@
 
 namespace ajar::sim {
 
-/// The platform frame P in W from the planar odometry pose (x, y, yaw).
-Eigen::Isometry3d PlatformPoseFromPlanar(const Eigen::Vector3d& pose_W);
-
 class MobileRobotController final : public RobotController {
  public:
   /// `chain`, `platform` must outlive the controller. `sensor`: the wrist sensor's frame and the
