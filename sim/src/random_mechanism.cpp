@@ -338,10 +338,7 @@ RandomMechanism DrawOnce(PortableRandom& rng, const RandomMechanismRanges& r, co
 }
 
 // Where a point of the moving body is at opening q.
-Vec3 Moved(const MechanismSpec& s, const Vec3& p_W, double q) {
-  if (s.type == MechanismSpec::Type::kPrismatic) return p_W + q * s.axis_W;
-  return s.p_WA + Eigen::AngleAxisd(q, s.axis_W) * (p_W - s.p_WA);
-}
+Vec3 Moved(const MechanismSpec& s, const Vec3& p_W, double q) { return s.OpeningMotion_W(q) * p_W; }
 
 // The openings a check visits: 0 .. last in equal steps of at most `step`.
 std::vector<double> Openings(double last, double step) {

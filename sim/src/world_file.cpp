@@ -385,6 +385,18 @@ void MechanismSpec::SetBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3
   inertial = SolidInertial(box, mass_kg);
 }
 
+Eigen::Isometry3d MechanismSpec::OpeningMotion_W(double opening) const {
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  if (type == Type::kPrismatic) {
+    motion.translation() = opening * axis_W;
+  } else {
+    // Rotation about the line through p_WA: p -> p_WA + R (p - p_WA).
+    motion.linear() = Eigen::AngleAxisd(opening, axis_W).toRotationMatrix();
+    motion.translation() = p_WA - motion.linear() * p_WA;
+  }
+  return motion;
+}
+
 const char* ToString(MechanismSpec::Type type) {
   switch (type) {
     case MechanismSpec::Type::kRevolute: return "revolute";

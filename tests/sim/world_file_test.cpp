@@ -45,6 +45,24 @@ TEST(WorldFileTest, ReadsTheDefaultWorld) {
   EXPECT_FALSE(world.FindMechanism("oven"));
 }
 
+// The kitchen's left door: axis -z through (0.81, 0.45, 0.55), handle at (0.75, 0, 0.55). A
+// quarter turn about -z takes the handle's offset from the axis (-0.06, -0.45) to (-0.45, 0.06):
+// the handle at (0.36, 0.51, 0.55); the panel's frame turns with it.
+TEST(MechanismSpecTest, OpeningMotionTurnsAboutTheAxisLineOrSlidesAlongIt) {
+  const WorldSpec world = LoadWorldFile(testing::KitchenWorldPath());
+  const MechanismSpec& door = world.mechanisms.at(*world.FindMechanism("cupboard_left"));
+  const Eigen::Vector3d p_WH = door.OpeningMotion_W(M_PI / 2) * door.p_WH;
+  EXPECT_LT((p_WH - Eigen::Vector3d(0.36, 0.51, 0.55)).norm(), 1e-12) << p_WH.transpose();
+  const Eigen::Isometry3d X_WM = door.X_WM_at(M_PI / 2);
+  EXPECT_LT((X_WM.linear().col(0) - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);  // M's x was +x
+  EXPECT_LT((X_WM * (door.X_WM.inverse() * door.p_WH) - p_WH).norm(), 1e-12);
+  EXPECT_TRUE(door.OpeningMotion_W(0).isApprox(Eigen::Isometry3d::Identity(), 1e-15));
+  // The drawer slides 0.3 m along -y.
+  const MechanismSpec& drawer = world.mechanisms.at(*world.FindMechanism("drawer"));
+  EXPECT_LT((drawer.OpeningMotion_W(0.3) * drawer.p_WH - Eigen::Vector3d(0.25, 0.50, 0.45)).norm(), 1e-12);
+  EXPECT_TRUE(drawer.X_WM_at(0.3).linear().isApprox(drawer.X_WM.linear(), 1e-15));
+}
+
 TEST(WorldFileTest, ReadsTheMobileWorld) {
   const WorldSpec world = LoadWorldFile(testing::MobileWorldPath());
   const RobotSpec& robot = world.robot;

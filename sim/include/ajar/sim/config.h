@@ -189,6 +189,13 @@ struct MechanismSpec {
   std::optional<Eigen::Isometry3d> robot_base_pose;
 
   bool rotates() const { return type != Type::kPrismatic; }
+  /// The rigid motion in W that takes the moving body from closed to `opening` (rad or m): a
+  /// rotation by `opening` about axis_W through p_WA (revolute, continuous) or a translation by
+  /// `opening` along axis_W (prismatic). A point fixed to the body at p_W when closed is at
+  /// OpeningMotion_W(opening) * p_W; the body frame at OpeningMotion_W(opening) * X_WM (X_WM_at).
+  Eigen::Isometry3d OpeningMotion_W(double opening) const;
+  /// The moving body frame M at `opening`, in W.
+  Eigen::Isometry3d X_WM_at(double opening) const { return OpeningMotion_W(opening) * X_WM; }
   /// Makes the moving body one solid box of `size_m` (full edges) and `mass_kg`, frame M = the
   /// box frame X_WM (centre of mass at its centre).
   void SetBox(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& X_WM_box, double mass_kg);
