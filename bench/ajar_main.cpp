@@ -177,8 +177,12 @@ int main(int argc, char** argv) {
         return 0;
       }
       const ajar::sim::WorldSpec drawn_world = ajar::sim::RandomMechanismWorld(world, drawn);
-      if (trace) trace->Describe(drawn_world, 0, options);
+      if (trace) {
+        trace->Describe(drawn_world, 0, options);
+        trace->DescribeExtra("random_mechanism_seed", std::to_string(*seed));
+      }
       const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(drawn_world, 0, options);
+      if (trace) trace->Finish(result);
       if (json) {
         std::cout << ajar::bench::ToJson(result).dump() << "\n";
       } else {
@@ -199,6 +203,7 @@ int main(int argc, char** argv) {
     }
     if (trace) trace->Describe(world, index, options);
     const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(world, index, options);
+    if (trace) trace->Finish(result);
     if (json) std::cout << ajar::bench::ToJson(result).dump() << "\n";
     else PrintSummary(result);
     return 0;

@@ -1,13 +1,22 @@
 #include "trace_writer.h"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 namespace ajar::bench {
 namespace {
 
 void Header3(std::FILE* f, const char* name) { std::fprintf(f, ",%s_x,%s_y,%s_z", name, name, name); }
 void Row3(std::FILE* f, const Eigen::Vector3d& v) { std::fprintf(f, ",%.9g,%.9g,%.9g", v.x(), v.y(), v.z()); }
+
+// `path` made absolute against the working folder and normalised; as given if that fails.
+std::string AbsolutePath(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(path, error);
+  return error ? path : absolute.lexically_normal().string();
+}
 
 }  // namespace
 
@@ -25,11 +34,27 @@ void TraceWriter::Describe(const sim::WorldSpec& world, int mechanism_index,
   if (kind == sim::ControllerKind::kFollow) force_limit_N = world.params.follow.force_limit.limit_N;
   if (kind == sim::ControllerKind::kCartesian && world.params.mobile)
     force_limit_N = world.params.mobile->force_limit.limit_N;
-  std::fprintf(file_, "# world: %s\n# mechanism: %s\n# controller: %s\n", world.path.c_str(),
+  // Absolute paths, so that `ajar replay` finds the files from any folder.
+  std::fprintf(file_, "# world: %s\n# params: %s\n# mechanism: %s\n# controller: %s\n",
+               AbsolutePath(world.path).c_str(), AbsolutePath(world.params_path).c_str(),
                mechanism.name.c_str(), sim::ToString(kind));
   std::fprintf(file_, "# opening_unit: %s\n# target: %.9g\n# force_limit_N: %.9g\n# has_base: %d\n",
                mechanism.rotates() ? "rad" : "m", mechanism.target, force_limit_N,
                robot.mobile_base ? 1 : 0);
+}
+
+void TraceWriter::DescribeExtra(const std::string& key, const std::string& value) {
+  std::fprintf(file_, "# %s: %s\n", key.c_str(), value.c_str());
+}
+
+void TraceWriter::Finish(const sim::EpisodeResult& result) {
+  if (!wrote_column_names_) WriteColumnNames();
+  // A reason is one line ("diverged: <what>"); a newline in it would end the comment early.
+  std::string reason = result.reason;
+  for (char& c : reason)
+    if (c == '\n' || c == '\r') c = ' ';
+  std::fprintf(file_, "# success: %d\n# reason: %s\n# time_s: %.6f\n", result.success ? 1 : 0,
+               reason.c_str(), result.time_s);
 }
 
 void TraceWriter::WriteColumnNames() {

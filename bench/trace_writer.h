@@ -8,10 +8,14 @@
 // to the critical zone (m; 0 where the robot has no base or the base law is off), the base command
 // and grad_b F, and whether the estimate was measured this step (estimate_valid: 1, or 0 inside
 // the estimator's dead-band, Sec. 2.1).
-// Before the column names, '# key: value' lines say what the trace is of (Describe): world,
-// mechanism, controller, opening_unit (rad or m, the unit of `opening` and `target`), target,
-// force_limit_N and has_base. Readers skip the lines that start with '#' (numpy's comments='#',
-// pandas' comment='#'; bench/plot/ajar_plot.py reads them as the trace's metadata).
+// Before the column names, '# key: value' lines say what the trace is of (Describe): world and
+// params (the world and parameter files the episode ran with, absolute paths), mechanism, controller, opening_unit (rad or
+// m, the unit of `opening` and `target`), target, force_limit_N and has_base; for a drawn
+// mechanism (`ajar run --random-mechanism`) also random_mechanism_seed, by which `ajar replay`
+// draws it again. After the last row, '# key: value' lines say how it ended (Finish): success
+// (1 or 0), reason (EpisodeResult::reason) and time_s. Readers skip the lines that start with '#'
+// (numpy's comments='#', pandas' comment='#'; bench/plot/ajar_plot.py and `ajar replay` read them
+// as the trace's metadata, wherever they stand).
 #include <cstdio>
 #include <string>
 
@@ -31,6 +35,11 @@ class TraceWriter {
   /// `options`; call before the first Write. force_limit_N is the limit on the force the
   /// controller believes it applies (f_hat_WE), the one of the law that runs.
   void Describe(const sim::WorldSpec& world, int mechanism_index, const sim::EpisodeOptions& options);
+  /// One more '# key: value' line before the rows (call before the first Write). `value` must be
+  /// one line.
+  void DescribeExtra(const std::string& key, const std::string& value);
+  /// The footer: how the episode ended. Call once, after the last Write.
+  void Finish(const sim::EpisodeResult& result);
   /// One row; the column names go before the first (or, for an episode without a step, at the end).
   void Write(const sim::StepSample& sample);
 

@@ -399,6 +399,12 @@ TEST(CliTest, PlotTraceDrawsTheFourFiguresOfARunsTrace) {
   EXPECT_EQ(std::stod(csv.meta.at("target")), 0.25);
   EXPECT_EQ(std::stod(csv.meta.at("force_limit_N")), 60.0);  // worlds/params/default.yaml
   EXPECT_EQ(csv.meta.at("has_base"), "0");
+  EXPECT_TRUE(std::filesystem::path(csv.meta.at("world")).is_absolute()) << csv.meta.at("world");
+  EXPECT_EQ(std::filesystem::path(csv.meta.at("params")).filename(), "default.yaml");
+  // The footer: how it ended.
+  EXPECT_EQ(csv.meta.at("success"), "1");
+  EXPECT_EQ(csv.meta.at("reason"), "target-reached");
+  EXPECT_GT(std::stod(csv.meta.at("time_s")), 0.0);
   EXPECT_EQ(csv.columns.front(), "time_s");
   EXPECT_EQ(csv.columns.back(), "estimate_valid");
   ASSERT_FALSE(csv.rows.empty());
