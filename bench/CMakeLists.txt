@@ -10,26 +10,34 @@ endif()
 set(AJAR_PYTHON "${ajar_python_default}" CACHE STRING
     "Python interpreter with matplotlib for ajar's figures (the environment's AJAR_PYTHON overrides it)")
 
+# The viewer bundle of `ajar replay` (sets AJAR_REPLAY_VIEWER_JS, its path in the build tree).
+add_subdirectory(replay)
+
 # The subcommands beyond `run` and `list`, a library so that their pure parts are unit-tested
 # (tests/bench/).
 add_library(ajar_cli_tools STATIC plot_quality.cpp plot_script.cpp tune_zone.cpp
-  plot_trace.cpp plot_deadband.cpp)
+  plot_trace.cpp plot_deadband.cpp replay.cpp trace_writer.cpp)
 target_include_directories(ajar_cli_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ajar_cli_tools PUBLIC ajar::sim CLI11::CLI11)
+target_link_libraries(ajar_cli_tools PUBLIC ajar::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ajar_cli_tools PRIVATE
   AJAR_DEFAULT_WORLD="${AJAR_DEFAULT_WORLD}"
   AJAR_MOBILE_WORLD="${PROJECT_SOURCE_DIR}/worlds/mobile.yaml"
   AJAR_REALISTIC_FAULTS="${PROJECT_SOURCE_DIR}/worlds/faults/realistic.yaml"
   AJAR_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot"
-  AJAR_PYTHON="${AJAR_PYTHON}")
+  AJAR_PYTHON="${AJAR_PYTHON}"
+  AJAR_REPLAY_VIEWER_JS="${AJAR_REPLAY_VIEWER_JS}")
 ajar_set_warnings(ajar_cli_tools)
 
-add_executable(ajar ajar_main.cpp trace_writer.cpp)
+add_executable(ajar ajar_main.cpp)
 target_link_libraries(ajar PRIVATE ajar_cli_tools ajar::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ajar PRIVATE
   AJAR_DEFAULT_WORLD="${AJAR_DEFAULT_WORLD}"
   AJAR_VERSION="${PROJECT_VERSION}")
 ajar_set_warnings(ajar)
+# `ajar replay` needs the bundle; with node and npm missing it still builds (and says so when run).
+if(AJAR_REPLAY_VIEWER_AVAILABLE)
+  add_dependencies(ajar ajar_replay_viewer)
+endif()
 
 # `ajar bench` and `ajar summary` (bench_command.h), a library so that tests/bench/ reaches their
 # parts. The JSON lines name the commit HEAD was at when CMake last ran; CMake runs again after

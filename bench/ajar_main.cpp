@@ -5,6 +5,7 @@
 //   ajar plot quality ...   (bench/plot_quality.h)
 //   ajar plot trace ...     (bench/plot_trace.h)
 //   ajar plot deadband ...  (bench/plot_deadband.h)
+//   ajar replay ...         (bench/replay.h)
 //   ajar tune-zone ...      (bench/tune_zone.h)
 //   ajar bench, ajar summary (bench/bench_command.h)
 // Exit codes (cli_conventions.h): 0 ran (a failed episode is a result, not an error), 1 unusable
@@ -28,6 +29,7 @@
 #include "plot_deadband.h"
 #include "plot_quality.h"
 #include "plot_trace.h"
+#include "replay.h"
 #include "result_json.h"
 #include "trace_writer.h"
 #include "tune_zone.h"
@@ -115,6 +117,7 @@ int main(int argc, char** argv) {
   const ajar::bench::PlotTraceCommand plot_trace(&app);
   const ajar::bench::PlotDeadbandCommand plot_deadband(&app);
   const ajar::bench::TuneZoneCommand tune_zone(&app);
+  const ajar::bench::ReplayCommand replay(&app);
   const ajar::bench::BenchCommand bench(&app);
   const ajar::bench::SummaryCommand summary(&app);
 
@@ -130,6 +133,7 @@ int main(int argc, char** argv) {
     if (plot_trace.parsed()) return plot_trace.Run();
     if (plot_deadband.parsed()) return plot_deadband.Run();
     if (tune_zone.parsed()) return tune_zone.Run();
+    if (replay.parsed()) return replay.Run();
     if (bench.parsed()) return bench.Run();
     if (summary.parsed()) return summary.Run();
     ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(world_path, params_path);

@@ -9,7 +9,13 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy   # the plots of `ajar plot quality` and `ajar tune-zone`
+  chromium                                   # the end-to-end test of `ajar replay` (tests/replay/)
 )
+# `ajar replay`'s viewer is bundled with npm packages (bench/replay/package-lock.json): Node.js and
+# npm, asked for by command, not by package, so that a Node.js from elsewhere (NodeSource's, whose
+# nodejs package carries npm and conflicts with Debian's npm) counts.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,9 +1,13 @@
 # bench/ tests: the pure parts of the user tools (the commands themselves, run as the real binary:
 # tests/sim/cli_test.cpp).
 ajar_add_test(cli_tools_tests
-  SOURCES plot_quality_test.cpp tune_zone_test.cpp
+  SOURCES plot_quality_test.cpp tune_zone_test.cpp replay_test.cpp
   LIBS ajar_cli_tools
   LABELS unit)
+# replay_test.cpp measures the HTML with the real viewer bundle (and says so when it is missing).
+if(AJAR_REPLAY_VIEWER_AVAILABLE)
+  add_dependencies(cli_tools_tests ajar_replay_viewer)
+endif()
 # `ajar bench` and `ajar summary`: the suite reader and the summary (no episode runs), the sweeps
 # (four short episodes each), and the commands run as the real binary.
 ajar_add_test(sweep_tests

@@ -423,6 +423,45 @@ TEST(CliTest, PlotTraceDrawsTheFourFiguresOfARunsTrace) {
   std::filesystem::remove_all(dir);
 }
 
+// `ajar run --trace` then `ajar replay`: one HTML page with the data and the viewer inline; misuse
+// is exit 2 (a missing trace too: it is named on the command line), a file that is not a trace 1.
+// The page in a browser: tests/replay/replay_e2e.test.mjs.
+TEST(CliTest, ReplayWritesOnePageAndRejectsMisuse) {
+  const std::filesystem::path dir = ScratchDir("replay");
+  const std::string trace = (dir / "drawer.csv").string();
+  const Output run = Ajar("run --world " + World() + " --mechanism drawer --trace " + trace);
+  ASSERT_EQ(run.exit_code, 0) << run.text;
+  const std::string html = (dir / "drawer.html").string();
+  const Output out = Ajar("replay " + trace + " --out " + html);
+  if (out.exit_code == 1 && out.text.find("viewer bundle") != std::string::npos)
+    GTEST_SKIP() << "the viewer was not built: " << out.text;
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_EQ(out.text.rfind("wrote " + html, 0), 0u) << out.text;
+  std::ifstream in(html);
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(page.find("<script type=\"application/json\" id=\"ajar-replay-data\">{"), std::string::npos);
+  EXPECT_NE(page.find("\"reason\":\"target-reached\""), std::string::npos);
+  // Nothing to fetch: it opens offline.
+  EXPECT_EQ(page.find("<script src"), std::string::npos);
+  EXPECT_EQ(page.find("<link"), std::string::npos);
+
+  const std::string not_trace = (dir / "not_trace.csv").string();
+  std::ofstream(not_trace) << "time_s,opening\n0.001,0\n";
+  for (const auto& [args, code, says] : std::vector<std::tuple<std::string, int, std::string>>{
+           {"replay /nonexistent/trace.csv --out " + html, 2, "/nonexistent/trace.csv"},
+           {"replay --out " + html, 2, "trace is required"},
+           {"replay " + trace, 2, "--out is required"},
+           {"replay " + trace + " --out " + html + " --rate 0", 2, "--rate: expected a rate in (0, 1000] Hz, got 0"},
+           {"replay " + not_trace + " --out " + html, 1, "lacks the '# world: ...' line"},
+           {"replay " + trace + " --out /nonexistent/dir/x.html", 1, "--out: cannot write"}}) {
+    const Output bad = Ajar(args);
+    EXPECT_EQ(bad.exit_code, code) << "ajar " << args << ": " << bad.text;
+    EXPECT_NE(bad.text.find(says), std::string::npos) << "ajar " << args << ": " << bad.text;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliTest, PlotTraceRejectsWhatIsNotATraceNamingIt) {
   const std::filesystem::path dir = ScratchDir("plot_trace_bad");
   const std::string not_trace = (dir / "not_trace.csv").string();
