@@ -170,7 +170,7 @@ function buildUi(data) {
     [COLOURS.path, 'handle path'],
     [COLOURS.constraint, 'true constraint'],
   ];
-  if (data.zone) key.push([COLOURS.zone, 'critical zone']);
+  if (data.zone) key.push([COLOURS.zone, 'critical zone'], [COLOURS.platform, 'platform path']);
   key.forEach(([colour, label], i) => {
     if (i > 0) legend.appendChild(element('br'));
     const swatch = element('span');
@@ -223,6 +223,18 @@ function main() {
       shapeObject(data.zone.shape, COLOURS.zone, { opacity: 0.12 }));
   }
   const mechanismBody = bodies[data.bodies.findIndex((b) => b.kind === 'mechanism')];
+  // A mobile robot's platform: the path of its origin on the floor, so far.
+  const platformIndex = data.bodies.findIndex((b) => b.kind === 'platform');
+  let basePath = null;
+  if (platformIndex >= 0) {
+    const points = new Float32Array(3 * count);
+    for (let k = 0; k < count; ++k) {
+      const o = 7 * (k * numBodies + platformIndex);
+      points.set([frames.X_WB[o], frames.X_WB[o + 1], 0.002], 3 * k);  // just above the grid
+    }
+    basePath = lineFromPoints(points, COLOURS.platform, 1);
+    scene.add(basePath);
+  }
 
   scene.add(lineFromPoints(data.constraint_W, COLOURS.constraint, 0.45));
   const path = lineFromPoints(frames.p_WH, COLOURS.path, 1);
@@ -267,6 +279,7 @@ function main() {
     const p = v.fromArray(frames.p_WH, 3 * k);
     grasp.position.copy(p);
     path.geometry.setDrawRange(0, k + 1);
+    if (basePath) basePath.geometry.setDrawRange(0, k + 1);
     forceArrow.position.copy(p);
     estimateArrow.position.copy(p);
     direction.fromArray(frames.f_WH, 3 * k);

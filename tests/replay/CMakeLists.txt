@@ -8,6 +8,9 @@ if(AJAR_REPLAY_VIEWER_AVAILABLE)
   set_tests_properties(ReplayE2eTest.DoorEpisodeInHeadlessChromium PROPERTIES
     LABELS e2e
     TIMEOUT 90
+    # It times the page's start (the bar is 2 s): alone, so that the other tests' episodes do not
+    # take the cores from Chromium while it measures.
+    RUN_SERIAL ON
     ENVIRONMENT "TMPDIR=${AJAR_TEST_TMPDIR};AJAR_BINARY=$<TARGET_FILE:ajar>;AJAR_SOURCE_DIR=${PROJECT_SOURCE_DIR};AJAR_REPLAY_NODE_MODULES=${AJAR_REPLAY_NODE_MODULES};AJAR_CHROMIUM=${AJAR_CHROMIUM};AJAR_TEST_ARTEFACTS=${CMAKE_BINARY_DIR}/test-artefacts/replay")
 else()
   # Said, not skipped: a build without node cannot show that the replay works.
