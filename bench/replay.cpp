@@ -182,6 +182,13 @@ Trace ReadTrace(std::istream& in, const std::string& source_name) {
       trace.columns = fields;
       continue;
     }
+    // TraceWriter ends every row with a newline: a last line without one is what a run killed
+    // mid-write leaves (its last number may be cut short too). The trace up to it is still the
+    // episode's, so the line is dropped (and said), not an error.
+    if (in.eof()) {
+      trace.dropped_torn_last_row = true;
+      break;
+    }
     if (fields.size() != trace.columns.size())
       throw ReplayError(source_name + ": line " + std::to_string(line_number) + ": expected " +
                         std::to_string(trace.columns.size()) + " fields (the header row's), got " +
@@ -487,6 +494,9 @@ int ReplayCommand::Run() const {
     ReplayOptions options;
     options.rate_hz = rate_hz_;
     html = ReplayHtml(BuildReplayData(trace, world, options), viewer_js);
+    if (trace.dropped_torn_last_row)
+      std::cerr << "ajar replay: " << trace_path_
+                << ": its last line is cut short (a run killed while writing it?): replayed without it\n";
   } catch (const ReplayError& e) {
     const std::string what = e.what();
     // ReadTrace names the file itself; the checks after it do not.

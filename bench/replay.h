@@ -57,6 +57,8 @@ struct Trace {
   std::vector<std::string> columns;
   /// (rows x columns) values; an empty field reads as NaN.
   std::vector<std::vector<double>> rows;
+  /// The file's last row had no newline (a run killed while writing it): ReadTrace left it out.
+  bool dropped_torn_last_row = false;
 
   /// The index of column `name`; throws ReplayError if there is none.
   int Column(const std::string& name) const;
@@ -66,7 +68,8 @@ struct Trace {
 
 /// Reads a trace; `source_name` stands for the file in messages. Throws ReplayError for a header
 /// row missing, a row with another number of fields than the header or a field that is not a
-/// number ("line 12: field 3 ('f_WH_N_y'): expected a number, got 'x'"), or no rows.
+/// number ("line 12: field 3 ('f_WH_N_y'): expected a number, got 'x'"), or no rows. A last row
+/// without its newline is left out (dropped_torn_last_row).
 Trace ReadTrace(std::istream& in, const std::string& source_name);
 
 /// The world and the task a trace was recorded in: LoadWorldFile(meta world, meta params), with

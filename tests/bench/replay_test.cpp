@@ -129,6 +129,15 @@ TEST(ReadTraceTest, NamesTheLineAndTheFieldOfABadRow) {
             "t.csv: line 3: field 2 ('opening'): expected a number, got 'x'");
   EXPECT_EQ(error("time_s,opening\n0.001,1,2\n"), "t.csv: line 2: expected 2 fields (the header row's), got 3");
   EXPECT_EQ(error("# a: b\n"), "t.csv: has no header row: not a trace of `ajar run --trace`");
+  // A torn last row (no newline: 0.25 cut to 0.2, say) of a killed run is left out.
+  std::istringstream torn("time_s,opening\n0.001,0.5\n0.002,0.2");
+  const Trace trace = ReadTrace(torn, "t.csv");
+  EXPECT_TRUE(trace.dropped_torn_last_row);
+  EXPECT_EQ(trace.rows.size(), 1u);
+  std::istringstream whole("time_s,opening\n0.001,0.5\n0.002,0.25\n");
+  EXPECT_FALSE(ReadTrace(whole, "t.csv").dropped_torn_last_row);
+  EXPECT_EQ(error("time_s,opening\n0.001,0.5\n0.002\n0.003,1\n"),
+            "t.csv: line 3: expected 2 fields (the header row's), got 1");
   EXPECT_EQ(error("time_s,opening\n"), "t.csv: has no rows (the episode took no step)");
 }
 

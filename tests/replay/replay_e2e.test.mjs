@@ -38,9 +38,11 @@ const READY_WITHIN_MS = 2000;        // issue 8: starts playing within 2 s of op
 const ATTEMPTS = 3;
 const MAX_HTML_BYTES = 5e6;
 const VIEWPORT = { width: 1280, height: 720 };
-// The flags issue 8 names. Chromium draws WebGL in software (SwiftShader) under --disable-gpu.
+// The flags issue 8 names, and one more: under --disable-gpu Chromium draws WebGL in software
+// (SwiftShader), a fallback it has deprecated ("Automatic fallback to software WebGL has been
+// deprecated") unless --enable-unsafe-swiftshader opts in, as it may for this trusted page.
 const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-  '--disable-component-update', '--no-first-run'];
+  '--disable-component-update', '--no-first-run', '--enable-unsafe-swiftshader'];
 
 const scratch = fs.mkdtempSync(path.join(os.tmpdir(), 'ajar-replay-e2e-'));
 fs.mkdirSync(artefacts, { recursive: true });
