@@ -6,6 +6,7 @@
 //   ajar plot trace ...     (bench/plot_trace.h)
 //   ajar plot deadband ...  (bench/plot_deadband.h)
 //   ajar plot sweep ...     (bench/plot_sweep.h)
+//   ajar replay ...         (bench/replay.h)
 //   ajar tune-zone ...      (bench/tune_zone.h)
 //   ajar bench, ajar summary (bench/bench_command.h)
 // Exit codes (cli_conventions.h): 0 ran (a failed episode is a result, not an error), 1 unusable
@@ -30,6 +31,7 @@
 #include "plot_quality.h"
 #include "plot_sweep.h"
 #include "plot_trace.h"
+#include "replay.h"
 #include "result_json.h"
 #include "trace_writer.h"
 #include "tune_zone.h"
@@ -118,6 +120,7 @@ int main(int argc, char** argv) {
   const ajar::bench::PlotDeadbandCommand plot_deadband(&app);
   const ajar::bench::PlotSweepCommand plot_sweep(&app);
   const ajar::bench::TuneZoneCommand tune_zone(&app);
+  const ajar::bench::ReplayCommand replay(&app);
   const ajar::bench::BenchCommand bench(&app);
   const ajar::bench::SummaryCommand summary(&app);
 
@@ -134,6 +137,7 @@ int main(int argc, char** argv) {
     if (plot_deadband.parsed()) return plot_deadband.Run();
     if (plot_sweep.parsed()) return plot_sweep.Run();
     if (tune_zone.parsed()) return tune_zone.Run();
+    if (replay.parsed()) return replay.Run();
     if (bench.parsed()) return bench.Run();
     if (summary.parsed()) return summary.Run();
     ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(world_path, params_path);
@@ -181,8 +185,12 @@ int main(int argc, char** argv) {
         return 0;
       }
       const ajar::sim::WorldSpec drawn_world = ajar::sim::RandomMechanismWorld(world, drawn);
-      if (trace) trace->Describe(drawn_world, 0, options);
+      if (trace) {
+        trace->Describe(drawn_world, 0, options);
+        trace->DescribeExtra("random_mechanism_seed", std::to_string(*seed));
+      }
       const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(drawn_world, 0, options);
+      if (trace) trace->Finish(result);
       if (json) {
         std::cout << ajar::bench::ToJson(result).dump() << "\n";
       } else {
@@ -203,6 +211,7 @@ int main(int argc, char** argv) {
     }
     if (trace) trace->Describe(world, index, options);
     const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(world, index, options);
+    if (trace) trace->Finish(result);
     if (json) std::cout << ajar::bench::ToJson(result).dump() << "\n";
     else PrintSummary(result);
     return 0;
