@@ -1,4 +1,4 @@
-# ajar::geometry: the robot's model of itself and the world (URDF chains, later FCL and OMPL).
+# ajar::geometry: the robot's model of itself and the world (URDF chains, FCL checks, OMPL planning).
 add_library(ajar_geometry
   src/kinematic_chain.cpp
   src/urdf_common.cpp
@@ -8,10 +8,13 @@ add_library(ajar_geometry
   src/collision_world.cpp
   src/platform.cpp
   src/base_zone.cpp
+  src/arm_collision_checker.cpp
+  src/joint_trajectory.cpp
+  src/approach_planner.cpp
 )
 add_library(ajar::geometry ALIAS ajar_geometry)
 target_include_directories(ajar_geometry PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(ajar_geometry PUBLIC ajar::controller Eigen3::Eigen PRIVATE ajar_dep::urdfdom fcl)
+target_link_libraries(ajar_geometry PUBLIC ajar::controller Eigen3::Eigen PRIVATE ajar_dep::urdfdom fcl ajar_dep::ompl)
 ajar_set_warnings(ajar_geometry)

@@ -2,6 +2,8 @@
 // on collision objects would allocate its request, result and GJK objects on every query.
 #include "ajar/geometry/base_zone.h"
 
+#include "shape_bounds.h"
+
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -28,33 +30,10 @@ std::string Format(double value) {
   return out.str();
 }
 
-// The axis-aligned bounding box, in the frame the shape's pose X_LS is given in, of one shape.
-Eigen::AlignedBox3d BoundingBox(const CollisionShape& shape) {
-  const Eigen::Matrix3d& R = shape.X_LS.linear();
-  Eigen::Vector3d half = Eigen::Vector3d::Zero();
-  switch (shape.kind) {
-    case CollisionShape::Kind::kBox:
-      half = R.cwiseAbs() * (shape.box_size_m / 2);
-      break;
-    case CollisionShape::Kind::kCylinder:  // the end discs' extent plus half the axis
-      for (int i = 0; i < 3; ++i) {
-        const double a = R(i, 2);
-        half[i] =
-            shape.radius_m * std::sqrt(std::max(0.0, 1 - a * a)) + shape.length_m / 2 * std::abs(a);
-      }
-      break;
-    case CollisionShape::Kind::kSphere:
-      half.setConstant(shape.radius_m);
-      break;
-  }
-  const Eigen::Vector3d& centre = shape.X_LS.translation();
-  return Eigen::AlignedBox3d(centre - half, centre + half);
-}
-
 // The zone in P (see the header for the rule).
 CollisionShape ZoneShape(const PlatformModel& platform, const BaseZoneParams& params) {
   Eigen::AlignedBox3d box;  // empty
-  for (const CollisionShape& shape : platform.shapes) box.extend(BoundingBox(shape));
+  for (const CollisionShape& shape : platform.shapes) box.extend(internal::BoundingBox(shape, shape.X_LS));
   const double top = params.height_m > 0 ? params.height_m : box.max().z() + params.margin_m;
   if (top < box.max().z()) {
     throw std::invalid_argument("BaseZone: height_m " + Format(params.height_m) +

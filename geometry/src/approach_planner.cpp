@@ -1,0 +1,436 @@
+// PlanApproach on OMPL 1.5 (Debian 12's libompl-dev); OMPL's types stay in this file.
+#include "ajar/geometry/approach_planner.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace ajar::geometry {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+std::string Format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// The seed of one of a plan's random streams (the sampler, the planner, the simplifier): the
+// plan's seed and the stream's number mixed (SplitMix64's finaliser), so the streams differ.
+std::uint32_t StreamSeed(std::uint32_t seed, std::uint64_t stream) {
+  std::uint64_t z = (static_cast<std::uint64_t>(seed) << 32 | stream) + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return static_cast<std::uint32_t>(z ^ (z >> 31));
+}
+
+enum Stream : std::uint64_t { kIkSeeds = 1, kSampler = 2, kPlanner = 3, kSimplifier = 4 };
+
+// RealVectorStateSampler whose generator is seeded; the allocator below numbers the samplers a
+// plan makes (made in the same order on every run of the same plan).
+class SeededStateSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededStateSampler(const ob::StateSpace* space, std::uint32_t seed)
+      : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededRRTConnect : public og::RRTConnect {
+ public:
+  SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::RRTConnect(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+class SeededPathSimplifier : public og::PathSimplifier {
+ public:
+  SeededPathSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed)
+      : og::PathSimplifier(si) {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+VectorJ ToVector(const ob::State* state, int n) {
+  const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+  VectorJ q(n);
+  for (int i = 0; i < n; ++i) q[i] = values[i];
+  return q;
+}
+
+// OMPL calls it from the planning thread only (RRTConnect and the simplifier are serial), so the
+// checker's workspace is never written from two threads.
+class ArmStateValidityChecker : public ob::StateValidityChecker {
+ public:
+  ArmStateValidityChecker(const ob::SpaceInformationPtr& si, ArmCollisionChecker* checker,
+                          const ClearanceQuery& query)
+      : ob::StateValidityChecker(si), checker_(checker), query_(query) {}
+  bool isValid(const ob::State* state) const override {
+    return si_->satisfiesBounds(state) &&
+           checker_->IsValid(ToVector(state, checker_->num_joints()), query_);
+  }
+
+ private:
+  ArmCollisionChecker* checker_;
+  ClearanceQuery query_;
+};
+
+// A double uniform in [0, 1) from 53 bits of the generator: the same on every standard library
+// (std::uniform_real_distribution's algorithm is not specified).
+double Uniform(std::mt19937_64* rng) { return static_cast<double>((*rng)() >> 11) * 0x1.0p-53; }
+
+// min over joints of (distance to the nearer limit) / (half the joint's range), in [0, 1].
+double NormalisedLimitMargin(const JointLimits& limits, const VectorJ& q) {
+  double margin = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < q.size(); ++i) {
+    const double half_range = (limits.upper[i] - limits.lower[i]) / 2;
+    margin = std::min(margin,
+                      std::min(q[i] - limits.lower[i], limits.upper[i] - q[i]) / half_range);
+  }
+  return margin;
+}
+
+void CheckRequest(const KinematicChain& chain, const ApproachRequest& request) {
+  const int n = chain.num_joints();
+  const auto check_q = [&](const VectorJ& q, const std::string& what) {
+    if (q.size() != n)
+      throw std::invalid_argument("ApproachRequest: " + what + " has " + std::to_string(q.size()) +
+                                  " entries, expected " + std::to_string(n));
+    if (!q.allFinite()) throw std::invalid_argument("ApproachRequest: " + what + " is not finite");
+  };
+  check_q(request.q_start, "q_start");
+  for (std::size_t k = 0; k < request.ik_seeds.size(); ++k)
+    check_q(request.ik_seeds[k], "ik_seeds[" + std::to_string(k) + "]");
+  if (!request.grasp.direction_W)
+    throw std::invalid_argument("ApproachRequest: the grasp needs a direction_W (the approach axis)");
+  if (!request.grasp.p_WE.allFinite() || !request.grasp.direction_W->allFinite() ||
+      std::abs(request.grasp.direction_W->norm() - 1) > 1e-9 ||
+      std::abs(request.grasp.axis_E.norm() - 1) > 1e-9)
+    throw std::invalid_argument(
+        "ApproachRequest: the grasp's p_WE must be finite and its direction_W and axis_E unit");
+}
+
+void CheckOptions(const ApproachOptions& options) {
+  const std::string error = ValidateApproachOptions(options);
+  if (!error.empty()) throw std::invalid_argument("ApproachOptions: " + error);
+}
+
+// The states of the segment q_a -> q_b that CheckSegment checks, each passed to visit(q); stops
+// and returns false when visit does.
+template <typename Visit>
+bool ForEachSegmentState(const VectorJ& q_a, const VectorJ& q_b, double resolution_rad,
+                         Visit&& visit) {
+  const int steps = SegmentSteps((q_b - q_a).norm(), resolution_rad);
+  for (int k = 0; k <= steps; ++k) {
+    if (!visit(VectorJ(q_a + (static_cast<double>(k) / steps) * (q_b - q_a)))) return false;
+  }
+  return true;
+}
+
+// The grasp line from q_pregrasp: IK steps to the grasp, each segment checked. nullopt if a step
+// has no IK solution, a segment is not valid, or the hand leaves the line.
+struct GraspLine {
+  std::vector<VectorJ> q;
+  double clearance_m = 0;
+};
+std::optional<GraspLine> BuildGraspLine(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                                        ArmCollisionChecker* checker, const ApproachRequest& request,
+                                        const ApproachOptions& options,
+                                        const VectorJ& q_pregrasp, KinematicsData* data) {
+  const Eigen::Vector3d& d_W = *request.grasp.direction_W;
+  const Eigen::Vector3d p_WG = request.grasp.p_WE;
+  const Eigen::Vector3d p_WP = p_WG - options.standoff_m * d_W;  // the pre-grasp point
+  const int steps = std::max(1, static_cast<int>(std::ceil(options.standoff_m / options.line_step_m)));
+  const ClearanceQuery query{options.grasp_clearance_m, options.self_clearance_m,
+                             request.target_object};
+  GraspLine line;
+  line.q.push_back(q_pregrasp);
+  line.clearance_m = std::numeric_limits<double>::infinity();
+  const auto off_line_m = [&](const VectorJ& q) {
+    ForwardKinematics(chain, X_WB, q, data);
+    const Eigen::Vector3d p_PE = data->X_WE.translation() - p_WP;
+    const double along = std::clamp(p_PE.dot(d_W), 0.0, options.standoff_m);
+    return (p_PE - along * d_W).norm();
+  };
+  for (int k = 1; k <= steps; ++k) {
+    IkTarget target = request.grasp;
+    target.p_WE = p_WP + (static_cast<double>(k) / steps) * options.standoff_m * d_W;
+    const std::optional<IkResult> step = SolveIk(chain, X_WB, target, line.q.back(), options.ik);
+    if (!step) return std::nullopt;
+    const SegmentCheck check =
+        checker->CheckSegment(line.q.back(), step->q, options.motion_resolution_rad, query);
+    if (!check.valid) return std::nullopt;
+    line.clearance_m = std::min(line.clearance_m, check.min_world_distance_m);
+    if (!ForEachSegmentState(line.q.back(), step->q, options.motion_resolution_rad,
+                             [&](const VectorJ& q) {
+                               return off_line_m(q) <= options.line_tolerance_m;
+                             }))
+      return std::nullopt;
+    line.q.push_back(step->q);
+  }
+  return line;
+}
+
+// The transit's waypoints re-checked segment by segment; the path's smallest world distance, or
+// nullopt if a segment is not valid.
+std::optional<double> PathClearance(ArmCollisionChecker* checker,
+                                    const std::vector<VectorJ>& path, double resolution_rad,
+                                    const ClearanceQuery& query) {
+  double clearance_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const SegmentCheck check = checker->CheckSegment(path[k], path[k + 1], resolution_rad, query);
+    if (!check.valid) return std::nullopt;
+    clearance_m = std::min(clearance_m, check.min_world_distance_m);
+  }
+  return clearance_m;
+}
+
+std::vector<VectorJ> ToWaypoints(const og::PathGeometric& path, int n) {
+  std::vector<VectorJ> waypoints;
+  for (std::size_t k = 0; k < path.getStateCount(); ++k)
+    waypoints.push_back(ToVector(path.getState(k), n));
+  return waypoints;
+}
+
+// OMPL's RRTConnect from q_start to q_goal, then the seeded simplification. The planner's path and
+// the simplified one (empty if no exact solution in time).
+struct OmplPaths {
+  std::vector<VectorJ> planned;
+  std::vector<VectorJ> simplified;
+};
+OmplPaths PlanTransit(const JointLimits& bounds, ArmCollisionChecker* checker,
+                      const ClearanceQuery& query, const VectorJ& q_start, const VectorJ& q_goal,
+                      const ApproachOptions& options) {
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
+
+  const int n = static_cast<int>(q_start.size());
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(n));
+  ob::RealVectorBounds space_bounds(static_cast<unsigned int>(n));
+  for (int i = 0; i < n; ++i) {
+    space_bounds.setLow(static_cast<unsigned int>(i), bounds.lower[i]);
+    space_bounds.setHigh(static_cast<unsigned int>(i), bounds.upper[i]);
+  }
+  space->setBounds(space_bounds);
+  auto samplers_made = std::make_shared<std::uint64_t>(0);
+  const std::uint32_t sampler_seed = StreamSeed(options.seed, kSampler);
+  space->setStateSamplerAllocator([samplers_made, sampler_seed](const ob::StateSpace* s) {
+    return std::make_shared<SeededStateSampler>(s, StreamSeed(sampler_seed, (*samplers_made)++));
+  });
+
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<ArmStateValidityChecker>(si, checker, query));
+  si->setStateValidityCheckingResolution(options.motion_resolution_rad /
+                                         space->getMaximumExtent());
+  si->setup();
+
+  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+  for (int i = 0; i < n; ++i) {
+    start[static_cast<unsigned int>(i)] = q_start[i];
+    goal[static_cast<unsigned int>(i)] = q_goal[i];
+  }
+  auto problem = std::make_shared<ob::ProblemDefinition>(si);
+  problem->setStartAndGoalStates(start, goal);
+  auto planner = std::make_shared<SeededRRTConnect>(si, StreamSeed(options.seed, kPlanner));
+  planner->setProblemDefinition(problem);
+  planner->setup();
+  const ob::PlannerStatus status =
+      planner->solve(ob::timedPlannerTerminationCondition(options.planning_time_s));
+  OmplPaths paths;
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) return paths;
+
+  og::PathGeometric path(*problem->getSolutionPath()->as<og::PathGeometric>());
+  paths.planned = ToWaypoints(path, n);
+  SeededPathSimplifier simplifier(si, StreamSeed(options.seed, kSimplifier));
+  for (int round = 0; round < options.max_simplify_rounds; ++round) {
+    const bool reduced = simplifier.reduceVertices(path);
+    const bool shortcut = simplifier.shortcutPath(path);
+    if (!reduced && !shortcut) break;
+  }
+  paths.simplified = ToWaypoints(path, n);
+  return paths;
+}
+
+}  // namespace
+
+std::string ValidateApproachOptions(const ApproachOptions& o) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
+  const auto need = [](const char* field, const char* what, double got) {
+    return std::string(field) + " must be " + what + ", got " + Format(got);
+  };
+  if (!positive(o.standoff_m)) return need("standoff_m", "> 0 and finite", o.standoff_m);
+  if (!positive(o.world_clearance_m))
+    return need("world_clearance_m", "> 0 and finite", o.world_clearance_m);
+  if (!non_negative(o.self_clearance_m))
+    return need("self_clearance_m", ">= 0 and finite", o.self_clearance_m);
+  if (!positive(o.grasp_clearance_m))
+    return need("grasp_clearance_m", "> 0 and finite", o.grasp_clearance_m);
+  if (!non_negative(o.limit_margin_rad))
+    return need("limit_margin_rad", ">= 0 and finite", o.limit_margin_rad);
+  if (!positive(o.motion_resolution_rad))
+    return need("motion_resolution_rad", "> 0 and finite", o.motion_resolution_rad);
+  if (!positive(o.planning_time_s))
+    return need("planning_time_s", "> 0 and finite", o.planning_time_s);
+  if (o.num_random_ik_seeds < 0)
+    return need("num_random_ik_seeds", ">= 0", o.num_random_ik_seeds);
+  if (!positive(o.line_step_m)) return need("line_step_m", "> 0 and finite", o.line_step_m);
+  if (!positive(o.line_tolerance_m))
+    return need("line_tolerance_m", "> 0 and finite", o.line_tolerance_m);
+  if (o.max_simplify_rounds <= 0)
+    return need("max_simplify_rounds", "> 0", o.max_simplify_rounds);
+  if (!(positive(o.speed_fraction) && o.speed_fraction <= 1))
+    return need("speed_fraction", "in (0, 1]", o.speed_fraction);
+  if (!positive(o.max_acceleration_rad_per_s2))
+    return need("max_acceleration_rad_per_s2", "> 0 and finite", o.max_acceleration_rad_per_s2);
+  if (!(o.ik.limit_margin_rad >= o.limit_margin_rad))
+    return "ik.limit_margin_rad (" + Format(o.ik.limit_margin_rad) +
+           ") must be at least limit_margin_rad (" + Format(o.limit_margin_rad) +
+           "), or a pre-grasp may lie outside the planning space";
+  return "";
+}
+
+const char* ApproachStatusName(ApproachStatus status) {
+  switch (status) {
+    case ApproachStatus::kSolved:
+      return "solved";
+    case ApproachStatus::kStartInvalid:
+      return "start-invalid";
+    case ApproachStatus::kNoIk:
+      return "no-ik";
+    case ApproachStatus::kNoPath:
+      return "no-path";
+  }
+  return "unknown";
+}
+
+std::optional<PreGrasp> PreGraspIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                                   ArmCollisionChecker* checker, const ApproachRequest& request,
+                                   const ApproachOptions& options) {
+  CheckOptions(options);
+  CheckRequest(chain, request);
+  const int n = chain.num_joints();
+  const JointLimits limits = chain.limits();
+  std::vector<VectorJ> seeds = request.ik_seeds;
+  std::mt19937_64 rng(StreamSeed(options.seed, kIkSeeds));
+  for (int k = 0; k < options.num_random_ik_seeds; ++k) {
+    VectorJ q(n);
+    for (int i = 0; i < n; ++i) q[i] = limits.lower[i] + Uniform(&rng) * (limits.upper[i] - limits.lower[i]);
+    seeds.push_back(q);
+  }
+
+  IkTarget target = request.grasp;
+  target.p_WE = request.grasp.p_WE - options.standoff_m * *request.grasp.direction_W;
+  const ClearanceQuery transit_query{options.world_clearance_m, options.self_clearance_m, -1};
+  KinematicsData data(chain);
+  std::optional<PreGrasp> best;
+  for (int s = 0; s < static_cast<int>(seeds.size()); ++s) {
+    const std::optional<IkResult> pre =
+        SolveIk(chain, X_WB, target, seeds[static_cast<std::size_t>(s)], options.ik);
+    if (!pre || !checker->IsValid(pre->q, transit_query)) continue;
+    std::optional<GraspLine> line =
+        BuildGraspLine(chain, X_WB, checker, request, options, pre->q, &data);
+    if (!line) continue;
+    double margin = std::numeric_limits<double>::infinity();
+    for (const VectorJ& q : line->q) margin = std::min(margin, NormalisedLimitMargin(limits, q));
+    if (best && margin <= best->limit_margin) continue;
+    best = PreGrasp{pre->q, std::move(line->q), margin, s, line->clearance_m};
+  }
+  return best;
+}
+
+ApproachPlan PlanApproach(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                          const CollisionWorld& world, const ApproachRequest& request,
+                          const ApproachOptions& options) {
+  CheckOptions(options);
+  CheckRequest(chain, request);
+  const auto started = std::chrono::steady_clock::now();
+  ApproachPlan plan;
+  const auto finish = [&](ApproachStatus status, std::string detail) {
+    plan.status = status;
+    plan.detail = std::move(detail);
+    plan.plan_time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
+    return plan;
+  };
+
+  ArmCollisionChecker checker(chain, X_WB, world, options.self_clearance_m);
+  const ClearanceQuery transit_query{options.world_clearance_m, options.self_clearance_m, -1};
+  JointLimits bounds = chain.limits();
+  bounds.lower.array() += options.limit_margin_rad;
+  bounds.upper.array() -= options.limit_margin_rad;
+  for (int i = 0; i < chain.num_joints(); ++i) {
+    if (request.q_start[i] < bounds.lower[i] || request.q_start[i] > bounds.upper[i])
+      return finish(ApproachStatus::kStartInvalid,
+                    "joint " + std::to_string(i) + " starts at " + Format(request.q_start[i]) +
+                        " rad, outside the planning space [" + Format(bounds.lower[i]) + ", " +
+                        Format(bounds.upper[i]) + "]");
+  }
+  if (!checker.IsValid(request.q_start, transit_query))
+    return finish(ApproachStatus::kStartInvalid,
+                  "the start is within the clearance of the world or of the arm itself");
+
+  plan.pregrasp = PreGraspIk(chain, X_WB, &checker, request, options);
+  if (!plan.pregrasp)
+    return finish(ApproachStatus::kNoIk, "no pre-grasp with a free grasp line from any of " +
+                                             std::to_string(request.ik_seeds.size() +
+                                                            static_cast<std::size_t>(
+                                                                options.num_random_ik_seeds)) +
+                                             " seeds");
+  const VectorJ& q_goal = plan.pregrasp->q_pregrasp;
+
+  std::vector<VectorJ> transit;
+  std::optional<double> clearance;
+  const SegmentCheck straight =
+      checker.CheckSegment(request.q_start, q_goal, options.motion_resolution_rad, transit_query);
+  if (straight.valid) {
+    transit = {request.q_start, q_goal};
+    clearance = straight.min_world_distance_m;
+    plan.straight_transit = true;
+  } else {
+    const OmplPaths paths =
+        PlanTransit(bounds, &checker, transit_query, request.q_start, q_goal, options);
+    if (paths.planned.empty())
+      return finish(ApproachStatus::kNoPath,
+                    "RRTConnect found no path within " + Format(options.planning_time_s) + " s");
+    plan.planned_waypoints = static_cast<int>(paths.planned.size());
+    transit = paths.simplified;
+    clearance = PathClearance(&checker, transit, options.motion_resolution_rad, transit_query);
+    if (!clearance) {
+      transit = paths.planned;
+      clearance = PathClearance(&checker, transit, options.motion_resolution_rad, transit_query);
+    }
+    if (!clearance)
+      return finish(ApproachStatus::kNoPath,
+                    "the planned path failed re-validation at " +
+                        Format(options.motion_resolution_rad) + " rad");
+  }
+  plan.path_clearance_m = *clearance;
+  const VectorJ max_speed = options.speed_fraction * chain.velocity_limits();
+  const VectorJ max_acceleration =
+      VectorJ::Constant(chain.num_joints(), options.max_acceleration_rad_per_s2);
+  plan.transit = JointTrajectory::RestToRest(transit, max_speed, max_acceleration);
+  plan.grasp = JointTrajectory::RestToRest(plan.pregrasp->grasp_line, max_speed, max_acceleration);
+  return finish(ApproachStatus::kSolved, "");
+}
+
+}  // namespace ajar::geometry
