@@ -1,8 +1,10 @@
 // Micro-benchmarks (Google Benchmark). Run: ./build/bench/ajar_benchmarks
 // Figures to read: the control cycle (must stay under 3 us), the Bullet step of the LWR-and-door
 // scene, the door episode's real-time factor (counter "real_time_factor", must be >= 50), and
-// loading the kitchen world with its Bullet scene (must stay under 50 ms), and the arm's FCL
-// distance cycle against the kitchen's collision model.
+// loading the kitchen world with its Bullet scene (must stay under 50 ms), the arm's FCL
+// distance cycle against the kitchen's collision model, one approach-planning validity check with
+// and without its bounding-box prefilter, and the approach plan to every kitchen mechanism from
+// home (median must stay under 50 ms).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -12,10 +14,13 @@
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/controller/joint_impedance.h"
 #include "ajar/controller/joint_setpoint.h"
+#include "ajar/geometry/approach_planner.h"
+#include "ajar/geometry/arm_collision_checker.h"
 #include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/collision_world.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/platform.h"
+#include "ajar/sim/approach.h"
 #include "ajar/sim/bullet_world.h"
 #include "ajar/sim/episode.h"
 #include "ajar/sim/mobile_robot_controller.h"
@@ -274,6 +279,63 @@ void BM_BaseZoneDistances(benchmark::State& state) {
       static_cast<double>(state.iterations() * zone.capsules().size()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BaseZoneDistances)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+const ajar::sim::WorldSpec& Kitchen() {
+  static const ajar::sim::WorldSpec world =
+      ajar::sim::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml");
+  return world;
+}
+
+// One state validity check of the approach planner (ArmCollisionChecker::IsValid: forward
+// kinematics, the LWR's 9 link shapes against the kitchen's 27 with a 2 cm clearance, its 21
+// self pairs with 1 cm) at the start grasp's seed posture turned towards the left cupboard door;
+// Arg 1 with the bounding-box prefilter, 0 without (every pair solved by GJK). The probe:
+// 0.4 us with a prefilter, 12 us without.
+void BM_ArmValidityCheck(benchmark::State& state) {
+  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(Kitchen());
+  const ajar::geometry::CollisionWorld model = ajar::sim::BuildCollisionWorld(Kitchen());
+  const bool prefilter = state.range(0) == 1;
+  ajar::geometry::ArmCollisionChecker checker(chain, Kitchen().robot.X_WB, model, 0.01, prefilter);
+  VectorJ q(chain.num_joints());
+  for (int i = 0; i < chain.num_joints(); ++i) q[i] = Kitchen().robot.seed_posture_rad[i];
+  q[0] = 0.3;
+  bool valid = false;
+  for (auto _ : state) {
+    q[0] += 1e-9;
+    valid = checker.IsValid(q, {0.02, 0.01, -1});
+    benchmark::DoNotOptimize(valid);
+  }
+  state.SetLabel(prefilter ? "prefilter" : "no prefilter");
+  state.counters["valid"] = valid;
+}
+BENCHMARK(BM_ArmValidityCheck)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+
+// The whole approach plan (PlanApproach with sim::StartApproachOptions, seed 1) from the kitchen's
+// home to each of its mechanisms (Arg: the mechanism's index): pre-grasp IK, the transit (OMPL if
+// the straight joint segment is not free), simplification, re-validation and timing. Read the
+// median of the repetitions; the bar is 50 ms. Counters: the path's clearance, whether the transit
+// was straight, the transit's and the grasp line's durations.
+void BM_PlanKitchenApproach(benchmark::State& state) {
+  const ajar::sim::WorldSpec& kitchen = Kitchen();
+  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(kitchen);
+  const ajar::geometry::CollisionWorld model = ajar::sim::BuildCollisionWorld(kitchen);
+  const auto& mechanism = kitchen.mechanisms.at(static_cast<std::size_t>(state.range(0)));
+  const ajar::geometry::ApproachRequest request = ajar::sim::StartApproachRequest(
+      kitchen, chain, model, mechanism, ajar::sim::RobotHome(kitchen));
+  const ajar::geometry::ApproachOptions options = ajar::sim::StartApproachOptions(1);
+  ajar::geometry::ApproachPlan plan;
+  for (auto _ : state) {
+    plan = ajar::geometry::PlanApproach(chain, kitchen.robot.X_WB, model, request, options);
+    benchmark::DoNotOptimize(plan.status);
+  }
+  state.SetLabel(mechanism.name + ": " + ajar::geometry::ApproachStatusName(plan.status));
+  state.counters["clearance_m"] = plan.path_clearance_m;
+  state.counters["straight"] = plan.straight_transit;
+  state.counters["transit_s"] = plan.transit.duration_s();
+  state.counters["grasp_s"] = plan.grasp.duration_s();
+}
+BENCHMARK(BM_PlanKitchenApproach)->DenseRange(0, 9)->Unit(benchmark::kMillisecond)
+    ->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 

@@ -12,6 +12,7 @@ add_library(ajar_sim
   src/start_grasp.cpp
   src/random_mechanism.cpp
   src/world_model.cpp
+  src/approach.cpp
 )
 add_library(ajar::sim ALIAS ajar_sim)
 target_include_directories(ajar_sim PUBLIC

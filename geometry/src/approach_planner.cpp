@@ -145,8 +145,10 @@ bool ForEachSegmentState(const VectorJ& q_a, const VectorJ& q_b, double resoluti
   return true;
 }
 
-// The grasp line from q_pregrasp: IK steps to the grasp, each segment checked. nullopt if a step
-// has no IK solution, a segment is not valid, or the hand leaves the line.
+// The grasp line from q_pregrasp: first the grasp's IK solution from the pre-grasp and the
+// straight joint segment to it (one motion, no stop on the way); if that segment leaves the
+// Cartesian line or is not valid, IK steps of at most line_step_m along the line, each from the
+// previous solution, and the segments between them. nullopt if neither gives a valid line.
 struct GraspLine {
   std::vector<VectorJ> q;
   double clearance_m = 0;
@@ -156,35 +158,41 @@ std::optional<GraspLine> BuildGraspLine(const KinematicChain& chain, const Eigen
                                         const ApproachOptions& options,
                                         const VectorJ& q_pregrasp, KinematicsData* data) {
   const Eigen::Vector3d& d_W = *request.grasp.direction_W;
-  const Eigen::Vector3d p_WG = request.grasp.p_WE;
-  const Eigen::Vector3d p_WP = p_WG - options.standoff_m * d_W;  // the pre-grasp point
-  const int steps = std::max(1, static_cast<int>(std::ceil(options.standoff_m / options.line_step_m)));
+  const Eigen::Vector3d p_WP = request.grasp.p_WE - options.standoff_m * d_W;  // pre-grasp point
   const ClearanceQuery query{options.grasp_clearance_m, options.self_clearance_m,
                              request.target_object};
-  GraspLine line;
-  line.q.push_back(q_pregrasp);
-  line.clearance_m = std::numeric_limits<double>::infinity();
   const auto off_line_m = [&](const VectorJ& q) {
     ForwardKinematics(chain, X_WB, q, data);
     const Eigen::Vector3d p_PE = data->X_WE.translation() - p_WP;
     const double along = std::clamp(p_PE.dot(d_W), 0.0, options.standoff_m);
     return (p_PE - along * d_W).norm();
   };
-  for (int k = 1; k <= steps; ++k) {
+  // Appends the IK solution for the line point at `fraction` (0 pre-grasp, 1 grasp) if the
+  // segment to it from the line's last configuration stays on the line and valid.
+  const auto extend = [&](GraspLine* line, double fraction) {
     IkTarget target = request.grasp;
-    target.p_WE = p_WP + (static_cast<double>(k) / steps) * options.standoff_m * d_W;
-    const std::optional<IkResult> step = SolveIk(chain, X_WB, target, line.q.back(), options.ik);
-    if (!step) return std::nullopt;
+    target.p_WE = p_WP + fraction * options.standoff_m * d_W;
+    const std::optional<IkResult> step = SolveIk(chain, X_WB, target, line->q.back(), options.ik);
+    if (!step) return false;
+    const bool on_line = ForEachSegmentState(
+        line->q.back(), step->q, options.motion_resolution_rad,
+        [&](const VectorJ& q) { return off_line_m(q) <= options.line_tolerance_m; });
+    if (!on_line) return false;
     const SegmentCheck check =
-        checker->CheckSegment(line.q.back(), step->q, options.motion_resolution_rad, query);
-    if (!check.valid) return std::nullopt;
-    line.clearance_m = std::min(line.clearance_m, check.min_world_distance_m);
-    if (!ForEachSegmentState(line.q.back(), step->q, options.motion_resolution_rad,
-                             [&](const VectorJ& q) {
-                               return off_line_m(q) <= options.line_tolerance_m;
-                             }))
-      return std::nullopt;
-    line.q.push_back(step->q);
+        checker->CheckSegment(line->q.back(), step->q, options.motion_resolution_rad, query);
+    if (!check.valid) return false;
+    line->clearance_m = std::min(line->clearance_m, check.min_world_distance_m);
+    line->q.push_back(step->q);
+    return true;
+  };
+  const GraspLine empty{{q_pregrasp}, std::numeric_limits<double>::infinity()};
+  GraspLine line = empty;
+  if (extend(&line, 1.0)) return line;
+  line = empty;
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(options.standoff_m / options.line_step_m)));
+  for (int k = 1; k <= steps; ++k) {
+    if (!extend(&line, static_cast<double>(k) / steps)) return std::nullopt;
   }
   return line;
 }

@@ -1,5 +1,6 @@
 #include "ajar/sim/start_grasp.h"
 
+#include "ajar/sim/approach.h"
 #include "ajar/sim/world_file.h"
 
 #include <algorithm>
@@ -8,6 +9,31 @@
 #include <string>
 
 namespace ajar::sim {
+namespace {
+
+// robot.home: one angle per joint, each inside its limits by the approach planner's margin (the
+// planning space; StartApproachOptions).
+void CheckHome(const WorldSpec& world, const geometry::KinematicChain& chain) {
+  const std::vector<double>& home = *world.robot.home_rad;
+  const int n = chain.num_joints();
+  const std::string field = world.path + ": field 'robot.home_deg': ";
+  if (static_cast<int>(home.size()) != n)
+    throw ConfigError(field + "expected " + std::to_string(n) + " angles for " +
+                      world.robot.urdf_path + ", got " + std::to_string(home.size()));
+  const double margin = StartApproachOptions(0).limit_margin_rad;
+  const auto deg = [](double rad) { return std::to_string(rad * 180.0 / M_PI); };
+  for (int i = 0; i < n; ++i) {
+    const geometry::ChainJoint& joint = chain.joints()[static_cast<std::size_t>(i)];
+    const double q = home[static_cast<std::size_t>(i)];
+    if (q < joint.lower + margin || q > joint.upper - margin)
+      throw ConfigError(field + "joint " + std::to_string(i + 1) + " ('" + joint.name + "') at " +
+                        deg(q) + " deg is not inside its limits [" + deg(joint.lower) + ", " +
+                        deg(joint.upper) + "] deg by the planner's margin of " + deg(margin) +
+                        " deg");
+  }
+}
+
+}  // namespace
 
 geometry::KinematicChain LoadRobotChain(const WorldSpec& world) {
   geometry::KinematicChain chain = geometry::KinematicChain::FromUrdfFile(
@@ -17,6 +43,7 @@ geometry::KinematicChain LoadRobotChain(const WorldSpec& world) {
     throw ConfigError(world.path + ": field 'robot.seed_posture': expected " + std::to_string(n) +
                       " angles for " + world.robot.urdf_path + ", got " +
                       std::to_string(world.robot.seed_posture_rad.size()));
+  if (world.robot.home_rad) CheckHome(world, chain);
   return chain;
 }
 

@@ -368,6 +368,7 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
     r.Fail("servo", "a torque-controlled robot has no joint servo: remove it");
   }
   robot.seed_posture_rad = r.Angles("seed_posture");
+  if (r.Has("home_deg") || r.Has("home_rad") || r.Has("home")) robot.home_rad = r.Angles("home");
   if (r.Has("grasp_max_force_N")) robot.grasp_max_force_N = r.Number("grasp_max_force_N", 1e-3, 1e6);
   r.Finish();
   return robot;

@@ -176,8 +176,6 @@ TEST(ApproachPlannerTest, FreeSpaceApproachIsStraightAndTimedWithinLimits) {
   EXPECT_GT(plan.plan_time_ms, 0);
 }
 
-// A box where the arm's straight joint-space sweep from home to the pre-grasp passes: its hand
-// halfway along that line.
 TEST(ApproachPlannerTest, HandleBehindAnObstacleGetsAPathAroundItThatKeepsTheClearance) {
   const KinematicChain chain = Lwr();
   const CollisionWorld world = DoorBehindAnObstacle(chain);

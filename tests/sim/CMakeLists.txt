@@ -2,6 +2,7 @@
 ajar_add_test(sim_tests
   SOURCES world_file_test.cpp bullet_world_test.cpp setpoint_robot_controller_test.cpp
           world_model_test.cpp mobile_robot_test.cpp sensor_faults_test.cpp parser_fuzz_test.cpp
+          approach_test.cpp
   LIBS ajar::sim ajar_test_support
   LABELS unit)
 ajar_add_test(random_mechanism_tests

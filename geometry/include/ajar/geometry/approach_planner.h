@@ -10,10 +10,11 @@
 //    target's direction_W, the approach axis), E's axis_E along d, as at the grasp; solved from
 //    the caller's seeds, then num_random_ik_seeds seeds drawn uniformly inside the limits from
 //    the request's seed. A solution counts when it keeps the planning clearances and the grasp
-//    line from it exists: IK steps of at most line_step_m along the line to p_WG, each from the
-//    previous solution, every joint-space segment between them densely checked with the target
-//    object ignored (grasp_clearance_m), and the hand within line_tolerance_m of the line at every
-//    checked state. Of the solutions that count the one farthest from the joint limits wins: the
+//    line from it exists: the grasp's IK solution from the pre-grasp, reached by the straight
+//    joint segment (one motion); or, if that segment fails, IK steps of at most line_step_m along
+//    the line, each from the previous solution, and the segments between them. Every segment is
+//    densely checked with the target object ignored (grasp_clearance_m) and the hand within
+//    line_tolerance_m of the Cartesian line at every checked state. Of the solutions that count the one farthest from the joint limits wins: the
 //    largest minimum, over the line's configurations and the joints, of the distance to the
 //    nearer limit divided by half the joint's range (ties: the earlier seed).
 // 2. The transit from q_start to the pre-grasp: the straight joint-space segment if it checks
@@ -97,7 +98,8 @@ struct ApproachRequest {
 /// The pre-grasp and the straight grasp line from it.
 struct PreGrasp {
   VectorJ q_pregrasp;               ///< (n x 1)
-  std::vector<VectorJ> grasp_line;  ///< q_pregrasp, then each IK step, the last at the grasp
+  /// q_pregrasp, then the grasp (or each IK step along the line, the last at the grasp).
+  std::vector<VectorJ> grasp_line;
   /// The minimum normalised joint-limit margin over the line's configurations, in [0, 1].
   double limit_margin = 0;
   int seed_index = -1;  ///< the winning seed: caller's first, then the random ones

@@ -138,6 +138,9 @@ struct RobotSpec {
   /// holds any force.
   std::optional<double> grasp_max_force_N;
   std::vector<double> seed_posture_rad;  ///< IK seed for the grasped start (n values)
+  /// Where the arm stands when an episode starts from home (n values, rad): the approach is planned
+  /// from here (sim/approach.h). Absent: the world has no home start.
+  std::optional<std::vector<double>> home_rad;
 };
 
 /// A static piece of furniture (a cabinet carcass, a wall, a table leg): one box or cylinder. It

@@ -1,0 +1,101 @@
+// The approach from the kitchen's home (sim/approach.h on geometry::PlanApproach): every mechanism
+// of worlds/kitchen.yaml gets a pre-grasp 10 cm in front of its handle, a transit that keeps 2 cm
+// from the kitchen and a grasp line that ends on the handle; the home is read and checked.
+#include "ajar/sim/approach.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "ajar/sim/start_grasp.h"
+#include "ajar/sim/world_file.h"
+#include "ajar/sim/world_model.h"
+#include "test_worlds.h"
+
+namespace ajar::sim {
+namespace {
+
+const WorldSpec& Kitchen() {
+  static const WorldSpec world = LoadWorldFile(testing::KitchenWorldPath());
+  return world;
+}
+
+class KitchenApproachTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(KitchenApproachTest, FromHomeToTheHandle) {
+  const WorldSpec& kitchen = Kitchen();
+  const MechanismSpec& mechanism = kitchen.mechanisms.at(static_cast<std::size_t>(GetParam()));
+  SCOPED_TRACE(mechanism.name);
+  const geometry::KinematicChain chain = LoadRobotChain(kitchen);
+  const geometry::CollisionWorld model = BuildCollisionWorld(kitchen);
+  const geometry::ApproachRequest request =
+      StartApproachRequest(kitchen, chain, model, mechanism, RobotHome(kitchen));
+  EXPECT_EQ(model.object_name(request.target_object), "mechanism/" + mechanism.name);
+  const geometry::ApproachOptions options = StartApproachOptions(1);
+  const geometry::ApproachPlan plan =
+      geometry::PlanApproach(chain, kitchen.robot.X_WB, model, request, options);
+  ASSERT_EQ(plan.status, geometry::ApproachStatus::kSolved) << plan.detail;
+  EXPECT_GT(plan.path_clearance_m, options.world_clearance_m);
+  EXPECT_GT(plan.pregrasp->grasp_clearance_m, options.grasp_clearance_m);
+  EXPECT_EQ(plan.transit.waypoints().front(), RobotHome(kitchen));
+
+  // The pre-grasp: the hand 10 cm back from the handle along the approach axis, pointing along it.
+  const Eigen::Vector3d d_W = *request.grasp.direction_W;
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, kitchen.robot.X_WB, plan.transit.waypoints().back(), &data);
+  EXPECT_LT((data.X_WE.translation() - (mechanism.p_WH - 0.10 * d_W)).norm(), 2e-5);
+  EXPECT_GT(data.X_WE.linear().col(2).dot(d_W), std::cos(2e-3));
+  // The grasp: the hand on the handle, within the tolerances of the start grasp's IK.
+  geometry::ForwardKinematics(chain, kitchen.robot.X_WB, plan.grasp.waypoints().back(), &data);
+  EXPECT_LT((data.X_WE.translation() - mechanism.p_WH).norm(), 2e-5);
+  EXPECT_GT(data.X_WE.linear().col(2).dot(d_W), std::cos(2e-3));
+  const controller::JointLimits limits = chain.limits();
+  const controller::VectorJ& q_grasp = plan.grasp.waypoints().back();
+  EXPECT_TRUE((q_grasp.array() >= limits.lower.array() + options.limit_margin_rad - 1e-12).all());
+  EXPECT_TRUE((q_grasp.array() <= limits.upper.array() - options.limit_margin_rad + 1e-12).all());
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMechanism, KitchenApproachTest, ::testing::Range(0, 10),
+                         [](const ::testing::TestParamInfo<int>& param) {
+                           return Kitchen().mechanisms.at(static_cast<std::size_t>(param.param)).name;
+                         });
+
+TEST(RobotHomeTest, TheKitchenHasOneAndAWorldWithoutItSaysSo) {
+  WorldSpec kitchen = Kitchen();
+  ASSERT_EQ(kitchen.mechanisms.size(), 10u);  // KitchenApproachTest covers every one
+  const controller::VectorJ home = RobotHome(kitchen);
+  ASSERT_EQ(home.size(), 7);
+  EXPECT_NEAR(home[1], -30.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(home[3], 90.0 * M_PI / 180.0, 1e-12);
+  kitchen.robot.home_rad.reset();
+  try {
+    RobotHome(kitchen);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'robot.home_deg': missing"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(RobotHomeTest, AHomeOfTheWrongSizeOrOutsideTheLimitsIsAConfigError) {
+  WorldSpec kitchen = Kitchen();
+  const auto error = [&](const std::vector<double>& home) {
+    kitchen.robot.home_rad = home;
+    try {
+      LoadRobotChain(kitchen);
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error({0, 0, 0}).find("field 'robot.home_deg': expected 7 angles"), std::string::npos);
+  // Joint 2's limit is 120 deg: 118 deg is inside it but not by the planner's 5 deg.
+  const std::string outside = error({0, 118 * M_PI / 180, 0, 0, 0, 0, 0});
+  EXPECT_NE(outside.find("joint 2 ('lwr_j2') at 118"), std::string::npos) << outside;
+  EXPECT_NE(outside.find("by the planner's margin of 5"), std::string::npos) << outside;
+  EXPECT_EQ(error({0, 110 * M_PI / 180, 0, 0, 0, 0, 0}), "");
+}
+
+}  // namespace
+}  // namespace ajar::sim
