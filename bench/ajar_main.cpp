@@ -50,6 +50,10 @@ void PrintSummary(const ajar::sim::EpisodeResult& r) {
   std::printf("  peak handle force %.1f N, force across the motion %.1f%%, "
               "estimate error at most %.2f deg\n",
               r.peak_force_N, 100.0 * r.perp_force_ratio, r.max_estimate_error_deg);
+  if (r.approached)
+    std::printf("  approach from home: planned in %.1f ms (clearance %.3f m), %.3f s simulated "
+                "until the hand-over\n",
+                r.plan_time_ms, r.path_clearance_m, r.approach_time_s);
   if (r.has_base)
     std::printf("  base travelled %.3f m and turned %.1f deg; arm at least %.3f m from the base, "
                 "%.3f m from its critical zone\n",
@@ -67,6 +71,7 @@ int main(int argc, char** argv) {
   std::string world_path = AJAR_DEFAULT_WORLD;
   std::string mechanism_name;
   std::string controller_name;  // empty: the robot's own
+  std::string start_name = "grasped";
   bool hold_base = false;
   std::string trace_path;
   std::string faults_path;
@@ -90,6 +95,10 @@ int main(int argc, char** argv) {
                   "arm, cartesian (eqs. 4-5 under admittance) for the mobile manipulator; default: "
                   "the robot's own")
       ->check(CLI::IsMember({"joint", "follow", "cartesian"}));
+  run->add_option("--start", start_name,
+                  "Where the episode starts: home (robot.home_deg; plan the approach, reach the "
+                  "handle, grasp it) or grasped (the hand on the handle)")
+      ->check(CLI::IsMember({"home", "grasped"}));
   run->add_flag("--hold-base", hold_base,
                 "Mobile manipulator: the base holds still (the arm alone; Sec. 2.3 switched off)");
   run->add_option("--params", params_path, "Controller parameter file (default: the world's)")
@@ -144,6 +153,7 @@ int main(int argc, char** argv) {
     }
     if (!faults_path.empty()) world.params.faults = ajar::sim::LoadFaultsFile(faults_path);
     options.seed = noise_seed;
+    options.start = *ajar::sim::EpisodeStartFromString(start_name);
     std::unique_ptr<ajar::bench::TraceWriter> trace;
     if (!trace_path.empty()) {
       trace = std::make_unique<ajar::bench::TraceWriter>(trace_path,

@@ -26,6 +26,11 @@ nlohmann::json ToJson(const sim::EpisodeResult& r) {
       {"sim_time_s", r.sim_time_s},
       {"wall_time_s", r.wall_time_s},
   };
+  if (r.approached) {
+    j["plan_time_ms"] = r.plan_time_ms;
+    j["approach_time_s"] = r.approach_time_s;
+    j["path_clearance_m"] = r.path_clearance_m;
+  }
   if (r.has_base) {
     j["min_arm_base_distance_m"] = r.min_arm_base_distance_m;
     j["min_arm_zone_distance_m"] = r.min_arm_zone_distance_m;

@@ -518,6 +518,13 @@ void BulletWorld::Grasp(int mechanism_index) {
   m.world->addMultiBodyConstraint(p2p.get());
   m.constraints.push_back(std::move(p2p));
   // The hand holds the handle: its last two links would otherwise touch the body it grasps.
+  OpenHandAround(mechanism_index);
+}
+
+void BulletWorld::OpenHandAround(int mechanism_index) {
+  Impl& m = *impl_;
+  Impl::Mechanism& mech = m.mechanisms.at(mechanism_index);
+  const int last = m.LastArmLink();
   // The broadphase pairs overlapping objects as soon as they are added (btDbvtBroadphase::
   // createProxy), before the filter knew of this pair, so a pair already made is removed too.
   btCollisionObject* target = mech.body->getLinkCollider(0);

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <memory>
 
+#include "ajar/geometry/approach_planner.h"
 #include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/inverse_kinematics.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/approach.h"
 #include "ajar/sim/bullet_world.h"
 #include "ajar/sim/joint_layers.h"
 #include "ajar/sim/mobile_robot_controller.h"
@@ -14,6 +16,7 @@
 #include "ajar/sim/setpoint_robot_controller.h"
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
+#include "ajar/sim/world_model.h"
 
 namespace ajar::sim {
 namespace {
@@ -23,6 +26,12 @@ constexpr double kEstimateTravel_m = 0.02;    // estimate error counts after 2 c
 constexpr double kMinForceForRatio_N = 1.0;   // below this the force direction is noise
 constexpr double kMaxGraspError_m = 0.05;     // a grasp this far apart has failed numerically
 constexpr int kMaxSpeedFactor = 3;             // joint speed beyond this times its limit: diverged
+// The approach from home: the joint impedance lags its moving set-point, so each phase ends with
+// the set-point held this long; the grasp closes only with the hand this near the handle; after
+// it the arm settles this long before the set-point controller takes over.
+constexpr double kApproachHold_s = 0.3;
+constexpr double kGraspTolerance_m = 0.005;
+constexpr double kGraspSettle_s = 0.2;
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -98,7 +107,68 @@ class BaseMetrics {
   bool first_ = true;
 };
 
+// Executes a planned approach in Bullet under the arm's joint impedance (the robot's low-level
+// layer on its own encoders, set-points along the timed paths): the transit, the hand opened
+// around the target's handle, the grasp line, the grasp closed when the hand is within
+// kGraspTolerance_m of the handle, a settle. "" when the hand holds the handle, else the
+// episode's reason; the first contact and the contact metrics go to `result`.
+std::string ExecuteApproach(BulletWorld* sim, const geometry::KinematicChain& chain,
+                            const geometry::ApproachPlan& plan, JointImpedanceLayer* impedance,
+                            const Eigen::Isometry3d& X_WB, int mechanism_index,
+                            const VectorJ& motor_limit_Nm, EpisodeResult* result) {
+  const double dt = sim->time_step_s();
+  VectorJ q_d, qd_d;
+  // Tracks `trajectory` and then holds its end for hold_s; false at the first arm contact.
+  const auto track = [&](const geometry::JointTrajectory& trajectory, double hold_s) {
+    const auto steps = static_cast<long>(std::ceil((trajectory.duration_s() + hold_s) / dt));
+    for (long k = 1; k <= steps; ++k) {
+      trajectory.Evaluate(static_cast<double>(k) * dt, &q_d, &qd_d);
+      const ArmReading arm = sim->ReadArm();
+      const VectorJ tau_Nm = impedance->Update(arm.q, arm.qdot, q_d, X_WB);
+      sim->SetArmTorques(tau_Nm.cwiseMax(-motor_limit_Nm).cwiseMin(motor_limit_Nm));
+      sim->Step();
+      ++result->steps;
+      const std::vector<ContactReport> contacts = sim->Contacts();
+      if (!contacts.empty()) {
+        result->arm_contact_time_s += dt;
+        result->first_contact = contacts.front().body_a + " ~ " + contacts.front().body_b;
+        for (const ContactReport& contact : contacts)
+          result->max_contact_force_N = std::max(result->max_contact_force_N, contact.normal_force_N);
+        return false;
+      }
+    }
+    return true;
+  };
+  if (!track(plan.transit, kApproachHold_s)) return "approach-collision";
+  sim->OpenHandAround(mechanism_index);
+  if (!track(plan.grasp, kApproachHold_s)) return "approach-collision";
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, X_WB, sim->ReadArm().q, &data);
+  const double miss_m =
+      (data.X_WE.translation() - sim->ReadMechanism(mechanism_index).p_WH).norm();
+  if (miss_m > kGraspTolerance_m) return "approach-missed";
+  sim->Grasp(mechanism_index);
+  const geometry::JointTrajectory hold = geometry::JointTrajectory::RestToRest(
+      {plan.grasp.waypoints().back()}, chain.velocity_limits(), chain.velocity_limits());
+  if (!track(hold, kGraspSettle_s)) return "approach-collision";
+  return "";
+}
+
 }  // namespace
+
+const char* ToString(EpisodeStart start) {
+  switch (start) {
+    case EpisodeStart::kGrasped: return "grasped";
+    case EpisodeStart::kHome: return "home";
+  }
+  return "?";
+}
+
+std::optional<EpisodeStart> EpisodeStartFromString(const std::string& name) {
+  if (name == "grasped") return EpisodeStart::kGrasped;
+  if (name == "home") return EpisodeStart::kHome;
+  return std::nullopt;
+}
 
 std::string ControllerMismatch(const WorldSpec& world, ControllerKind kind) {
   const RobotSpec& robot = world.robot;
@@ -138,26 +208,50 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   Robot robot{LoadRobotChain(world), std::nullopt, std::nullopt, nullptr, nullptr, nullptr};
   const geometry::KinematicChain& chain = robot.chain;
   const int n = chain.num_joints();
-  const VectorJ seed = StartGraspSeed(chain, spec, mech.p_WH);
-  const auto start = SolveStartGrasp(chain, spec, mech.p_WH, seed);
-  if (!start) {
-    result.reason = "no-ik";
-    result.wall_time_s = Seconds(wall_start);
-    return result;
+  const bool from_home = options.start == EpisodeStart::kHome;
+  VectorJ q_start(n);
+  geometry::ApproachPlan plan;
+  if (from_home) {
+    // The plan is the robot's own: its model of the world (mechanisms closed), never Bullet's.
+    if (spec.mobile_base || spec.actuation != Actuation::kTorque)
+      throw ConfigError(world.path + ": a start from home is for a stationary torque-controlled "
+                                     "arm (the mobile manipulator's approach is not there yet)");
+    const geometry::CollisionWorld model = BuildCollisionWorld(world);
+    q_start = RobotHome(world);
+    plan = geometry::PlanApproach(chain, spec.X_WB, model,
+                                  StartApproachRequest(world, chain, model, mech, q_start),
+                                  StartApproachOptions(static_cast<std::uint32_t>(options.seed)));
+    result.approached = true;
+    result.plan_time_ms = plan.plan_time_ms;
+    result.path_clearance_m = plan.path_clearance_m;
+    if (plan.status != geometry::ApproachStatus::kSolved) {
+      result.reason = plan.status == geometry::ApproachStatus::kNoIk ? "no-ik" : "no-path";
+      result.wall_time_s = Seconds(wall_start);
+      return result;
+    }
+  } else {
+    const VectorJ seed = StartGraspSeed(chain, spec, mech.p_WH);
+    const auto start = SolveStartGrasp(chain, spec, mech.p_WH, seed);
+    if (!start) {
+      result.reason = "no-ik";
+      result.wall_time_s = Seconds(wall_start);
+      return result;
+    }
+    q_start = start->q;
   }
   if (spec.mobile_base) robot.platform = LoadRobotPlatform(world);
   if (!spec.ft_sensor_link.empty()) robot.sensor = LoadWristSensor(world, chain);
 
   BulletWorld sim(world.gravity_W, world.time_step_s);
   if (robot.platform) {
-    sim.AddMobileArm(chain, *robot.platform, *spec.mobile_base, start->q);
+    sim.AddMobileArm(chain, *robot.platform, *spec.mobile_base, q_start);
   } else {
-    sim.AddArm(chain, spec.X_WB, start->q);
+    sim.AddArm(chain, spec.X_WB, q_start);
   }
   if (robot.sensor) sim.AddWristSensor(*robot.sensor);
   for (const auto& furniture : world.furniture) sim.AddFurniture(furniture);
   for (const auto& m : world.mechanisms) sim.AddMechanism(m);
-  sim.Grasp(mechanism_index);
+  if (!from_home) sim.Grasp(mechanism_index);
 
   if (kind == ControllerKind::kCartesian) {
     robot.controller = std::make_unique<MobileRobotController>(
@@ -172,6 +266,21 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
                                                world.time_step_s);
   else
     robot.impedance = std::make_unique<JointImpedanceLayer>(chain, world.params, world.gravity_W);
+  const VectorJ motor_limit_Nm = world.params.faults.torque_limit_scale * chain.effort_limits();
+  if (from_home) {
+    const std::string failed = ExecuteApproach(&sim, chain, plan, robot.impedance.get(), spec.X_WB,
+                                               mechanism_index, motor_limit_Nm, &result);
+    result.approach_time_s = sim.time_s();
+    if (!failed.empty()) {
+      result.reason = failed;
+      result.opening = sim.ReadMechanism(mechanism_index).q;
+      result.sim_time_s = sim.time_s();
+      result.wall_time_s = Seconds(wall_start);
+      return result;
+    }
+  }
+  // The set-point controller takes over here: its clock and the episode's metrics start now.
+  const double handover_s = sim.time_s();
   std::optional<BaseMetrics> base_metrics;
   if (robot.platform && world.params.mobile)
     base_metrics.emplace(chain, *robot.platform, world.params.mobile->zone);
@@ -187,7 +296,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
   const auto read_sensors = [&]() {
     const ArmReading reading = sim.ReadArm();
-    state.time_s = sim.time_s();
+    state.time_s = sim.time_s() - handover_s;
     state.q = reading.q;
     state.qdot = reading.qdot;
     if (robot.sensor) {
@@ -217,7 +326,6 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   command.q_d_rad = state.q;
   command.qdot_rad_per_s = VectorJ::Zero(n);
   const controller::JointLimits limits = chain.limits();
-  const VectorJ motor_limit_Nm = world.params.faults.torque_limit_scale * chain.effort_limits();
   const VectorJ speed_limit = chain.velocity_limits();
   const auto limit_margin_rad = [&limits](const VectorJ& q) {
     return std::min((q - limits.lower).minCoeff(), (limits.upper - q).minCoeff());
@@ -345,7 +453,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   }
   result.min_joint_limit_margin_deg = min_limit_margin_rad * 180.0 / M_PI;
   result.opening = truth.q;
-  result.time_s = sim.time_s();
+  result.time_s = sim.time_s() - handover_s;
   result.sim_time_s = sim.time_s();
   result.perp_force_ratio = perp_count > 0 ? perp_sum / static_cast<double>(perp_count) : 0.0;
   result.wall_time_s = Seconds(wall_start);

@@ -86,8 +86,12 @@ class BulletWorld {
 
   /// Closes the grasp: a point constraint between the arm's end-effector point and the handle of
   /// mechanism `index`, free in rotation (a caging grasp). The hand's last links stop colliding
-  /// with that mechanism's body.
+  /// with that mechanism's body (OpenHandAround).
   void Grasp(int mechanism_index);
+
+  /// The hand opens around the handle of mechanism `index` (before it grasps it at the end of an
+  /// approach): the arm's last two links stop colliding with that mechanism's body, for good.
+  void OpenHandAround(int mechanism_index);
 
   /// Opens the grasp (the hand lets go of the handle; no-op without one). The hand keeps ignoring
   /// the body it held, so letting go does not throw the two apart.

@@ -1,7 +1,8 @@
 #pragma once
-// One episode: the arm starts holding the handle of one mechanism of a world and runs its
-// controller until the mechanism reaches the target opening, the time limit passes, or the run
-// fails. Outcomes are measured from ground truth the controller never sees.
+// One episode: the arm starts holding the handle of one mechanism of a world (or, from home, plans
+// and executes its approach to the handle and grasps it) and runs its controller until the
+// mechanism reaches the target opening, the time limit passes, or the run fails. Outcomes are
+// measured from ground truth the controller never sees.
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -18,7 +19,10 @@ struct EpisodeResult {
   std::string mechanism;
   std::string controller;
   bool success = false;
-  /// "target-reached", "time-limit", "no-ik", "blocked" / "at-limit" (the robot gave up:
+  /// "target-reached", "time-limit", "no-ik", "no-path" (from home: no collision-free approach
+  /// within the planning time), "approach-collision" (from home: the arm touched something on the
+  /// way to the handle), "approach-missed" (from home: the hand ended the approach farther than
+  /// 5 mm from the handle), "blocked" / "at-limit" (the robot gave up:
   /// controller/stall_monitor.h), "grasp-lost" (the grasp let go above robot.grasp_max_force_N),
   /// "diverged: <what>" (a non-finite command or state, the grasp drifting apart, a joint beyond 3x
   /// its speed limit), "controller-error: <what>" (a command the robot cannot take).
@@ -26,7 +30,10 @@ struct EpisodeResult {
   double opening = 0;  ///< final opening, rad or m
   double target = 0;   ///< rad or m
   std::string opening_unit;  ///< "rad" or "m"
-  double time_s = 0;   ///< simulated time until the episode ended
+  /// Simulated time from the hand-over to the set-point controller until the episode ended (the
+  /// approach of a start from home not counted: approach_time_s). This and every metric below
+  /// but the contacts count from the hand-over.
+  double time_s = 0;
   double peak_force_N = 0;  ///< largest handle force after the first 20 ms
   /// Mean share |f_perp| / |f| of the handle force orthogonal to the true motion direction, over
   /// the steps after the first 20 ms with |f| > 1 N.
@@ -52,7 +59,13 @@ struct EpisodeResult {
   double min_arm_zone_distance_m = 0;
   double base_travel_m = 0;        ///< path length of the platform frame's origin
   double base_rotation_deg = 0;    ///< summed |yaw change|
-  double sim_time_s = 0;
+  // A start from home (approached false for a start on the handle: the fields stay 0).
+  bool approached = false;
+  double plan_time_ms = 0;      ///< wall time of the approach plan (sim/approach.h)
+  /// Simulated time from home until the hand-over (transit, grasp line, the grasp's settling).
+  double approach_time_s = 0;
+  double path_clearance_m = 0;  ///< the planned transit's clearance from the robot's model, m
+  double sim_time_s = 0;        ///< all simulated time, the approach included
   double wall_time_s = 0;
   long steps = 0;
 };
@@ -69,13 +82,28 @@ struct StepSample {
   const ControllerTelemetry* telemetry = nullptr;
 };
 
+/// Where an episode starts.
+enum class EpisodeStart {
+  kGrasped,  ///< the hand on the handle (the start grasp's IK; sim/start_grasp.h)
+  kHome,     ///< the arm at robot.home_deg: plan, approach, grasp, then operate (sim/approach.h)
+};
+
+/// "grasped", "home".
+const char* ToString(EpisodeStart start);
+/// The start named `name`, nullopt for any other name.
+std::optional<EpisodeStart> EpisodeStartFromString(const std::string& name);
+
 struct EpisodeOptions {
+  /// Where the episode starts. A start from home is for the stationary torque-controlled arm
+  /// (the mobile manipulator's base placement is not there yet: ConfigError).
+  EpisodeStart start = EpisodeStart::kGrasped;
   /// The set-point law; nullopt: the robot's own (joint for a torque-controlled arm, cartesian for
   /// the admittance-controlled mobile manipulator).
   std::optional<ControllerKind> controller;
   /// Called after every step when set (no allocation is asked of it).
   std::function<void(const StepSample&)> observer;
-  /// Seeds the sensor noise (params.faults); the same seed gives the same episode.
+  /// Seeds the sensor noise (params.faults) and the approach plan; the same seed gives the same
+  /// episode.
   std::uint64_t seed = 0;
 };
 
