@@ -1,6 +1,7 @@
 // ajar: run episodes of compliant robots opening unknown mechanisms, headless.
 //   ajar run [--world FILE] [--mechanism NAME | --random-mechanism SEED [--describe]]
-//            [--controller joint|follow|cartesian] [--hold-base] [--params FILE] [--json]
+//            [--start home|grasped] [--controller joint|follow|cartesian] [--hold-base]
+//            [--params FILE] [--json]
 //   ajar list [--world FILE]
 //   ajar plot quality ...   (bench/plot_quality.h)
 //   ajar plot trace ...     (bench/plot_trace.h)
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
   std::string world_path = AJAR_DEFAULT_WORLD;
   std::string mechanism_name;
   std::string controller_name;  // empty: the robot's own
-  std::string start_name = "grasped";
+  std::string start_name = "home";
   bool hold_base = false;
   std::string trace_path;
   std::string faults_path;
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"joint", "follow", "cartesian"}));
   run->add_option("--start", start_name,
                   "Where the episode starts: home (robot.home_deg; plan the approach, reach the "
-                  "handle, grasp it) or grasped (the hand on the handle)")
+                  "handle, grasp it; the default) or grasped (the hand on the handle)")
       ->check(CLI::IsMember({"home", "grasped"}));
   run->add_flag("--hold-base", hold_base,
                 "Mobile manipulator: the base holds still (the arm alone; Sec. 2.3 switched off)");
@@ -154,6 +155,19 @@ int main(int argc, char** argv) {
     if (!faults_path.empty()) world.params.faults = ajar::sim::LoadFaultsFile(faults_path);
     options.seed = noise_seed;
     options.start = *ajar::sim::EpisodeStartFromString(start_name);
+    // A start from home needs the world's robot.home_deg and a stationary arm: false (after
+    // saying so) when the episode cannot start where asked.
+    const auto start_usable = [&]() {
+      if (options.start != ajar::sim::EpisodeStart::kHome ||
+          (world.robot.home_rad && !world.robot.mobile_base))
+        return true;
+      std::cerr << "ajar run: --start home (the default): "
+                << (world.robot.mobile_base
+                        ? "the mobile manipulator cannot start from home yet"
+                        : "the robot of " + world_path + " has no robot.home_deg")
+                << "; pass --start grasped to start with the hand on the handle\n";
+      return false;
+    };
     std::unique_ptr<ajar::bench::TraceWriter> trace;
     if (!trace_path.empty()) {
       trace = std::make_unique<ajar::bench::TraceWriter>(trace_path,
@@ -186,6 +200,7 @@ int main(int argc, char** argv) {
         std::cout << ajar::sim::DescribeRanges(ranges) << ajar::sim::DescribeMechanism(drawn);
         return 0;
       }
+      if (!start_usable()) return kExitUsage;
       const ajar::sim::WorldSpec drawn_world = ajar::sim::RandomMechanismWorld(world, drawn);
       if (trace) trace->Describe(drawn_world, 0, options);
       const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(drawn_world, 0, options);
@@ -207,6 +222,7 @@ int main(int argc, char** argv) {
       }
       index = *found;
     }
+    if (!start_usable()) return kExitUsage;
     if (trace) trace->Describe(world, index, options);
     const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(world, index, options);
     if (json) std::cout << ajar::bench::ToJson(result).dump() << "\n";

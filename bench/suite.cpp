@@ -390,6 +390,18 @@ SuiteGroup ReadGroup(Mapping g, const std::string& suite_path, std::vector<std::
   files_read->push_back(world->params_path);
   group.mechanisms = ReadMechanisms(g, world, group.world);
   group.controllers = ReadControllers(g.Find("controllers"), *world);
+  if (const std::optional<Field> start = g.Find("start")) {
+    const std::string name = start->String();
+    const std::optional<sim::EpisodeStart> kind = sim::EpisodeStartFromString(name);
+    if (!kind) start->Fail("expected 'grasped' or 'home', got '" + name + "'");
+    if (*kind == sim::EpisodeStart::kHome && (!world->robot.home_rad || world->robot.mobile_base))
+      start->Fail(world->robot.mobile_base
+                      ? "the mobile manipulator cannot start from home yet"
+                      : "'home' needs the world's robot.home_deg (" + world->path + " has none)");
+    if (*kind == sim::EpisodeStart::kHome && group.mechanisms.front().world.get() != world.get())
+      start->Fail("'home' is for a world's own mechanisms, not random ones (they stand alone)");
+    group.start = *kind;
+  }
   group.settings = ReadGrid(g.Find("grid"), *world);
   group.seeds = ReadSeeds(g.Get("seeds"));
   group.perturb = ReadPerturb(g.Find("perturb"));
@@ -430,6 +442,8 @@ std::string Expand(Suite* suite) {
                          std::to_string(seed);
             for (const ParamOverride& o : group.settings[static_cast<std::size_t>(s)].overrides)
               canonical += ' ' + o.path + '=' + o.value;
+            // Only a start from home is written: the hashes of suites without one stay as they were.
+            if (group.start == sim::EpisodeStart::kHome) canonical += " start=home";
             canonical += '\n';
           }
         }
@@ -524,6 +538,7 @@ sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e) {
   sim::EpisodeOptions options;
   options.controller = e.controller;
   options.seed = e.sensor_seed;
+  options.start = suite.groups.at(static_cast<std::size_t>(e.group)).start;
   try {
     return sim::RunEpisode(world, index, options);
   } catch (const std::exception& error) {

@@ -60,6 +60,9 @@ struct SuiteGroup {
   std::string world;  ///< the world file as the suite names it (relative to the suite file)
   std::vector<SuiteMechanism> mechanisms;
   std::vector<sim::ControllerKind> controllers;
+  /// Where its episodes start (`start:`, default grasped: the figures of the shipped suites are
+  /// for the hand on the handle).
+  sim::EpisodeStart start = sim::EpisodeStart::kGrasped;
   std::vector<ParamSetting> settings;  ///< the grid's cross product; one empty setting without a grid
   std::vector<std::uint64_t> seeds;
   PerturbRanges perturb;

@@ -182,6 +182,22 @@ TEST(SuiteTest, TheHashFollowsTheEpisodesNotTheLayout) {
   EXPECT_NE(LoadSuite(WriteFile(good, ReplaceFirst(text, "mass: 0.2", "mass: 0.1"))).hash, hash);
 }
 
+TEST(SuiteTest, AGroupStartsGraspedUnlessItSaysHomeWhichChangesTheHash) {
+  const std::string kitchen = "name: k\ngroups:\n  - name: g\n    world: " +
+                              SourcePath("worlds/kitchen.yaml") +
+                              "\n    mechanisms: [drawer]\n    seeds: 1\n";
+  const Suite plain = LoadSuite(Write(kitchen));
+  EXPECT_EQ(plain.groups[0].start, sim::EpisodeStart::kGrasped);
+  const Suite grasped =
+      LoadSuite(Write(ReplaceFirst(kitchen, "    seeds: 1\n", "    seeds: 1\n    start: grasped\n")));
+  EXPECT_EQ(grasped.groups[0].start, sim::EpisodeStart::kGrasped);
+  EXPECT_EQ(grasped.hash, plain.hash);  // the shipped suites keep their hashes
+  const Suite home =
+      LoadSuite(Write(ReplaceFirst(kitchen, "    seeds: 1\n", "    seeds: 1\n    start: home\n")));
+  EXPECT_EQ(home.groups[0].start, sim::EpisodeStart::kHome);
+  EXPECT_NE(home.hash, plain.hash);
+}
+
 // Each kind of bad input: the message names the suite file, the line and the field.
 struct BadSuite {
   const char* what;
@@ -236,6 +252,15 @@ INSTANTIATE_TEST_SUITE_P(
                  "10: field 'groups[0].seeds': expected a whole number, got '2.5'"},
         BadSuite{"an unknown perturbation", "friction: 0.3", "colour: 0.3",
                  "11: field 'groups[0].perturb.colour': unknown field"},
+        BadSuite{"an unknown start", "    controllers: [joint, follow]\n",
+                 "    controllers: [joint, follow]\n    start: sideways\n",
+                 "7: field 'groups[0].start': expected 'grasped' or 'home', got 'sideways'"},
+        BadSuite{"a start from home without a home", "    controllers: [joint, follow]\n",
+                 "    controllers: [joint, follow]\n    start: home\n",
+                 "7: field 'groups[0].start': 'home' needs the world's robot.home_deg"},
+        BadSuite{"a start from home on the mobile manipulator", "    mechanisms: all\n",
+                 "    mechanisms: all\n    start: home\n",
+                 "15: field 'groups[1].start': the mobile manipulator cannot start from home yet"},
         BadSuite{"a world that is not there", "../../../../WORLD", "nowhere.yaml",
                  "4: field 'groups[0].world': "},
         BadSuite{"not YAML (yaml-cpp marks the line where the list should have closed)", "seeds: 2",

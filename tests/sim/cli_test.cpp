@@ -40,7 +40,7 @@ Output Ajar(const std::string& args, const std::string& environment = "") {
 std::string World() { return ajar::sim::testing::DefaultWorldPath(); }
 
 TEST(CliTest, RunJsonPrintsOneObjectWithTheOutcome) {
-  const Output out = Ajar("run --world " + World() + " --mechanism sash --json");
+  const Output out = Ajar("run --world " + World() + " --start grasped --mechanism sash --json");
   ASSERT_EQ(out.exit_code, 0) << out.text;
   EXPECT_EQ(out.text.front(), '{');
   EXPECT_EQ(std::count(out.text.begin(), out.text.end(), '\n'), 1);
@@ -52,14 +52,14 @@ TEST(CliTest, RunJsonPrintsOneObjectWithTheOutcome) {
 }
 
 TEST(CliTest, AFailedEpisodeIsAResultNotAnError) {
-  const Output out = Ajar("run --world " + World() + " --mechanism sash --controller follow --json");
+  const Output out = Ajar("run --world " + World() + " --start grasped --mechanism sash --controller follow --json");
   EXPECT_EQ(out.exit_code, 0) << out.text;
   EXPECT_NE(out.text.find("\"success\":false"), std::string::npos) << out.text;
   EXPECT_NE(out.text.find("\"reason\":\"blocked\""), std::string::npos) << out.text;
 }
 
 TEST(CliTest, HumanSummarySaysWhatHappened) {
-  const Output out = Ajar("run --world " + World() + " --mechanism drawer");
+  const Output out = Ajar("run --world " + World() + " --start grasped --mechanism drawer");
   EXPECT_EQ(out.exit_code, 0) << out.text;
   EXPECT_NE(out.text.find("SUCCESS"), std::string::npos) << out.text;
   EXPECT_NE(out.text.find("drawer"), std::string::npos) << out.text;
@@ -79,12 +79,30 @@ TEST(CliTest, ListNamesTheKitchenCrankContinuous) {
   EXPECT_NE(out.text.find("\ncrank continuous\n"), std::string::npos) << out.text;
 }
 
-TEST(CliTest, RunDefaultsToTheKitchensFirstMechanism) {
+TEST(CliTest, RunDefaultsToTheKitchensFirstMechanismFromHome) {
   const Output out = Ajar("run --json");
   ASSERT_EQ(out.exit_code, 0) << out.text;
   EXPECT_NE(out.text.find("\"mechanism\":\"cupboard_left\""), std::string::npos) << out.text;
   EXPECT_NE(out.text.find("kitchen.yaml\""), std::string::npos) << out.text;
   EXPECT_NE(out.text.find("\"success\":true"), std::string::npos) << out.text;
+  for (const char* key : {"\"plan_time_ms\":", "\"approach_time_s\":", "\"path_clearance_m\":"})
+    EXPECT_NE(out.text.find(key), std::string::npos) << key << " in " << out.text;
+  // On the handle from the start: no approach to report.
+  const Output grasped = Ajar("run --start grasped --json");
+  ASSERT_EQ(grasped.exit_code, 0) << grasped.text;
+  EXPECT_EQ(grasped.text.find("\"plan_time_ms\""), std::string::npos) << grasped.text;
+}
+
+TEST(CliTest, AStartFromHomeNeedsAHomeAndAStationaryArm) {
+  const Output no_home = Ajar("run --world " + World() + " --mechanism sash");
+  EXPECT_EQ(no_home.exit_code, 2) << no_home.text;
+  EXPECT_NE(no_home.text.find("has no robot.home_deg; pass --start grasped"), std::string::npos)
+      << no_home.text;
+  const Output mobile = Ajar("run --world " + ajar::sim::testing::MobileWorldPath() + " --start home");
+  EXPECT_EQ(mobile.exit_code, 2) << mobile.text;
+  EXPECT_NE(mobile.text.find("the mobile manipulator cannot start from home yet"), std::string::npos)
+      << mobile.text;
+  EXPECT_EQ(Ajar("run --start sideways").exit_code, 2);
 }
 
 TEST(CliTest, BadArgumentsGiveUsageAndExitCode2) {
@@ -94,31 +112,31 @@ TEST(CliTest, BadArgumentsGiveUsageAndExitCode2) {
     EXPECT_EQ(out.exit_code, 2) << "ajar " << args << ": " << out.text;
     EXPECT_FALSE(out.text.empty()) << args;
   }
-  const Output out = Ajar("run --world " + World() + " --mechanism oven");
+  const Output out = Ajar("run --world " + World() + " --start grasped --mechanism oven");
   EXPECT_EQ(out.exit_code, 2) << out.text;
   EXPECT_NE(out.text.find("no mechanism 'oven'"), std::string::npos) << out.text;
 }
 
 TEST(CliTest, RandomMechanismRunsTheDrawnMechanismWithTheRobotAlone) {
-  const Output out = Ajar("run --world " + World() + " --random-mechanism 1 --json");
+  const Output out = Ajar("run --world " + World() + " --start grasped --random-mechanism 1 --json");
   ASSERT_EQ(out.exit_code, 0) << out.text;
   EXPECT_EQ(out.text.front(), '{');
   EXPECT_NE(out.text.find("\"mechanism\":\"random_1\""), std::string::npos) << out.text;
   EXPECT_NE(out.text.find("\"success\":"), std::string::npos) << out.text;
-  const Output human = Ajar("run --world " + World() + " --random-mechanism 1");
+  const Output human = Ajar("run --world " + World() + " --start grasped --random-mechanism 1");
   EXPECT_EQ(human.exit_code, 0) << human.text;
   EXPECT_EQ(human.text.rfind("random mechanism random_1: ", 0), 0u) << human.text;
 }
 
 TEST(CliTest, DescribePrintsTheRangesAndAPastableMechanism) {
-  const Output out = Ajar("run --world " + World() + " --random-mechanism 12 --describe");
+  const Output out = Ajar("run --world " + World() + " --start grasped --random-mechanism 12 --describe");
   ASSERT_EQ(out.exit_code, 0) << out.text;
   for (const char* text : {"# Random mechanism ranges", "side_door: handle_radius_m [0.25, 0.6]",
                            "max_force_share 0.6", "# Seed 12: ", "\nmechanisms:\n  - name: random_12\n",
                            "    handle:\n      point_m: [", "    task: {"})
     EXPECT_NE(out.text.find(text), std::string::npos) << text << " in " << out.text;
   // The same seed prints the same text.
-  EXPECT_EQ(Ajar("run --world " + World() + " --random-mechanism 12 --describe").text, out.text);
+  EXPECT_EQ(Ajar("run --world " + World() + " --start grasped --random-mechanism 12 --describe").text, out.text);
   // Pasted under a robot it is a world file.
   const std::filesystem::path path = std::filesystem::temp_directory_path() / "ajar_cli_random.yaml";
   std::ofstream(path) << "gravity_m_per_s2: [0, 0, -9.81]\ntime_step_s: 0.001\n"
@@ -141,7 +159,7 @@ TEST(CliTest, BadRandomMechanismArgumentsExit2) {
     EXPECT_EQ(out.exit_code, 2) << "ajar run " << args << ": " << out.text;
     EXPECT_FALSE(out.text.empty()) << args;
   }
-  const Output out = Ajar("run --world " + World() + " --random-mechanism 12abc");
+  const Output out = Ajar("run --world " + World() + " --start grasped --random-mechanism 12abc");
   EXPECT_NE(out.text.find("--random-mechanism: expected a seed of decimal digits"), std::string::npos)
       << out.text;
 }
@@ -341,7 +359,7 @@ TEST(CliTest, TuneZoneWritesOneRowPerSettingThatAgreesWithRun) {
 
   // margin 0.1 m and gain 0.3 m/s are the shipped parameters: `ajar run` is the same episode.
   const Output run = Ajar("run --world " + ajar::sim::testing::MobileWorldPath() +
-                          " --mechanism drawer --json");
+                          " --start grasped --mechanism drawer --json");
   ASSERT_EQ(run.exit_code, 0) << run.text;
   const std::map<std::string, std::string>& shipped = csv.rows[0];
   EXPECT_EQ(shipped.at("successes"), JsonField(run.text, "success") == "true" ? "1" : "0");
@@ -390,7 +408,7 @@ TEST(CliTest, BadTuneZoneArgumentsExit2NamingTheFlagAndValue) {
 TEST(CliTest, PlotTraceDrawsTheFourFiguresOfARunsTrace) {
   const std::filesystem::path dir = ScratchDir("plot_trace");
   const std::string trace = (dir / "sash.csv").string();
-  const Output run = Ajar("run --world " + World() + " --mechanism sash --trace " + trace);
+  const Output run = Ajar("run --world " + World() + " --start grasped --mechanism sash --trace " + trace);
   ASSERT_EQ(run.exit_code, 0) << run.text;
   const Csv csv = ReadCsv(trace);
   EXPECT_EQ(csv.meta.at("mechanism"), "sash");
