@@ -5,8 +5,11 @@
 
 #include <string>
 
+#include "ajar/sim/approach.h"
 #include "ajar/sim/episode.h"
+#include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
+#include "ajar/sim/world_model.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
@@ -57,6 +60,43 @@ TEST(FromHomeTest, TheSameSeedGivesTheSameEpisode) {
   EXPECT_EQ(a.approach_time_s, b.approach_time_s);
   EXPECT_EQ(a.path_clearance_m, b.path_clearance_m);
   EXPECT_EQ(a.peak_force_N, b.peak_force_N);
+}
+
+// A box (furniture: in Bullet and in the robot's model alike) where the arm's wrist passes halfway
+// along the straight transit to the left cupboard door: OMPL plans around it, and Bullet, the
+// truth, sees the executed path touch nothing.
+TEST(FromHomeTest, APlannedPathAroundAnObstacleTouchesNothingInBullet) {
+  WorldSpec world = Kitchen();
+  const int door = *world.FindMechanism("cupboard_left");
+  const geometry::KinematicChain chain = LoadRobotChain(world);
+  const auto plan = [&]() {
+    const geometry::CollisionWorld model = BuildCollisionWorld(world);
+    return geometry::PlanApproach(
+        chain, world.robot.X_WB, model,
+        StartApproachRequest(world, chain, model, world.mechanisms[static_cast<std::size_t>(door)],
+                             RobotHome(world)),
+        StartApproachOptions(0));
+  };
+  const geometry::ApproachPlan free = plan();
+  ASSERT_EQ(free.status, geometry::ApproachStatus::kSolved) << free.detail;
+  ASSERT_TRUE(free.straight_transit);
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, world.robot.X_WB,
+                              0.5 * (RobotHome(world) + free.pregrasp->q_pregrasp), &data);
+  FurnitureSpec box;
+  box.name = "obstacle";
+  box.X_WF.translation() = data.X_WL[6].translation();
+  box.shape.kind = geometry::CollisionShape::Kind::kBox;
+  box.shape.box_size_m = Eigen::Vector3d(0.12, 0.12, 0.12);
+  world.furniture.push_back(box);
+  const geometry::ApproachPlan around = plan();
+  ASSERT_EQ(around.status, geometry::ApproachStatus::kSolved) << around.detail;
+  EXPECT_FALSE(around.straight_transit);  // the straight segment is blocked: OMPL planned
+
+  const EpisodeResult r = FromHome(world, door);
+  EXPECT_TRUE(r.success) << r.reason << " (first contact '" << r.first_contact << "')";
+  EXPECT_EQ(r.arm_contact_time_s, 0);
+  EXPECT_GT(r.path_clearance_m, 0.02);
 }
 
 TEST(FromHomeTest, AHandleOutOfReachIsNoIkBeforeAnySimulation) {
