@@ -310,7 +310,8 @@ void BM_ArmValidityCheck(benchmark::State& state) {
 }
 BENCHMARK(BM_ArmValidityCheck)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
-// The whole approach plan (PlanApproach with sim::StartApproachOptions, seed 1) from the kitchen's
+// The whole approach plan (PlanApproach with sim::StartApproachOptions of the kitchen's parameter
+// file, seed 1) from the kitchen's
 // home to each of its mechanisms (Arg: the mechanism's index): pre-grasp IK, the transit (OMPL if
 // the straight joint segment is not free), simplification, re-validation and timing. Read the
 // median of the repetitions; the bar is 50 ms. Counters: the path's clearance, whether the transit
@@ -322,7 +323,8 @@ void BM_PlanKitchenApproach(benchmark::State& state) {
   const auto& mechanism = kitchen.mechanisms.at(static_cast<std::size_t>(state.range(0)));
   const ajar::geometry::ApproachRequest request = ajar::sim::StartApproachRequest(
       kitchen, chain, model, mechanism, ajar::sim::RobotHome(kitchen));
-  const ajar::geometry::ApproachOptions options = ajar::sim::StartApproachOptions(1);
+  const ajar::geometry::ApproachOptions options =
+      ajar::sim::StartApproachOptions(ajar::sim::WorldApproachParams(kitchen), 1);
   ajar::geometry::ApproachPlan plan;
   for (auto _ : state) {
     plan = ajar::geometry::PlanApproach(chain, kitchen.robot.X_WB, model, request, options);

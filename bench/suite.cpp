@@ -398,6 +398,9 @@ SuiteGroup ReadGroup(Mapping g, const std::string& suite_path, std::vector<std::
       start->Fail(world->robot.mobile_base
                       ? "the mobile manipulator cannot start from home yet"
                       : "'home' needs the world's robot.home_deg (" + world->path + " has none)");
+    if (*kind == sim::EpisodeStart::kHome && !world->params.approach)
+      start->Fail("'home' needs the parameter file's 'approach' section (" + world->params_path +
+                  " has none)");
     if (*kind == sim::EpisodeStart::kHome && group.mechanisms.front().world.get() != world.get())
       start->Fail("'home' is for a world's own mechanisms, not random ones (they stand alone)");
     group.start = *kind;

@@ -8,24 +8,31 @@
 
 namespace ajar::sim {
 
-geometry::ApproachOptions StartApproachOptions(std::uint32_t seed) {
+geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint32_t seed) {
   geometry::ApproachOptions o;
-  o.standoff_m = 0.10;
-  o.world_clearance_m = 0.02;
-  o.self_clearance_m = 0.01;
-  o.grasp_clearance_m = 0.01;
-  o.limit_margin_rad = 5.0 * M_PI / 180.0;
-  o.motion_resolution_rad = 0.002;
-  o.planning_time_s = 1.0;
+  o.standoff_m = params.standoff_m;
+  o.world_clearance_m = params.world_clearance_m;
+  o.self_clearance_m = params.self_clearance_m;
+  o.grasp_clearance_m = params.grasp_clearance_m;
+  o.limit_margin_rad = kApproachLimitMargin_rad;
+  o.motion_resolution_rad = params.motion_resolution_rad;
+  o.planning_time_s = params.planning_time_s;
   o.num_random_ik_seeds = 4;
   o.line_step_m = 0.01;
   o.line_tolerance_m = 0.005;
   o.max_simplify_rounds = 10;
-  o.speed_fraction = 0.5;
-  o.max_acceleration_rad_per_s2 = 2.0;
+  o.speed_fraction = params.speed_fraction;
+  o.max_acceleration_rad_per_s2 = params.max_acceleration_rad_per_s2;
   o.ik = StartGraspIkOptions();
   o.seed = seed;
   return o;
+}
+
+const ApproachParams& WorldApproachParams(const WorldSpec& world) {
+  if (!world.params.approach)
+    throw ConfigError(world.params_path + ": field 'approach': missing (an episode that starts "
+                                          "from home needs it)");
+  return *world.params.approach;
 }
 
 controller::VectorJ RobotHome(const WorldSpec& world) {

@@ -12,7 +12,7 @@ namespace ajar::sim {
 namespace {
 
 // robot.home: one angle per joint, each inside its limits by the approach planner's margin (the
-// planning space; StartApproachOptions).
+// planning space; kApproachLimitMargin_rad).
 void CheckHome(const WorldSpec& world, const geometry::KinematicChain& chain) {
   const std::vector<double>& home = *world.robot.home_rad;
   const int n = chain.num_joints();
@@ -20,7 +20,7 @@ void CheckHome(const WorldSpec& world, const geometry::KinematicChain& chain) {
   if (static_cast<int>(home.size()) != n)
     throw ConfigError(field + "expected " + std::to_string(n) + " angles for " +
                       world.robot.urdf_path + ", got " + std::to_string(home.size()));
-  const double margin = StartApproachOptions(0).limit_margin_rad;
+  const double margin = kApproachLimitMargin_rad;
   const auto deg = [](double rad) { return std::to_string(rad * 180.0 / M_PI); };
   for (int i = 0; i < n; ++i) {
     const geometry::ChainJoint& joint = chain.joints()[static_cast<std::size_t>(i)];

@@ -456,6 +456,21 @@ SensorFaults ReadFaults(YamlMap f) {
   return faults;
 }
 
+// The approach from home (`approach:`).
+ApproachParams ReadApproachParams(YamlMap a) {
+  ApproachParams p;
+  p.standoff_m = a.Number("standoff_m", 0.01, 0.5);
+  p.world_clearance_m = a.Number("world_clearance_m", 1e-3, 0.5);
+  p.self_clearance_m = a.Number("self_clearance_m", 0, 0.1);
+  p.grasp_clearance_m = a.Number("grasp_clearance_m", 1e-3, 0.1);
+  p.motion_resolution_rad = a.Angle("motion_resolution", 1e-5, 0.1);
+  p.planning_time_s = a.Number("planning_time_s", 1e-3, 600);
+  p.speed_fraction = a.Number("speed_fraction", 0.01, 1);
+  p.max_acceleration_rad_per_s2 = a.Number("max_acceleration_rad_per_s2", 0.01, 100);
+  a.Finish();
+  return p;
+}
+
 // The mobile manipulator's section (`mobile:`).
 MobileControllerParams ReadMobileParams(YamlMap m) {
   MobileControllerParams p;
@@ -605,6 +620,7 @@ ControllerParams ReadParams(YamlMap top) {
   p.follow.force_limit = force_limit;
   p.follow.null_space = null_space;
   if (top.Has("faults")) p.faults = ReadFaults(top.Map("faults"));
+  if (top.Has("approach")) p.approach = ReadApproachParams(top.Map("approach"));
   if (top.Has("mobile")) {
     p.mobile = ReadMobileParams(top.Map("mobile"));
     p.mobile->cartesian.pinv_damping = pinv_damping;

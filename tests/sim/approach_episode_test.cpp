@@ -37,7 +37,7 @@ TEST_P(KitchenFromHomeTest, ApproachesGraspsAndOpens) {
   EXPECT_EQ(r.reason, "target-reached");
   EXPECT_TRUE(r.approached);
   EXPECT_GT(r.plan_time_ms, 0);
-  EXPECT_GT(r.path_clearance_m, 0.02);  // StartApproachOptions' world clearance
+  EXPECT_GT(r.path_clearance_m, Kitchen().params.approach->world_clearance_m);
   // The approach takes simulated time of its own; the opening is timed from the hand-over.
   EXPECT_GT(r.approach_time_s, 1.0);
   EXPECT_NEAR(r.sim_time_s, r.approach_time_s + r.time_s, 1e-9);
@@ -75,7 +75,7 @@ TEST(FromHomeTest, APlannedPathAroundAnObstacleTouchesNothingInBullet) {
         chain, world.robot.X_WB, model,
         StartApproachRequest(world, chain, model, world.mechanisms[static_cast<std::size_t>(door)],
                              RobotHome(world)),
-        StartApproachOptions(0));
+        StartApproachOptions(WorldApproachParams(world), 0));
   };
   const geometry::ApproachPlan free = plan();
   ASSERT_EQ(free.status, geometry::ApproachStatus::kSolved) << free.detail;

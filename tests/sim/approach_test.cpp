@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
 #include "ajar/sim/world_model.h"
+#include "test_text.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
@@ -32,7 +35,7 @@ TEST_P(KitchenApproachTest, FromHomeToTheHandle) {
   const geometry::ApproachRequest request =
       StartApproachRequest(kitchen, chain, model, mechanism, RobotHome(kitchen));
   EXPECT_EQ(model.object_name(request.target_object), "mechanism/" + mechanism.name);
-  const geometry::ApproachOptions options = StartApproachOptions(1);
+  const geometry::ApproachOptions options = StartApproachOptions(WorldApproachParams(kitchen), 1);
   const geometry::ApproachPlan plan =
       geometry::PlanApproach(chain, kitchen.robot.X_WB, model, request, options);
   ASSERT_EQ(plan.status, geometry::ApproachStatus::kSolved) << plan.detail;
@@ -75,6 +78,40 @@ TEST(RobotHomeTest, TheKitchenHasOneAndAWorldWithoutItSaysSo) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("field 'robot.home_deg': missing"), std::string::npos)
         << e.what();
+  }
+}
+
+TEST(ApproachParamsTest, TheShippedParametersHaveTheSectionAndItsValuesAreChecked) {
+  const ApproachParams& p = WorldApproachParams(Kitchen());
+  EXPECT_EQ(p.standoff_m, 0.10);
+  EXPECT_EQ(p.motion_resolution_rad, 0.002);
+  EXPECT_EQ(p.planning_time_s, 1.0);
+  EXPECT_EQ(StartApproachOptions(p, 7).planning_time_s, 1.0);
+  EXPECT_EQ(StartApproachOptions(p, 7).seed, 7u);
+  EXPECT_EQ(geometry::ValidateApproachOptions(StartApproachOptions(p, 7)), "");
+  std::ifstream file(Kitchen().params_path);
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const auto error = [&](const std::string& from, const std::string& to) {
+    try {
+      LoadParamsFromYaml(test_support::ReplaceFirst(text, from, to), "params.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("planning_time_s: 1.0", "planning_time_s: 0").find("field 'approach.planning_time_s'"),
+            std::string::npos);
+  EXPECT_NE(error("motion_resolution_rad: 0.002", "motion_resolution: 0.002")
+                .find("field 'approach.motion_resolution'"),
+            std::string::npos);
+  // Without the section a start from home says where it is missing.
+  WorldSpec world = Kitchen();
+  world.params.approach.reset();
+  try {
+    WorldApproachParams(world);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'approach': missing"), std::string::npos) << e.what();
   }
 }
 

@@ -32,6 +32,15 @@ joint:                        # eqs. (6)-(7)
 follow:                       # the baseline: eqs. (4)-(5) on the Cartesian set-point, q_d by IK
   nu_d_m_per_s: 0.1
   k_cor_per_s: 50
+approach:                     # a start from home (sim/approach.h): plan, reach, grasp
+  standoff_m: 0.10            # the pre-grasp: the hand 10 cm back from the handle
+  world_clearance_m: 0.02     # the planned path keeps 2 cm from the robot's model of the world
+  self_clearance_m: 0.01      # and 1 cm between links
+  grasp_clearance_m: 0.01     # the straight grasp line: 1 cm from all but the target mechanism
+  motion_resolution_rad: 0.002  # motion checks every 0.002 rad (1 % of the extent let paths collide)
+  planning_time_s: 1.0        # RRTConnect's limit: beyond it the episode ends no-path
+  speed_fraction: 0.5         # of each joint's URDF speed limit
+  max_acceleration_rad_per_s2: 2.0
 mobile:                       # the mobile manipulator (Sec. 2.3, 3.1): admittance, eqs. (4)-(5), the base
   admittance:                 # eq. (3), isotropic; rotational stiffness zero (a damped force-follow)
     mass_kg: 4.0              # M_p

@@ -2,6 +2,7 @@
 // The approach of an episode that starts from home (geometry/approach_planner.h on the robot's own
 // models): its settings, its request for one of the world's mechanisms, and the robot's home. Shared
 // by the episode, the tests and the benchmarks so that all of them plan the same approach.
+#include <cmath>
 #include <cstdint>
 
 #include "ajar/geometry/approach_planner.h"
@@ -11,14 +12,21 @@
 
 namespace ajar::sim {
 
-/// The approach planner's settings: pre-grasp 10 cm back from the handle; the transit 2 cm clear
-/// of the world, links 1 cm clear of each other, the grasp line 1 cm clear of all but the target
-/// mechanism; 5 deg inside every joint limit; motion checks every 0.002 rad (the probe);
-/// 1 s of planning time; 8 random IK seeds after the start grasp's seed and home; grasp-line IK
-/// steps of 1 cm with the hand within 2 mm of the line; at most 10 simplification rounds; half the
-/// URDF joint speed limits and 2 rad/s^2 (gentle: the joint impedance tracks a set-point that
-/// moves slowly); the start grasp's IK settings (StartGraspIkOptions); and `seed`.
-geometry::ApproachOptions StartApproachOptions(std::uint32_t seed);
+/// The planning space stays this far inside every joint limit: the start grasp's IK margin
+/// (StartGraspIkOptions), so that a pre-grasp lies inside it; robot.home_deg must keep it too.
+inline constexpr double kApproachLimitMargin_rad = 5.0 * M_PI / 180.0;
+
+/// The approach planner's settings: the parameter file's `approach:` section (standoff,
+/// clearances, motion-check resolution, planning time, speed and acceleration) and ajar's own
+/// choices for the rest: kApproachLimitMargin_rad; 4 random IK seeds after the start grasp's seed
+/// and home; grasp-line IK steps of 1 cm with the hand within 5 mm of the line (the straight joint
+/// segment from pre-grasp to grasp stays that close on the kitchen's handles, so the line is one
+/// motion); at most 10 simplification rounds; the start grasp's IK settings; and `seed`.
+geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint32_t seed);
+
+/// The world's parameter file's `approach:` section. Throws ConfigError naming the parameter file
+/// if it has none (an episode from home needs it).
+const ApproachParams& WorldApproachParams(const WorldSpec& world);
 
 /// The arm's home (n x 1) from robot.home_rad. Throws ConfigError naming the world file if the
 /// world has none.

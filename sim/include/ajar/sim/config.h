@@ -70,6 +70,19 @@ struct SensorFaults {
 };
 
 /// The controller parameter set (worlds/params/*.yaml). One set serves every world.
+/// The approach from home (`approach:`): what the planner keeps clear and how fast the arm moves
+/// (geometry::ApproachOptions; the rest of its settings are sim::StartApproachOptions's own).
+struct ApproachParams {
+  double standoff_m = 0;            ///< the pre-grasp: the hand this far back from the handle
+  double world_clearance_m = 0;     ///< the planned path: arm vs the robot's model of the world
+  double self_clearance_m = 0;      ///< between non-adjacent links
+  double grasp_clearance_m = 0;     ///< the grasp line: arm vs all but the target mechanism
+  double motion_resolution_rad = 0; ///< joint-space step between checked states
+  double planning_time_s = 0;       ///< RRTConnect's limit: beyond it the episode ends no-path
+  double speed_fraction = 0;        ///< of each joint's URDF speed limit
+  double max_acceleration_rad_per_s2 = 0;  ///< every joint
+};
+
 struct ControllerParams {
   controller::ConstraintEstimatorParams estimator;
   controller::JointSetpointParams joint;    ///< eqs. (6)-(7)
@@ -85,6 +98,8 @@ struct ControllerParams {
   controller::StallMonitorParams give_up;
   /// The mobile manipulator's section (`mobile:`); required by a world whose robot has a base.
   std::optional<MobileControllerParams> mobile;
+  /// The approach from home (`approach:`); required by an episode that starts from home.
+  std::optional<ApproachParams> approach;
   /// The simulated robot's sensor and actuator faults (`faults:`), applied by the episode.
   SensorFaults faults;
 };
