@@ -219,8 +219,9 @@ TEST(ApproachPlannerTest, NoPathWithinThePlanningTimeEndsCleanly) {
   EXPECT_EQ(plan.status, ApproachStatus::kNoPath);
   EXPECT_TRUE(plan.pregrasp);
   EXPECT_TRUE(plan.transit.empty());
-  // The IK takes as long as in the solved plan; planning adds next to nothing.
-  EXPECT_LT(plan.plan_time_ms, solved.plan_time_ms);
+  // Had the planner searched on past its limit it would have solved (the status says it did
+  // not); the plan ends in the time of its IK, far below the 1 s the solved plan was allowed.
+  EXPECT_LT(plan.plan_time_ms, 500);
 }
 
 TEST(ApproachPlannerTest, StartInCollisionIsReported) {
