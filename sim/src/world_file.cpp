@@ -368,6 +368,7 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
     r.Fail("servo", "a torque-controlled robot has no joint servo: remove it");
   }
   robot.seed_posture_rad = r.Angles("seed_posture");
+  if (r.Has("home_deg") || r.Has("home_rad") || r.Has("home")) robot.home_rad = r.Angles("home");
   if (r.Has("grasp_max_force_N")) robot.grasp_max_force_N = r.Number("grasp_max_force_N", 1e-3, 1e6);
   r.Finish();
   return robot;
@@ -471,6 +472,21 @@ SensorFaults ReadFaults(YamlMap f) {
   faults.torque_limit_scale = f.Has("torque_limit_scale") ? f.Number("torque_limit_scale", 0.01, 1) : 1.0;
   f.Finish();
   return faults;
+}
+
+// The approach from home (`approach:`).
+ApproachParams ReadApproachParams(YamlMap a) {
+  ApproachParams p;
+  p.standoff_m = a.Number("standoff_m", 0.01, 0.5);
+  p.world_clearance_m = a.Number("world_clearance_m", 1e-3, 0.5);
+  p.self_clearance_m = a.Number("self_clearance_m", 0, 0.1);
+  p.grasp_clearance_m = a.Number("grasp_clearance_m", 1e-3, 0.1);
+  p.motion_resolution_rad = a.Angle("motion_resolution", 1e-5, 0.1);
+  p.planning_time_s = a.Number("planning_time_s", 1e-3, 600);
+  p.speed_fraction = a.Number("speed_fraction", 0.01, 1);
+  p.max_acceleration_rad_per_s2 = a.Number("max_acceleration_rad_per_s2", 0.01, 100);
+  a.Finish();
+  return p;
 }
 
 // The mobile manipulator's section (`mobile:`).
@@ -622,6 +638,7 @@ ControllerParams ReadParams(YamlMap top) {
   p.follow.force_limit = force_limit;
   p.follow.null_space = null_space;
   if (top.Has("faults")) p.faults = ReadFaults(top.Map("faults"));
+  if (top.Has("approach")) p.approach = ReadApproachParams(top.Map("approach"));
   if (top.Has("mobile")) {
     p.mobile = ReadMobileParams(top.Map("mobile"));
     p.mobile->cartesian.pinv_damping = pinv_damping;
