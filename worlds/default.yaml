@@ -11,6 +11,7 @@ robot:
   actuation: torque
   base_pose: {xyz_m: [0, 0, 0], rpy_deg: [0, 0, 0]}
   seed_posture_deg: [0, 40, 0, 70, 0, -20, 0]   # IK seed for the grasped start
+  home_deg: [0, -30, 0, 90, 0, -30, 0]          # the start from home: arm folded over the base
 
 furniture:
   - name: cupboard_carcass          # behind the door, 5 mm clear of the closed panel

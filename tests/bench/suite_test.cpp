@@ -44,6 +44,7 @@ std::string GoodSuite() {
 std::string Write(const std::string& text) {
   const std::filesystem::path dir = TestDir();
   const std::filesystem::path world = std::filesystem::relative(SourcePath("worlds/default.yaml"), dir);
+  test_support::WriteWorldWithoutHome(SourcePath("worlds/default.yaml"), dir);  // for a start from home
   std::string suite = text;
   if (const std::size_t at = suite.find("../../../../WORLD"); at != std::string::npos)
     suite.replace(at, std::string("../../../../WORLD").size(), world.string());
@@ -255,8 +256,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadSuite{"an unknown start", "    controllers: [joint, follow]\n",
                  "    controllers: [joint, follow]\n    start: sideways\n",
                  "7: field 'groups[0].start': expected 'grasped' or 'home', got 'sideways'"},
-        BadSuite{"a start from home without a home", "    controllers: [joint, follow]\n",
-                 "    controllers: [joint, follow]\n    start: home\n",
+        BadSuite{"a start from home without a home",
+                 "    world: ../../../../WORLD\n    mechanisms: [drawer, sash]\n    controllers: [joint, follow]\n",
+                 "    world: no_home.yaml\n    mechanisms: [drawer, sash]\n    controllers: [joint, follow]\n    start: home\n",
                  "7: field 'groups[0].start': 'home' needs the world's robot.home_deg"},
         BadSuite{"a start from home on the mobile manipulator", "    mechanisms: all\n",
                  "    mechanisms: all\n    start: home\n",

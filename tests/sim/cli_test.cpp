@@ -42,6 +42,14 @@ Output Ajar(const std::string& args, const std::string& environment = "") {
 
 std::string World() { return ajar::sim::testing::DefaultWorldPath(); }
 
+// A fresh scratch folder for one test.
+std::filesystem::path ScratchDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ajar_cli_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 TEST(CliTest, RunJsonPrintsOneObjectWithTheOutcome) {
   const Output out = Ajar("run --world " + World() + " --start grasped --mechanism sash --json");
   ASSERT_EQ(out.exit_code, 0) << out.text;
@@ -97,7 +105,9 @@ TEST(CliTest, RunDefaultsToTheKitchensFirstMechanismFromHome) {
 }
 
 TEST(CliTest, AStartFromHomeNeedsAHomeAndAStationaryArm) {
-  const Output no_home = Ajar("run --world " + World() + " --mechanism sash");
+  const std::filesystem::path dir = ScratchDir("no_home");
+  const Output no_home =
+      Ajar("run --world " + ajar::test_support::WriteWorldWithoutHome(World(), dir) + " --mechanism sash");
   EXPECT_EQ(no_home.exit_code, 2) << no_home.text;
   EXPECT_NE(no_home.text.find("has no robot.home_deg; pass --start grasped"), std::string::npos)
       << no_home.text;
@@ -216,14 +226,6 @@ Csv ReadCsv(const std::filesystem::path& path) {
     }
   }
   return csv;
-}
-
-// A fresh scratch folder for one test.
-std::filesystem::path ScratchDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ajar_cli_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
 }
 
 // matplotlib absent: the CSV is there, the figure cannot be. CI has it (scripts/install-deps.sh).

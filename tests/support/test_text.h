@@ -23,6 +23,27 @@ inline std::string ReplaceFirst(std::string text, const std::string& from, const
   return text;
 }
 
+/// A copy of the world file `world_path` without its robot.home_deg line (the robot has no home
+/// to start from), written to `dir`/no_home.yaml with its `params:` and robot `urdf:` paths made
+/// absolute; returns the copy's path.
+inline std::string WriteWorldWithoutHome(const std::string& world_path, const std::filesystem::path& dir) {
+  std::ifstream in(world_path);
+  const std::string folder = std::filesystem::path(world_path).parent_path().string() + "/";
+  std::string text, line;
+  while (std::getline(in, line)) {
+    if (line.find("home_deg:") != std::string::npos) continue;
+    for (const char* key : {"params: ", "urdf: "}) {
+      const std::size_t at = line.find(key);
+      if (at != std::string::npos && line[at + std::string(key).size()] != '/')
+        line.insert(at + std::string(key).size(), folder);
+    }
+    text += line + "\n";
+  }
+  const std::filesystem::path path = dir / "no_home.yaml";
+  std::ofstream(path) << text;
+  return path.string();
+}
+
 /// Whether `path` is a PNG file with more than a header in it (the figure commands' output).
 inline bool IsPng(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
