@@ -10,6 +10,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# ajar's static libraries link into shared objects too: a controller plugin (controller_plugin.h)
+# carries its own copy of the geometry and laws it uses.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(AJAR_STRICT "Treat compiler warnings as errors" OFF)
 option(AJAR_BUILD_TESTS "Build the GoogleTest suite" ON)
@@ -26,6 +29,7 @@ if(AJAR_SANITIZE)
   add_compile_definitions(AJAR_SANITIZE)
 endif()
 
+include(GNUInstallDirs)  # the install layout (CMAKE_INSTALL_LIBDIR...), used by every layer
 include(cmake/AjarDependencies.cmake)
 include(cmake/AjarWarnings.cmake)
 
@@ -33,7 +37,11 @@ add_subdirectory(controller)
 add_subdirectory(geometry)
 if(AJAR_BUILD_SIM)
   add_subdirectory(sim)
+  if(AJAR_BUILD_TESTS)
+    add_subdirectory(testing)
+  endif()
   add_subdirectory(bench)
+  include(cmake/AjarInstall.cmake)
 endif()
 
 if(AJAR_BUILD_TESTS)

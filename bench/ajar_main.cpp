@@ -20,6 +20,7 @@
 #include <optional>
 
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/controller_plugin.h"
 #include "ajar/sim/episode.h"
 #include "ajar/sim/random_mechanism.h"
 #include "ajar/sim/start_grasp.h"
@@ -69,6 +70,7 @@ int main(int argc, char** argv) {
   std::string world_path = AJAR_DEFAULT_WORLD;
   std::string mechanism_name;
   std::string controller_name;  // empty: the robot's own
+  std::string controller_plugin;  // a user's controller (ajar/sim/controller_plugin.h)
   bool hold_base = false;
   std::string trace_path;
   std::string faults_path;
@@ -92,6 +94,11 @@ int main(int argc, char** argv) {
                   "arm, cartesian (eqs. 4-5 under admittance) for the mobile manipulator; default: "
                   "the robot's own")
       ->check(CLI::IsMember({"joint", "follow", "cartesian"}));
+  run->add_option("--controller-plugin", controller_plugin,
+                  "Run the controller of this shared library (ajar/sim/controller_plugin.h) "
+                  "instead of a built-in law")
+      ->check(CLI::ExistingFile)
+      ->excludes("--controller");
   run->add_flag("--hold-base", hold_base,
                 "Mobile manipulator: the base holds still (the arm alone; Sec. 2.3 switched off)");
   run->add_option("--params", params_path, "Controller parameter file (default: the world's)")
@@ -146,6 +153,8 @@ int main(int argc, char** argv) {
         return kExitUsage;
       }
     }
+    if (!controller_plugin.empty())  // a plugin that cannot be loaded: ConfigError, exit 1
+      options.custom_controller = ajar::sim::LoadControllerPlugin(controller_plugin);
     if (!faults_path.empty()) world.params.faults = ajar::sim::LoadFaultsFile(faults_path);
     options.seed = noise_seed;
     std::unique_ptr<ajar::bench::TraceWriter> trace;

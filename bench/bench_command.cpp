@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "ajar/sim/controller_plugin.h"
 #include "cli_conventions.h"
 #include "suite.h"
 #include "suite_runner.h"
@@ -60,6 +61,11 @@ BenchCommand::BenchCommand(CLI::App* app) : suite_path_(AJAR_DEFAULT_SUITE), job
       })
       ->excludes(speedup);
   command_->add_flag("--quiet", quiet_, "No progress on stderr");
+  command_->add_option("--controller-plugin", plugin_path_,
+                       "Run every episode with the controller of this shared library "
+                       "(ajar/sim/controller_plugin.h) instead of its group's law; the suite's groups "
+                       "must list one controller each")
+      ->check(CLI::ExistingFile);
 }
 
 int BenchCommand::Run() const {
@@ -67,7 +73,8 @@ int BenchCommand::Run() const {
     Shard shard;
     if (!shard_.empty()) shard = *ParseShard(shard_);
     else if (const std::optional<Shard> slurm = ShardFromSlurm(std::getenv)) shard = *slurm;
-    const Suite suite = LoadSuite(suite_path_);
+    Suite suite = LoadSuite(suite_path_);
+    if (!plugin_path_.empty()) UseController(&suite, sim::LoadControllerPlugin(plugin_path_));
     if (speedup_) return RunSpeedup(suite);
     const std::string out_path = out_path_.empty() ? DefaultOutputPath(suite, shard) : out_path_;
     bool cut_torn_line = false;

@@ -44,6 +44,7 @@ class BenchCommand {
   std::string shard_;
   bool quiet_ = false;
   bool speedup_ = false;
+  std::string plugin_path_;  // --controller-plugin; empty: the suite's laws
 };
 
 class SummaryCommand {

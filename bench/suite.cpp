@@ -519,10 +519,28 @@ std::pair<sim::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEpiso
   return {std::move(world), mech.index};
 }
 
+void UseController(Suite* suite, sim::ControllerFactory controller) {
+  for (const SuiteGroup& group : suite->groups)
+    if (group.controllers.size() != 1)
+      throw sim::ConfigError(suite->path + ": group '" + group.name + "' lists " +
+                             std::to_string(group.controllers.size()) +
+                             " controllers; a controller plugin replaces them and would run once "
+                             "for each: give a suite whose groups list one controller");
+  const std::string canonical = suite->hash + "\ncontroller: " + controller.name;
+  suite->hash.clear();
+  AppendHex(StableHash(canonical), &suite->hash);
+  suite->custom_controller = std::move(controller);
+}
+
+std::string EpisodeControllerName(const Suite& suite, const SuiteEpisode& e) {
+  return suite.custom_controller ? suite.custom_controller->name : sim::ToString(e.controller);
+}
+
 sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e) {
   const auto [world, index] = EpisodeWorld(suite, e);
   sim::EpisodeOptions options;
-  options.controller = e.controller;
+  if (suite.custom_controller) options.custom_controller = suite.custom_controller;
+  else options.controller = e.controller;
   options.seed = e.sensor_seed;
   try {
     return sim::RunEpisode(world, index, options);
@@ -532,7 +550,7 @@ sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e) {
     sim::EpisodeResult failed;
     failed.world = world.path;
     failed.mechanism = world.mechanisms.at(static_cast<std::size_t>(index)).name;
-    failed.controller = sim::ToString(e.controller);
+    failed.controller = EpisodeControllerName(suite, e);
     failed.reason = std::string("error: ") + error.what();
     return failed;
   }

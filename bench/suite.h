@@ -92,6 +92,9 @@ struct Suite {
   std::string hash;
   std::vector<SuiteGroup> groups;
   std::vector<SuiteEpisode> episodes;  ///< episodes[i].id == i
+  /// `ajar bench --controller-plugin`: the controller every episode runs instead of its group's
+  /// (UseController); nullopt: the groups' own.
+  std::optional<sim::ControllerFactory> custom_controller;
 };
 
 /// Reads, checks and expands a suite file. Throws sim::ConfigError naming the suite file, the
@@ -102,6 +105,15 @@ Suite LoadSuite(const std::string& path);
 /// The world episode `e` runs in (its group's world or random mechanism's, with its setting's
 /// parameters and its perturbed mechanism), and the mechanism's index in it.
 std::pair<sim::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEpisode& e);
+
+/// Makes every episode of `suite` run `controller` (a plugin's, sim::LoadControllerPlugin) in
+/// place of its group's law, and changes the suite's hash with the controller's name (so --resume
+/// never mixes its episodes with the built-in law's). Throws sim::ConfigError naming the suite file
+/// and the group when a group lists more than one controller: the plugin would run twice.
+void UseController(Suite* suite, sim::ControllerFactory controller);
+
+/// The name of the controller episode `e` runs: the custom one's, or its group's law's.
+std::string EpisodeControllerName(const Suite& suite, const SuiteEpisode& e);
 
 /// Runs episode `e` (wall-clock fields aside, the same result on every run and thread).
 /// An episode that throws (it cannot run at all) comes back as a failed result whose reason is

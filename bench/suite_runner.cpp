@@ -112,7 +112,7 @@ ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e, const sim:
       {"group", group.name},
       {"world", group.world},
       {"mechanism", mechanism.name},
-      {"controller", sim::ToString(e.controller)},
+      {"controller", EpisodeControllerName(suite, e)},
       {"mechanism_type", sim::ToString(spec.type)},
       {"handle_radius_m", spec.handle_radius_m()},
       {"overrides", overrides},

@@ -1,45 +1,8 @@
 #pragma once
-// `ajar run --trace FILE`: one CSV row per simulated step, a header row naming every column with
-// its frame and unit. Columns: time_s, opening (rad or m), the true handle force f_WH (N), the true
-// tangent of the handle's path, the handle point p_WH (m), the estimate d_hat_W, the exploration
-// direction, the force the controller believes it applies f_hat_WE (N), the force-limit scale,
-// whether the start-up search sweeps, q and q_d (rad, one column per joint), the platform pose
-// (x, y in m, yaw in rad; zeros for a stationary arm), eq. (9)'s F and the arm's smallest distance
-// to the critical zone (m; 0 where the robot has no base or the base law is off), the base command
-// and grad_b F, and whether the estimate was measured this step (estimate_valid: 1, or 0 inside
-// the estimator's dead-band, Sec. 2.1).
-// Before the column names, '# key: value' lines say what the trace is of (Describe): world,
-// mechanism, controller, opening_unit (rad or m, the unit of `opening` and `target`), target,
-// force_limit_N and has_base. Readers skip the lines that start with '#' (numpy's comments='#',
-// pandas' comment='#'; bench/plot/ajar_plot.py reads them as the trace's metadata).
-#include <cstdio>
-#include <string>
-
-#include "ajar/sim/episode.h"
+// The trace writer moved to sim (ajar/sim/trace_writer.h) so that ajar::testing writes the same
+// traces as `ajar run --trace`; this name stays for bench's code.
+#include "ajar/sim/trace_writer.h"
 
 namespace ajar::bench {
-
-class TraceWriter {
- public:
-  /// Opens `path` for writing; throws std::runtime_error naming it if that fails.
-  TraceWriter(const std::string& path, int num_joints);
-  ~TraceWriter();
-  TraceWriter(const TraceWriter&) = delete;
-  TraceWriter& operator=(const TraceWriter&) = delete;
-
-  /// The '# key: value' lines of the episode on mechanism `mechanism_index` of `world` run with
-  /// `options`; call before the first Write. force_limit_N is the limit on the force the
-  /// controller believes it applies (f_hat_WE), the one of the law that runs.
-  void Describe(const sim::WorldSpec& world, int mechanism_index, const sim::EpisodeOptions& options);
-  /// One row; the column names go before the first (or, for an episode without a step, at the end).
-  void Write(const sim::StepSample& sample);
-
- private:
-  void WriteColumnNames();
-
-  std::FILE* file_ = nullptr;
-  int num_joints_ = 0;
-  bool wrote_column_names_ = false;
-};
-
+using sim::TraceWriter;
 }  // namespace ajar::bench

@@ -15,6 +15,7 @@ add_library(ajar_controller
   src/mobile_base.cpp
 )
 add_library(ajar::controller ALIAS ajar_controller)
+set_target_properties(ajar_controller PROPERTIES EXPORT_NAME controller)
 target_include_directories(ajar_controller PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

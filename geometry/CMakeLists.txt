@@ -10,6 +10,7 @@ add_library(ajar_geometry
   src/base_zone.cpp
 )
 add_library(ajar::geometry ALIAS ajar_geometry)
+set_target_properties(ajar_geometry PROPERTIES EXPORT_NAME geometry)
 target_include_directories(ajar_geometry PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)

@@ -7,6 +7,7 @@
 #include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/inverse_kinematics.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/builtin_controllers.h"
 #include "ajar/sim/bullet_world.h"
 #include "ajar/sim/joint_layers.h"
 #include "ajar/sim/mobile_robot_controller.h"
@@ -98,6 +99,51 @@ class BaseMetrics {
   bool first_ = true;
 };
 
+// Why `command` breaks the controller contract for a robot of `actuation` with n joints, or
+// nullptr. Static strings only: it runs every cycle and allocates nothing.
+const char* CommandProblem(const RobotCommand& command, Actuation actuation, int n) {
+  const VectorJ* joints = nullptr;
+  switch (command.mode) {
+    case CommandMode::kJointTorque:
+      if (!RobotTakes(actuation, command.mode)) return "this robot does not take joint torques";
+      if (command.tau_Nm.size() != n) return "joint torque command of the wrong size (tau_Nm)";
+      joints = &command.tau_Nm;
+      break;
+    case CommandMode::kJointSetpoint:
+      if (!RobotTakes(actuation, command.mode)) return "this robot does not take joint set-points";
+      if (command.q_d_rad.size() != n) return "joint set-point command of the wrong size (q_d_rad)";
+      joints = &command.q_d_rad;
+      break;
+    case CommandMode::kJointVelocity:
+      if (!RobotTakes(actuation, command.mode)) return "this robot does not take joint velocities";
+      if (command.qdot_rad_per_s.size() != n)
+        return "joint velocity command of the wrong size (qdot_rad_per_s)";
+      if (!command.base_velocity_W.allFinite()) return "non-finite base velocity command";
+      joints = &command.qdot_rad_per_s;
+      break;
+    default:
+      return "unknown command mode";
+  }
+  if (!joints->allFinite()) return "non-finite joint command";
+  return nullptr;
+}
+
+// Runs a set-up step of the controller (`what`: "make" or "Start()"); what it throws is the
+// controller's failure ("" when it did not throw). A ConfigError is thrown on: the robot cannot run
+// this controller at all, unusable input rather than a failed episode.
+std::string ControllerFailure(const char* what, const std::function<void()>& step) {
+  try {
+    step();
+    return "";
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& error) {
+    return std::string(what) + " threw: " + error.what();
+  } catch (...) {
+    return std::string(what) + " threw a non-standard exception";
+  }
+}
+
 }  // namespace
 
 std::string ControllerMismatch(const WorldSpec& world, ControllerKind kind) {
@@ -121,17 +167,34 @@ ControllerKind DefaultController(const RobotSpec& robot) {
   return robot.actuation == Actuation::kVelocity ? ControllerKind::kCartesian : ControllerKind::kJoint;
 }
 
+ControllerFactory EpisodeController(const WorldSpec& world, int mechanism_index,
+                                    const EpisodeOptions& options) {
+  if (options.custom_controller) {
+    const ControllerFactory& custom = *options.custom_controller;
+    if (options.controller)
+      throw ConfigError(std::string("EpisodeOptions: both the built-in controller '") +
+                        ToString(*options.controller) + "' and the custom controller '" +
+                        custom.name + "' asked for: give one");
+    if (custom.name.empty() || !custom.make)
+      throw ConfigError("EpisodeOptions::custom_controller needs a name and a make function");
+    return custom;
+  }
+  const ControllerKind kind =
+      options.controller.value_or(DefaultController(world.RobotForTask(mechanism_index)));
+  if (const std::string mismatch = ControllerMismatch(world, kind); !mismatch.empty())
+    throw ConfigError(world.path + ": " + mismatch);
+  return BuiltinController(kind, world.params);
+}
+
 EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const EpisodeOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const MechanismSpec& mech = world.mechanisms.at(mechanism_index);
   const RobotSpec spec = world.RobotForTask(mechanism_index);  // where it starts for this task
-  const ControllerKind kind = options.controller.value_or(DefaultController(spec));
-  if (const std::string mismatch = ControllerMismatch(world, kind); !mismatch.empty())
-    throw ConfigError(world.path + ": " + mismatch);
+  const ControllerFactory factory = EpisodeController(world, mechanism_index, options);
   EpisodeResult result;
   result.world = world.path;
   result.mechanism = mech.name;
-  result.controller = ToString(kind);
+  result.controller = factory.name;
   result.target = mech.target;
   result.opening_unit = mech.rotates() ? "rad" : "m";
 
@@ -159,13 +222,25 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   for (const auto& m : world.mechanisms) sim.AddMechanism(m);
   sim.Grasp(mechanism_index);
 
-  if (kind == ControllerKind::kCartesian) {
-    robot.controller = std::make_unique<MobileRobotController>(
-        world.params, chain, *robot.platform, *spec.mobile_base, *robot.sensor,
-        world.gravity_W, world.time_step_s);
-  } else {
-    robot.controller = std::make_unique<SetpointRobotController>(
-        kind, world.params, chain, spec.X_WB, world.time_step_s);
+  const ControllerContext context{chain,
+                                  spec.actuation,
+                                  chain.limits(),
+                                  chain.velocity_limits(),
+                                  chain.effort_limits(),
+                                  world.time_step_s,
+                                  spec.X_WB,
+                                  world.gravity_W,
+                                  robot.sensor ? &*robot.sensor : nullptr,
+                                  robot.platform ? &*robot.platform : nullptr,
+                                  spec.mobile_base ? &*spec.mobile_base : nullptr,
+                                  TaskHint{mech.initial_direction_W}};
+  std::string failure =
+      ControllerFailure("make", [&] { robot.controller = factory.make(context); });
+  if (failure.empty() && !robot.controller) failure = "make returned no controller";
+  if (!failure.empty()) {
+    result.reason = "controller-error: " + failure;
+    result.wall_time_s = Seconds(wall_start);
+    return result;
   }
   if (spec.actuation == Actuation::kVelocity)
     robot.servo = std::make_unique<JointServo>(chain, spec.servo, world.gravity_W,
@@ -207,9 +282,12 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   };
   read_sensors();
   if (faulty) seen = &faults.Measure(state);
-  TaskHint hint;
-  hint.initial_direction_W = mech.initial_direction_W;
-  robot.controller->Start(*seen, hint);
+  failure = ControllerFailure("Start()", [&] { robot.controller->Start(*seen, context.hint); });
+  if (!failure.empty()) {
+    result.reason = "controller-error: " + failure;
+    result.wall_time_s = Seconds(wall_start);
+    return result;
+  }
   if (robot.servo) robot.servo->Reset(state.q);
 
   RobotCommand command;
@@ -232,36 +310,24 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   result.reason = "time-limit";
   for (long step = 0; step < max_steps; ++step) {
     robot.controller->Update(*seen, &command);
+    // A command that breaks the contract (robot_controller.h) never reaches the robot.
+    if (const char* problem = CommandProblem(command, spec.actuation, n); problem != nullptr) {
+      result.reason = std::string("controller-error: ") + problem;
+      break;
+    }
     // The robot's low-level layer turns the command into motor torques, on its own encoders.
     VectorJ tau_Nm(n);
-    const char* non_finite = nullptr;
-    const char* unsupported = nullptr;
     switch (command.mode) {
       case CommandMode::kJointTorque:
-        if (spec.actuation != Actuation::kTorque) unsupported = "joint torques";
-        else if (!command.tau_Nm.allFinite()) non_finite = "joint torque";
         tau_Nm = command.tau_Nm;
         break;
       case CommandMode::kJointSetpoint:
-        if (!robot.impedance) unsupported = "joint set-points";
-        else if (!command.q_d_rad.allFinite()) non_finite = "joint set-point";
-        else tau_Nm = robot.impedance->Update(state.q, state.qdot, command.q_d_rad, X_WB);
+        tau_Nm = robot.impedance->Update(state.q, state.qdot, command.q_d_rad, X_WB);
         break;
       case CommandMode::kJointVelocity:
-        if (!robot.servo) unsupported = "joint velocities";
-        else if (!command.qdot_rad_per_s.allFinite() || !command.base_velocity_W.allFinite())
-          non_finite = "velocity command";
-        else tau_Nm = robot.servo->Update(state.q, state.qdot, command.qdot_rad_per_s, X_WB);
+        tau_Nm = robot.servo->Update(state.q, state.qdot, command.qdot_rad_per_s, X_WB);
         sim.SetBaseVelocity(command.base_velocity_W);
         break;
-    }
-    if (unsupported != nullptr) {
-      result.reason = std::string("controller-error: this robot does not take ") + unsupported;
-      break;
-    }
-    if (non_finite != nullptr) {
-      result.reason = std::string("diverged: non-finite ") + non_finite;
-      break;
     }
     // The motors deliver what they can (SensorFaults::torque_limit_scale of the model's limits).
     sim.SetArmTorques(tau_Nm.cwiseMax(-motor_limit_Nm).cwiseMin(motor_limit_Nm));

@@ -8,6 +8,7 @@
 
 #include "ajar/geometry/articulated_object.h"
 #include "ajar/geometry/platform.h"
+#include "ajar/sim/data_dir.h"
 #include "yaml_reader.h"
 
 namespace ajar::sim {
@@ -320,7 +321,7 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
     for (const ShippedRobot& shipped : kShippedRobots) {
       known += (known.empty() ? "'" : ", '") + std::string(shipped.name) + "'";
       if (robot.model != shipped.name) continue;
-      robot.urdf_path = (fs::path(AJAR_ROBOTS_DIR) / shipped.urdf).lexically_normal().string();
+      robot.urdf_path = (fs::path(DataDir()) / "robots" / shipped.urdf).lexically_normal().string();
       robot.base_link = shipped.base_link;
       robot.ee_link = shipped.ee_link;
       robot.actuation = shipped.actuation;

@@ -16,3 +16,9 @@ ajar_add_test(sweep_e2e_tests
   LABELS e2e)
 target_compile_definitions(sweep_e2e_tests PRIVATE AJAR_BINARY="$<TARGET_FILE:ajar>")
 add_dependencies(sweep_e2e_tests ajar)
+foreach(kind hold nan wrong_abi no_entry_point)  # tests/plugins/
+  string(TOUPPER ${kind} KIND)
+  target_compile_definitions(sweep_e2e_tests PRIVATE
+    AJAR_TEST_PLUGIN_${KIND}="$<TARGET_FILE:ajar_test_plugin_${kind}>")
+  add_dependencies(sweep_e2e_tests ajar_test_plugin_${kind})
+endforeach()

@@ -46,6 +46,57 @@ Output Ajar(const std::filesystem::path& dir, const std::string& args, const std
   return result;
 }
 
+// A user's controller from a shared library (--controller-plugin): every episode runs it, and a
+// plugin that sends NaN fails each episode with its reason while the sweep goes on; a plugin that
+// cannot be used stops the command with exit 1 and the reason.
+TEST(BenchCliTest, AControllerPluginRunsEveryEpisodeAndABadOneNeverCrashesTheSweep) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  const Output hold = Ajar(dir, "bench tiny.yaml --quiet --out hold.jsonl --controller-plugin " +
+                                    std::string(AJAR_TEST_PLUGIN_HOLD));
+  EXPECT_EQ(hold.exit_code, 0) << hold.err;
+  const Output nan = Ajar(dir, "bench tiny.yaml --quiet --out nan.jsonl --controller-plugin " +
+                                   std::string(AJAR_TEST_PLUGIN_NAN));
+  EXPECT_EQ(nan.exit_code, 0) << nan.err;
+  std::istringstream lines(ReadFile((dir / "nan.jsonl").string()));
+  int count = 0;
+  for (std::string line; std::getline(lines, line); ++count) {
+    const nlohmann::json record = nlohmann::json::parse(line);
+    EXPECT_EQ(record["controller"], "hold");
+    EXPECT_EQ(record["reason"], "controller-error: non-finite joint command");
+  }
+  EXPECT_EQ(count, 4);
+  EXPECT_EQ(Ajar(dir, "bench tiny.yaml --quiet --out joint.jsonl").exit_code, 0);
+  const auto first_record = [&dir](const char* file) {
+    const std::string text = ReadFile((dir / file).string());
+    return nlohmann::json::parse(text.substr(0, text.find('\n')));
+  };
+  EXPECT_EQ(first_record("hold.jsonl")["reason"], "time-limit");
+  EXPECT_NE(first_record("hold.jsonl")["suite_hash"], first_record("joint.jsonl")["suite_hash"])
+      << "--resume must not mix a plugin's episodes with the law's";
+
+  const Output abi = Ajar(dir, "bench tiny.yaml --quiet --controller-plugin " +
+                                   std::string(AJAR_TEST_PLUGIN_WRONG_ABI));
+  EXPECT_EQ(abi.exit_code, 1);
+  EXPECT_TRUE(Contains(abi.err, "built for controller plugin ABI version 2")) << abi.err;
+  const Output no_entry = Ajar(dir, "bench tiny.yaml --quiet --controller-plugin " +
+                                        std::string(AJAR_TEST_PLUGIN_NO_ENTRY_POINT));
+  EXPECT_EQ(no_entry.exit_code, 1);
+  EXPECT_TRUE(Contains(no_entry.err, "has no entry point ajar_controller_plugin_v1")) << no_entry.err;
+}
+
+TEST(BenchCliTest, AControllerPluginNeedsOneControllerPerGroup) {
+  const std::filesystem::path dir = TestDir();
+  std::string two = testing::TinySuite();
+  two.replace(two.find("controllers: [joint]"), 20, "controllers: [joint, follow]");
+  WriteFile(dir / "two.yaml", two);
+  const Output out = Ajar(dir, "bench two.yaml --quiet --controller-plugin " +
+                                   std::string(AJAR_TEST_PLUGIN_HOLD));
+  EXPECT_EQ(out.exit_code, 1);
+  EXPECT_TRUE(Contains(out.err, "group 'sash' lists 2 controllers; a controller plugin replaces them"))
+      << out.err;
+}
+
 TEST(BenchCliTest, MisuseIsExitTwoWithTheFlagNamed) {
   const std::filesystem::path dir = TestDir();
   const std::string suite = WriteFile(dir / "tiny.yaml", testing::TinySuite());

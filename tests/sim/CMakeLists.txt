@@ -22,3 +22,13 @@ ajar_add_test(cli_tests
   LABELS e2e)
 target_compile_definitions(cli_tests PRIVATE AJAR_BINARY="$<TARGET_FILE:ajar>")
 add_dependencies(cli_tests ajar)
+ajar_add_test(controller_interface_tests
+  SOURCES controller_interface_test.cpp controller_plugin_test.cpp data_dir_test.cpp
+  LIBS ajar::sim
+  LABELS e2e)
+foreach(kind IN LISTS AJAR_TEST_PLUGINS)
+  string(TOUPPER ${kind} KIND)
+  target_compile_definitions(controller_interface_tests PRIVATE
+    AJAR_TEST_PLUGIN_${KIND}="$<TARGET_FILE:ajar_test_plugin_${kind}>")
+  add_dependencies(controller_interface_tests ajar_test_plugin_${kind})
+endforeach()

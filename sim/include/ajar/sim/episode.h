@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ajar/sim/config.h"
+#include "ajar/sim/controller_context.h"
 #include "ajar/sim/robot_controller.h"
 
 namespace ajar::sim {
@@ -20,8 +21,9 @@ struct EpisodeResult {
   bool success = false;
   /// "target-reached", "time-limit", "no-ik", "blocked" / "at-limit" (the robot gave up:
   /// controller/stall_monitor.h), "grasp-lost" (the grasp let go above robot.grasp_max_force_N),
-  /// "diverged: <what>" (a non-finite command or state, the grasp drifting apart, a joint beyond 3x
-  /// its speed limit), "controller-error: <what>" (a command the robot cannot take).
+  /// "diverged: <what>" (a non-finite state, the grasp drifting apart, a joint beyond 3x its speed
+  /// limit), "controller-error: <what>" (the controller broke its contract: a command of a mode
+  /// the robot does not take, of the wrong size or not finite; its Start() threw).
   std::string reason;
   double opening = 0;  ///< final opening, rad or m
   double target = 0;   ///< rad or m
@@ -73,6 +75,9 @@ struct EpisodeOptions {
   /// The set-point law; nullopt: the robot's own (joint for a torque-controlled arm, cartesian for
   /// the admittance-controlled mobile manipulator).
   std::optional<ControllerKind> controller;
+  /// A controller of one's own (controller_context.h) instead of a built-in law; `controller`
+  /// must then be nullopt. Its name and make must be set.
+  std::optional<ControllerFactory> custom_controller;
   /// Called after every step when set (no allocation is asked of it).
   std::function<void(const StepSample&)> observer;
   /// Seeds the sensor noise (params.faults); the same seed gives the same episode.
@@ -86,8 +91,18 @@ std::string ControllerMismatch(const WorldSpec& world, ControllerKind kind);
 /// The controller a robot runs when none is asked for.
 ControllerKind DefaultController(const RobotSpec& robot);
 
-/// Runs the episode on mechanism `mechanism_index` of `world`. Never throws for a failed
-/// episode (that is a result); throws ConfigError / geometry::ModelError for unusable input.
+/// The factory of the controller an episode on mechanism `mechanism_index` of `world` with
+/// `options` runs: options.custom_controller, or the built-in law options.controller (by default
+/// the robot's own, DefaultController) with world.params. Throws ConfigError for a law the robot
+/// cannot run (ControllerMismatch), both a law and a custom controller asked for, or a custom
+/// controller without a name or a make.
+ControllerFactory EpisodeController(const WorldSpec& world, int mechanism_index,
+                                    const EpisodeOptions& options);
+
+/// Runs the episode on mechanism `mechanism_index` of `world` with the controller EpisodeController
+/// picks. Never throws for a failed episode (that is a result, and so is a controller that breaks
+/// its contract: a command of the wrong mode, size or a non-finite one, an exception from its
+/// Start(): `controller-error: ...`); throws ConfigError / geometry::ModelError for unusable input.
 EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const EpisodeOptions& options);
 
 }  // namespace ajar::sim

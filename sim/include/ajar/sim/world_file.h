@@ -7,13 +7,9 @@
 #include <string>
 
 #include "ajar/sim/config.h"
+#include "ajar/sim/config_error.h"
 
 namespace ajar::sim {
-
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Reads a world file and the parameter file it names (or `params_override_path` if not empty).
 WorldSpec LoadWorldFile(const std::string& path, const std::string& params_override_path = "");

@@ -1,9 +1,9 @@
-#include "trace_writer.h"
+#include "ajar/sim/trace_writer.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace ajar::bench {
+namespace ajar::sim {
 namespace {
 
 void Header3(std::FILE* f, const char* name) { std::fprintf(f, ",%s_x,%s_y,%s_z", name, name, name); }
@@ -16,20 +16,17 @@ TraceWriter::TraceWriter(const std::string& path, int num_joints) : num_joints_(
   if (file_ == nullptr) throw std::runtime_error("cannot write the trace file '" + path + "'");
 }
 
-void TraceWriter::Describe(const sim::WorldSpec& world, int mechanism_index,
-                           const sim::EpisodeOptions& options) {
-  const sim::MechanismSpec& mechanism = world.mechanisms.at(mechanism_index);
-  const sim::RobotSpec robot = world.RobotForTask(mechanism_index);
-  const sim::ControllerKind kind = options.controller.value_or(sim::DefaultController(robot));
-  double force_limit_N = world.params.joint.force_limit.limit_N;
-  if (kind == sim::ControllerKind::kFollow) force_limit_N = world.params.follow.force_limit.limit_N;
-  if (kind == sim::ControllerKind::kCartesian && world.params.mobile)
-    force_limit_N = world.params.mobile->force_limit.limit_N;
+void TraceWriter::Describe(const WorldSpec& world, int mechanism_index,
+                           const EpisodeOptions& options) {
+  const MechanismSpec& mechanism = world.mechanisms.at(mechanism_index);
+  const RobotSpec robot = world.RobotForTask(mechanism_index);
+  const ControllerFactory controller = EpisodeController(world, mechanism_index, options);
   std::fprintf(file_, "# world: %s\n# mechanism: %s\n# controller: %s\n", world.path.c_str(),
-               mechanism.name.c_str(), sim::ToString(kind));
-  std::fprintf(file_, "# opening_unit: %s\n# target: %.9g\n# force_limit_N: %.9g\n# has_base: %d\n",
-               mechanism.rotates() ? "rad" : "m", mechanism.target, force_limit_N,
-               robot.mobile_base ? 1 : 0);
+               mechanism.name.c_str(), controller.name.c_str());
+  std::fprintf(file_, "# opening_unit: %s\n# target: %.9g\n", mechanism.rotates() ? "rad" : "m",
+               mechanism.target);
+  if (controller.force_limit_N) std::fprintf(file_, "# force_limit_N: %.9g\n", *controller.force_limit_N);
+  std::fprintf(file_, "# has_base: %d\n", robot.mobile_base ? 1 : 0);
 }
 
 void TraceWriter::WriteColumnNames() {
@@ -52,9 +49,9 @@ TraceWriter::~TraceWriter() {
   std::fclose(file_);
 }
 
-void TraceWriter::Write(const sim::StepSample& s) {
+void TraceWriter::Write(const StepSample& s) {
   if (!wrote_column_names_) WriteColumnNames();
-  const sim::ControllerTelemetry& t = *s.telemetry;
+  const ControllerTelemetry& t = *s.telemetry;
   std::fprintf(file_, "%.6f,%.9g", s.time_s, s.opening);
   for (const Eigen::Vector3d* v : {&s.f_WH, &s.tangent_W, &s.p_WH, &t.d_hat_W, &t.explore_W, &t.f_hat_WE})
     Row3(file_, *v);
@@ -69,4 +66,4 @@ void TraceWriter::Write(const sim::StepSample& s) {
   std::fprintf(file_, ",%d\n", t.estimate_valid ? 1 : 0);
 }
 
-}  // namespace ajar::bench
+}  // namespace ajar::sim

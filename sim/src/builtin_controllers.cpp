@@ -1,0 +1,51 @@
+#include "ajar/sim/builtin_controllers.h"
+
+#include "ajar/sim/config_error.h"
+#include "ajar/sim/mobile_robot_controller.h"
+#include "ajar/sim/setpoint_robot_controller.h"
+
+namespace ajar::sim {
+
+bool RobotTakes(Actuation actuation, CommandMode mode) {
+  switch (mode) {
+    case CommandMode::kJointTorque:
+    case CommandMode::kJointSetpoint:
+      return actuation == Actuation::kTorque;
+    case CommandMode::kJointVelocity:
+      return actuation == Actuation::kVelocity;
+  }
+  return false;
+}
+
+ControllerFactory BuiltinController(ControllerKind kind, const ControllerParams& params) {
+  ControllerFactory factory;
+  factory.name = ToString(kind);
+  switch (kind) {
+    case ControllerKind::kJoint:
+      factory.force_limit_N = params.joint.force_limit.limit_N;
+      break;
+    case ControllerKind::kFollow:
+      factory.force_limit_N = params.follow.force_limit.limit_N;
+      break;
+    case ControllerKind::kCartesian:
+      if (params.mobile) factory.force_limit_N = params.mobile->force_limit.limit_N;
+      break;
+  }
+  factory.make = [kind, params](const ControllerContext& context) -> std::unique_ptr<RobotController> {
+    if (kind == ControllerKind::kCartesian) {
+      if (context.platform == nullptr || context.mobile_base == nullptr || context.wrist_sensor == nullptr)
+        throw ConfigError("controller 'cartesian' needs a robot on a mobile base with a wrist "
+                          "force/torque sensor");
+      return std::make_unique<MobileRobotController>(params, context.chain, *context.platform,
+                                                     *context.mobile_base, *context.wrist_sensor,
+                                                     context.gravity_W, context.control_period_s);
+    }
+    if (context.actuation != Actuation::kTorque)
+      throw ConfigError(std::string("controller '") + ToString(kind) + "' needs a torque-controlled robot");
+    return std::make_unique<SetpointRobotController>(kind, params, context.chain, context.X_WB,
+                                                     context.control_period_s);
+  };
+  return factory;
+}
+
+}  // namespace ajar::sim

@@ -1,0 +1,55 @@
+// Controller plugins for controller_plugin_test.cpp, one source built as several modules: each
+// AJAR_TEST_PLUGIN_<KIND> definition makes a plugin that is good or bad in one way.
+#include <limits>
+#include <stdexcept>
+
+#include "ajar/sim/controller_plugin.h"
+
+namespace {
+
+// Holds the start posture through joint set-points; the NAN and WRONG_SIZE variants spoil the
+// command from the fifth cycle on.
+class HoldController final : public ajar::sim::RobotController {
+ public:
+  explicit HoldController(const ajar::sim::ControllerContext& context) {
+#ifdef AJAR_TEST_PLUGIN_THROWING_CREATE
+    throw std::runtime_error("this plugin refuses every robot");
+#endif
+    (void)context;
+  }
+  void Start(const ajar::sim::RobotState& state, const ajar::sim::TaskHint&) override {
+    q_ = state.q;
+    telemetry_.q_d = state.q;
+  }
+  void Update(const ajar::sim::RobotState&, ajar::sim::RobotCommand* command) noexcept override {
+    command->mode = ajar::sim::CommandMode::kJointSetpoint;
+    command->q_d_rad = q_;
+    if (++cycle_ < 5) return;
+#if defined(AJAR_TEST_PLUGIN_NAN)
+    command->q_d_rad[0] = std::numeric_limits<double>::quiet_NaN();
+#elif defined(AJAR_TEST_PLUGIN_WRONG_SIZE)
+    command->q_d_rad.resize(3);
+#endif
+  }
+  const ajar::sim::ControllerTelemetry& telemetry() const override { return telemetry_; }
+
+ private:
+  ajar::controller::VectorJ q_;
+  int cycle_ = 0;
+  ajar::sim::ControllerTelemetry telemetry_;
+};
+
+}  // namespace
+
+#if defined(AJAR_TEST_PLUGIN_WRONG_ABI)
+extern "C" __attribute__((visibility("default"))) const AjarControllerPluginV1*
+ajar_controller_plugin_v1(void) {
+  static const AjarControllerPluginV1 plugin{ajar::sim::kControllerPluginAbiVersion + 1, "future",
+                                             0.0, nullptr, nullptr};
+  return &plugin;
+}
+#elif defined(AJAR_TEST_PLUGIN_NO_ENTRY_POINT)
+extern "C" __attribute__((visibility("default"))) int not_an_ajar_plugin(void) { return 1; }
+#else
+AJAR_CONTROLLER_PLUGIN(HoldController, "hold", 25.0)
+#endif
