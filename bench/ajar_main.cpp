@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   run->add_option("--seed", noise_seed, "Seed of the sensor noise (default 0)");
   run->add_option("--trace", trace_path,
-                  "Write one CSV row per simulated step to this file (columns: bench/trace_writer.h)");
+                  "Write one CSV row per simulated step to this file (columns: ajar/sim/trace_writer.h)");
   CLI::Option* json_option = run->add_flag("--json", json, "Print the result as one JSON object");
   run->add_flag("--describe", describe,
                 "With --random-mechanism: print the ranges and the drawn mechanism (world-file "

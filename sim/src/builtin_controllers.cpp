@@ -6,17 +6,6 @@
 
 namespace ajar::sim {
 
-bool RobotTakes(Actuation actuation, CommandMode mode) {
-  switch (mode) {
-    case CommandMode::kJointTorque:
-    case CommandMode::kJointSetpoint:
-      return actuation == Actuation::kTorque;
-    case CommandMode::kJointVelocity:
-      return actuation == Actuation::kVelocity;
-  }
-  return false;
-}
-
 ControllerFactory BuiltinController(ControllerKind kind, const ControllerParams& params) {
   ControllerFactory factory;
   factory.name = ToString(kind);

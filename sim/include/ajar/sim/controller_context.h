@@ -15,6 +15,10 @@
 // contract: Update() allocates nothing, blocks on nothing, throws nothing, and returns a finite
 // command of a mode the robot takes (RobotTakes) with vectors of num_joints entries. A command that
 // breaks it ends the episode as a failed result, `controller-error: <what>`, never a crash.
+// Two fields of its telemetry() reach the episode: `verdict` (anything but kWorking: the robot has
+// given up, and the episode ends with that reason) and `d_hat_W` (its constraint estimate, which
+// EpisodeResult::max_estimate_error_deg compares with the truth; a controller without one reports
+// the direction it pulls along). The rest is for traces.
 #include <Eigen/Geometry>
 #include <functional>
 #include <memory>
@@ -32,7 +36,16 @@ namespace ajar::sim {
 /// Whether a robot of this actuation takes commands of this mode: a torque-controlled arm takes
 /// joint torques and joint set-points (for its impedance layer), a velocity-controlled one joint
 /// velocities (for its servo).
-bool RobotTakes(Actuation actuation, CommandMode mode);
+inline bool RobotTakes(Actuation actuation, CommandMode mode) {
+  switch (mode) {
+    case CommandMode::kJointTorque:
+    case CommandMode::kJointSetpoint:
+      return actuation == Actuation::kTorque;
+    case CommandMode::kJointVelocity:
+      return actuation == Actuation::kVelocity;
+  }
+  return false;
+}
 
 /// What the robot gives a controller when it is set up. Everything is the robot's own knowledge
 /// (its model and configuration), none of it the simulator's truth. The references and pointers
