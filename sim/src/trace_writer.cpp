@@ -1,6 +1,7 @@
 #include "ajar/sim/trace_writer.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace ajar::sim {
@@ -57,7 +58,9 @@ void TraceWriter::Write(const StepSample& s) {
     Row3(file_, *v);
   std::fprintf(file_, ",%.6g,%d", t.exploration_scale, t.searching ? 1 : 0);
   for (int i = 0; i < num_joints_; ++i) std::fprintf(file_, ",%.9g", s.state->q[i]);
-  for (int i = 0; i < num_joints_; ++i) std::fprintf(file_, ",%.9g", t.q_d[i]);
+  // A controller of one's own may leave its telemetry's q_d unset (or of another size): nan then.
+  for (int i = 0; i < num_joints_; ++i)
+    std::fprintf(file_, ",%.9g", i < t.q_d.size() ? t.q_d[i] : std::numeric_limits<double>::quiet_NaN());
   const Eigen::Vector3d x_W = s.X_WP.linear().col(0);
   std::fprintf(file_, ",%.9g,%.9g,%.9g,%.9g,%.9g", s.X_WP.translation().x(), s.X_WP.translation().y(),
                std::atan2(x_W.y(), x_W.x()), t.quality, t.min_zone_distance_m);

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "ajar/sim/builtin_controllers.h"
 #include "ajar/sim/world_file.h"
@@ -87,6 +88,38 @@ TEST(TaskTestTest, AFailedTaskNamesItsTrace) {
                          "ajar-TaskTestTest.AFailedTaskNamesItsTrace-drawer.csv"),
             std::string::npos)
       << message;
+}
+
+// A controller that reports no telemetry (no q_d) still gets its trace: nan in the q_d columns.
+class SilentController final : public sim::RobotController {
+ public:
+  void Start(const sim::RobotState& state, const sim::TaskHint&) override { q_ = state.q; }
+  void Update(const sim::RobotState&, sim::RobotCommand* command) noexcept override {
+    command->mode = sim::CommandMode::kJointSetpoint;
+    command->q_d_rad = q_;
+  }
+  const sim::ControllerTelemetry& telemetry() const override { return telemetry_; }
+
+ private:
+  controller::VectorJ q_;
+  sim::ControllerTelemetry telemetry_;  // q_d left empty
+};
+
+TEST(TaskTestTest, AControllerWithoutTelemetryGetsNanSetPointsInItsTrace) {
+  const std::string trace = ::testing::TempDir() + "ajar_task_test_silent.csv";
+  const sim::ControllerFactory silent{"silent", std::nullopt, [](const sim::ControllerContext&) {
+                                        return std::make_unique<SilentController>();
+                                      }};
+  sim::EpisodeResult result;
+  EXPECT_FALSE(RunTask(Kitchen(), "drawer", silent, TaskExpectations().OpenedToTarget(),
+                       {.trace_path = trace}, &result));
+  EXPECT_EQ(result.reason, "time-limit");
+  std::ifstream file(trace);
+  std::string line, last;
+  while (std::getline(file, line)) last = line;
+  int nans = 0;
+  for (std::size_t at = last.find(",nan"); at != std::string::npos; at = last.find(",nan", at + 1)) ++nans;
+  EXPECT_EQ(nans, 7) << last;  // the LWR's seven q_d columns
 }
 
 TEST(TaskTestTest, AnUnknownMechanismFailsWithTheKnownOnes) {
