@@ -22,6 +22,7 @@
 #include <optional>
 
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/sim/controller_plugin.h"
 #include "ajar/sim/episode.h"
 #include "ajar/sim/random_mechanism.h"
 #include "ajar/sim/start_grasp.h"
@@ -77,6 +78,7 @@ int main(int argc, char** argv) {
   std::string mechanism_name;
   std::string controller_name;  // empty: the robot's own
   std::string start_name = "home";
+  std::string controller_plugin;  // a user's controller (ajar/sim/controller_plugin.h)
   bool hold_base = false;
   std::string trace_path;
   std::string faults_path;
@@ -104,6 +106,11 @@ int main(int argc, char** argv) {
                   "Where the episode starts: home (robot.home_deg; plan the approach, reach the "
                   "handle, grasp it; the default) or grasped (the hand on the handle)")
       ->check(CLI::IsMember({"home", "grasped"}));
+  run->add_option("--controller-plugin", controller_plugin,
+                  "Run the controller of this shared library (ajar/sim/controller_plugin.h) "
+                  "instead of a built-in law")
+      ->check(CLI::ExistingFile)
+      ->excludes("--controller");
   run->add_flag("--hold-base", hold_base,
                 "Mobile manipulator: the base holds still (the arm alone; Sec. 2.3 switched off)");
   run->add_option("--params", params_path, "Controller parameter file (default: the world's)")
@@ -114,7 +121,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   run->add_option("--seed", noise_seed, "Seed of the sensor noise (default 0)");
   run->add_option("--trace", trace_path,
-                  "Write one CSV row per simulated step to this file (columns: bench/trace_writer.h)");
+                  "Write one CSV row per simulated step to this file (columns: ajar/sim/trace_writer.h)");
   CLI::Option* json_option = run->add_flag("--json", json, "Print the result as one JSON object");
   run->add_flag("--describe", describe,
                 "With --random-mechanism: print the ranges and the drawn mechanism (world-file "
@@ -160,6 +167,8 @@ int main(int argc, char** argv) {
         return kExitUsage;
       }
     }
+    if (!controller_plugin.empty())  // a plugin that cannot be loaded: ConfigError, exit 1
+      options.custom_controller = ajar::sim::LoadControllerPlugin(controller_plugin);
     if (!faults_path.empty()) world.params.faults = ajar::sim::LoadFaultsFile(faults_path);
     options.seed = noise_seed;
     options.start = *ajar::sim::EpisodeStartFromString(start_name);
