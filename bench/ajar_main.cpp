@@ -167,8 +167,12 @@ int main(int argc, char** argv) {
         return kExitUsage;
       }
     }
-    if (!controller_plugin.empty())  // a plugin that cannot be loaded: ConfigError, exit 1
-      options.custom_controller = ajar::sim::LoadControllerPlugin(controller_plugin);
+    if (!controller_plugin.empty()) {  // one that cannot be used: the episode says why
+      std::string load_error;
+      options.custom_controller =
+          ajar::sim::LoadControllerPluginOrFailing(controller_plugin, &load_error);
+      if (!load_error.empty()) std::cerr << "ajar run: " << load_error << "\n";
+    }
     if (!faults_path.empty()) world.params.faults = ajar::sim::LoadFaultsFile(faults_path);
     options.seed = noise_seed;
     options.start = *ajar::sim::EpisodeStartFromString(start_name);

@@ -74,7 +74,14 @@ int BenchCommand::Run() const {
     if (!shard_.empty()) shard = *ParseShard(shard_);
     else if (const std::optional<Shard> slurm = ShardFromSlurm(std::getenv)) shard = *slurm;
     Suite suite = LoadSuite(suite_path_);
-    if (!plugin_path_.empty()) UseController(&suite, sim::LoadControllerPlugin(plugin_path_));
+    if (!plugin_path_.empty()) {
+      // A plugin that cannot be used fails every episode with its reason: the sweep still runs
+      // and writes its lines (issue 9), and says so first.
+      std::string load_error;
+      UseController(&suite, sim::LoadControllerPluginOrFailing(plugin_path_, &load_error));
+      if (!load_error.empty())
+        std::cerr << "ajar bench: " << load_error << ": every episode ends controller-error\n";
+    }
     if (speedup_) return RunSpeedup(suite);
     const std::string out_path = out_path_.empty() ? DefaultOutputPath(suite, shard) : out_path_;
     bool cut_torn_line = false;

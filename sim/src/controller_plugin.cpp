@@ -77,4 +77,20 @@ ControllerFactory LoadControllerPlugin(const std::string& path) {
   return factory;
 }
 
+ControllerFactory LoadControllerPluginOrFailing(const std::string& path, std::string* load_error) {
+  try {
+    ControllerFactory factory = LoadControllerPlugin(path);
+    *load_error = "";
+    return factory;
+  } catch (const ConfigError& error) {
+    *load_error = error.what();
+  }
+  ControllerFactory failing;
+  failing.name = "plugin:" + path;
+  failing.make = [reason = *load_error](const ControllerContext&) -> std::unique_ptr<RobotController> {
+    throw std::runtime_error(reason);
+  };
+  return failing;
+}
+
 }  // namespace ajar::sim

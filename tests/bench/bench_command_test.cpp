@@ -47,8 +47,8 @@ Output Ajar(const std::filesystem::path& dir, const std::string& args, const std
 }
 
 // A user's controller from a shared library (--controller-plugin): every episode runs it, and a
-// plugin that sends NaN fails each episode with its reason while the sweep goes on; a plugin that
-// cannot be used stops the command with exit 1 and the reason.
+// plugin that sends NaN, or cannot be used at all, fails each episode with its reason while the
+// sweep goes on (the reason also on stderr for the one that cannot be used).
 TEST(BenchCliTest, AControllerPluginRunsEveryEpisodeAndABadOneNeverCrashesTheSweep) {
   const std::filesystem::path dir = TestDir();
   WriteFile(dir / "tiny.yaml", testing::TinySuite());
@@ -75,14 +75,26 @@ TEST(BenchCliTest, AControllerPluginRunsEveryEpisodeAndABadOneNeverCrashesTheSwe
   EXPECT_NE(first_record("hold.jsonl")["suite_hash"], first_record("joint.jsonl")["suite_hash"])
       << "--resume must not mix a plugin's episodes with the law's";
 
-  const Output abi = Ajar(dir, "bench tiny.yaml --quiet --controller-plugin " +
-                                   std::string(AJAR_TEST_PLUGIN_WRONG_ABI));
-  EXPECT_EQ(abi.exit_code, 1);
-  EXPECT_TRUE(Contains(abi.err, "built for controller plugin ABI version 2")) << abi.err;
-  const Output no_entry = Ajar(dir, "bench tiny.yaml --quiet --controller-plugin " +
-                                        std::string(AJAR_TEST_PLUGIN_NO_ENTRY_POINT));
-  EXPECT_EQ(no_entry.exit_code, 1);
-  EXPECT_TRUE(Contains(no_entry.err, "has no entry point ajar_controller_plugin_v1")) << no_entry.err;
+  for (const auto& [file, reason] :
+       {std::pair<std::string, std::string>{"abi.jsonl", "built for controller plugin ABI version 2"},
+        std::pair<std::string, std::string>{"no_entry.jsonl", "has no entry point ajar_controller_plugin_v1"}}) {
+    const std::string plugin =
+        file == "abi.jsonl" ? AJAR_TEST_PLUGIN_WRONG_ABI : AJAR_TEST_PLUGIN_NO_ENTRY_POINT;
+    const Output bad = Ajar(dir, "bench tiny.yaml --quiet --out " + file + " --controller-plugin " + plugin);
+    EXPECT_EQ(bad.exit_code, 0) << bad.err;
+    EXPECT_TRUE(Contains(bad.err, reason)) << bad.err;
+    EXPECT_TRUE(Contains(bad.err, "every episode ends controller-error")) << bad.err;
+    std::istringstream bad_lines(ReadFile((dir / file).string()));
+    int bad_count = 0;
+    for (std::string line; std::getline(bad_lines, line); ++bad_count) {
+      const nlohmann::json record = nlohmann::json::parse(line);
+      EXPECT_FALSE(record["success"].get<bool>());
+      const std::string why = record["reason"].get<std::string>();
+      EXPECT_EQ(why.rfind("controller-error: make threw: controller plugin '" + plugin + "': ", 0), 0u) << why;
+      EXPECT_TRUE(Contains(why, reason));
+    }
+    EXPECT_EQ(bad_count, 4) << file;
+  }
 }
 
 TEST(BenchCliTest, AControllerPluginNeedsOneControllerPerGroup) {

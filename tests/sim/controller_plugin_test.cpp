@@ -75,5 +75,21 @@ TEST(ControllerPluginTest, AnotherAbiVersionIsRefused) {
                 "it against these headers");
 }
 
+// Issue 9: a plugin that cannot be used fails the episode with the reason, it does not stop the run.
+TEST(ControllerPluginTest, OneThatCannotBeUsedFailsItsEpisodesWithTheReason) {
+  std::string load_error;
+  EpisodeOptions options;
+  options.custom_controller = LoadControllerPluginOrFailing(AJAR_TEST_PLUGIN_WRONG_ABI, &load_error);
+  EXPECT_EQ(load_error, LoadError(AJAR_TEST_PLUGIN_WRONG_ABI));
+  EXPECT_EQ(options.custom_controller->name, std::string("plugin:") + AJAR_TEST_PLUGIN_WRONG_ABI);
+  const EpisodeResult r = RunEpisode(Kitchen(), *Kitchen().FindMechanism("drawer"), options);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, "controller-error: make threw: " + load_error);
+  EXPECT_EQ(r.steps, 0);
+  const ControllerFactory loaded = LoadControllerPluginOrFailing(AJAR_TEST_PLUGIN_HOLD, &load_error);
+  EXPECT_EQ(load_error, "");
+  EXPECT_EQ(loaded.name, "hold");
+}
+
 }  // namespace
 }  // namespace ajar::sim

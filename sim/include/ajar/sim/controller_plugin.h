@@ -84,4 +84,11 @@ namespace ajar::sim {
 /// make throw std::runtime_error with the plugin's message (the episode: `controller-error: ...`).
 ControllerFactory LoadControllerPlugin(const std::string& path);
 
+/// LoadControllerPlugin, but a plugin that cannot be used fails its episodes instead of the run
+/// (issue 9: never a crash of the sweep): the factory returned then is named "plugin:<path>" and
+/// its make throws LoadControllerPlugin's reason, so every episode run with it ends
+/// `controller-error: make threw: controller plugin '<path>': <reason>`. `*load_error` is set to
+/// that reason ("" when the plugin loaded).
+ControllerFactory LoadControllerPluginOrFailing(const std::string& path, std::string* load_error);
+
 }  // namespace ajar::sim
