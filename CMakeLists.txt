@@ -26,7 +26,11 @@ if(AJAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
-  add_compile_definitions(AJAR_SANITIZE)
+  # Eigen chooses its heap allocator by __SANITIZE_ADDRESS__ (Memory.h: its own aligned malloc under
+  # ASan, glibc's already 16-byte aligned one otherwise). The system's OMPL was built without ASan,
+  # so an Eigen matrix allocated by inline code compiled here was freed by OMPL's (ProjectionMatrix
+  # in RealVectorStateSpace::setup: "free on address which was not malloc()-ed"). Keep glibc's.
+  add_compile_definitions(AJAR_SANITIZE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 include(GNUInstallDirs)  # the install layout (CMAKE_INSTALL_LIBDIR...), used by every layer
