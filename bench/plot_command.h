@@ -5,7 +5,10 @@
 
 #include <filesystem>
 #include <functional>
+#include <iostream>
+#include <optional>
 #include <string>
+#include <system_error>
 
 namespace ajar::bench {
 
@@ -28,6 +31,31 @@ inline std::string CsvPathFor(const std::string& png_path, const std::string& cs
   std::string path = std::filesystem::path(png_path).replace_extension(".csv").string();
   if (path == png_path) path += ".csv";
   return path;
+}
+
+/// Whether `prefix` (--prefix, or its default) can start the figure files' names: not empty and
+/// without '/'. Says why not on stderr for `command` ("ajar plot trace").
+inline bool UsablePrefix(const std::string& command, const std::string& prefix) {
+  if (!prefix.empty() && prefix.find('/') == std::string::npos) return true;
+  std::cerr << command << ": --prefix: expected a file-name prefix without '/', got '" << prefix
+            << "'\n";
+  return false;
+}
+
+/// The folder a figure command writes to: `out_dir` (--out-dir) if given, else the folder of
+/// `input`, made if missing; nullopt after saying on stderr for `command` that it cannot be made.
+inline std::optional<std::filesystem::path> MakeOutputDir(const std::string& command,
+                                                          const std::string& out_dir,
+                                                          const std::filesystem::path& input) {
+  const std::filesystem::path dir =
+      !out_dir.empty() ? std::filesystem::path(out_dir)
+                       : (input.has_parent_path() ? input.parent_path() : ".");
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (!error && std::filesystem::is_directory(dir)) return dir;
+  std::cerr << command << ": --out-dir: cannot make the folder '" << dir.string() << "'"
+            << (error ? " (" + error.message() + ")" : "") << "\n";
+  return std::nullopt;
 }
 
 }  // namespace ajar::bench

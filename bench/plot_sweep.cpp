@@ -199,11 +199,7 @@ PlotSweepCommand::PlotSweepCommand(CLI::App* app) {
 int PlotSweepCommand::Run() const {
   const std::filesystem::path first(paths_.front());
   const std::string prefix = sweep_->count("--prefix") > 0 ? prefix_ : first.stem().string();
-  if (prefix.empty() || prefix.find('/') != std::string::npos) {
-    std::cerr << "ajar plot sweep: --prefix: expected a file-name prefix without '/', got '"
-              << prefix << "'\n";
-    return kExitUsage;
-  }
+  if (!UsablePrefix("ajar plot sweep", prefix)) return kExitUsage;
   const std::vector<ordered_json> records = ReadSweepRecords(paths_, "ajar plot sweep", std::cerr);
   if (records.empty()) {
     std::cerr << "ajar plot sweep: no episodes in the files given\n";
@@ -220,16 +216,9 @@ int PlotSweepCommand::Run() const {
       return kExitInputError;
     }
   }
-  const std::filesystem::path dir =
-      !out_dir_.empty() ? std::filesystem::path(out_dir_)
-                        : (first.has_parent_path() ? first.parent_path() : ".");
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir)) {
-    std::cerr << "ajar plot sweep: --out-dir: cannot make the folder '" << dir.string() << "'"
-              << (error ? " (" + error.message() + ")" : "") << "\n";
-    return kExitInputError;
-  }
+  const std::optional<std::filesystem::path> made_dir = MakeOutputDir("ajar plot sweep", out_dir_, first);
+  if (!made_dir) return kExitInputError;
+  const std::filesystem::path& dir = *made_dir;
   const std::string cells_path = (dir / (prefix + "_cells.csv")).lexically_normal().string();
   const std::string episodes_path = (dir / (prefix + "_episodes.csv")).lexically_normal().string();
   const auto write = [](const std::string& path, const auto& writer) {

@@ -75,11 +75,7 @@ PlotTraceCommand::PlotTraceCommand(CLI::App* app) {
 int PlotTraceCommand::Run() const {
   const std::filesystem::path trace(trace_path_);
   const std::string prefix = trace_->count("--prefix") > 0 ? prefix_ : trace.stem().string();
-  if (prefix.empty() || prefix.find('/') != std::string::npos) {
-    std::cerr << "ajar plot trace: --prefix: expected a file-name prefix without '/', got '"
-              << prefix << "'\n";
-    return kExitUsage;
-  }
+  if (!UsablePrefix("ajar plot trace", prefix)) return kExitUsage;
   const auto input_error = [&](const std::string& what) {
     std::cerr << "ajar plot trace: " << trace_path_ << ": " << what << "\n";
     return kExitInputError;
@@ -96,15 +92,9 @@ int PlotTraceCommand::Run() const {
   std::string row;
   if (!NextDataLine(in, &row)) return input_error("has no rows (the episode took no step)");
 
-  const std::filesystem::path dir =
-      !out_dir_.empty() ? std::filesystem::path(out_dir_)
-                        : (trace.has_parent_path() ? trace.parent_path() : ".");
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir)) {
-    std::cerr << "ajar plot trace: --out-dir: cannot make the folder '" << dir.string() << "'"
-              << (error ? " (" + error.message() + ")" : "") << "\n";
-    return kExitInputError;
-  }
+  const std::optional<std::filesystem::path> made_dir = MakeOutputDir("ajar plot trace", out_dir_, trace);
+  if (!made_dir) return kExitInputError;
+  const std::filesystem::path& dir = *made_dir;
   const std::string failure = RunPlotScript("trace.py", {trace_path_, dir.string(), prefix});
   if (!failure.empty()) {
     std::cerr << "ajar plot trace: " << failure << "\n";
