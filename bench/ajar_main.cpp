@@ -176,17 +176,13 @@ int main(int argc, char** argv) {
     if (!faults_path.empty()) world.params.faults = ajar::sim::LoadFaultsFile(faults_path);
     options.seed = noise_seed;
     options.start = *ajar::sim::EpisodeStartFromString(start_name);
-    // A start from home needs the world's robot.home_deg and a stationary arm: false (after
-    // saying so) when the episode cannot start where asked.
+    // A start from home needs the world's robot.home_deg: false (after saying so) when the
+    // episode cannot start where asked.
     const auto start_usable = [&]() {
-      if (options.start != ajar::sim::EpisodeStart::kHome ||
-          (world.robot.home_rad && !world.robot.mobile_base))
-        return true;
-      std::cerr << "ajar run: --start home (the default): "
-                << (world.robot.mobile_base
-                        ? "the mobile manipulator cannot start from home yet"
-                        : "the robot of " + world_path + " has no robot.home_deg")
-                << "; pass --start grasped to start with the hand on the handle\n";
+      if (options.start != ajar::sim::EpisodeStart::kHome || world.robot.home_rad) return true;
+      std::cerr << "ajar run: --start home (the default): the robot of " << world_path
+                << " has no robot.home_deg; pass --start grasped to start with the hand on the "
+                   "handle\n";
       return false;
     };
     std::unique_ptr<ajar::bench::TraceWriter> trace;

@@ -394,10 +394,11 @@ SuiteGroup ReadGroup(Mapping g, const std::string& suite_path, std::vector<std::
     const std::string name = start->String();
     const std::optional<sim::EpisodeStart> kind = sim::EpisodeStartFromString(name);
     if (!kind) start->Fail("expected 'grasped' or 'home', got '" + name + "'");
-    if (*kind == sim::EpisodeStart::kHome && (!world->robot.home_rad || world->robot.mobile_base))
-      start->Fail(world->robot.mobile_base
-                      ? "the mobile manipulator cannot start from home yet"
-                      : "'home' needs the world's robot.home_deg (" + world->path + " has none)");
+    if (*kind == sim::EpisodeStart::kHome && !world->robot.home_rad)
+      start->Fail("'home' needs the world's robot.home_deg (" + world->path + " has none)");
+    if (*kind == sim::EpisodeStart::kHome && world->robot.mobile_base && !world->params.mobile)
+      start->Fail("'home' of a mobile robot needs the parameter file's 'mobile' section (its "
+                  "critical zone; " + world->params_path + " has none)");
     if (*kind == sim::EpisodeStart::kHome && !world->params.approach)
       start->Fail("'home' needs the parameter file's 'approach' section (" + world->params_path +
                   " has none)");

@@ -11,6 +11,8 @@ add_library(ajar_geometry
   src/arm_collision_checker.cpp
   src/joint_trajectory.cpp
   src/approach_planner.cpp
+  src/ompl_paths.cpp
+  src/base_placement.cpp
 )
 add_library(ajar::geometry ALIAS ajar_geometry)
 set_target_properties(ajar_geometry PROPERTIES EXPORT_NAME geometry)

@@ -11,6 +11,7 @@ robot:
   model: ur5_mobile
   base_pose: {xyz_m: [-0.10, -0.35, 0], rpy_deg: [0, 0, 0]}   # the platform frame, on the floor
   seed_posture_deg: [-21, -104, 95, 9, 69, 0]   # the URDF's ready posture
+  home_deg: [0, -130, 130, -90, 90, 0]          # the start from home: the arm tucked above the platform's front, out of the critical zone
   mobile_base:
     max_speed_m_per_s: 0.3
     max_yaw_rate_deg_per_s: 30

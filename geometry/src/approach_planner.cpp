@@ -1,31 +1,20 @@
-// PlanApproach on OMPL 1.5 (Debian 12's libompl-dev); OMPL's types stay in this file.
+// PlanApproach; its OMPL search is ompl_paths.cpp's.
 #include "ajar/geometry/approach_planner.h"
 
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/StateValidityChecker.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <mutex>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
+#include "ompl_paths.h"
+
 namespace ajar::geometry {
 namespace {
-
-namespace ob = ompl::base;
-namespace og = ompl::geometric;
 
 std::string Format(double value) {
   std::ostringstream out;
@@ -33,65 +22,10 @@ std::string Format(double value) {
   return out.str();
 }
 
-// The seed of one of a plan's random streams (the sampler, the planner, the simplifier): the
-// plan's seed and the stream's number mixed (SplitMix64's finaliser), so the streams differ.
-std::uint32_t StreamSeed(std::uint32_t seed, std::uint64_t stream) {
-  std::uint64_t z = (static_cast<std::uint64_t>(seed) << 32 | stream) + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return static_cast<std::uint32_t>(z ^ (z >> 31));
-}
+using internal::StreamSeed;
 
-enum Stream : std::uint64_t { kIkSeeds = 1, kSampler = 2, kPlanner = 3, kSimplifier = 4 };
-
-// RealVectorStateSampler whose generator is seeded; the allocator below numbers the samplers a
-// plan makes (made in the same order on every run of the same plan).
-class SeededStateSampler : public ob::RealVectorStateSampler {
- public:
-  SeededStateSampler(const ob::StateSpace* space, std::uint32_t seed)
-      : ob::RealVectorStateSampler(space) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-class SeededRRTConnect : public og::RRTConnect {
- public:
-  SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint32_t seed) : og::RRTConnect(si) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-class SeededPathSimplifier : public og::PathSimplifier {
- public:
-  SeededPathSimplifier(const ob::SpaceInformationPtr& si, std::uint32_t seed)
-      : og::PathSimplifier(si) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-VectorJ ToVector(const ob::State* state, int n) {
-  const auto* values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-  VectorJ q(n);
-  for (int i = 0; i < n; ++i) q[i] = values[i];
-  return q;
-}
-
-// OMPL calls it from the planning thread only (RRTConnect and the simplifier are serial), so the
-// checker's workspace is never written from two threads.
-class ArmStateValidityChecker : public ob::StateValidityChecker {
- public:
-  ArmStateValidityChecker(const ob::SpaceInformationPtr& si, ArmCollisionChecker* checker,
-                          const ClearanceQuery& query)
-      : ob::StateValidityChecker(si), checker_(checker), query_(query) {}
-  bool isValid(const ob::State* state) const override {
-    return si_->satisfiesBounds(state) &&
-           checker_->IsValid(ToVector(state, checker_->num_joints()), query_);
-  }
-
- private:
-  ArmCollisionChecker* checker_;
-  ClearanceQuery query_;
-};
+// The pre-grasp IK's random stream (internal::StreamSeed; PlanRealVectorPath's are 2 to 4).
+constexpr std::uint64_t kIkSeeds = 1;
 
 // A double uniform in [0, 1) from 53 bits of the generator: the same on every standard library
 // (std::uniform_real_distribution's algorithm is not specified).
@@ -211,72 +145,6 @@ std::optional<double> PathClearance(ArmCollisionChecker* checker,
   return clearance_m;
 }
 
-std::vector<VectorJ> ToWaypoints(const og::PathGeometric& path, int n) {
-  std::vector<VectorJ> waypoints;
-  for (std::size_t k = 0; k < path.getStateCount(); ++k)
-    waypoints.push_back(ToVector(path.getState(k), n));
-  return waypoints;
-}
-
-// OMPL's RRTConnect from q_start to q_goal, then the seeded simplification. The planner's path and
-// the simplified one (empty if no exact solution in time).
-struct OmplPaths {
-  std::vector<VectorJ> planned;
-  std::vector<VectorJ> simplified;
-};
-OmplPaths PlanTransit(const JointLimits& bounds, ArmCollisionChecker* checker,
-                      const ClearanceQuery& query, const VectorJ& q_start, const VectorJ& q_goal,
-                      const ApproachOptions& options) {
-  static std::once_flag quiet;
-  std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
-
-  const int n = static_cast<int>(q_start.size());
-  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(n));
-  ob::RealVectorBounds space_bounds(static_cast<unsigned int>(n));
-  for (int i = 0; i < n; ++i) {
-    space_bounds.setLow(static_cast<unsigned int>(i), bounds.lower[i]);
-    space_bounds.setHigh(static_cast<unsigned int>(i), bounds.upper[i]);
-  }
-  space->setBounds(space_bounds);
-  auto samplers_made = std::make_shared<std::uint64_t>(0);
-  const std::uint32_t sampler_seed = StreamSeed(options.seed, kSampler);
-  space->setStateSamplerAllocator([samplers_made, sampler_seed](const ob::StateSpace* s) {
-    return std::make_shared<SeededStateSampler>(s, StreamSeed(sampler_seed, (*samplers_made)++));
-  });
-
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<ArmStateValidityChecker>(si, checker, query));
-  si->setStateValidityCheckingResolution(options.motion_resolution_rad /
-                                         space->getMaximumExtent());
-  si->setup();
-
-  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-  for (int i = 0; i < n; ++i) {
-    start[static_cast<unsigned int>(i)] = q_start[i];
-    goal[static_cast<unsigned int>(i)] = q_goal[i];
-  }
-  auto problem = std::make_shared<ob::ProblemDefinition>(si);
-  problem->setStartAndGoalStates(start, goal);
-  auto planner = std::make_shared<SeededRRTConnect>(si, StreamSeed(options.seed, kPlanner));
-  planner->setProblemDefinition(problem);
-  planner->setup();
-  const ob::PlannerStatus status =
-      planner->solve(ob::timedPlannerTerminationCondition(options.planning_time_s));
-  OmplPaths paths;
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) return paths;
-
-  og::PathGeometric path(*problem->getSolutionPath()->as<og::PathGeometric>());
-  paths.planned = ToWaypoints(path, n);
-  SeededPathSimplifier simplifier(si, StreamSeed(options.seed, kSimplifier));
-  for (int round = 0; round < options.max_simplify_rounds; ++round) {
-    const bool reduced = simplifier.reduceVertices(path);
-    const bool shortcut = simplifier.shortcutPath(path);
-    if (!reduced && !shortcut) break;
-  }
-  paths.simplified = ToWaypoints(path, n);
-  return paths;
-}
-
 }  // namespace
 
 std::string ValidateApproachOptions(const ApproachOptions& o) {
@@ -382,6 +250,8 @@ ApproachPlan PlanApproach(const KinematicChain& chain, const Eigen::Isometry3d& 
   };
 
   ArmCollisionChecker checker(chain, X_WB, world, options.self_clearance_m);
+  for (const CarriedObject& carried : request.carried_objects)
+    checker.CheckObjectFromLink(carried.object_index, carried.first_link);
   const ClearanceQuery transit_query{options.world_clearance_m, options.self_clearance_m, -1};
   JointLimits bounds = chain.limits();
   bounds.lower.array() += options.limit_margin_rad;
@@ -415,8 +285,10 @@ ApproachPlan PlanApproach(const KinematicChain& chain, const Eigen::Isometry3d& 
     clearance = straight.min_world_distance_m;
     plan.straight_transit = true;
   } else {
-    const OmplPaths paths =
-        PlanTransit(bounds, &checker, transit_query, request.q_start, q_goal, options);
+    const internal::OmplPaths paths = internal::PlanRealVectorPath(
+        bounds, [&](const VectorJ& q) { return checker.IsValid(q, transit_query); },
+        request.q_start, q_goal, options.motion_resolution_rad, options.planning_time_s,
+        options.max_simplify_rounds, options.seed);
     if (paths.planned.empty())
       return finish(ApproachStatus::kNoPath,
                     "RRTConnect found no path within " + Format(options.planning_time_s) + " s");

@@ -58,6 +58,7 @@ struct WorldEntry {
   FclShape fcl_shape;
   Eigen::Isometry3d X_WS;
   Eigen::AlignedBox3d box_W;
+  int first_link = 0;  // checked against the shapes of links from this one on
 };
 
 }  // namespace
@@ -72,6 +73,7 @@ struct ArmCollisionChecker::Impl {
   bool aabb_prefilter = true;
   std::vector<ArmShape> arm;
   std::vector<WorldEntry> world;
+  int num_objects = 0;
   std::vector<std::pair<int, int>> self_pairs;        // link pairs
   std::vector<std::pair<int, int>> self_shape_pairs;  // arm shape index pairs of those links
   fcl::detail::GJKSolver_indep<double> gjk;
@@ -104,7 +106,7 @@ struct ArmCollisionChecker::Impl {
   bool Valid(const ClearanceQuery& query) const {
     for (std::size_t s = 0; s < arm.size(); ++s) {
       for (const WorldEntry& w : world) {
-        if (w.object_index == query.ignored_object) continue;
+        if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
         if (WorldPairTooClose(s, w, query.world_clearance_m)) return false;
       }
     }
@@ -114,7 +116,7 @@ struct ArmCollisionChecker::Impl {
   double WorldDistance(const ClearanceQuery& query, double best) const {
     for (std::size_t s = 0; s < arm.size(); ++s) {
       for (const WorldEntry& w : world) {
-        if (w.object_index == query.ignored_object) continue;
+        if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
         if (aabb_prefilter && internal::BoxDistance(box_W[s], w.box_W) >= best) continue;
         best = std::min(best, PairDistance(gjk, arm[s].fcl_shape, X_WS[s], w.fcl_shape, w.X_WS));
       }
@@ -161,6 +163,7 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
     m.world.push_back({w.object_index, MakeFclShape(w.shape), w.X_WS,
                        internal::BoundingBox(w.shape, w.X_WS)});
   }
+  m.num_objects = world.num_objects();
   m.X_WS.resize(m.arm.size());
   m.box_W.resize(m.arm.size());
 
@@ -197,6 +200,18 @@ int ArmCollisionChecker::num_joints() const { return impl_->chain->num_joints();
 
 const std::vector<std::pair<int, int>>& ArmCollisionChecker::self_pairs() const {
   return impl_->self_pairs;
+}
+
+void ArmCollisionChecker::CheckObjectFromLink(int object_index, int first_link) {
+  if (object_index < 0 || object_index >= impl_->num_objects)
+    throw std::invalid_argument("ArmCollisionChecker::CheckObjectFromLink: no object " +
+                                std::to_string(object_index) + " in a world of " +
+                                std::to_string(impl_->num_objects));
+  if (first_link < 0)
+    throw std::invalid_argument("ArmCollisionChecker::CheckObjectFromLink: first_link must be "
+                                ">= 0, got " + std::to_string(first_link));
+  for (WorldEntry& w : impl_->world)
+    if (w.object_index == object_index) w.first_link = first_link;
 }
 
 bool ArmCollisionChecker::IsValid(const VectorJ& q, const ClearanceQuery& query) {

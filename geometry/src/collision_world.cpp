@@ -130,6 +130,17 @@ int CollisionWorld::AddShape(const std::string& object_name, const CollisionShap
   return static_cast<int>(impl_->shapes.size()) - 1;
 }
 
+CollisionWorld CollisionWorld::Clone() const {
+  // Objects are numbered in the order of their first shape, so adding the shapes in order
+  // gives every object its index again.
+  CollisionWorld copy;
+  for (int i = 0; i < num_shapes(); ++i) {
+    const WorldShape& s = shape(i);
+    copy.AddShape(object_name(s.object_index), s.shape, s.X_WS);
+  }
+  return copy;
+}
+
 int CollisionWorld::num_objects() const { return static_cast<int>(impl_->object_names.size()); }
 
 const std::string& CollisionWorld::object_name(int object_index) const {

@@ -33,6 +33,8 @@ constexpr int kMaxSpeedFactor = 3;             // joint speed beyond this times 
 constexpr double kApproachHold_s = 0.3;
 constexpr double kGraspTolerance_m = 0.005;
 constexpr double kGraspSettle_s = 0.2;
+// A mobile robot's base, at the end of its drive, settles this long before the arm plans.
+constexpr double kBaseSettle_s = 0.5;
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
@@ -108,41 +110,95 @@ class BaseMetrics {
   bool first_ = true;
 };
 
-// Executes a planned approach in Bullet under the arm's joint impedance (the robot's low-level
-// layer on its own encoders, set-points along the timed paths): the transit, the hand opened
-// around the target's handle, the grasp line, the grasp closed when the hand is within
-// kGraspTolerance_m of the handle, a settle. "" when the hand holds the handle, else the
-// episode's reason; the first contact and the contact metrics go to `result`.
-std::string ExecuteApproach(BulletWorld* sim, const geometry::KinematicChain& chain,
-                            const geometry::ApproachPlan& plan, JointImpedanceLayer* impedance,
-                            const Eigen::Isometry3d& X_WB, int mechanism_index,
-                            const VectorJ& motor_limit_Nm, EpisodeResult* result) {
-  const double dt = sim->time_step_s();
-  VectorJ q_d, qd_d;
-  // Tracks `trajectory` and then holds its end for hold_s; false at the first arm contact.
-  const auto track = [&](const geometry::JointTrajectory& trajectory, double hold_s) {
-    const auto steps = static_cast<long>(std::ceil((trajectory.duration_s() + hold_s) / dt));
+// The approach's motions in Bullet, on the robot's own encoders and odometry: the arm under its
+// low-level layer (a torque-controlled arm's joint impedance at the set-point; a velocity-
+// controlled arm's stiff servo, its reference moved onto the set-point step by step), the
+// platform's drives under the base trajectory's velocity plus a pose feedback of kBaseGain_per_s.
+// A motion stops at the first contact of the robot (recorded in `result`) and returns false.
+class ApproachMotion {
+ public:
+  ApproachMotion(BulletWorld* sim, const Robot& robot, const Eigen::Isometry3d& X_WB,
+                 const VectorJ& motor_limit_Nm, EpisodeResult* result)
+      : sim_(sim), robot_(robot), X_WB_(X_WB), motor_limit_Nm_(motor_limit_Nm), result_(result) {}
+
+  // Follows `trajectory` (joint space) and then holds its end for hold_s; the base stands.
+  bool Arm(const geometry::JointTrajectory& trajectory, double hold_s) {
+    return Run(trajectory.duration_s() + hold_s, [&](double t_s) {
+      trajectory.Evaluate(t_s, &q_d_, &qd_d_);
+      return Eigen::Vector3d::Zero().eval();
+    });
+  }
+
+  // Drives the base along `trajectory` (planar poses) and holds its end for hold_s; the arm holds
+  // its posture.
+  bool Base(const geometry::JointTrajectory& trajectory, double hold_s) {
+    q_d_ = sim_->ReadArm().q;
+    VectorJ pose_d, velocity_d;
+    const bool done = Run(trajectory.duration_s() + hold_s, [&](double t_s) {
+      trajectory.Evaluate(t_s, &pose_d, &velocity_d);
+      Eigen::Vector3d error = Eigen::Vector3d(pose_d) - sim_->ReadBase().pose_W;
+      error.z() = geometry::WrapAngle(error.z());
+      return (Eigen::Vector3d(velocity_d) + kBaseGain_per_s * error).eval();
+    });
+    sim_->SetBaseVelocity(Eigen::Vector3d::Zero());
+    return done;
+  }
+
+ private:
+  static constexpr double kBaseGain_per_s = 5.0;
+
+  // Steps for duration_s; before each step, set_point(t) (t the time after it) sets q_d_ and
+  // returns the base velocity.
+  template <typename SetPoint>
+  bool Run(double duration_s, SetPoint&& set_point) {
+    const double dt = sim_->time_step_s();
+    const auto steps = static_cast<long>(std::ceil(duration_s / dt));
     for (long k = 1; k <= steps; ++k) {
-      trajectory.Evaluate(static_cast<double>(k) * dt, &q_d, &qd_d);
-      const ArmReading arm = sim->ReadArm();
-      const VectorJ tau_Nm = impedance->Update(arm.q, arm.qdot, q_d, X_WB);
-      sim->SetArmTorques(tau_Nm.cwiseMax(-motor_limit_Nm).cwiseMin(motor_limit_Nm));
-      sim->Step();
-      ++result->steps;
-      const std::vector<ContactReport> contacts = sim->Contacts();
+      const Eigen::Vector3d base_velocity_W = set_point(static_cast<double>(k) * dt);
+      const ArmReading arm = sim_->ReadArm();
+      const Eigen::Isometry3d X_WB =
+          robot_.platform ? sim_->PlatformPose() * robot_.platform->X_PA : X_WB_;
+      VectorJ tau_Nm;
+      if (robot_.impedance) {
+        tau_Nm = robot_.impedance->Update(arm.q, arm.qdot, q_d_, X_WB);
+      } else {
+        const VectorJ qdot_cmd = (q_d_ - robot_.servo->q_ref()) / dt;
+        tau_Nm = robot_.servo->Update(arm.q, arm.qdot, qdot_cmd, X_WB);
+      }
+      if (robot_.platform) sim_->SetBaseVelocity(base_velocity_W);
+      sim_->SetArmTorques(tau_Nm.cwiseMax(-motor_limit_Nm_).cwiseMin(motor_limit_Nm_));
+      sim_->Step();
+      ++result_->steps;
+      const std::vector<ContactReport> contacts = sim_->Contacts();
       if (!contacts.empty()) {
-        result->arm_contact_time_s += dt;
-        result->first_contact = contacts.front().body_a + " ~ " + contacts.front().body_b;
+        result_->arm_contact_time_s += dt;
+        result_->first_contact = contacts.front().body_a + " ~ " + contacts.front().body_b;
         for (const ContactReport& contact : contacts)
-          result->max_contact_force_N = std::max(result->max_contact_force_N, contact.normal_force_N);
+          result_->max_contact_force_N =
+              std::max(result_->max_contact_force_N, contact.normal_force_N);
         return false;
       }
     }
     return true;
-  };
-  if (!track(plan.transit, kApproachHold_s)) return "approach-collision";
+  }
+
+  BulletWorld* sim_;
+  const Robot& robot_;
+  Eigen::Isometry3d X_WB_;
+  VectorJ motor_limit_Nm_;
+  EpisodeResult* result_;
+  VectorJ q_d_, qd_d_;
+};
+
+// Executes a planned arm approach: the transit, the hand opened around the target's handle, the
+// grasp line, the grasp closed when the hand is within kGraspTolerance_m of the handle, a
+// settle. "" when the hand holds the handle, else the episode's reason.
+std::string ExecuteApproach(BulletWorld* sim, const geometry::KinematicChain& chain,
+                            const geometry::ApproachPlan& plan, ApproachMotion* motion,
+                            const Eigen::Isometry3d& X_WB, int mechanism_index) {
+  if (!motion->Arm(plan.transit, kApproachHold_s)) return "approach-collision";
   sim->OpenHandAround(mechanism_index);
-  if (!track(plan.grasp, kApproachHold_s)) return "approach-collision";
+  if (!motion->Arm(plan.grasp, kApproachHold_s)) return "approach-collision";
   geometry::KinematicsData data(chain);
   geometry::ForwardKinematics(chain, X_WB, sim->ReadArm().q, &data);
   const double miss_m =
@@ -151,7 +207,7 @@ std::string ExecuteApproach(BulletWorld* sim, const geometry::KinematicChain& ch
   sim->Grasp(mechanism_index);
   const geometry::JointTrajectory hold = geometry::JointTrajectory::RestToRest(
       {plan.grasp.waypoints().back()}, chain.velocity_limits(), chain.velocity_limits());
-  if (!track(hold, kGraspSettle_s)) return "approach-collision";
+  if (!motion->Arm(hold, kGraspSettle_s)) return "approach-collision";
   return "";
 }
 
@@ -259,7 +315,11 @@ ControllerFactory EpisodeController(const WorldSpec& world, int mechanism_index,
 EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const EpisodeOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const MechanismSpec& mech = world.mechanisms.at(mechanism_index);
-  const RobotSpec spec = world.RobotForTask(mechanism_index);  // where it starts for this task
+  const bool from_home = options.start == EpisodeStart::kHome;
+  // Where the robot starts: a mobile robot from home where the world file puts it (it drives to
+  // its placement), else where it stands for this task.
+  const RobotSpec spec = from_home && world.robot.mobile_base ? world.robot
+                                                               : world.RobotForTask(mechanism_index);
   const ControllerFactory factory = EpisodeController(world, mechanism_index, options);
   EpisodeResult result;
   result.world = world.path;
@@ -271,27 +331,37 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   Robot robot{LoadRobotChain(world), std::nullopt, std::nullopt, nullptr, nullptr, nullptr};
   const geometry::KinematicChain& chain = robot.chain;
   const int n = chain.num_joints();
-  const bool from_home = options.start == EpisodeStart::kHome;
+  if (spec.mobile_base) robot.platform = LoadRobotPlatform(world);
   VectorJ q_start(n);
+  // The approach's plans are the robot's own: its model of the world (mechanisms closed), never
+  // Bullet's. A stationary arm plans all of it now; a mobile robot places its base now and plans
+  // its arm once the base has arrived, from where it stopped.
+  std::optional<geometry::CollisionWorld> model;
   geometry::ApproachPlan plan;
+  BasePlan base_plan;
+  const auto plan_seed = static_cast<std::uint32_t>(options.seed);
+  const auto planning_failed = [&](geometry::ApproachStatus status) {
+    result.reason = status == geometry::ApproachStatus::kNoIk ? "no-ik" : "no-path";
+    result.wall_time_s = Seconds(wall_start);
+    return result;
+  };
   if (from_home) {
-    // The plan is the robot's own: its model of the world (mechanisms closed), never Bullet's.
-    if (spec.mobile_base || spec.actuation != Actuation::kTorque)
-      throw ConfigError(world.path + ": a start from home is for a stationary torque-controlled "
-                                     "arm (the mobile manipulator's approach is not there yet)");
-    const geometry::CollisionWorld model = BuildCollisionWorld(world);
+    model.emplace(BuildCollisionWorld(world));
     q_start = RobotHome(world);
-    plan = geometry::PlanApproach(chain, spec.X_WB, model,
-                                  StartApproachRequest(world, chain, model, mech, q_start),
-                                  StartApproachOptions(WorldApproachParams(world),
-                                                       static_cast<std::uint32_t>(options.seed)));
     result.approached = true;
-    result.plan_time_ms = plan.plan_time_ms;
-    result.path_clearance_m = plan.path_clearance_m;
-    if (plan.status != geometry::ApproachStatus::kSolved) {
-      result.reason = plan.status == geometry::ApproachStatus::kNoIk ? "no-ik" : "no-path";
-      result.wall_time_s = Seconds(wall_start);
-      return result;
+    if (robot.platform) {
+      base_plan = PlanBase(world, chain, *robot.platform, *model, mech, q_start, plan_seed);
+      result.plan_time_ms = base_plan.plan_time_ms;
+      result.path_clearance_m = base_plan.clearance_m;
+      if (base_plan.status != geometry::ApproachStatus::kSolved)
+        return planning_failed(base_plan.status);
+    } else {
+      plan = geometry::PlanApproach(chain, spec.X_WB, *model,
+                                    StartApproachRequest(world, chain, *model, mech, q_start),
+                                    StartApproachOptions(WorldApproachParams(world), plan_seed));
+      result.plan_time_ms = plan.plan_time_ms;
+      result.path_clearance_m = plan.path_clearance_m;
+      if (plan.status != geometry::ApproachStatus::kSolved) return planning_failed(plan.status);
     }
   } else {
     const VectorJ seed = StartGraspSeed(chain, spec, mech.p_WH);
@@ -303,7 +373,6 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
     }
     q_start = start->q;
   }
-  if (spec.mobile_base) robot.platform = LoadRobotPlatform(world);
   if (!spec.ft_sensor_link.empty()) robot.sensor = LoadWristSensor(world, chain);
 
   BulletWorld sim(world.gravity_W, world.time_step_s);
@@ -344,16 +413,32 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
     robot.impedance = std::make_unique<JointImpedanceLayer>(chain, world.params, world.gravity_W);
   const VectorJ motor_limit_Nm = world.params.faults.torque_limit_scale * chain.effort_limits();
   if (from_home) {
-    const std::string failed = ExecuteApproach(&sim, chain, plan, robot.impedance.get(), spec.X_WB,
-                                               mechanism_index, motor_limit_Nm, &result);
-    result.approach_time_s = sim.time_s();
-    if (!failed.empty()) {
-      result.reason = failed;
+    if (robot.servo) robot.servo->Reset(q_start);
+    ApproachMotion motion(&sim, robot, spec.X_WB, motor_limit_Nm, &result);
+    const auto approach_ended = [&](const std::string& reason) {
+      result.reason = reason;
+      result.approach_time_s = sim.time_s();
       result.opening = sim.ReadMechanism(mechanism_index).q;
       result.sim_time_s = sim.time_s();
       result.wall_time_s = Seconds(wall_start);
       return result;
+    };
+    Eigen::Isometry3d X_WB_grasp = spec.X_WB;
+    if (robot.platform) {
+      if (!motion.Base(base_plan.trajectory, kBaseSettle_s)) return approach_ended("approach-collision");
+      const Eigen::Vector3d pose_W = sim.ReadBase().pose_W;
+      plan = PlanMobileArm(world, chain, *robot.platform, *model, mech, pose_W, sim.ReadArm().q,
+                           plan_seed);
+      result.plan_time_ms += plan.plan_time_ms;
+      if (plan.status != geometry::ApproachStatus::kSolved)
+        return approach_ended(plan.status == geometry::ApproachStatus::kNoIk ? "no-ik" : "no-path");
+      result.path_clearance_m = std::min(result.path_clearance_m, plan.path_clearance_m);
+      X_WB_grasp = sim.PlatformPose() * robot.platform->X_PA;
     }
+    const std::string failed =
+        ExecuteApproach(&sim, chain, plan, &motion, X_WB_grasp, mechanism_index);
+    if (!failed.empty()) return approach_ended(failed);
+    result.approach_time_s = sim.time_s();
   }
   // The set-point controller takes over here: its clock and the episode's metrics start now.
   const double handover_s = sim.time_s();

@@ -15,7 +15,7 @@ ajar_add_test(random_mechanism_e2e_tests
   LABELS e2e)
 ajar_add_test(episode_tests
   SOURCES episode_test.cpp startup_search_test.cpp mobile_episode_test.cpp robustness_test.cpp
-          approach_episode_test.cpp
+          approach_episode_test.cpp mobile_approach_episode_test.cpp
   LIBS ajar::sim
   LABELS e2e)
 ajar_add_test(cli_tests

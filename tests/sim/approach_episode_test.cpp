@@ -109,10 +109,5 @@ TEST(FromHomeTest, AHandleOutOfReachIsNoIkBeforeAnySimulation) {
   EXPECT_EQ(r.steps, 0);
 }
 
-TEST(FromHomeTest, TheMobileManipulatorCannotStartFromHomeYet) {
-  const WorldSpec mobile = LoadWorldFile(testing::MobileWorldPath());
-  EXPECT_THROW(FromHome(mobile, 0), ConfigError);
-}
-
 }  // namespace
 }  // namespace ajar::sim

@@ -104,17 +104,13 @@ TEST(CliTest, RunDefaultsToTheKitchensFirstMechanismFromHome) {
   EXPECT_EQ(grasped.text.find("\"plan_time_ms\""), std::string::npos) << grasped.text;
 }
 
-TEST(CliTest, AStartFromHomeNeedsAHomeAndAStationaryArm) {
+TEST(CliTest, AStartFromHomeNeedsAHome) {
   const std::filesystem::path dir = ScratchDir("no_home");
   const Output no_home =
       Ajar("run --world " + ajar::test_support::WriteWorldWithoutHome(World(), dir) + " --mechanism sash");
   EXPECT_EQ(no_home.exit_code, 2) << no_home.text;
   EXPECT_NE(no_home.text.find("has no robot.home_deg; pass --start grasped"), std::string::npos)
       << no_home.text;
-  const Output mobile = Ajar("run --world " + ajar::sim::testing::MobileWorldPath() + " --start home");
-  EXPECT_EQ(mobile.exit_code, 2) << mobile.text;
-  EXPECT_NE(mobile.text.find("the mobile manipulator cannot start from home yet"), std::string::npos)
-      << mobile.text;
   EXPECT_EQ(Ajar("run --start sideways").exit_code, 2);
 }
 

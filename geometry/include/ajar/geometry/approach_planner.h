@@ -83,6 +83,12 @@ struct ApproachOptions {
 /// "" if `options` are usable, else what is wrong ("standoff_m must be > 0 and finite, got -1").
 std::string ValidateApproachOptions(const ApproachOptions& options);
 
+/// A world object that moves with the robot, and the first link checked against it.
+struct CarriedObject {
+  int object_index = -1;
+  int first_link = 0;
+};
+
 /// What to approach.
 struct ApproachRequest {
   VectorJ q_start;  ///< the arm's configuration now (n x 1)
@@ -93,6 +99,10 @@ struct ApproachRequest {
   /// The CollisionWorld object the hand grasps (the target mechanism), ignored on the grasp line
   /// and only there; -1 if none.
   int target_object = -1;
+  /// World objects the robot carries (the critical zone around a mobile platform), each checked
+  /// only against links first_link and beyond (ArmCollisionChecker::CheckObjectFromLink).
+  /// PlanApproach applies them to its checker; a caller of PreGraspIk applies them to its own.
+  std::vector<CarriedObject> carried_objects;
 };
 
 /// The pre-grasp and the straight grasp line from it.

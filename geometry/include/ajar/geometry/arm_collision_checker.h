@@ -78,6 +78,12 @@ class ArmCollisionChecker {
   /// The link pairs (i < j, link indices 0..num_joints) whose shapes are checked against each other.
   const std::vector<std::pair<int, int>>& self_pairs() const;
 
+  /// From now on the world object `object_index` is checked only against the shapes of links
+  /// first_link and beyond (KinematicChain::links() index): for what the robot carries, such as
+  /// the critical zone around a mobile platform, which the base link and shoulder stand in.
+  /// Throws std::invalid_argument for an object the world does not have or a negative link.
+  void CheckObjectFromLink(int object_index, int first_link);
+
   /// Whether q (num_joints x 1) keeps the query's clearances. Stops at the first pair that does
   /// not. Allocates nothing.
   bool IsValid(const VectorJ& q, const ClearanceQuery& query);

@@ -74,6 +74,10 @@ class CollisionWorld {
   int AddShape(const std::string& object_name, const CollisionShape& shape,
                const Eigen::Isometry3d& X_WS);
 
+  /// A copy with the same objects and shapes in the same order (so with the same indices), to
+  /// add to: what a moving robot's belief at one of its poses is built from. Allocates.
+  CollisionWorld Clone() const;
+
   int num_objects() const;
   const std::string& object_name(int object_index) const;
   std::optional<int> FindObject(const std::string& object_name) const;

@@ -63,10 +63,14 @@ struct EpisodeResult {
   double base_rotation_deg = 0;    ///< summed |yaw change|
   // A start from home (approached false for a start on the handle: the fields stay 0).
   bool approached = false;
-  double plan_time_ms = 0;      ///< wall time of the approach plan (sim/approach.h)
+  /// Wall time of the approach's plans (sim/approach.h): a mobile robot's base placement and
+  /// path, and its arm's plan from where the base stopped.
+  double plan_time_ms = 0;
   /// Simulated time from home until the hand-over (transit, grasp line, the grasp's settling).
   double approach_time_s = 0;
-  double path_clearance_m = 0;  ///< the planned transit's clearance from the robot's model, m
+  /// The planned transit's clearance from the robot's model, m (a mobile robot: the smaller of
+  /// its base path's and its arm's).
+  double path_clearance_m = 0;
   double sim_time_s = 0;        ///< all simulated time, the approach included
   double wall_time_s = 0;
   long steps = 0;
@@ -96,8 +100,9 @@ const char* ToString(EpisodeStart start);
 std::optional<EpisodeStart> EpisodeStartFromString(const std::string& name);
 
 struct EpisodeOptions {
-  /// Where the episode starts. A start from home is for the stationary torque-controlled arm
-  /// (the mobile manipulator's base placement is not there yet: ConfigError).
+  /// Where the episode starts. From home a stationary arm plans its approach from where it
+  /// stands; a mobile robot starts at robot.base_pose (not a task's robot_base_pose), places its
+  /// base, drives there and plans its arm from where the base stopped (sim/approach.h).
   EpisodeStart start = EpisodeStart::kGrasped;
   /// The set-point law; nullopt: the robot's own (joint for a torque-controlled arm, cartesian for
   /// the admittance-controlled mobile manipulator).

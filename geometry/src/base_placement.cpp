@@ -1,0 +1,280 @@
+#include "ajar/geometry/base_placement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "ompl_paths.h"
+#include "shape_bounds.h"
+
+namespace ajar::geometry {
+namespace {
+
+// The base path's random stream (internal::StreamSeed; PlanRealVectorPath's are 2 to 4 of it).
+constexpr std::uint64_t kBasePath = 5;
+
+std::string Format(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+void CheckPose(const Eigen::Vector3d& pose_W, const char* what) {
+  if (!pose_W.allFinite())
+    throw std::invalid_argument(std::string("base placement: ") + what + " is not finite");
+}
+
+// The planning coordinates of a planar pose: x, y and the sweep radius times yaw, all metres.
+VectorJ ToPlanning(const Eigen::Vector3d& pose_W, double radius_m) {
+  VectorJ c(3);
+  c << pose_W.x(), pose_W.y(), radius_m * pose_W.z();
+  return c;
+}
+Eigen::Vector3d FromPlanning(const VectorJ& c, double radius_m) {
+  return {c[0], c[1], c[2] / radius_m};
+}
+
+// The states of the straight segment a -> b (planning coordinates) at `resolution`, both ends
+// included; false at the first that fails `valid`.
+template <typename Valid>
+bool SegmentValid(const VectorJ& a, const VectorJ& b, double resolution, Valid&& valid) {
+  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / resolution)));
+  for (int k = 0; k <= steps; ++k)
+    if (!valid(VectorJ(a + (static_cast<double>(k) / steps) * (b - a)))) return false;
+  return true;
+}
+
+}  // namespace
+
+double ArmReachBound(const KinematicChain& chain) {
+  double bound = chain.X_LE().translation().norm();
+  const std::vector<ChainJoint>& joints = chain.joints();
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    if (i > 0) bound += joints[i].X_PJ.translation().norm();
+    if (joints[i].type == JointType::kPrismatic)
+      bound += std::max(std::abs(joints[i].lower), std::abs(joints[i].upper));
+  }
+  return bound;
+}
+
+double WrapAngle(double angle_rad) {
+  double a = std::remainder(angle_rad, 2 * M_PI);  // in [-pi, pi]
+  if (a <= -M_PI) a += 2 * M_PI;
+  return a;
+}
+
+MovingBaseChecker::MovingBaseChecker(const KinematicChain& chain, const PlatformModel& platform,
+                                     const VectorJ& q_carry, const CollisionWorld& world)
+    : world_(world) {
+  if (q_carry.size() != chain.num_joints() || !q_carry.allFinite())
+    throw std::invalid_argument("MovingBaseChecker: q_carry must have " +
+                                std::to_string(chain.num_joints()) + " finite entries, got " +
+                                std::to_string(q_carry.size()));
+  if (platform.shapes.empty())
+    throw std::invalid_argument("MovingBaseChecker: the platform '" + platform.name +
+                                "' has no collision shape");
+  shapes_P_ = platform.shapes;
+  KinematicsData data(chain);
+  ForwardKinematics(chain, platform.X_PA, q_carry, &data);  // the arm's links in P
+  for (const LinkShape& link : ArmCollisionShapes(chain, data)) {
+    CollisionShape shape = link.shape;
+    shape.X_LS = link.X_WS;  // "W" is P here
+    shapes_P_.push_back(shape);
+  }
+  for (const CollisionShape& shape : shapes_P_) {
+    const Eigen::AlignedBox3d box = internal::BoundingBox(shape, shape.X_LS);
+    for (const double x : {box.min().x(), box.max().x()})
+      for (const double y : {box.min().y(), box.max().y()})
+        sweep_radius_m_ = std::max(sweep_radius_m_, std::hypot(x, y));
+  }
+}
+
+bool MovingBaseChecker::IsValid(const Eigen::Vector3d& pose_W, double clearance_m) const {
+  const Eigen::Isometry3d X_WP = PlatformPoseFromPlanar(pose_W);
+  for (const CollisionShape& shape : shapes_P_)
+    if (world_.Collides(shape, X_WP * shape.X_LS, clearance_m)) return false;
+  return true;
+}
+
+double MovingBaseChecker::Clearance(const Eigen::Vector3d& pose_W) const {
+  const Eigen::Isometry3d X_WP = PlatformPoseFromPlanar(pose_W);
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const CollisionShape& shape : shapes_P_)
+    if (const auto d = world_.SignedDistance(shape, X_WP * shape.X_LS))
+      clearance = std::min(clearance, d->distance_m);
+  return clearance;
+}
+
+std::string ValidateBasePlacementOptions(const BasePlacementOptions& o) {
+  if (o.reach_m.empty()) return "reach_m needs at least one distance";
+  for (const double r : o.reach_m)
+    if (!(std::isfinite(r) && r > 0)) return "reach_m must hold distances > 0, got " + Format(r);
+  if (o.bearing_rad.empty()) return "bearing_rad needs at least one bearing";
+  for (const double b : o.bearing_rad)
+    if (!std::isfinite(b)) return "bearing_rad must hold finite bearings, got " + Format(b);
+  if (o.num_azimuths < 1) return "num_azimuths must be >= 1, got " + std::to_string(o.num_azimuths);
+  if (!(std::isfinite(o.clearance_m) && o.clearance_m > 0))
+    return "clearance_m must be > 0 and finite, got " + Format(o.clearance_m);
+  if (!(std::isfinite(o.travel_weight_per_m) && o.travel_weight_per_m >= 0))
+    return "travel_weight_per_m must be >= 0 and finite, got " + Format(o.travel_weight_per_m);
+  if (o.max_evaluations < 1)
+    return "max_evaluations must be >= 1, got " + std::to_string(o.max_evaluations);
+  if (o.enough_reachable < 1)
+    return "enough_reachable must be >= 1, got " + std::to_string(o.enough_reachable);
+  return "";
+}
+
+std::vector<BaseCandidate> BasePlacementCandidates(const MovingBaseChecker& checker,
+                                                   const Eigen::Isometry3d& X_PA,
+                                                   const Eigen::Vector3d& p_WH,
+                                                   const Eigen::Vector3d& start_pose_W,
+                                                   const BasePlacementOptions& options) {
+  if (const std::string error = ValidateBasePlacementOptions(options); !error.empty())
+    throw std::invalid_argument("BasePlacementOptions: " + error);
+  CheckPose(start_pose_W, "the start pose");
+  if (!p_WH.allFinite()) throw std::invalid_argument("base placement: the handle is not finite");
+  const Eigen::Vector2d p_PA = X_PA.translation().head<2>();
+  std::vector<BaseCandidate> candidates;
+  for (const double reach : options.reach_m) {
+    for (const double bearing : options.bearing_rad) {
+      for (int k = 0; k < options.num_azimuths; ++k) {
+        const double azimuth = 2 * M_PI * k / options.num_azimuths;
+        const Eigen::Vector2d p_WA =
+            p_WH.head<2>() + reach * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
+        // A looks at the handle along azimuth + pi; the handle is at `bearing` in P.
+        const double yaw = WrapAngle(azimuth + M_PI - bearing);
+        const Eigen::Vector2d p_WP = p_WA - Eigen::Rotation2Dd(yaw) * p_PA;
+        BaseCandidate c;
+        c.pose_W = {p_WP.x(), p_WP.y(), yaw};
+        if (!checker.IsValid(c.pose_W, options.clearance_m)) continue;
+        c.travel_m = (p_WP - start_pose_W.head<2>()).norm() +
+                     checker.sweep_radius_m() * std::abs(WrapAngle(yaw - start_pose_W.z()));
+        candidates.push_back(c);
+      }
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const BaseCandidate& a, const BaseCandidate& b) {
+                     return a.travel_m < b.travel_m;
+                   });
+  return candidates;
+}
+
+std::vector<BaseCandidate> PlaceBase(const MovingBaseChecker& checker,
+                                     const Eigen::Isometry3d& X_PA, const Eigen::Vector3d& p_WH,
+                                     const Eigen::Vector3d& start_pose_W,
+                                     const BasePlacementOptions& options, const ReachCheck& reach) {
+  const std::vector<BaseCandidate> candidates =
+      BasePlacementCandidates(checker, X_PA, p_WH, start_pose_W, options);
+  std::vector<BaseCandidate> reachable;
+  double best = -std::numeric_limits<double>::infinity();
+  int evaluations = 0;
+  for (const BaseCandidate& candidate : candidates) {
+    // No later candidate travels less, and none has a margin above 1.
+    if (1.0 - options.travel_weight_per_m * candidate.travel_m <= best) break;
+    if (evaluations++ == options.max_evaluations) break;
+    const std::optional<double> margin = reach(candidate.pose_W);
+    if (!margin) continue;
+    BaseCandidate c = candidate;
+    c.limit_margin = *margin;
+    c.score = *margin - options.travel_weight_per_m * c.travel_m;
+    best = std::max(best, c.score);
+    reachable.push_back(c);
+    if (static_cast<int>(reachable.size()) == options.enough_reachable) break;
+  }
+  std::stable_sort(reachable.begin(), reachable.end(),
+                   [](const BaseCandidate& a, const BaseCandidate& b) { return a.score > b.score; });
+  return reachable;
+}
+
+std::string ValidateBasePathOptions(const BasePathOptions& o) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (!positive(o.clearance_m)) return "clearance_m must be > 0 and finite, got " + Format(o.clearance_m);
+  if (!positive(o.resolution_m))
+    return "resolution_m must be > 0 and finite, got " + Format(o.resolution_m);
+  if (!positive(o.margin_m)) return "margin_m must be > 0 and finite, got " + Format(o.margin_m);
+  if (!positive(o.planning_time_s))
+    return "planning_time_s must be > 0 and finite, got " + Format(o.planning_time_s);
+  if (o.max_simplify_rounds < 1)
+    return "max_simplify_rounds must be >= 1, got " + std::to_string(o.max_simplify_rounds);
+  return "";
+}
+
+BasePath PlanBasePath(const MovingBaseChecker& checker, const Eigen::Vector3d& start_pose_W,
+                      const Eigen::Vector3d& goal_pose_W, const BasePathOptions& options) {
+  if (const std::string error = ValidateBasePathOptions(options); !error.empty())
+    throw std::invalid_argument("BasePathOptions: " + error);
+  CheckPose(start_pose_W, "the start pose");
+  CheckPose(goal_pose_W, "the goal pose");
+  BasePath path;
+  const double radius = std::max(checker.sweep_radius_m(), 1e-3);
+  Eigen::Vector3d goal = goal_pose_W;
+  goal.z() = start_pose_W.z() + WrapAngle(goal_pose_W.z() - start_pose_W.z());
+  const VectorJ a = ToPlanning(start_pose_W, radius), b = ToPlanning(goal, radius);
+  const auto valid = [&](const VectorJ& c) {
+    return checker.IsValid(FromPlanning(c, radius), options.clearance_m);
+  };
+  if (!valid(a)) {
+    path.detail = "the platform's start is within " + Format(options.clearance_m) +
+                  " m of the world";
+    return path;
+  }
+  if (!valid(b)) {
+    path.detail = "the placed base is within " + Format(options.clearance_m) + " m of the world";
+    return path;
+  }
+  std::vector<VectorJ> waypoints;
+  const auto path_valid = [&](const std::vector<VectorJ>& p) {
+    for (std::size_t k = 0; k + 1 < p.size(); ++k)
+      if (!SegmentValid(p[k], p[k + 1], options.resolution_m, valid)) return false;
+    return true;
+  };
+  if (SegmentValid(a, b, options.resolution_m, valid)) {
+    waypoints = {a, b};
+    path.straight = true;
+  } else {
+    controller::JointLimits box;
+    box.lower = a.cwiseMin(b);
+    box.upper = a.cwiseMax(b);
+    box.lower.head<2>().array() -= options.margin_m;
+    box.upper.head<2>().array() += options.margin_m;
+    box.lower[2] -= M_PI * radius;
+    box.upper[2] += M_PI * radius;
+    const internal::OmplPaths found = internal::PlanRealVectorPath(
+        box, valid, a, b, options.resolution_m, options.planning_time_s,
+        options.max_simplify_rounds, internal::StreamSeed(options.seed, kBasePath));
+    if (found.planned.empty()) {
+      path.detail = "RRTConnect found no path for the base within " +
+                    Format(options.planning_time_s) + " s";
+      return path;
+    }
+    if (path_valid(found.simplified)) {
+      waypoints = found.simplified;
+    } else if (path_valid(found.planned)) {
+      waypoints = found.planned;
+    } else {
+      path.detail = "the base's planned path failed re-validation at " +
+                    Format(options.resolution_m) + " m";
+      return path;
+    }
+  }
+  path.found = true;
+  path.clearance_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < waypoints.size(); ++k) {
+    path.waypoints_W.push_back(FromPlanning(waypoints[k], radius));
+    if (k + 1 == waypoints.size()) break;
+    const VectorJ& p = waypoints[k];
+    const VectorJ& q = waypoints[k + 1];
+    const int steps = std::max(1, static_cast<int>(std::ceil((q - p).norm() / options.resolution_m)));
+    for (int s = 0; s <= steps; ++s)
+      path.clearance_m = std::min(
+          path.clearance_m,
+          checker.Clearance(FromPlanning(VectorJ(p + (static_cast<double>(s) / steps) * (q - p)),
+                                         radius)));
+  }
+  return path;
+}
+
+}  // namespace ajar::geometry
