@@ -339,6 +339,38 @@ void BM_PlanKitchenApproach(benchmark::State& state) {
 BENCHMARK(BM_PlanKitchenApproach)->DenseRange(0, 9)->Unit(benchmark::kMillisecond)
     ->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
 
+// The mobile manipulator's approach plans from its home in worlds/mobile.yaml (seed 1) to each
+// mechanism (Arg: the mechanism's index): the base's placement and path (sim::PlanBase) and the
+// arm's plan from the placed base (sim::PlanMobileArm), what an episode plans (it plans the arm
+// from where the base actually stopped, a few millimetres off). The median is read against the
+// approach's 50 ms bar. Counters: the placement's travel and limit margin, the base path's
+// waypoints and duration, the arm plan's share.
+void BM_PlanMobileApproach(benchmark::State& state) {
+  const ajar::sim::WorldSpec& world = MobileWorld();
+  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(world);
+  const ajar::geometry::PlatformModel platform = ajar::sim::LoadRobotPlatform(world);
+  const ajar::geometry::CollisionWorld model = ajar::sim::BuildCollisionWorld(world);
+  const auto& mechanism = world.mechanisms.at(static_cast<std::size_t>(state.range(0)));
+  const ajar::controller::VectorJ home = ajar::sim::RobotHome(world);
+  ajar::sim::BasePlan base;
+  ajar::geometry::ApproachPlan arm;
+  for (auto _ : state) {
+    base = ajar::sim::PlanBase(world, chain, platform, model, mechanism, home, 1);
+    arm = ajar::sim::PlanMobileArm(world, chain, platform, model, mechanism, base.placement.pose_W,
+                                   home, 1);
+    benchmark::DoNotOptimize(arm.status);
+  }
+  state.SetLabel(mechanism.name + ": base " + ajar::geometry::ApproachStatusName(base.status) +
+                 ", arm " + ajar::geometry::ApproachStatusName(arm.status));
+  state.counters["travel_m"] = base.placement.travel_m;
+  state.counters["margin"] = base.placement.limit_margin;
+  state.counters["base_waypoints"] = static_cast<double>(base.trajectory.waypoints().size());
+  state.counters["base_s"] = base.trajectory.duration_s();
+  state.counters["arm_ms"] = arm.plan_time_ms;
+}
+BENCHMARK(BM_PlanMobileApproach)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)
+    ->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true);
+
 }  // namespace
 
 BENCHMARK_MAIN();
