@@ -8,7 +8,7 @@
 
 namespace ajar::sim {
 
-geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint32_t seed) {
+geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint64_t seed) {
   geometry::ApproachOptions o;
   o.standoff_m = params.standoff_m;
   o.world_clearance_m = params.world_clearance_m;
@@ -24,7 +24,7 @@ geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std
   o.speed_fraction = params.speed_fraction;
   o.max_acceleration_rad_per_s2 = params.max_acceleration_rad_per_s2;
   o.ik = StartGraspIkOptions();
-  o.seed = seed;
+  o.seed = static_cast<std::uint32_t>(seed) ^ static_cast<std::uint32_t>(seed >> 32);
   return o;
 }
 

@@ -283,8 +283,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
     q_start = RobotHome(world);
     plan = geometry::PlanApproach(chain, spec.X_WB, model,
                                   StartApproachRequest(world, chain, model, mech, q_start),
-                                  StartApproachOptions(WorldApproachParams(world),
-                                                       static_cast<std::uint32_t>(options.seed)));
+                                  StartApproachOptions(WorldApproachParams(world), options.seed));
     result.approached = true;
     result.plan_time_ms = plan.plan_time_ms;
     result.path_clearance_m = plan.path_clearance_m;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -113,6 +114,51 @@ TEST(ApproachParamsTest, TheShippedParametersHaveTheSectionAndItsValuesAreChecke
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("field 'approach': missing"), std::string::npos) << e.what();
   }
+}
+
+// The episode's seed is 64-bit, the planner's 32-bit: the planner gets the low half xor the high
+// half, so a seed below 2^32 is the planner's seed itself and flipping any one of the 64 bits
+// flips exactly one bit of the planner's seed (seeds that differ in the high half only used to
+// plan alike: the high half was cut off).
+TEST(ApproachSeedTest, EveryBitOfTheEpisodeSeedReachesThePlanner) {
+  const ApproachParams& p = WorldApproachParams(Kitchen());
+  const auto planner_seed = [&](std::uint64_t seed) { return StartApproachOptions(p, seed).seed; };
+  EXPECT_EQ(planner_seed(0), 0u);
+  EXPECT_EQ(planner_seed(7), 7u);
+  EXPECT_EQ(planner_seed(0xFFFFFFFFull), 0xFFFFFFFFu);
+  EXPECT_EQ(planner_seed(0x0000000100000007ull), 6u);           // 7 ^ 1
+  EXPECT_EQ(planner_seed(0x0000000500000000ull), 5u);           // 0 ^ 5
+  EXPECT_EQ(planner_seed(0x8000000000000000ull), 0x80000000u);  // 0 ^ 0x80000000
+  EXPECT_EQ(planner_seed(0xFFFFFFFFFFFFFFFFull), 0u);
+  const std::uint64_t seed = 0x0123456789ABCDEFull;
+  ASSERT_EQ(planner_seed(seed), 0x01234567u ^ 0x89ABCDEFu);
+  for (int bit = 0; bit < 64; ++bit) {
+    SCOPED_TRACE(bit);
+    EXPECT_EQ(planner_seed(seed ^ (std::uint64_t{1} << bit)),
+              planner_seed(seed) ^ (std::uint32_t{1} << (bit % 32)));
+  }
+}
+
+// The same 64-bit seed plans the same approach (here the left cupboard door, whose random IK
+// seeds come from the folded seed).
+TEST(ApproachSeedTest, TheSameSeedPlansTheSameApproach) {
+  const WorldSpec& kitchen = Kitchen();
+  const geometry::KinematicChain chain = LoadRobotChain(kitchen);
+  const geometry::CollisionWorld model = BuildCollisionWorld(kitchen);
+  const geometry::ApproachRequest request =
+      StartApproachRequest(kitchen, chain, model, kitchen.mechanisms.at(0), RobotHome(kitchen));
+  const auto plan = [&](std::uint64_t seed) {
+    return geometry::PlanApproach(chain, kitchen.robot.X_WB, model, request,
+                                  StartApproachOptions(WorldApproachParams(kitchen), seed));
+  };
+  const geometry::ApproachPlan a = plan(0x0123456789ABCDEFull);
+  const geometry::ApproachPlan b = plan(0x0123456789ABCDEFull);
+  ASSERT_EQ(a.status, geometry::ApproachStatus::kSolved) << a.detail;
+  ASSERT_EQ(b.status, geometry::ApproachStatus::kSolved) << b.detail;
+  EXPECT_EQ(a.pregrasp->seed_index, b.pregrasp->seed_index);
+  EXPECT_EQ(a.transit.waypoints(), b.transit.waypoints());
+  EXPECT_EQ(a.grasp.waypoints(), b.grasp.waypoints());
+  EXPECT_EQ(a.path_clearance_m, b.path_clearance_m);
 }
 
 TEST(RobotHomeTest, AHomeOfTheWrongSizeOrOutsideTheLimitsIsAConfigError) {

@@ -21,8 +21,10 @@ inline constexpr double kApproachLimitMargin_rad = 5.0 * M_PI / 180.0;
 /// choices for the rest: kApproachLimitMargin_rad; 4 random IK seeds after the start grasp's seed
 /// and home; grasp-line IK steps of 1 cm with the hand within 5 mm of the line (the straight joint
 /// segment from pre-grasp to grasp stays that close on the kitchen's handles, so the line is one
-/// motion); at most 10 simplification rounds; the start grasp's IK settings; and `seed`.
-geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint32_t seed);
+/// motion); at most 10 simplification rounds; the start grasp's IK settings; and the planner's
+/// 32-bit seed from the episode's 64-bit `seed`: its low half xor its high half, so every bit
+/// counts (seeds that differ in one half only plan apart) and a seed below 2^32 is kept as it is.
+geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint64_t seed);
 
 /// The world's parameter file's `approach:` section. Throws ConfigError naming the parameter file
 /// if it has none (an episode from home needs it).
