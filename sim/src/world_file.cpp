@@ -699,6 +699,7 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
       s.name = f.String("name");
       s.shape = ReadShapeFields(f, 100, false);
       s.X_WF = f.Pose("pose");
+      s.unmodelled = f.Has("unmodelled") && f.Boolean("unmodelled");
       f.Finish();
       w.furniture.push_back(s);
     }

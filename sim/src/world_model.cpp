@@ -4,8 +4,10 @@ namespace ajar::sim {
 
 geometry::CollisionWorld BuildCollisionWorld(const WorldSpec& world) {
   geometry::CollisionWorld model;
-  for (const FurnitureSpec& piece : world.furniture)
+  for (const FurnitureSpec& piece : world.furniture) {
+    if (piece.unmodelled) continue;  // in the simulator only
     model.AddShape("furniture/" + piece.name, piece.shape, piece.X_WF * piece.shape.X_LS);
+  }
   for (const MechanismSpec& mechanism : world.mechanisms) {
     const std::string name = "mechanism/" + mechanism.name;
     for (const geometry::CollisionShape& shape : mechanism.shapes)

@@ -256,6 +256,19 @@ TEST_F(BadWorldTest, ShapeThatIsBothBoxAndCylinder) {
                 "give 'size_m' (a box) or 'radius_m' and 'length_m' (a cylinder), not both");
 }
 
+// `unmodelled` is optional (absent: false), true or false, nothing else.
+TEST_F(BadWorldTest, UnmodelledFurnitureIsTrueOrFalse) {
+  const std::string carcass = "    pose: {xyz_m: [1.035, 0.20, 0.55], rpy_deg: [0, 0, 0]}\n";
+  EXPECT_EQ(LoadWith(carcass, carcass + "    unmodelled: true\n"), "");
+  EXPECT_TRUE(LoadWorldFile(path_).furniture.at(0).unmodelled);
+  EXPECT_EQ(LoadWith(carcass, carcass + "    unmodelled: false\n"), "");
+  EXPECT_FALSE(LoadWorldFile(path_).furniture.at(0).unmodelled);
+  EXPECT_FALSE(LoadWorldFile(DefaultWorldPath()).furniture.at(0).unmodelled);
+  const std::string msg = LoadWith(carcass, carcass + "    unmodelled: yes\n");
+  ExpectMessage(msg, path_, LineOf("unmodelled: yes"), "furniture[0].unmodelled",
+                "expected true or false, got 'yes'");
+}
+
 TEST_F(BadWorldTest, UnknownRobotModel) {
   const std::string msg = LoadWith("model: lwr4", "model: ur5", testing::KitchenWorldPath());
   ExpectMessage(msg, path_, LineOf("model: ur5"), "robot.model",

@@ -115,5 +115,30 @@ TEST_F(KitchenModelTest, TheRobotsPlaceIsClear) {
   EXPECT_TRUE(model_->Collides(Sphere(0.05), At(0.5, 0.3, 0.55), 0.27));  // the door is 0.26 away
 }
 
+// A piece marked unmodelled is the simulator's only: the model does not hold it, and a sphere
+// where it stands sees the next thing out instead (the microwave carcass's top, z 0.855).
+TEST_F(KitchenModelTest, AnUnmodelledPieceIsNotInTheModel) {
+  WorldSpec world = *kitchen_;
+  FurnitureSpec box;
+  box.name = "unknown_box";
+  box.X_WF.translation() = Eigen::Vector3d(0.095, 0.95, 1.0);
+  box.shape.kind = geometry::CollisionShape::Kind::kBox;
+  box.shape.box_size_m = Eigen::Vector3d(0.1, 0.1, 0.1);
+  box.unmodelled = true;
+  world.furniture.push_back(box);
+  const geometry::CollisionWorld model = BuildCollisionWorld(world);
+  EXPECT_FALSE(model.FindObject("furniture/unknown_box"));
+  EXPECT_EQ(model.num_objects(), model_->num_objects());
+  const auto d = model.SignedDistance(Sphere(0.05), At(0.095, 0.95, 1.0));
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->object_name, "furniture/microwave_carcass");
+  EXPECT_NEAR(d->distance_m, 1.0 - 0.05 - 0.855, kTol);
+  world.furniture.back().unmodelled = false;  // the same piece, known: the sphere is inside it
+  const geometry::CollisionWorld knows = BuildCollisionWorld(world);
+  EXPECT_TRUE(knows.FindObject("furniture/unknown_box"));
+  EXPECT_EQ(knows.SignedDistance(Sphere(0.05), At(0.095, 0.95, 1.0))->object_name,
+            "furniture/unknown_box");
+}
+
 }  // namespace
 }  // namespace ajar::sim

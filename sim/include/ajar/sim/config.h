@@ -166,6 +166,9 @@ struct FurnitureSpec {
   /// The shape; its X_LS is the shape's pose in F (identity for pieces read from a world file:
   /// a box centred on F, a cylinder along F's z axis).
   geometry::CollisionShape shape;
+  /// An obstacle the robot's model lacks: the simulator has it, the robot's collision model
+  /// (BuildCollisionWorld) and so its planner do not.
+  bool unmodelled = false;
 };
 
 /// A one-degree-of-freedom mechanism: a moving body on a revolute, prismatic or continuous

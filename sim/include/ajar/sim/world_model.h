@@ -9,7 +9,8 @@
 namespace ajar::sim {
 
 /// A CollisionWorld with one object per furniture piece, named "furniture/<name>" (a URDF
-/// mechanism's base-link shapes are furniture already: "furniture/<mechanism>/<base link>"), and
+/// mechanism's base-link shapes are furniture already: "furniture/<mechanism>/<base link>"; a piece
+/// marked FurnitureSpec::unmodelled is left out: the robot does not know it is there), and
 /// one per mechanism, named "mechanism/<name>", holding its moving body's shapes and its handle's
 /// shape at the closed pose (X_WM X_MS). The robot itself is not in it.
 geometry::CollisionWorld BuildCollisionWorld(const WorldSpec& world);
