@@ -1,9 +1,15 @@
 // End-to-end: episodes of worlds/kitchen.yaml that start from home. The LWR plans its approach on
 // its own model, follows it in Bullet under joint impedance without touching anything, grasps the
-// handle, and the set-point controller opens the mechanism; planning failures end as results.
+// handle, and the set-point controller opens the mechanism; planning failures, and an approach
+// that touches something, end as results.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
 #include <string>
+#include <utility>
 
 #include "ajar/sim/approach.h"
 #include "ajar/sim/episode.h"
@@ -97,6 +103,75 @@ TEST(FromHomeTest, APlannedPathAroundAnObstacleTouchesNothingInBullet) {
   EXPECT_TRUE(r.success) << r.reason << " (first contact '" << r.first_contact << "')";
   EXPECT_EQ(r.arm_contact_time_s, 0);
   EXPECT_GT(r.path_clearance_m, 0.02);
+}
+
+// The kitchen's plan to the left cupboard door (its transit is the straight joint segment).
+geometry::ApproachPlan PlanToTheLeftDoor(const WorldSpec& world) {
+  const geometry::KinematicChain chain = LoadRobotChain(world);
+  const geometry::CollisionWorld model = BuildCollisionWorld(world);
+  const auto door = static_cast<std::size_t>(*world.FindMechanism("cupboard_left"));
+  return geometry::PlanApproach(chain, world.robot.X_WB, model,
+                                StartApproachRequest(world, chain, model, world.mechanisms.at(door),
+                                                     RobotHome(world)),
+                                StartApproachOptions(WorldApproachParams(world), 0));
+}
+
+// A box the robot's model lacks (`unmodelled: true` in the world file) where the arm's wrist passes
+// halfway along the straight transit to the left cupboard door: the planner, on the robot's model,
+// plans the same path as without it, and in Bullet, the truth, the arm's wrist touches the box
+// (at 0.517 s of the 1.44 s transit when measured) and the episode ends on that step.
+TEST(FromHomeTest, AnObstacleTheRobotsModelLacksEndsTheApproachAtTheContact) {
+  const WorldSpec& kitchen = Kitchen();
+  const geometry::ApproachPlan free = PlanToTheLeftDoor(kitchen);
+  ASSERT_EQ(free.status, geometry::ApproachStatus::kSolved) << free.detail;
+  ASSERT_TRUE(free.straight_transit);
+  const geometry::KinematicChain chain = LoadRobotChain(kitchen);
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, kitchen.robot.X_WB,
+                              0.5 * (RobotHome(kitchen) + free.pregrasp->q_pregrasp), &data);
+  const Eigen::Vector3d p_W = data.X_WL[6].translation();
+  std::ostringstream box;
+  box << std::setprecision(17) << "  - name: unknown_box\n    size_m: [0.12, 0.12, 0.12]\n"
+      << "    pose: {xyz_m: [" << p_W.x() << ", " << p_W.y() << ", " << p_W.z()
+      << "], rpy_deg: [0, 0, 0]}\n    unmodelled: true\n";
+  const std::string path = testing::WriteWorldWith(testing::KitchenWorldPath(), "furniture:\n",
+                                                    box.str(), "ajar_kitchen_unmodelled_box.yaml");
+  const WorldSpec world = LoadWorldFile(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(world.furniture.front().name, "unknown_box");  // written first
+  ASSERT_TRUE(world.furniture.front().unmodelled);
+
+  // The planner does not know the box: the same plan as without it.
+  const geometry::ApproachPlan plan = PlanToTheLeftDoor(world);
+  ASSERT_EQ(plan.status, geometry::ApproachStatus::kSolved) << plan.detail;
+  EXPECT_TRUE(plan.straight_transit);
+  EXPECT_EQ(plan.transit.waypoints(), free.transit.waypoints());
+  EXPECT_EQ(plan.path_clearance_m, free.path_clearance_m);
+
+  const EpisodeResult r = FromHome(world, *world.FindMechanism("cupboard_left"));
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, "approach-collision");
+  EXPECT_TRUE(r.approached);
+  // The first contact is an arm link on the box, and the episode ends on that step.
+  const auto tilde = r.first_contact.find(" ~ ");
+  ASSERT_NE(tilde, std::string::npos) << r.first_contact;
+  std::string a = r.first_contact.substr(0, tilde), b = r.first_contact.substr(tilde + 3);
+  if (b.rfind("arm/", 0) == 0) std::swap(a, b);
+  EXPECT_EQ(a.rfind("arm/lwr_link", 0), 0u) << r.first_contact;
+  EXPECT_EQ(b, "furniture/unknown_box") << r.first_contact;
+  EXPECT_NEAR(r.arm_contact_time_s, world.time_step_s, 1e-12);
+  EXPECT_GT(r.max_contact_force_N, 0);
+  // Early: on the transit, before the wrist reaches the box's centre (halfway, the segment's
+  // timing is symmetric), and the set-point controller never took over.
+  EXPECT_GT(r.sim_time_s, 0);
+  EXPECT_LT(r.sim_time_s, 0.5 * plan.transit.duration_s());
+  EXPECT_EQ(r.approach_time_s, r.sim_time_s);
+  EXPECT_EQ(r.steps, std::lround(r.sim_time_s / world.time_step_s));
+  EXPECT_EQ(r.time_s, 0);
+  // Cleanly: the door untouched, no grasp, nothing diverged.
+  EXPECT_NEAR(r.opening, 0, 1e-6);
+  EXPECT_EQ(r.max_grasp_error_m, 0);
+  EXPECT_TRUE(std::isfinite(r.wall_time_s));
 }
 
 TEST(FromHomeTest, AHandleOutOfReachIsNoIkBeforeAnySimulation) {
