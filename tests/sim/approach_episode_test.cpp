@@ -1,9 +1,10 @@
 // End-to-end: episodes of worlds/kitchen.yaml that start from home. The LWR plans its approach on
 // its own model, follows it in Bullet under joint impedance without touching anything, grasps the
 // handle, and the set-point controller opens the mechanism; planning failures, and an approach
-// that touches something, end as results.
+// that touches something or ends off the handle, end as results.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -172,6 +173,64 @@ TEST(FromHomeTest, AnObstacleTheRobotsModelLacksEndsTheApproachAtTheContact) {
   EXPECT_NEAR(r.opening, 0, 1e-6);
   EXPECT_EQ(r.max_grasp_error_m, 0);
   EXPECT_TRUE(std::isfinite(r.wall_time_s));
+}
+
+// Motors that cannot hold the arm where the grasp line ends (the faults section's
+// torque_limit_scale): at the left cupboard door's grasp, joint 2 needs 42.3 Nm against gravity,
+// 24.0 % of its 176 Nm, while the transit needs at most 19.1 % of any joint's limit. At 23 % the
+// arm follows the transit, sags on the grasp line, and the hand ends it far from the handle
+// (13.6 cm when measured): the grasp is not closed, without a contact. At 25 % it opens the door.
+TEST(FromHomeTest, MotorsTooWeakToHoldTheGraspMissTheHandle) {
+  const WorldSpec& kitchen = Kitchen();
+  const int door = *kitchen.FindMechanism("cupboard_left");
+  const geometry::ApproachPlan plan = PlanToTheLeftDoor(kitchen);
+  ASSERT_EQ(plan.status, geometry::ApproachStatus::kSolved) << plan.detail;
+  const geometry::KinematicChain chain = LoadRobotChain(kitchen);
+  geometry::KinematicsData data(chain);
+  // |g(q)| / the effort limits (n x 1): the share of each motor's torque that holds the arm at q.
+  const auto share_of_limits = [&](const controller::VectorJ& q) {
+    geometry::ForwardKinematics(chain, kitchen.robot.X_WB, q, &data);
+    controller::VectorJ g;
+    geometry::GravityTorques(chain, data, kitchen.gravity_W, &g);
+    return controller::VectorJ(g.cwiseAbs().cwiseQuotient(chain.effort_limits()));
+  };
+  const controller::VectorJ at_grasp = share_of_limits(plan.grasp.waypoints().back());
+  EXPECT_NEAR(at_grasp[1], 42.3 / 176, 0.001);
+  EXPECT_EQ(at_grasp.maxCoeff(), at_grasp[1]);
+  double transit_share = 0;  // the largest along the transit, every 10 ms
+  controller::VectorJ q, qdot;
+  for (double t_s = 0; t_s <= plan.transit.duration_s(); t_s += 0.01) {
+    plan.transit.Evaluate(t_s, &q, &qdot);
+    transit_share = std::max(transit_share, share_of_limits(q).maxCoeff());
+  }
+  EXPECT_LT(transit_share, 0.191);
+
+  WorldSpec weak = kitchen;
+  weak.params.faults.torque_limit_scale = 0.23;
+  const EpisodeResult r = FromHome(weak, door);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, "approach-missed");
+  EXPECT_TRUE(r.approached);
+  // Nothing touched: it is the miss check at the end of the grasp line that ends it.
+  EXPECT_EQ(r.first_contact, "");
+  EXPECT_EQ(r.arm_contact_time_s, 0);
+  // It ends when the grasp line and its hold are over (each phase's set-point is held 0.3 s),
+  // before the grasp and its settle; the set-point controller never took over.
+  const double dt = kitchen.time_step_s;
+  const double line_end_s = dt * (std::ceil((plan.transit.duration_s() + 0.3) / dt) +
+                                  std::ceil((plan.grasp.duration_s() + 0.3) / dt));
+  EXPECT_NEAR(r.sim_time_s, line_end_s, 1e-9);
+  EXPECT_EQ(r.approach_time_s, r.sim_time_s);
+  EXPECT_EQ(r.time_s, 0);
+  EXPECT_EQ(r.steps, std::lround(r.sim_time_s / dt));
+  EXPECT_NEAR(r.opening, 0, 1e-6);
+  EXPECT_EQ(r.max_grasp_error_m, 0);
+
+  // Enough to hold the grasp: the same approach then grasps and opens the door.
+  weak.params.faults.torque_limit_scale = 0.25;
+  const EpisodeResult strong_enough = FromHome(weak, door);
+  EXPECT_TRUE(strong_enough.success) << strong_enough.reason;
+  EXPECT_NEAR(strong_enough.approach_time_s, line_end_s + 0.2, 1e-9);  // + the grasp's settle
 }
 
 TEST(FromHomeTest, AHandleOutOfReachIsNoIkBeforeAnySimulation) {
