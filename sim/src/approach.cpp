@@ -9,7 +9,11 @@
 
 namespace ajar::sim {
 
-geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint32_t seed) {
+std::uint32_t PlannerSeed(std::uint64_t seed) {
+  return static_cast<std::uint32_t>(seed) ^ static_cast<std::uint32_t>(seed >> 32);
+}
+
+geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint64_t seed) {
   geometry::ApproachOptions o;
   o.standoff_m = params.standoff_m;
   o.world_clearance_m = params.world_clearance_m;
@@ -25,7 +29,7 @@ geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std
   o.speed_fraction = params.speed_fraction;
   o.max_acceleration_rad_per_s2 = params.max_acceleration_rad_per_s2;
   o.ik = StartGraspIkOptions();
-  o.seed = seed;
+  o.seed = PlannerSeed(seed);
   return o;
 }
 
@@ -115,14 +119,14 @@ geometry::BasePlacementOptions StartBasePlacementOptions() {
   return o;
 }
 
-geometry::BasePathOptions StartBasePathOptions(const ApproachParams& params, std::uint32_t seed) {
+geometry::BasePathOptions StartBasePathOptions(const ApproachParams& params, std::uint64_t seed) {
   geometry::BasePathOptions o;
   o.clearance_m = 0.05;
   o.resolution_m = 0.01;
   o.margin_m = 1.0;
   o.planning_time_s = params.planning_time_s;
   o.max_simplify_rounds = 10;
-  o.seed = seed;
+  o.seed = PlannerSeed(seed);
   return o;
 }
 
@@ -157,7 +161,7 @@ geometry::ApproachRequest MobileApproachRequest(const WorldSpec& world,
 BasePlan PlanBase(const WorldSpec& world, const geometry::KinematicChain& chain,
                   const geometry::PlatformModel& platform, const geometry::CollisionWorld& model,
                   const MechanismSpec& mechanism, const controller::VectorJ& q_home,
-                  std::uint32_t seed) {
+                  std::uint64_t seed) {
   const auto started = std::chrono::steady_clock::now();
   const MobileControllerParams& mobile = WorldMobileParams(world);
   const ApproachParams& params = WorldApproachParams(world);
@@ -232,7 +236,7 @@ geometry::ApproachPlan PlanMobileArm(const WorldSpec& world, const geometry::Kin
                                      const geometry::PlatformModel& platform,
                                      const geometry::CollisionWorld& model,
                                      const MechanismSpec& mechanism, const Eigen::Vector3d& pose_W,
-                                     const controller::VectorJ& q_start, std::uint32_t seed) {
+                                     const controller::VectorJ& q_start, std::uint64_t seed) {
   const geometry::BaseZone zone(chain, platform, WorldMobileParams(world).zone);
   int zone_object = -1;
   const geometry::CollisionWorld here = WorldWithZone(model, zone, pose_W, &zone_object);

@@ -339,7 +339,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
   std::optional<geometry::CollisionWorld> model;
   geometry::ApproachPlan plan;
   BasePlan base_plan;
-  const auto plan_seed = static_cast<std::uint32_t>(options.seed);
+  const std::uint64_t plan_seed = options.seed;  // folded into the planners' 32 bits there
   const auto planning_failed = [&](geometry::ApproachStatus status) {
     result.reason = status == geometry::ApproachStatus::kNoIk ? "no-ik" : "no-path";
     result.wall_time_s = Seconds(wall_start);

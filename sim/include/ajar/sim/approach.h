@@ -24,8 +24,14 @@ inline constexpr double kApproachLimitMargin_rad = 5.0 * M_PI / 180.0;
 /// choices for the rest: kApproachLimitMargin_rad; 4 random IK seeds after the start grasp's seed
 /// and home; grasp-line IK steps of 1 cm with the hand within 5 mm of the line (the straight joint
 /// segment from pre-grasp to grasp stays that close on the kitchen's handles, so the line is one
-/// motion); at most 10 simplification rounds; the start grasp's IK settings; and `seed`.
-geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint32_t seed);
+/// motion); at most 10 simplification rounds; the start grasp's IK settings; and
+/// PlannerSeed(seed).
+geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std::uint64_t seed);
+
+/// The planners' 32-bit seed from the episode's 64-bit `seed`: its low half xor its high half, so
+/// every bit counts (seeds that differ in one half only plan apart) and a seed below 2^32 is kept
+/// as it is.
+std::uint32_t PlannerSeed(std::uint64_t seed);
 
 /// The world's parameter file's `approach:` section. Throws ConfigError naming the parameter file
 /// if it has none (an episode from home needs it).
@@ -67,8 +73,8 @@ geometry::BasePlacementOptions StartBasePlacementOptions();
 
 /// The base's path: 5 cm clear of the world, checked every 1 cm, planned in a box 1 m beyond
 /// start and goal, within the approach's planning_time_s, the approach's simplification rounds,
-/// seeded by `seed`.
-geometry::BasePathOptions StartBasePathOptions(const ApproachParams& params, std::uint32_t seed);
+/// seeded by PlannerSeed(seed).
+geometry::BasePathOptions StartBasePathOptions(const ApproachParams& params, std::uint64_t seed);
 
 /// Where the base goes and how: the placement, the path there timed rest to rest, and the time
 /// planning took.
@@ -105,14 +111,14 @@ geometry::ApproachRequest MobileApproachRequest(const WorldSpec& world,
 BasePlan PlanBase(const WorldSpec& world, const geometry::KinematicChain& chain,
                   const geometry::PlatformModel& platform, const geometry::CollisionWorld& model,
                   const MechanismSpec& mechanism, const controller::VectorJ& q_home,
-                  std::uint32_t seed);
+                  std::uint64_t seed);
 
 /// The arm's approach of a mobile robot whose platform stands at pose_W with the arm at q_start.
 geometry::ApproachPlan PlanMobileArm(const WorldSpec& world, const geometry::KinematicChain& chain,
                                      const geometry::PlatformModel& platform,
                                      const geometry::CollisionWorld& model,
                                      const MechanismSpec& mechanism, const Eigen::Vector3d& pose_W,
-                                     const controller::VectorJ& q_start, std::uint32_t seed);
+                                     const controller::VectorJ& q_start, std::uint64_t seed);
 
 /// The planar pose (x, y, yaw) of a platform frame on the floor.
 Eigen::Vector3d PlanarPose(const Eigen::Isometry3d& X_WP);
