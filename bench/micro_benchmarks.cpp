@@ -159,15 +159,17 @@ void BM_MobileEpisode(benchmark::State& state) {
 BENCHMARK(BM_MobileEpisode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // One control cycle of the mobile manipulator: model, estimator, eqs. (4)-(5), admittance, the
-// zone's FCL distances and the base law, compensation and the posture term.
+// zone's FCL distances, the platform's distances to the map (none near at this pose), the base
+// law, compensation and the posture term.
 void BM_MobileControlCycle(benchmark::State& state) {
   const auto& world = MobileWorld();
   const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(world);
   const ajar::geometry::PlatformModel platform = ajar::sim::LoadRobotPlatform(world);
   const ajar::geometry::Payload sensor = ajar::sim::LoadWristSensor(world, chain);
+  const ajar::geometry::CollisionWorld map = ajar::sim::BuildCollisionWorld(world);
   ajar::sim::MobileRobotController controller(world.params, chain, platform,
                                               *world.robot.mobile_base, sensor, world.gravity_W,
-                                              world.time_step_s);
+                                              world.time_step_s, &map);
   ajar::sim::RobotState robot;
   robot.q.resize(6);
   for (int i = 0; i < 6; ++i) robot.q[i] = world.robot.seed_posture_rad[i];

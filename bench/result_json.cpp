@@ -36,6 +36,8 @@ nlohmann::json ToJson(const sim::EpisodeResult& r) {
     j["min_arm_zone_distance_m"] = r.min_arm_zone_distance_m;
     j["base_travel_m"] = r.base_travel_m;
     j["base_rotation_deg"] = r.base_rotation_deg;
+    j["base_contact_time_s"] = r.base_contact_time_s;
+    j["first_base_contact"] = r.first_base_contact;
   }
   return j;
 }

@@ -13,6 +13,7 @@ add_library(ajar_geometry
   src/approach_planner.cpp
   src/ompl_paths.cpp
   src/base_placement.cpp
+  src/platform_clearance.cpp
 )
 add_library(ajar::geometry ALIAS ajar_geometry)
 set_target_properties(ajar_geometry PROPERTIES EXPORT_NAME geometry)

@@ -101,6 +101,13 @@ Eigen::Vector3d RepellingVelocity(double distance_m, const Eigen::Vector3d& dist
   return Eigen::Vector3d(v.x(), v.y(), 0);
 }
 
+Eigen::Vector3d ObstacleDistanceGradient(const ObstacleInput& obstacle,
+                                         const Eigen::Vector3d& p_WP) noexcept {
+  const Eigen::Vector3d lever = obstacle.p_platform_W - p_WP;
+  return {obstacle.n_W.x(), obstacle.n_W.y(),
+          obstacle.n_W.dot(Eigen::Vector3d::UnitZ().cross(lever))};
+}
+
 Eigen::Vector3d LimitBaseVelocity(const Eigen::Vector3d& quality_part,
                                   const Eigen::Vector3d& repel_part,
                                   const Eigen::Vector3d& previous_b_dot_W, double dt_s,
@@ -156,7 +163,7 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
 
   // The critical zone: repel the active links, and remember the directions to protect.
   const int num_links = std::clamp(input.num_links, 0, kMaxZoneLinks);
-  std::array<Eigen::Vector2d, kMaxZoneLinks> protected_directions;
+  std::array<Eigen::Vector2d, kMaxZoneLinks + kMaxObstacles> protected_directions;
   int num_protected = 0;
   command.min_distance_m = std::numeric_limits<double>::infinity();
   for (int i = 0; i < num_links; ++i) {
@@ -174,6 +181,35 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
     if (FloorDirection(distance_gradient, &direction)) {
       protected_directions[static_cast<std::size_t>(num_protected++)] = direction;
     }
+  }
+  // The obstacles, above the zone: repel the platform from the active ones, and protect their
+  // directions from the quality term and from the zone's field alike.
+  const int num_obstacles =
+      params.obstacles.enabled ? std::clamp(input.num_obstacles, 0, kMaxObstacles) : 0;
+  const ZoneRepulsionParams obstacle_field{params.obstacles.influence_m,
+                                           params.obstacles.gain_m_per_s};
+  std::array<Eigen::Vector2d, kMaxObstacles> obstacle_directions;
+  int num_obstacle_directions = 0;
+  command.min_obstacle_distance_m = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < num_obstacles; ++k) {
+    const ObstacleInput& obstacle = input.obstacles[static_cast<std::size_t>(k)];
+    if (std::isnan(obstacle.distance_m)) command.finite = false;
+    command.min_obstacle_distance_m = std::min(command.min_obstacle_distance_m, obstacle.distance_m);
+    if (!(obstacle.distance_m < obstacle_field.influence_m)) continue;
+    ++command.active_obstacles;
+    const Eigen::Vector3d distance_gradient = ObstacleDistanceGradient(obstacle, input.p_WP);
+    command.obstacle_repel_W += RepellingVelocity(obstacle.distance_m, distance_gradient, obstacle_field);
+    if (quality_wz * distance_gradient.z() < 0) quality_wz = 0;
+    Eigen::Vector2d direction;
+    if (FloorDirection(distance_gradient, &direction)) {
+      obstacle_directions[static_cast<std::size_t>(num_obstacle_directions++)] = direction;
+      protected_directions[static_cast<std::size_t>(num_protected++)] = direction;
+    }
+  }
+  for (int j = 0; j < num_obstacle_directions; ++j) {
+    const Eigen::Vector2d& g = obstacle_directions[static_cast<std::size_t>(j)];
+    const double along = command.repel_W.head<2>().dot(g);
+    if (along < 0) command.repel_W.head<2>() -= along * g;
   }
   for (int j = 0; j < num_protected; ++j) {
     const Eigen::Vector2d& g = protected_directions[static_cast<std::size_t>(j)];
@@ -193,7 +229,7 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
 
   // A non-finite value anywhere: brake towards rest within the limits rather than pass it on.
   Eigen::Vector3d quality_part = command.quality_velocity;
-  Eigen::Vector3d repel_part = command.repel_W;
+  Eigen::Vector3d repel_part = command.repel_W + command.obstacle_repel_W;
   Eigen::Vector3d previous = previous_b_dot_W;
   if (!quality_part.allFinite() || !repel_part.allFinite()) command.finite = false;
   if (!previous.allFinite()) {
@@ -221,6 +257,14 @@ std::string ValidateBaseQualityParams(const BaseQualityParams& params) {
 }
 
 std::string ValidateZoneRepulsionParams(const ZoneRepulsionParams& params) {
+  return FirstError({
+      internal::CheckPositive("influence_m", params.influence_m),
+      internal::CheckNonNegative("gain_m_per_s", params.gain_m_per_s),
+  });
+}
+
+std::string ValidateObstacleRepulsionParams(const ObstacleRepulsionParams& params) {
+  if (!params.enabled) return "";
   return FirstError({
       internal::CheckPositive("influence_m", params.influence_m),
       internal::CheckNonNegative("gain_m_per_s", params.gain_m_per_s),
@@ -255,6 +299,7 @@ std::string ValidateBaseLawParams(const BaseLawParams& params) {
   return FirstError({
       Prefixed("quality.", ValidateBaseQualityParams(params.quality)),
       Prefixed("zone.", ValidateZoneRepulsionParams(params.zone)),
+      Prefixed("obstacles.", ValidateObstacleRepulsionParams(params.obstacles)),
       Prefixed("limits.", ValidateBaseMotionLimits(params.limits)),
       arm_error,
       internal::CheckNonNegative("pinv_damping", params.pinv_damping),

@@ -108,7 +108,7 @@ double Milliseconds(std::chrono::steady_clock::time_point since) {
 
 geometry::BasePlacementOptions StartBasePlacementOptions() {
   geometry::BasePlacementOptions o;
-  o.reach_m = {0.5, 0.6, 0.7, 0.8};
+  o.reach_m = {0.5, 0.6, 0.7};
   const double deg = M_PI / 180.0;
   o.bearing_rad = {0.0, 20 * deg, -20 * deg, 40 * deg, -40 * deg};
   o.num_azimuths = 24;

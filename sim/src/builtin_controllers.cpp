@@ -27,7 +27,8 @@ ControllerFactory BuiltinController(ControllerKind kind, const ControllerParams&
                           "force/torque sensor");
       return std::make_unique<MobileRobotController>(params, context.chain, *context.platform,
                                                      *context.mobile_base, *context.wrist_sensor,
-                                                     context.gravity_W, context.control_period_s);
+                                                     context.gravity_W, context.control_period_s,
+                                                     context.world_model);
     }
     if (context.actuation != Actuation::kTorque)
       throw ConfigError(std::string("controller '") + ToString(kind) + "' needs a torque-controlled robot");

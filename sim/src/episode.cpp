@@ -110,6 +110,26 @@ class BaseMetrics {
   bool first_ = true;
 };
 
+// Adds one step's contacts of the robot (`contacts`, after a step of dt_s) to the result's contact
+// metrics; whether there were any.
+bool RecordContacts(const std::vector<ContactReport>& contacts, double dt_s, EpisodeResult* result) {
+  if (contacts.empty()) return false;
+  result->arm_contact_time_s += dt_s;
+  if (result->first_contact.empty())
+    result->first_contact = contacts.front().body_a + " ~ " + contacts.front().body_b;
+  bool base_touched = false;
+  for (const ContactReport& contact : contacts) {
+    result->max_contact_force_N = std::max(result->max_contact_force_N, contact.normal_force_N);
+    const bool base =
+        contact.body_a.rfind("base/", 0) == 0 || contact.body_b.rfind("base/", 0) == 0;
+    if (base && result->first_base_contact.empty())
+      result->first_base_contact = contact.body_a + " ~ " + contact.body_b;
+    base_touched = base_touched || base;
+  }
+  if (base_touched) result->base_contact_time_s += dt_s;
+  return true;
+}
+
 // The approach's motions in Bullet, on the robot's own encoders and odometry: the arm under its
 // low-level layer (a torque-controlled arm's joint impedance at the set-point; a velocity-
 // controlled arm's stiff servo, its reference moved onto the set-point step by step), the
@@ -169,15 +189,7 @@ class ApproachMotion {
       sim_->SetArmTorques(tau_Nm.cwiseMax(-motor_limit_Nm_).cwiseMin(motor_limit_Nm_));
       sim_->Step();
       ++result_->steps;
-      const std::vector<ContactReport> contacts = sim_->Contacts();
-      if (!contacts.empty()) {
-        result_->arm_contact_time_s += dt;
-        result_->first_contact = contacts.front().body_a + " ~ " + contacts.front().body_b;
-        for (const ContactReport& contact : contacts)
-          result_->max_contact_force_N =
-              std::max(result_->max_contact_force_N, contact.normal_force_N);
-        return false;
-      }
+      if (RecordContacts(sim_->Contacts(), dt, result_)) return false;
     }
     return true;
   }
@@ -345,8 +357,9 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
     result.wall_time_s = Seconds(wall_start);
     return result;
   };
+  // The robot's map: what the approach plans in and a mobile base keeps its platform from.
+  if (from_home || spec.mobile_base) model.emplace(BuildCollisionWorld(world));
   if (from_home) {
-    model.emplace(BuildCollisionWorld(world));
     q_start = RobotHome(world);
     result.approached = true;
     if (robot.platform) {
@@ -397,7 +410,8 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
                                   robot.sensor ? &*robot.sensor : nullptr,
                                   robot.platform ? &*robot.platform : nullptr,
                                   spec.mobile_base ? &*spec.mobile_base : nullptr,
-                                  TaskHint{mech.initial_direction_W}};
+                                  TaskHint{mech.initial_direction_W},
+                                  model ? &*model : nullptr};
   std::string failure =
       ControllerFailure("make", [&] { robot.controller = factory.make(context); });
   if (failure.empty() && !robot.controller) failure = "make returned no controller";
@@ -556,14 +570,7 @@ EpisodeResult RunEpisode(const WorldSpec& world, int mechanism_index, const Epis
       result.reason = "diverged: grasp drift";
       break;
     }
-    const std::vector<ContactReport> contacts = sim.Contacts();
-    if (!contacts.empty()) {
-      result.arm_contact_time_s += world.time_step_s;
-      if (result.first_contact.empty())
-        result.first_contact = contacts.front().body_a + " ~ " + contacts.front().body_b;
-      for (const ContactReport& contact : contacts)
-        result.max_contact_force_N = std::max(result.max_contact_force_N, contact.normal_force_N);
-    }
+    RecordContacts(sim.Contacts(), world.time_step_s, &result);
     result.handle_travel_m += (truth.p_WH - p_WH_prev).norm();
     p_WH_prev = truth.p_WH;
     const double force = f_WH.norm();

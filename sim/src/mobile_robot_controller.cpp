@@ -37,7 +37,8 @@ MobileRobotController::MobileRobotController(const ControllerParams& params,
                                              const MobileBaseSpec& base,
                                              const geometry::Payload& sensor,
                                              const Eigen::Vector3d& gravity_W,
-                                             double control_period_s)
+                                             double control_period_s,
+                                             const geometry::CollisionWorld* world_model)
     : mobile_(MobileSection(params)),
       pinv_damping_(params.joint.pinv_damping),
       null_space_(params.joint.null_space),
@@ -61,6 +62,12 @@ MobileRobotController::MobileRobotController(const ControllerParams& params,
   J_point_.resize(6, n);
   unit_stiffness_ = controller::VectorJ::Ones(n);
   for (auto& link : base_input_.links) link.Jp_link.resize(3, n);
+  if (base_law_.obstacles.enabled) {
+    if (world_model == nullptr)
+      throw ConfigError("controller 'cartesian': the base's obstacle field (mobile.base.obstacles) "
+                        "needs the robot's map of the world (ControllerContext::world_model)");
+    obstacles_.emplace(platform, *world_model);
+  }
 }
 
 void MobileRobotController::Start(const RobotState& state, const TaskHint& hint) {
@@ -139,6 +146,19 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
       geometry::PointJacobian(chain_, data_, d.link_index, d.p_W_on_link, &J_point_);
       link.Jp_link = J_point_.topRows<3>();
     }
+    base_input_.num_obstacles = 0;
+    if (obstacles_) {
+      const int near = obstacles_->Nearest(X_WP, base_law_.obstacles.influence_m,
+                                           obstacle_distances_.data(), controller::kMaxObstacles);
+      for (int k = 0; k < near; ++k) {
+        const geometry::PlatformObstacle& o = obstacle_distances_[static_cast<std::size_t>(k)];
+        controller::ObstacleInput& input = base_input_.obstacles[static_cast<std::size_t>(k)];
+        input.distance_m = o.distance_m;
+        input.n_W = o.n_W;
+        input.p_platform_W = o.p_W_on_platform;
+      }
+      base_input_.num_obstacles = near;
+    }
     base_input_.J_arm_WE = J_;
     base_input_.p_WE = p_WE;
     base_input_.p_WP = X_WP.translation();
@@ -148,6 +168,8 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
     b_dot_W_ = base.b_dot_W;
     quality = base.quality;
     min_zone_m = base.min_distance_m;
+    telemetry_.min_obstacle_distance_m = base.min_obstacle_distance_m;
+    telemetry_.active_obstacles = base.active_obstacles;
     active = base.active_links;
     telemetry_.quality_gradient = base.quality_gradient;
   } else {

@@ -551,6 +551,13 @@ MobileControllerParams ReadMobileParams(YamlMap m) {
         z.Fail("influence_m", why);
       z.Finish();
     }
+    if (b.Has("obstacles")) {  // absent: the platform avoids nothing (the paper's open room)
+      YamlMap o = b.Map("obstacles");
+      p.base.obstacles.enabled = true;
+      p.base.obstacles.influence_m = o.Number("influence_m", 1e-3, 10);
+      p.base.obstacles.gain_m_per_s = o.Number("gain_m_per_s", 0, 10);
+      o.Finish();
+    }
     b.Finish();
   }
   {
@@ -683,16 +690,12 @@ SensorFaults LoadFaultsFile(const std::string& path) {
   return faults;
 }
 
-WorldSpec LoadWorldFile(const std::string& path, const std::string& params_override_path) {
-  YamlMap top(internal::LoadYamlFile(path), path, "");
-  WorldSpec w;
-  w.path = path;
-  w.gravity_W = top.Vector3("gravity_m_per_s2", -100, 100);
-  w.time_step_s = top.Number("time_step_s", 1e-5, 0.01);
-  w.params_path = params_override_path.empty() ? ResolvePath(path, top.String("params"))
-                                               : params_override_path;
-  if (!params_override_path.empty() && top.Has("params")) top.String("params");  // read: known
-  w.robot = ReadRobot(top.Map("robot"), path);
+namespace {
+
+// The furniture and mechanisms of `top` (a world file's, or its scene's) into `w`, whose robot is
+// read: paths in them resolve against the file they stand in.
+void ReadScene(YamlMap& top, WorldSpec* world) {
+  WorldSpec& w = *world;
   if (top.Has("furniture")) {
     for (YamlMap f : top.List("furniture")) {
       FurnitureSpec s;
@@ -712,6 +715,36 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
     w.mechanisms.push_back(std::move(s));
   }
   if (w.mechanisms.empty()) top.Fail("mechanisms", "expected at least one mechanism");
+}
+
+}  // namespace
+
+WorldSpec LoadWorldFile(const std::string& path, const std::string& params_override_path) {
+  YamlMap top(internal::LoadYamlFile(path), path, "");
+  WorldSpec w;
+  w.path = path;
+  w.gravity_W = top.Vector3("gravity_m_per_s2", -100, 100);
+  w.time_step_s = top.Number("time_step_s", 1e-5, 0.01);
+  w.params_path = params_override_path.empty() ? ResolvePath(path, top.String("params"))
+                                               : params_override_path;
+  if (!params_override_path.empty() && top.Has("params")) top.String("params");  // read: known
+  w.robot = ReadRobot(top.Map("robot"), path);
+  if (top.Has("scene")) {
+    // Another world file's furniture and mechanisms (its robot, parameters and the rest are not
+    // read): one scene for several robots.
+    if (top.Has("furniture") || top.Has("mechanisms"))
+      top.Fail("scene", "a world with a scene takes its furniture and mechanisms from it; give "
+                        "either 'scene' or 'furniture'/'mechanisms'");
+    const std::string scene_path = ResolvePath(path, top.String("scene"));
+    if (fs::weakly_canonical(scene_path) == fs::weakly_canonical(path))
+      top.Fail("scene", "the world cannot be its own scene");
+    YamlMap scene(internal::LoadYamlFile(scene_path), scene_path, "");
+    if (scene.Has("scene"))
+      top.Fail("scene", "'" + scene_path + "' has a scene of its own; name that one instead");
+    ReadScene(scene, &w);
+  } else {
+    ReadScene(top, &w);
+  }
   top.Finish();
   w.params = LoadParamsFile(w.params_path);
   CheckParamsFitWorld(w);

@@ -436,6 +436,73 @@ TEST(MobileBaseTest, PriorityRemovesOnlyWhatPushesIntoTheZone) {
   EXPECT_EQ(command.min_distance_m, 0.3);
 }
 
+TEST(MobileBaseTest, ObstacleDistanceGradientByHand) {
+  // n = -e_y (the obstacle on the platform's +y side), witness 0.3, 0.25 ahead and left of P:
+  // e_z x (0.3, 0.25, 0.2) = (-0.25, 0.3, 0), so a yaw turns the witness by n . that = -0.3.
+  ObstacleInput obstacle;
+  obstacle.n_W = -Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d p_WP(2.0, 1.0, 0.0);
+  obstacle.p_platform_W = p_WP + Eigen::Vector3d(0.3, 0.25, 0.2);
+  EXPECT_TRUE(NearEach(ObstacleDistanceGradient(obstacle, p_WP), Eigen::Vector3d(0, -1, -0.3),
+                       1e-15));  // 2.25 - 2 is not exact in binary
+}
+
+// An obstacle 5 cm in front of the platform (n = -e_x, witness on the front face straight ahead:
+// grad_b d = (-1, 0, 0)), field influence 0.2 m, gain 0.3 m/s: v_obs = 0.3 * 0.75 * (-1, 0) =
+// (-0.225, 0). A zone link whose field pushes the base forward (n = -e_x: grad_b d = (1, 0, -0.2),
+// zone gain 0.4: v_rep = 0.4 * 0.75 * (1, 0) = (0.3, 0)), into the obstacle: removed. The quality
+// term (0.1, -0.05, -0.05) loses its x part to the obstacle; its yaw does not turn the witness.
+TEST(MobileBaseTest, TheObstacleFieldRepelsAndOverridesZoneAndQuality) {
+  BaseLawParams params = GantryParams();
+  params.zone.gain_m_per_s = 0.4;
+  params.obstacles = {.enabled = true, .influence_m = 0.2, .gain_m_per_s = 0.3};
+  BaseLawInput input = GantryInput();
+  AddGantryLink(0.05, -Eigen::Vector3d::UnitX(), &input);
+  ObstacleInput& obstacle = input.obstacles[0];
+  obstacle.distance_m = 0.05;
+  obstacle.n_W = -Eigen::Vector3d::UnitX();
+  obstacle.p_platform_W = input.p_WP + Eigen::Vector3d(0.3, 0, 0.2);
+  input.num_obstacles = 1;
+  const BaseCommand command = GantryCommand(input, params);
+  EXPECT_TRUE(NearEach(command.obstacle_repel_W, Eigen::Vector3d(-0.225, 0, 0), 1e-16));
+  EXPECT_TRUE(NearEach(command.repel_W, Eigen::Vector3d::Zero(), 1e-16));
+  EXPECT_TRUE(NearEach(command.quality_velocity, Eigen::Vector3d(0, -0.05, -0.05), 1e-16));
+  EXPECT_TRUE(NearEach(command.b_dot_W, Eigen::Vector3d(-0.225, -0.05, -0.05), 1e-16));
+  EXPECT_EQ(command.active_obstacles, 1);
+  EXPECT_EQ(command.min_obstacle_distance_m, 0.05);
+  EXPECT_EQ(command.active_links, 1);
+
+  // Beyond the influence: nothing repelled or removed by it; the zone's field pushes again.
+  obstacle.distance_m = 0.25;
+  const BaseCommand far = GantryCommand(input, params);
+  EXPECT_EQ(far.active_obstacles, 0);
+  EXPECT_EQ(far.min_obstacle_distance_m, 0.25);
+  EXPECT_TRUE(NearEach(far.repel_W, Eigen::Vector3d(0.3, 0, 0), 1e-16));
+
+  // The field off (the paper's open room): the obstacles are not even looked at.
+  obstacle.distance_m = 0.05;
+  params.obstacles.enabled = false;
+  const BaseCommand off = GantryCommand(input, params);
+  EXPECT_EQ(off.active_obstacles, 0);
+  EXPECT_EQ(off.min_obstacle_distance_m, std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(NearEach(off.b_dot_W, Eigen::Vector3d(0.3 + 0.1, -0.05, -0.05), 1e-16));
+}
+
+TEST(MobileBaseTest, ObstacleFieldParametersAreCheckedWhenOn) {
+  EXPECT_EQ(ValidateObstacleRepulsionParams({.enabled = false, .influence_m = 0, .gain_m_per_s = 0}),
+            "");
+  EXPECT_EQ(ValidateObstacleRepulsionParams({.enabled = true, .influence_m = 0.1, .gain_m_per_s = 0}),
+            "");
+  EXPECT_NE(ValidateObstacleRepulsionParams({.enabled = true, .influence_m = 0, .gain_m_per_s = 0.3})
+                .find("influence_m"),
+            std::string::npos);
+  BaseLawParams params = GantryParams();
+  params.zone.gain_m_per_s = 0.1;
+  params.obstacles = {.enabled = true, .influence_m = 0.2, .gain_m_per_s = -1};
+  EXPECT_EQ(ValidateBaseLawParams(params).rfind("obstacles.gain_m_per_s", 0), 0u)
+      << ValidateBaseLawParams(params);
+}
+
 TEST(MobileBaseTest, TwoActiveLinksShareTheProjection) {
   // g1 = (-1, 0) (n = e_x) and g2 = (0, 1) (n = -e_y): (0.1, -0.05) loses x, then y.
   BaseLawInput corner = GantryInput();

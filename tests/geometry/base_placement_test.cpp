@@ -2,16 +2,19 @@
 // clearance against hand-worked distances, candidates where their definition puts them, the
 // search's choice and its stopping rules with a made-up arm check, the reach bound, straight and
 // planned paths that keep their clearance, and determinism. Also the two pieces the mobile
-// approach added to the arm's checks: CollisionWorld::Clone and CheckObjectFromLink.
+// approach added to the arm's checks (CollisionWorld::Clone and CheckObjectFromLink), and the
+// platform's distances to the map that the base's obstacle field uses (PlatformClearance).
 #include "ajar/geometry/base_placement.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
 
 #include "ajar/geometry/arm_collision_checker.h"
+#include "ajar/geometry/platform_clearance.h"
 #include "test_shapes.h"
 
 namespace ajar::geometry {
@@ -324,6 +327,50 @@ TEST(CheckObjectFromLinkTest, AnObjectTheBaseStandsInIsCheckedOnlyFromTheGivenLi
   EXPECT_TRUE(checker.IsValid(Home(), query));
   EXPECT_THROW(checker.CheckObjectFromLink(1, 3), std::invalid_argument);
   EXPECT_THROW(checker.CheckObjectFromLink(0, -1), std::invalid_argument);
+}
+
+TEST(PlatformClearanceTest, NearestShapesWithWitnessPointsByHand) {
+  const PlatformModel platform = Platform();  // one box, 0.6 x 0.5 x 0.36, centred 0.2 m up
+  CollisionWorld world;
+  world.AddShape("wall", Box(0.1, 2.0, 1.0), At(0.55, 0, 0.5));    // face at x = 0.5
+  world.AddShape("post", Box(0.1, 0.1, 1.0), At(0, -0.40, 0.5));   // face at y = -0.35
+  world.AddShape("far", Box(0.1, 0.1, 1.0), At(-2, 0, 0.5));
+  const PlatformClearance clearance(platform, world);
+  std::array<PlatformObstacle, 4> out;
+  const int count = clearance.Nearest(Eigen::Isometry3d::Identity(), 0.5, out.data(), 4);
+  ASSERT_EQ(count, 2);  // "far" is beyond the range
+  // Nearest first: the post 0.10 m beside the platform's side, then the wall 0.2 m ahead.
+  EXPECT_EQ(world.object_name(out[0].object_index), "post");
+  EXPECT_NEAR(out[0].distance_m, 0.10, 1e-6);
+  EXPECT_TRUE(out[0].n_W.isApprox(Eigen::Vector3d::UnitY(), 1e-6)) << out[0].n_W.transpose();
+  EXPECT_NEAR(out[0].p_W_on_platform.y(), -0.25, 1e-6);
+  EXPECT_NEAR(out[0].p_W_on_world.y(), -0.35, 1e-6);
+  EXPECT_EQ(world.object_name(out[1].object_index), "wall");
+  EXPECT_NEAR(out[1].distance_m, 0.2, 1e-6);
+  EXPECT_TRUE(out[1].n_W.isApprox(-Eigen::Vector3d::UnitX(), 1e-6)) << out[1].n_W.transpose();
+  EXPECT_NEAR(out[1].p_W_on_platform.x(), 0.3, 1e-6);
+  // A smaller buffer keeps the nearest; a shorter range drops the wall.
+  EXPECT_EQ(clearance.Nearest(Eigen::Isometry3d::Identity(), 0.5, out.data(), 1), 1);
+  EXPECT_EQ(world.object_name(out[0].object_index), "post");
+  EXPECT_EQ(clearance.Nearest(Eigen::Isometry3d::Identity(), 0.15, out.data(), 4), 1);
+  // Turned by 90 deg, the platform's 0.25 m half-width faces the wall and its 0.3 m half-length
+  // the post.
+  const Eigen::Isometry3d turned = PlatformPoseFromPlanar(Eigen::Vector3d(0, 0, M_PI / 2));
+  ASSERT_EQ(clearance.Nearest(turned, 0.5, out.data(), 4), 2);
+  EXPECT_NEAR(out[0].distance_m, 0.05, 1e-6);
+  EXPECT_NEAR(out[1].distance_m, 0.25, 1e-6);
+}
+
+TEST(PlatformClearanceTest, AnOverlapPointsOutAlongTheFloor) {
+  const PlatformModel platform = Platform();
+  CollisionWorld world;
+  world.AddShape("crate", Box(0.4, 0.4, 0.4), At(0.4, 0.1, 0.2));  // into the platform's front
+  const PlatformClearance clearance(platform, world);
+  std::array<PlatformObstacle, 2> out;
+  ASSERT_EQ(clearance.Nearest(Eigen::Isometry3d::Identity(), 0.2, out.data(), 2), 1);
+  EXPECT_EQ(out[0].distance_m, 0);
+  EXPECT_TRUE(out[0].n_W.isApprox(Eigen::Vector3d(-0.4, -0.1, 0).normalized(), 1e-9))
+      << out[0].n_W.transpose();
 }
 
 TEST(WrapAngleTest, WrapsIntoMinusPiToPi) {

@@ -1,7 +1,8 @@
-// End-to-end: the mobile manipulator of worlds/mobile.yaml from home. It places its base on its own
-// model (a reachable, collision-free pose), drives there in Bullet, plans its arm from where the
-// base stopped, grasps the handle and opens the mechanism with the Cartesian law; planning failures
-// end as results before any simulation.
+// End-to-end: the mobile manipulator from home, in worlds/mobile.yaml and in the kitchen
+// (worlds/kitchen_mobile.yaml). It places its base on its own model (a reachable, collision-free
+// pose), drives there in Bullet, plans its arm from where the base stopped, grasps the handle and
+// opens the mechanism with the Cartesian law, its platform kept from the furniture by the base's
+// obstacle field; planning failures end as results before any simulation.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -76,6 +77,64 @@ INSTANTIATE_TEST_SUITE_P(EveryMechanism, MobileFromHomeTest, ::testing::Range(0,
                          [](const ::testing::TestParamInfo<int>& param) {
                            return Mobile().mechanisms.at(static_cast<std::size_t>(param.param)).name;
                          });
+
+const WorldSpec& MobileKitchen() {
+  static const WorldSpec world =
+      LoadWorldFile(testing::SourcePath("worlds/kitchen_mobile.yaml"));
+  return world;
+}
+
+class MobileKitchenFromHomeTest : public ::testing::TestWithParam<int> {};
+
+// Every kitchen mechanism: placed, driven to and grasped without a touch; the platform touches
+// nothing while it opens (the obstacle field: without it the base backed into the crank and the
+// back wall on six of the ten, up to 16 kN). Two known limits, asserted as they are so that a
+// change shows: the 5 kg sash rises at the force limit (60 N against 49 N of weight and 2 N of
+// friction) too slowly for its 5 s; the left cupboard door swings into the UR5's wrist, which the
+// hand's opening (the last two links) does not cover.
+TEST_P(MobileKitchenFromHomeTest, ApproachesWithoutATouchAndOpens) {
+  const WorldSpec& world = MobileKitchen();
+  const MechanismSpec& mechanism = world.mechanisms.at(static_cast<std::size_t>(GetParam()));
+  const EpisodeResult r = FromHome(world, GetParam()).result;
+  EXPECT_TRUE(r.approached);
+  EXPECT_GT(r.approach_time_s, 1.0) << mechanism.name << ": " << r.reason;
+  EXPECT_GT(r.path_clearance_m, world.params.approach->world_clearance_m);
+  EXPECT_EQ(r.base_contact_time_s, 0) << mechanism.name << ": " << r.first_base_contact;
+  if (mechanism.name == "sash") {
+    EXPECT_EQ(r.reason, "time-limit");
+    EXPECT_GT(r.opening, 0.15);  // of 0.25 m
+    return;
+  }
+  EXPECT_TRUE(r.success) << mechanism.name << ": " << r.reason << " (first contact '"
+                         << r.first_contact << "')";
+  EXPECT_LT(r.time_s, mechanism.time_limit_s);
+  if (mechanism.name == "cupboard_left") {
+    EXPECT_NE(r.first_contact.find("mechanism/cupboard_left"), std::string::npos) << r.first_contact;
+  } else {
+    EXPECT_EQ(r.arm_contact_time_s, 0) << mechanism.name << ": " << r.first_contact;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMechanism, MobileKitchenFromHomeTest, ::testing::Range(0, 10),
+                         [](const ::testing::TestParamInfo<int>& param) {
+                           return MobileKitchen()
+                               .mechanisms.at(static_cast<std::size_t>(param.param))
+                               .name;
+                         });
+
+TEST(MobileHomeStartTest, AWorldWithASceneHasItsFurnitureAndMechanisms) {
+  const WorldSpec kitchen = LoadWorldFile(testing::KitchenWorldPath());
+  const WorldSpec& mobile = MobileKitchen();
+  ASSERT_EQ(mobile.mechanisms.size(), kitchen.mechanisms.size());
+  ASSERT_EQ(mobile.furniture.size(), kitchen.furniture.size());
+  for (std::size_t i = 0; i < kitchen.mechanisms.size(); ++i) {
+    EXPECT_EQ(mobile.mechanisms[i].name, kitchen.mechanisms[i].name);
+    EXPECT_EQ(mobile.mechanisms[i].p_WH, kitchen.mechanisms[i].p_WH);
+    EXPECT_EQ(mobile.mechanisms[i].urdf_path, kitchen.mechanisms[i].urdf_path);
+  }
+  EXPECT_TRUE(mobile.robot.mobile_base.has_value());
+  EXPECT_FALSE(kitchen.robot.mobile_base.has_value());
+}
 
 TEST(MobileHomeStartTest, TheMicrowaveIsReachedByDrivingOverAMetre) {
   const WorldSpec& world = Mobile();

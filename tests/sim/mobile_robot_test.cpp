@@ -7,6 +7,7 @@
 #include "ajar/sim/bullet_world.h"
 #include "ajar/sim/joint_layers.h"
 #include "ajar/sim/mobile_robot_controller.h"
+#include "ajar/sim/world_model.h"
 #include "ajar/sim/start_grasp.h"
 #include "ajar/sim/world_file.h"
 #include "allocation_counter.h"
@@ -156,18 +157,21 @@ TEST_F(MobileRobotTest, WristSensorReadsTheHandsWeightAndTheGraspForce) {
   }
 }
 
-// The whole robot-side cycle (model, estimator, eqs. (4)-(5), admittance, zone distances, base
-// law, compensation) allocates nothing while the arm keeps out of the critical zone.
+// The whole robot-side cycle (model, estimator, eqs. (4)-(5), admittance, zone distances, the
+// platform's distances to the map, base law, compensation) allocates nothing while the arm keeps
+// out of the critical zone. The platform stands 8 cm from the drawer's cabinet: the obstacle
+// field is active.
 TEST_F(MobileRobotTest, ControlCycleDoesNotAllocate) {
+  const geometry::CollisionWorld map = BuildCollisionWorld(world_);
   MobileRobotController controller(world_.params, chain_, platform_, *world_.robot.mobile_base,
-                                   sensor_, world_.gravity_W, world_.time_step_s);
+                                   sensor_, world_.gravity_W, world_.time_step_s, &map);
   RobotState state;
   state.q = ReadyPosture();
   state.qdot = VectorJ::Constant(6, 0.01);
   state.has_wrench = true;
   state.f_S = Eigen::Vector3d(1, 2, 3);
   state.has_base = true;
-  state.base_pose_W = Eigen::Vector3d(-0.1, -0.35, 0.1);
+  state.base_pose_W = Eigen::Vector3d(0.40, -0.60, 0.0);
   TaskHint hint;
   hint.initial_direction_W = Eigen::Vector3d(-1, 0, 0);
   controller.Start(state, hint);
@@ -184,13 +188,22 @@ TEST_F(MobileRobotTest, ControlCycleDoesNotAllocate) {
   EXPECT_TRUE(command.base_velocity_W.allFinite());
   EXPECT_GT(controller.telemetry().min_zone_distance_m, 0.0);  // the allocation-free case
   EXPECT_GT(controller.telemetry().f_hat_WE.norm(), 0.0);      // it explored
+  EXPECT_GE(controller.telemetry().active_obstacles, 1);
+  EXPECT_LT(controller.telemetry().min_obstacle_distance_m, 0.15);
+}
+
+TEST_F(MobileRobotTest, TheObstacleFieldNeedsAMap) {
+  EXPECT_THROW(MobileRobotController(world_.params, chain_, platform_, *world_.robot.mobile_base,
+                                     sensor_, world_.gravity_W, world_.time_step_s),
+               ConfigError);
 }
 
 // At the start nothing moves: the controller commands no motion until the set-point has left the
 // hand (the admittance frame starts on it, and so does p_d).
 TEST_F(MobileRobotTest, StartsAtRestOnTheHand) {
+  const geometry::CollisionWorld map = BuildCollisionWorld(world_);
   MobileRobotController controller(world_.params, chain_, platform_, *world_.robot.mobile_base,
-                                   sensor_, world_.gravity_W, world_.time_step_s);
+                                   sensor_, world_.gravity_W, world_.time_step_s, &map);
   RobotState state;
   state.q = ReadyPosture();
   state.qdot = VectorJ::Zero(6);

@@ -269,6 +269,22 @@ TEST_F(BadWorldTest, UnmodelledFurnitureIsTrueOrFalse) {
                 "expected true or false, got 'yes'");
 }
 
+// `scene`: another world's furniture and mechanisms, instead of the world's own.
+TEST_F(BadWorldTest, ASceneComesInsteadOfFurnitureAndMechanisms) {
+  const std::string msg =
+      LoadWith("robot:", "scene: " + testing::KitchenWorldPath() + "\nrobot:");
+  ExpectMessage(msg, path_, LineOf("scene:"), "scene",
+                "a world with a scene takes its furniture and mechanisms from it");
+  const std::string scene_line = "scene: kitchen.yaml";
+  const std::string missing =
+      LoadWith(scene_line, "scene: nowhere.yaml", SourcePath("worlds/kitchen_mobile.yaml"));
+  EXPECT_NE(missing.find("nowhere.yaml: cannot open file"), std::string::npos) << missing;
+  const std::string nested = LoadWith(
+      scene_line, "scene: " + SourcePath("worlds/kitchen_mobile.yaml"),
+      SourcePath("worlds/kitchen_mobile.yaml"));
+  ExpectMessage(nested, path_, LineOf("scene:"), "scene", "has a scene of its own");
+}
+
 TEST_F(BadWorldTest, UnknownRobotModel) {
   const std::string msg = LoadWith("model: lwr4", "model: ur5", testing::KitchenWorldPath());
   ExpectMessage(msg, path_, LineOf("model: ur5"), "robot.model",

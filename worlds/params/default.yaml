@@ -65,8 +65,11 @@ mobile:                       # the mobile manipulator (Sec. 2.3, 3.1): admittan
       mode: always            # always | near_limits (then also threshold and band)
       gain_m2_per_s: 20
       yaw_gain_rad2_per_s: 5
-    repulsion:                # the critical zone's field: highest priority
+    repulsion:                # the critical zone's field: above eq. (9)
       influence_m: 0.15
+      gain_m_per_s: 0.3
+    obstacles:                # the platform kept from the robot's map of the world: above both
+      influence_m: 0.15       # (ajar's addition; without it the base backs into the furniture)
       gain_m_per_s: 0.3
   zone:                       # the critical zone around the platform the arm must not enter
     shape: box                # box | cylinder

@@ -100,6 +100,36 @@ struct ZoneLinkInput {
 Eigen::Vector3d ZoneDistanceGradient(const ZoneLinkInput& link, const BaseToJoint& dq_db) noexcept;
 
 // ---------------------------------------------------------------------------------------------
+// Collision avoidance: the platform against the static world (an addition to the paper, whose
+// base moved in an open room). In a kitchen the quality term and the zone's field drive the
+// platform backwards as a door or drawer comes towards it, into whatever stands behind.
+
+/// Largest number of obstacles the platform is kept from at once (the nearest ones).
+inline constexpr int kMaxObstacles = 8;
+
+/// One nearby obstacle, from the caller's distance query on the robot's map (geometry/): the
+/// platform's closest point to it.
+struct ObstacleInput {
+  double distance_m = 0;  ///< >= 0, m (0: touching or overlapping)
+  /// Unit, in W: the direction in which the platform point must move to increase the distance
+  /// (from the obstacle towards the platform).
+  Eigen::Vector3d n_W = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d p_platform_W = Eigen::Vector3d::Zero();  ///< witness point on the platform, m
+};
+
+/// grad_b d (1, 1, m/rad): the change of the obstacle's distance per base displacement. The
+/// platform moves rigidly and the obstacle stands still: (n_x, n_y, n . (e_z x (p_platform -
+/// p_WP))).
+Eigen::Vector3d ObstacleDistanceGradient(const ObstacleInput& obstacle,
+                                         const Eigen::Vector3d& p_WP) noexcept;
+
+struct ObstacleRepulsionParams {
+  bool enabled = false;     ///< false: the platform avoids nothing (the paper's open room)
+  double influence_m = 0;   ///< obstacles nearer than this are active (> 0 when enabled)
+  double gain_m_per_s = 0;  ///< repelling speed at contact (>= 0)
+};
+
+// ---------------------------------------------------------------------------------------------
 // The base law.
 
 enum class QualityMode {
@@ -134,6 +164,7 @@ struct BaseMotionLimits {
 struct BaseLawParams {
   BaseQualityParams quality;
   ZoneRepulsionParams zone;
+  ObstacleRepulsionParams obstacles;
   BaseMotionLimits limits;
   JointLimits arm_limits;   ///< the limits eq. (9) is taken over, (n x 1) each
   double pinv_damping = 0;  ///< lambda of J_arm^# in the compensation (>= 0)
@@ -147,6 +178,8 @@ struct BaseLawInput {
   Eigen::Vector3d p_WP = Eigen::Vector3d::Zero();  ///< the platform origin, m, in W
   std::array<ZoneLinkInput, kMaxZoneLinks> links;  ///< links[0, num_links) are used
   int num_links = 0;                               ///< 0..kMaxZoneLinks (clamped into it)
+  std::array<ObstacleInput, kMaxObstacles> obstacles;  ///< obstacles[0, num_obstacles) are used
+  int num_obstacles = 0;                               ///< 0..kMaxObstacles (clamped into it)
 };
 
 /// The command and its parts, for traces and tests.
@@ -160,6 +193,11 @@ struct BaseCommand {
   Eigen::Vector3d repel_W = Eigen::Vector3d::Zero();  ///< sum of v_rep_i: (vx, vy, 0), m/s
   int active_links = 0;                               ///< links with d_i < influence_m
   double min_distance_m = 0;                          ///< smallest d_i; +infinity without links
+  /// The obstacles' repelling velocity (vx, vy, 0), m/s, and how many were active; the smallest
+  /// obstacle distance (+infinity without obstacles or with the field off).
+  Eigen::Vector3d obstacle_repel_W = Eigen::Vector3d::Zero();
+  int active_obstacles = 0;
+  double min_obstacle_distance_m = 0;
   /// False when a non-finite value reached the command: the target was then zero (the base
   /// brakes within its acceleration limit).
   bool finite = true;
@@ -196,7 +234,14 @@ Eigen::Vector3d LimitBaseVelocity(const Eigen::Vector3d& quality_part,
 ///     links still disagree after that, the x-y quality part is dropped), and a yaw rate that would
 ///     shrink d_i through grad_yaw d_i is dropped;
 ///  3. plus the sum of RepellingVelocity() over the links;
-///  4. LimitBaseVelocity() against previous_b_dot_W over dt_s.
+///  4. with the obstacle field on, above both: for every active obstacle (d_k < its influence)
+///     neither the quality term nor the zone's repelling sum may shrink d_k (the same projection
+///     along ObstacleDistanceGradient's floor direction, yaw likewise for the quality term; the
+///     x-y quality part is dropped if a protected direction is still violated), plus the sum of
+///     the obstacles' RepellingVelocity() with the obstacle field's influence and gain: the
+///     platform touching furniture is a collision, the arm in the zone only a margin lost;
+///  5. LimitBaseVelocity() against previous_b_dot_W over dt_s, the repelling sums as its
+///     repelling part.
 BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& params,
                                const Eigen::Vector3d& previous_b_dot_W, double dt_s) noexcept;
 
@@ -205,6 +250,7 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
 /// field ("quality.band ...") and checks arm_limits (1..kMaxJoints entries, finite, lower < upper).
 std::string ValidateBaseQualityParams(const BaseQualityParams& params);
 std::string ValidateZoneRepulsionParams(const ZoneRepulsionParams& params);
+std::string ValidateObstacleRepulsionParams(const ObstacleRepulsionParams& params);
 std::string ValidateBaseMotionLimits(const BaseMotionLimits& limits);
 std::string ValidateBaseLawParams(const BaseLawParams& params);
 

@@ -26,6 +26,7 @@
 #include <string>
 
 #include "ajar/controller/types.h"
+#include "ajar/geometry/collision_world.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/platform.h"
 #include "ajar/sim/config.h"
@@ -71,6 +72,9 @@ struct ControllerContext {
   const MobileBaseSpec* mobile_base = nullptr;
   /// The task as the robot is told it (only a first guess of the pull direction).
   TaskHint hint;
+  /// The robot's map of the static world (sim/world_model.h: furniture and mechanisms, closed),
+  /// what a mobile robot's base keeps its platform from; nullptr: no map.
+  const geometry::CollisionWorld* world_model = nullptr;
 };
 
 /// How an episode makes its controller.

@@ -52,6 +52,10 @@ struct EpisodeResult {
   double arm_contact_time_s = 0;
   double max_contact_force_N = 0;
   std::string first_contact;  ///< "<body> ~ <body>" of the first contact, empty if none
+  /// Of arm_contact_time_s, the time during which a mobile robot's platform ("base/...") touched
+  /// something, and the first such contact.
+  double base_contact_time_s = 0;
+  std::string first_base_contact;
   // A mobile robot's platform (has_base false for a stationary arm: the fields stay 0).
   bool has_base = false;
   /// Smallest signed distance of the arm's checked links (those of the critical zone, Sec. 2.3,

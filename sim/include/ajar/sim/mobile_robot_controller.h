@@ -15,6 +15,7 @@
 //      translation: the free orientation of a caging grasp turns the wrist towards mid-range.
 // It uses only the robot's own model (geometry/) and the laws (controller/): no simulator.
 #include <array>
+#include <optional>
 
 #include "ajar/controller/admittance.h"
 #include "ajar/controller/constraint_estimator.h"
@@ -22,6 +23,8 @@
 #include "ajar/controller/mobile_base.h"
 #include "ajar/controller/null_space_posture.h"
 #include "ajar/geometry/base_zone.h"
+#include "ajar/geometry/collision_world.h"
+#include "ajar/geometry/platform_clearance.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/platform.h"
 #include "ajar/sim/config.h"
@@ -32,12 +35,15 @@ namespace ajar::sim {
 class MobileRobotController final : public RobotController {
  public:
   /// `chain`, `platform` must outlive the controller. `sensor`: the wrist sensor's frame and the
-  /// hand beyond it (the tool load the controller removes). Throws ConfigError when `params` has
-  /// no mobile section.
+  /// hand beyond it (the tool load the controller removes). `world_model`: the robot's map of the
+  /// static world, which the base's obstacle field (mobile.base.obstacles) keeps the platform
+  /// from; nullptr, or the field off: the base avoids nothing. Throws ConfigError when `params`
+  /// has no mobile section, or the obstacle field is on and there is no map.
   MobileRobotController(const ControllerParams& params, const geometry::KinematicChain& chain,
                         const geometry::PlatformModel& platform, const MobileBaseSpec& base,
                         const geometry::Payload& sensor, const Eigen::Vector3d& gravity_W,
-                        double control_period_s);
+                        double control_period_s,
+                        const geometry::CollisionWorld* world_model = nullptr);
 
   void Start(const RobotState& state, const TaskHint& hint) override;
   void Update(const RobotState& state, RobotCommand* command) noexcept override;
@@ -62,11 +68,13 @@ class MobileRobotController final : public RobotController {
   controller::CartesianAdmittance admittance_;
   controller::BaseLawParams base_law_;
   geometry::BaseZone zone_;
+  std::optional<geometry::PlatformClearance> obstacles_;  // with the obstacle field on
   // Workspaces, allocated once.
   geometry::KinematicsData data_;
   controller::Jacobian6 J_;
   controller::Jacobian6 J_point_;
   std::array<geometry::ZoneDistance, controller::kMaxZoneLinks> zone_distances_;
+  std::array<geometry::PlatformObstacle, controller::kMaxObstacles> obstacle_distances_;
   controller::BaseLawInput base_input_;
   Eigen::Vector3d p_d_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_WE_start_ = Eigen::Vector3d::Zero();

@@ -73,6 +73,10 @@ struct ControllerTelemetry {
   double quality = 0;              ///< F(q) of eq. (9)
   double min_zone_distance_m = 0;  ///< the arm's smallest distance to the critical zone (belief)
   int zone_active_links = 0;       ///< links inside the repelling field's reach
+  /// The platform's smallest distance to the robot's map within the obstacle field's reach
+  /// (+infinity beyond it, or with the field off); obstacles inside the reach.
+  double min_obstacle_distance_m = 0;
+  int active_obstacles = 0;
   Eigen::Vector3d base_command_W = Eigen::Vector3d::Zero();  ///< platform velocity commanded
   Eigen::Vector3d quality_gradient = Eigen::Vector3d::Zero();  ///< grad_b F (1/m, 1/m, 1/rad)
 };
