@@ -309,7 +309,9 @@ ApproachPlan PlanApproach(const KinematicChain& chain, const Eigen::Isometry3d& 
   const VectorJ max_acceleration =
       VectorJ::Constant(chain.num_joints(), options.max_acceleration_rad_per_s2);
   plan.transit = JointTrajectory::RestToRest(transit, max_speed, max_acceleration);
-  plan.grasp = JointTrajectory::RestToRest(plan.pregrasp->grasp_line, max_speed, max_acceleration);
+  // The grasp line is one motion: its IK steps (when the straight joint segment would leave the
+  // Cartesian line) are 1 cm apart and nearly collinear, not stops.
+  plan.grasp = JointTrajectory::Continuous(plan.pregrasp->grasp_line, max_speed, max_acceleration);
   return finish(ApproachStatus::kSolved, "");
 }
 

@@ -1,11 +1,12 @@
 // JointTrajectory::RestToRest: hand-worked trapezoids and triangles, synchronised joints, limits
-// kept, rest at every waypoint.
+// kept, rest at every waypoint. JointTrajectory::Continuous: one profile through the waypoints.
 #include "ajar/geometry/joint_trajectory.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace ajar::geometry {
 namespace {
@@ -39,6 +40,44 @@ TEST(JointTrajectoryTest, OneJointTrapezoid) {
   EXPECT_EQ(qd[0], 0);
   t.Evaluate(-1.0, &q, &qd);
   EXPECT_EQ(q[0], 0);
+}
+
+TEST(JointTrajectoryTest, ContinuousGoesThroughTheWaypointsWithoutStopping) {
+  // Four equal steps of 0.25 rad at 0.5 rad/s and 1 rad/s^2: in segments, rate 2 /s and
+  // acceleration 4 /s^2 over sigma in [0, 4]: ramps of 0.5 s covering 0.5 segment each, the
+  // cruise 3 segments in 1.5 s: 2.5 s, as the single 1 rad move (rest to rest: 4 x 1 s).
+  const std::vector<VectorJ> line = {V({0}), V({0.25}), V({0.5}), V({0.75}), V({1})};
+  const JointTrajectory rest = JointTrajectory::RestToRest(line, V({0.5}), V({1}));
+  const JointTrajectory t = JointTrajectory::Continuous(line, V({0.5}), V({1}));
+  EXPECT_TRUE(t.continuous());
+  EXPECT_FALSE(rest.continuous());
+  EXPECT_NEAR(rest.duration_s(), 4 * 2 * std::sqrt(0.25), 1e-12);
+  EXPECT_NEAR(t.duration_s(), 2.5, 1e-12);
+  ASSERT_EQ(t.times_s().size(), 5u);
+  // sigma = 1 at 0.5 + 0.25 s, 2 at 1.25 s, 3 at 1.75 s.
+  EXPECT_NEAR(t.times_s()[1], 0.75, 1e-12);
+  EXPECT_NEAR(t.times_s()[2], 1.25, 1e-12);
+  EXPECT_NEAR(t.times_s()[3], 1.75, 1e-12);
+  VectorJ q, qd;
+  t.Evaluate(1.25, &q, &qd);  // at a waypoint, at full speed
+  EXPECT_NEAR(q[0], 0.5, 1e-12);
+  EXPECT_NEAR(qd[0], 0.5, 1e-12);
+  t.Evaluate(0.25, &q, &qd);  // in the ramp: sigma = 2 * 0.25^2 = 0.125, a quarter step in
+  EXPECT_NEAR(q[0], 0.125 * 0.25, 1e-12);
+  EXPECT_NEAR(qd[0], 4 * 0.25 * 0.25, 1e-12);
+  t.Evaluate(2.5, &q, &qd);
+  EXPECT_EQ(q[0], 1);
+  EXPECT_EQ(qd[0], 0);
+  // The largest step binds: 0.1 then 0.3 rad at 0.3 rad/s: rate 1 segment/s.
+  const JointTrajectory uneven =
+      JointTrajectory::Continuous({V({0}), V({0.1}), V({0.4})}, V({0.3}), V({100}));
+  for (double time = 0; time < uneven.duration_s(); time += 0.01) {
+    uneven.Evaluate(time, &q, &qd);
+    EXPECT_LE(std::abs(qd[0]), 0.3 + 1e-12) << time;
+  }
+  // One segment: the same as rest to rest.
+  const JointTrajectory one = JointTrajectory::Continuous({V({0}), V({1})}, V({0.5}), V({1}));
+  EXPECT_NEAR(one.duration_s(), 2.5, 1e-12);
 }
 
 TEST(JointTrajectoryTest, ShortMoveIsATriangle) {

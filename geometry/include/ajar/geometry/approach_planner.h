@@ -32,8 +32,10 @@
 //    ArmCollisionChecker::CheckSegment at motion_resolution_rad (the same states the motion
 //    validator counts, in order), which also gives the path's clearance; if the simplified path
 //    fails, the unsimplified one is used if it passes, else no path.
-// 5. Timing: JointTrajectory::RestToRest under speed_fraction x the URDF velocity limits and
-//    max_acceleration_rad_per_s2 on every joint, for the transit and for the grasp line.
+// 5. Timing under speed_fraction x the URDF velocity limits and max_acceleration_rad_per_s2 on
+//    every joint: JointTrajectory::RestToRest for the transit (it stops at each of its few
+//    waypoints, where the path turns), JointTrajectory::Continuous for the grasp line (one
+//    motion through its IK steps).
 //
 // Determinism: the same chain, world, request and options give the same plan bit for bit, also
 // while other plans run in other threads, provided RRTConnect solves before its time limit (a plan

@@ -28,7 +28,19 @@ class JointTrajectory {
                                     const controller::VectorJ& max_speed,
                                     const controller::VectorJ& max_acceleration);
 
+  /// The same path as one motion through the waypoints without stopping at them: the path
+  /// parameter sigma in [0, K] (K segments; on segment k, sigma = k + s) follows one trapezoid
+  /// whose rate and acceleration keep every joint within its limits on every segment (the
+  /// segment with the largest step of a joint binds). The velocity is continuous along the path;
+  /// where consecutive segments turn, the joints' velocity turns with them at once, so it is for
+  /// nearly straight polylines such as the grasp line's IK steps of 1 cm. Throws as RestToRest.
+  static JointTrajectory Continuous(const std::vector<controller::VectorJ>& waypoints,
+                                    const controller::VectorJ& max_speed,
+                                    const controller::VectorJ& max_acceleration);
+
   bool empty() const { return waypoints_.empty(); }
+  /// Whether it is one motion through its waypoints (Continuous), not rest to rest at each.
+  bool continuous() const { return continuous_; }
   /// The waypoints (each n x 1), in order.
   const std::vector<controller::VectorJ>& waypoints() const { return waypoints_; }
   /// The time each waypoint is reached, s: times_s()[0] = 0, strictly increasing.
@@ -43,9 +55,10 @@ class JointTrajectory {
   std::vector<controller::VectorJ> waypoints_;
   std::vector<double> times_s_;
   // Per segment: the duration of its acceleration (and deceleration) phase, s, and its peak rate
-  // ds/dt, 1/s.
+  // ds/dt, 1/s; for a continuous trajectory one entry each, of the whole path's profile.
   std::vector<double> ramp_s_;
   std::vector<double> peak_rate_per_s_;
+  bool continuous_ = false;
 };
 
 }  // namespace ajar::geometry
