@@ -31,15 +31,39 @@ constexpr std::uint64_t kIkSeeds = 1;
 // (std::uniform_real_distribution's algorithm is not specified).
 double Uniform(std::mt19937_64* rng) { return static_cast<double>((*rng)() >> 11) * 0x1.0p-53; }
 
-// min over joints of (distance to the nearer limit) / (half the joint's range), in [0, 1].
-double NormalisedLimitMargin(const JointLimits& limits, const VectorJ& q) {
-  double margin = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < q.size(); ++i) {
-    const double half_range = (limits.upper[i] - limits.lower[i]) / 2;
-    margin = std::min(margin,
-                      std::min(q[i] - limits.lower[i], limits.upper[i] - q[i]) / half_range);
+// Pre-grasp margins closer than this (normalised: a fraction of the joint's half range) are a
+// tie. The binding joint is often one the grasp fixes: the LWR's elbow, whose angle the
+// shoulder-to-wrist distance sets, is the same in every redundant solution up to the IK's
+// tolerances (its 1e-3 rad on the approach axis moves the wrist centre 0.2 mm, the elbow up to
+// some 5e-4 of its half range). Below this the smallest margins differ by IK rounding only (4.5e-6 on
+// the kitchen's cupboard_left, where that noise picked a wrist-twisted pre-grasp over the seed
+// posture's), so the comparison goes on to the next joint.
+constexpr double kMarginTie = 1e-3;
+
+// Every joint's normalised limit margin, (distance to the nearer limit) / (half the joint's
+// range) in [0, 1], its minimum over the configurations of `line`; sorted ascending.
+std::vector<double> SortedLimitMargins(const JointLimits& limits, const std::vector<VectorJ>& line) {
+  const int n = static_cast<int>(limits.lower.size());
+  std::vector<double> margins(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  for (const VectorJ& q : line) {
+    for (int i = 0; i < n; ++i) {
+      const double half_range = (limits.upper[i] - limits.lower[i]) / 2;
+      double& m = margins[static_cast<std::size_t>(i)];
+      m = std::min(m, std::min(q[i] - limits.lower[i], limits.upper[i] - q[i]) / half_range);
+    }
   }
-  return margin;
+  std::sort(margins.begin(), margins.end());
+  return margins;
+}
+
+// Whether sorted margins a are farther from the limits than b: the larger smallest margin; within
+// kMarginTie the larger second-smallest, and so on (leximin). Equal throughout: false.
+bool FartherFromLimits(const std::vector<double>& a, const std::vector<double>& b) {
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    if (a[i] > b[i] + kMarginTie) return true;
+    if (a[i] < b[i] - kMarginTie) return false;
+  }
+  return false;
 }
 
 void CheckRequest(const KinematicChain& chain, const ApproachRequest& request) {
@@ -218,6 +242,7 @@ std::optional<PreGrasp> PreGraspIk(const KinematicChain& chain, const Eigen::Iso
   const ClearanceQuery transit_query{options.world_clearance_m, options.self_clearance_m, -1};
   KinematicsData data(chain);
   std::optional<PreGrasp> best;
+  std::vector<double> best_margins;
   for (int s = 0; s < static_cast<int>(seeds.size()); ++s) {
     const std::optional<IkResult> pre =
         SolveIk(chain, X_WB, target, seeds[static_cast<std::size_t>(s)], options.ik);
@@ -225,10 +250,10 @@ std::optional<PreGrasp> PreGraspIk(const KinematicChain& chain, const Eigen::Iso
     std::optional<GraspLine> line =
         BuildGraspLine(chain, X_WB, checker, request, options, pre->q, &data);
     if (!line) continue;
-    double margin = std::numeric_limits<double>::infinity();
-    for (const VectorJ& q : line->q) margin = std::min(margin, NormalisedLimitMargin(limits, q));
-    if (best && margin <= best->limit_margin) continue;
-    best = PreGrasp{pre->q, std::move(line->q), margin, s, line->clearance_m};
+    std::vector<double> margins = SortedLimitMargins(limits, line->q);
+    if (best && !FartherFromLimits(margins, best_margins)) continue;
+    best = PreGrasp{pre->q, std::move(line->q), margins.front(), s, line->clearance_m};
+    best_margins = std::move(margins);
   }
   return best;
 }

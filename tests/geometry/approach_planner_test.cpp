@@ -10,6 +10,7 @@
 #include <limits>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "test_shapes.h"
 
@@ -142,7 +143,8 @@ TEST(ApproachPlannerTest, PreGraspIsAtTheStandoffWithTheGraspsAxisAndKeepsCleara
   EXPECT_GT(data.X_WE.linear().col(2).dot(Eigen::Vector3d::UnitX()), std::cos(2e-3));
   // The hand on the handle is inside the door object: only the grasp line may ignore it.
   EXPECT_FALSE(checker.IsValid(pre->grasp_line.back(), {o.world_clearance_m, 0, -1}));
-  // The winner is the farthest from the limits of all seeds that give a line.
+  // The winner is the farthest from the limits of all seeds that give a line (up to the tie
+  // tolerance of the first key, 1e-3).
   EXPECT_GT(pre->limit_margin, 0);
   for (int s = 0; s < static_cast<int>(request.ik_seeds.size()); ++s) {
     ApproachRequest one = request;
@@ -150,9 +152,55 @@ TEST(ApproachPlannerTest, PreGraspIsAtTheStandoffWithTheGraspsAxisAndKeepsCleara
     ApproachOptions no_random = o;
     no_random.num_random_ik_seeds = 0;
     if (const auto alone = PreGraspIk(chain, kBase, &checker, one, no_random)) {
-      EXPECT_LE(alone->limit_margin, pre->limit_margin);
+      EXPECT_LE(alone->limit_margin, pre->limit_margin + 1e-3);
     }
   }
+}
+
+// The binding joint of the margin is the LWR's elbow, whose angle the grasp itself fixes (the
+// shoulder-to-wrist distance): every redundant solution has the same smallest margin up to the
+// IK's rounding. That rounding must not choose the posture: a wrist-twisted solution (the one a
+// random seed gave the kitchen's cupboard_left, 4.5e-6 ahead on the elbow) loses to the seed
+// posture, whose other joints are farther from their limits, whichever seed comes first.
+TEST(ApproachPlannerTest, AnElbowTieIsSettledByTheOtherJointsNotByIkRounding) {
+  const KinematicChain chain = Lwr();
+  CollisionWorld world;
+  AddDoor(&world);
+  ApproachOptions o = Options();
+  o.num_random_ik_seeds = 0;
+  const ApproachRequest request = Request(world, {kHandleX, 0, kHandleZ});
+  const VectorJ straight = request.ik_seeds.front();  // q2 = q4 = q6 = 0
+  const double deg = M_PI / 180;
+  std::vector<VectorJ> twisted(3, VectorJ(7));
+  twisted[0] << -32.8 * deg, 54.7 * deg, 72.3 * deg, 64.9 * deg, 41.3 * deg, -27.0 * deg, -61.7 * deg;
+  twisted[1] << 30 * deg, 50 * deg, -60 * deg, 70 * deg, -40 * deg, -25 * deg, 60 * deg;
+  twisted[2] << -20 * deg, 45 * deg, 45 * deg, 70 * deg, 30 * deg, -20 * deg, -45 * deg;
+  ArmCollisionChecker checker(chain, kBase, world, o.self_clearance_m);
+  const auto solve = [&](std::vector<VectorJ> seeds) {
+    ApproachRequest r = request;
+    r.ik_seeds = std::move(seeds);
+    return PreGraspIk(chain, kBase, &checker, r, o);
+  };
+  const std::optional<PreGrasp> alone = solve({straight});
+  ASSERT_TRUE(alone);
+  int ties = 0;
+  for (const VectorJ& t : twisted) {
+    const std::optional<PreGrasp> other = solve({t});
+    if (!other) continue;
+    // A tie on the first key, a posture that uses the redundancy.
+    if (std::abs(other->limit_margin - alone->limit_margin) > 1e-4) continue;
+    if ((other->q_pregrasp - alone->q_pregrasp).cwiseAbs().maxCoeff() < 10 * deg) continue;
+    ++ties;
+    for (const std::vector<VectorJ>& seeds :
+         {std::vector<VectorJ>{straight, t}, std::vector<VectorJ>{t, straight}}) {
+      const std::optional<PreGrasp> pre = solve(seeds);
+      ASSERT_TRUE(pre);
+      EXPECT_LT((pre->q_pregrasp - alone->q_pregrasp).cwiseAbs().maxCoeff(), 1e-9)
+          << "seed " << pre->seed_index << " won: margin " << pre->limit_margin << " against "
+          << alone->limit_margin;
+    }
+  }
+  EXPECT_GE(ties, 1) << "no twisted seed ties on the elbow: the test means nothing";
 }
 
 TEST(ApproachPlannerTest, FreeSpaceApproachIsStraightAndTimedWithinLimits) {

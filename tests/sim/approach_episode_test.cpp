@@ -233,6 +233,31 @@ TEST(FromHomeTest, MotorsTooWeakToHoldTheGraspMissTheHandle) {
   EXPECT_NEAR(strong_enough.approach_time_s, line_end_s + 0.2, 1e-9);  // + the grasp's settle
 }
 
+// bench/suites/from_home.yaml's seed 0 on the left cupboard door (its perturbed mechanism, its
+// sensor seed). Its pre-grasp IK's random seeds gave a wrist-twisted solution, q = (-32.8, 54.7,
+// 72.3, 64.9, 41.3, -27.0, -61.7) deg, that tied with the seed posture's (0, 36.9, 0, 64.9, 0,
+// -11.9, 0) on the elbow's margin, which the grasp fixes, and won by IK rounding (4.5e-6). Its joint
+// damping wound up 95 N of hand force on top of the controller's 57 N (188 N at the peak); at 59
+// deg the wound-up arm whipped the door, bounced it back, the estimate turned 180 deg and the
+// controller shut the door and pushed it into its stop until it gave up: blocked. The pre-grasp is
+// now the seed posture's, and the door opens as from the other seeds.
+TEST(FromHomeTest, TheLeftDoorOpensFromTheSuitesSeedZero) {
+  WorldSpec world = Kitchen();
+  const int door = *world.FindMechanism("cupboard_left");
+  MechanismSpec& m = world.mechanisms.at(static_cast<std::size_t>(door));
+  const double mass_kg = 2.430784284144672;  // as bench/suite.cpp's EpisodeWorld perturbs it
+  m.inertial.I_C_L *= mass_kg / m.inertial.mass_kg;
+  m.inertial.mass_kg = mass_kg;
+  m.damping = 0.20814040211406018;
+  m.friction = 0.2452714321591714;
+  const EpisodeResult r = FromHome(world, door, 10575929415531973577ull);
+  EXPECT_TRUE(r.success) << r.reason << ", opening " << r.opening;
+  EXPECT_EQ(r.reason, "target-reached");
+  EXPECT_LT(r.peak_force_N, 40);
+  EXPECT_LT(r.max_estimate_error_deg, 10);
+  EXPECT_GT(r.min_joint_limit_margin_deg, 15);
+}
+
 TEST(FromHomeTest, AHandleOutOfReachIsNoIkBeforeAnySimulation) {
   WorldSpec world = Kitchen();
   world.mechanisms[0].p_WH += Eigen::Vector3d(2.0, 0, 0);  // the robot's belief: 2.75 m ahead

@@ -16,7 +16,13 @@
 //    densely checked with the target object ignored (grasp_clearance_m) and the hand within
 //    line_tolerance_m of the Cartesian line at every checked state. Of the solutions that count the one farthest from the joint limits wins: the
 //    largest minimum, over the line's configurations and the joints, of the distance to the
-//    nearer limit divided by half the joint's range (ties: the earlier seed).
+//    nearer limit divided by half the joint's range; minima within 1e-3 of each other are a tie,
+//    settled by the joints' next-smallest margins in turn (leximin: each joint's margin its
+//    minimum over the line), then by the earlier seed. The tie is the rule rather than the
+//    exception: the binding joint is often one the grasp itself fixes (the LWR's elbow, set by
+//    the shoulder-to-wrist distance), equal in every redundant solution up to the IK's rounding,
+//    and that rounding alone picked a wrist-twisted posture whose joint damping wound the hand
+//    force up to 188 N (the seed posture's: 26 N) and lost the kitchen's cupboard_left door.
 // 2. The transit from q_start to the pre-grasp: the straight joint-space segment if it checks
 //    valid; otherwise OMPL's RRTConnect in a RealVectorStateSpace over the joints (the limits
 //    minus limit_margin_rad), states checked by ArmCollisionChecker with world_clearance_m and
@@ -110,7 +116,8 @@ struct PreGrasp {
   VectorJ q_pregrasp;               ///< (n x 1)
   /// q_pregrasp, then the grasp (or each IK step along the line, the last at the grasp).
   std::vector<VectorJ> grasp_line;
-  /// The minimum normalised joint-limit margin over the line's configurations, in [0, 1].
+  /// The minimum normalised joint-limit margin over the line's configurations, in [0, 1] (the
+  /// first key of the choice: step 1 above).
   double limit_margin = 0;
   int seed_index = -1;  ///< the winning seed: caller's first, then the random ones
   /// The smallest arm-world distance on the grasp line, target ignored, m.
