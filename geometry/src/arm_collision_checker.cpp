@@ -2,9 +2,6 @@
 // does): fcl::distance() on collision objects would allocate per query.
 #include "ajar/geometry/arm_collision_checker.h"
 
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/detail/gjk_solver_indep.h>
 
 #include <algorithm>
@@ -14,23 +11,16 @@
 #include <string>
 #include <variant>
 
+#include "fcl_shapes.h"
 #include "shape_bounds.h"
 
 namespace ajar::geometry {
 namespace {
 
-using FclShape = std::variant<fcl::Boxd, fcl::Cylinderd, fcl::Sphered>;
+using internal::FclShape;
 
 FclShape MakeFclShape(const CollisionShape& shape) {
-  switch (shape.kind) {
-    case CollisionShape::Kind::kBox:
-      return fcl::Boxd(shape.box_size_m);
-    case CollisionShape::Kind::kCylinder:
-      return fcl::Cylinderd(shape.radius_m, shape.length_m);
-    case CollisionShape::Kind::kSphere:
-      return fcl::Sphered(shape.radius_m);
-  }
-  throw std::invalid_argument("ArmCollisionChecker: unknown collision shape kind");
+  return internal::MakeFclShape(shape, "ArmCollisionChecker");
 }
 
 // GJK's distance between two shapes; 0 when they touch or overlap (shapeDistance then reports

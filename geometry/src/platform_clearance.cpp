@@ -1,8 +1,5 @@
 #include "ajar/geometry/platform_clearance.h"
 
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/cylinder.h>
-#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/detail/gjk_solver_indep.h>
 
 #include <algorithm>
@@ -10,23 +7,16 @@
 #include <variant>
 #include <vector>
 
+#include "fcl_shapes.h"
 #include "shape_bounds.h"
 
 namespace ajar::geometry {
 namespace {
 
-using FclShape = std::variant<fcl::Boxd, fcl::Cylinderd, fcl::Sphered>;
+using internal::FclShape;
 
 FclShape MakeFclShape(const CollisionShape& shape) {
-  switch (shape.kind) {
-    case CollisionShape::Kind::kBox:
-      return fcl::Boxd(shape.box_size_m);
-    case CollisionShape::Kind::kCylinder:
-      return fcl::Cylinderd(shape.radius_m, shape.length_m);
-    case CollisionShape::Kind::kSphere:
-      return fcl::Sphered(shape.radius_m);
-  }
-  throw std::invalid_argument("PlatformClearance: unknown collision shape kind");
+  return internal::MakeFclShape(shape, "PlatformClearance");
 }
 
 struct Placed {
