@@ -71,8 +71,9 @@ TEST(ControllerPluginTest, ALibraryWithoutTheEntryPointIsRefused) {
 TEST(ControllerPluginTest, AnotherAbiVersionIsRefused) {
   EXPECT_EQ(LoadError(AJAR_TEST_PLUGIN_WRONG_ABI),
             std::string("controller plugin '") + AJAR_TEST_PLUGIN_WRONG_ABI +
-                "': built for controller plugin ABI version 2, this ajar loads version 1: rebuild "
-                "it against these headers");
+                "': built for controller plugin ABI version " +
+                std::to_string(kControllerPluginAbiVersion + 1) + ", this ajar loads version " +
+                std::to_string(kControllerPluginAbiVersion) + ": rebuild it against these headers");
 }
 
 // Issue 9: a plugin that cannot be used fails the episode with the reason, it does not stop the run.

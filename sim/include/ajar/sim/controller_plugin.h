@@ -26,7 +26,9 @@
 
 namespace ajar::sim {
 
-inline constexpr int kControllerPluginAbiVersion = 1;
+// 2: ControllerContext::world_model, ControllerTelemetry::min_obstacle_distance_m and
+// active_obstacles.
+inline constexpr int kControllerPluginAbiVersion = 2;
 
 }  // namespace ajar::sim
 
