@@ -146,6 +146,23 @@ Eigen::Vector3d LimitBaseVelocity(const Eigen::Vector3d& quality_part,
   return Eigen::Vector3d(v_limited.x(), v_limited.y(), wz);
 }
 
+namespace {
+
+// One active entry of a repelling field (a zone link, an obstacle) at distance_m with
+// distance_gradient = grad_b d: its repelling velocity added to *repel; priority over the quality
+// term: its yaw dropped if it would shrink d, and d's floor direction appended to the protected
+// ones (directions[*count], then ++*count).
+void Repel(double distance_m, const Eigen::Vector3d& distance_gradient,
+           const ZoneRepulsionParams& field, Eigen::Vector3d* repel, double* quality_wz,
+           Eigen::Vector2d* directions, int* count) noexcept {
+  *repel += RepellingVelocity(distance_m, distance_gradient, field);
+  if (*quality_wz * distance_gradient.z() < 0) *quality_wz = 0;
+  Eigen::Vector2d direction;
+  if (FloorDirection(distance_gradient, &direction)) directions[(*count)++] = direction;
+}
+
+}  // namespace
+
 BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& params,
                                const Eigen::Vector3d& previous_b_dot_W, double dt_s) noexcept {
   BaseCommand command;
@@ -172,15 +189,8 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
     command.min_distance_m = std::min(command.min_distance_m, link.distance_m);
     if (!(link.distance_m < params.zone.influence_m)) continue;
     ++command.active_links;
-    const Eigen::Vector3d distance_gradient = ZoneDistanceGradient(link, dq_db);
-    command.repel_W += RepellingVelocity(link.distance_m, distance_gradient, params.zone);
-    // Priority: the quality term's yaw may not turn this link into the zone ...
-    if (quality_wz * distance_gradient.z() < 0) quality_wz = 0;
-    // ... nor its translation push it there.
-    Eigen::Vector2d direction;
-    if (FloorDirection(distance_gradient, &direction)) {
-      protected_directions[static_cast<std::size_t>(num_protected++)] = direction;
-    }
+    Repel(link.distance_m, ZoneDistanceGradient(link, dq_db), params.zone, &command.repel_W,
+          &quality_wz, protected_directions.data(), &num_protected);
   }
   // The obstacles, above the zone: repel the platform from the active ones, and protect their
   // directions from the quality term and from the zone's field alike.
@@ -188,8 +198,7 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
       params.obstacles.enabled ? std::clamp(input.num_obstacles, 0, kMaxObstacles) : 0;
   const ZoneRepulsionParams obstacle_field{params.obstacles.influence_m,
                                            params.obstacles.gain_m_per_s};
-  std::array<Eigen::Vector2d, kMaxObstacles> obstacle_directions;
-  int num_obstacle_directions = 0;
+  const int first_obstacle_direction = num_protected;  // the obstacles' follow the zone's
   command.min_obstacle_distance_m = std::numeric_limits<double>::infinity();
   for (int k = 0; k < num_obstacles; ++k) {
     const ObstacleInput& obstacle = input.obstacles[static_cast<std::size_t>(k)];
@@ -197,17 +206,11 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
     command.min_obstacle_distance_m = std::min(command.min_obstacle_distance_m, obstacle.distance_m);
     if (!(obstacle.distance_m < obstacle_field.influence_m)) continue;
     ++command.active_obstacles;
-    const Eigen::Vector3d distance_gradient = ObstacleDistanceGradient(obstacle, input.p_WP);
-    command.obstacle_repel_W += RepellingVelocity(obstacle.distance_m, distance_gradient, obstacle_field);
-    if (quality_wz * distance_gradient.z() < 0) quality_wz = 0;
-    Eigen::Vector2d direction;
-    if (FloorDirection(distance_gradient, &direction)) {
-      obstacle_directions[static_cast<std::size_t>(num_obstacle_directions++)] = direction;
-      protected_directions[static_cast<std::size_t>(num_protected++)] = direction;
-    }
+    Repel(obstacle.distance_m, ObstacleDistanceGradient(obstacle, input.p_WP), obstacle_field,
+          &command.obstacle_repel_W, &quality_wz, protected_directions.data(), &num_protected);
   }
-  for (int j = 0; j < num_obstacle_directions; ++j) {
-    const Eigen::Vector2d& g = obstacle_directions[static_cast<std::size_t>(j)];
+  for (int j = first_obstacle_direction; j < num_protected; ++j) {
+    const Eigen::Vector2d& g = protected_directions[static_cast<std::size_t>(j)];
     const double along = command.repel_W.head<2>().dot(g);
     if (along < 0) command.repel_W.head<2>() -= along * g;
   }
