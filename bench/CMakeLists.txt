@@ -18,7 +18,8 @@ add_subdirectory(replay)
 add_library(ajar_cli_tools STATIC plot_quality.cpp plot_script.cpp tune_zone.cpp
   plot_trace.cpp plot_deadband.cpp replay.cpp)
 target_include_directories(ajar_cli_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ajar_cli_tools PUBLIC ajar::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+# plot_deadband replays the simulated sensors (ajar::physics's FaultySensors) to measure their noise.
+target_link_libraries(ajar_cli_tools PUBLIC ajar::sim ajar::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ajar_cli_tools PRIVATE
   AJAR_DEFAULT_WORLD="${AJAR_DEFAULT_WORLD}"
   AJAR_MOBILE_WORLD="${PROJECT_SOURCE_DIR}/worlds/mobile.yaml"
@@ -69,7 +70,8 @@ target_link_libraries(ajar PRIVATE ajar_sweep)
 
 if(AJAR_BUILD_BENCHMARKS)
   add_executable(ajar_benchmarks micro_benchmarks.cpp)
-  target_link_libraries(ajar_benchmarks PRIVATE ajar::sim benchmark::benchmark)
+  # The raw Bullet step is one of the figures: ajar::physics directly.
+  target_link_libraries(ajar_benchmarks PRIVATE ajar::sim ajar::physics benchmark::benchmark)
   target_compile_definitions(ajar_benchmarks PRIVATE AJAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   ajar_set_warnings(ajar_benchmarks)
 endif()

@@ -21,12 +21,14 @@
 #include <memory>
 #include <optional>
 
+#include "ajar/config/world_file.h"
 #include "ajar/geometry/kinematic_chain.h"
-#include "ajar/sim/controller_plugin.h"
+#include "ajar/robot/controller_plugin.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"
+#include "ajar/scenario/random_mechanism.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/random_mechanism.h"
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/world_file.h"
+#include "ajar/sim/trace_writer.h"
 #include "bench_command.h"
 #include "cli_conventions.h"
 #include "plot_deadband.h"
@@ -35,7 +37,6 @@
 #include "plot_trace.h"
 #include "replay.h"
 #include "result_json.h"
-#include "trace_writer.h"
 #include "tune_zone.h"
 
 namespace {
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
   std::string mechanism_name;
   std::string controller_name;  // empty: the robot's own
   std::string start_name = "home";
-  std::string controller_plugin;  // a user's controller (ajar/sim/controller_plugin.h)
+  std::string controller_plugin;  // a user's controller (ajar/robot/controller_plugin.h)
   bool hold_base = false;
   std::string trace_path;
   std::string faults_path;
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
                   "handle, grasp it; the default) or grasped (the hand on the handle)")
       ->check(CLI::IsMember({"home", "grasped"}));
   run->add_option("--controller-plugin", controller_plugin,
-                  "Run the controller of this shared library (ajar/sim/controller_plugin.h) "
+                  "Run the controller of this shared library (ajar/robot/controller_plugin.h) "
                   "instead of a built-in law")
       ->check(CLI::ExistingFile)
       ->excludes("--controller");
@@ -157,10 +158,10 @@ int main(int argc, char** argv) {
     if (replay.parsed()) return replay.Run();
     if (bench.parsed()) return bench.Run();
     if (summary.parsed()) return summary.Run();
-    ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(world_path, params_path);
+    ajar::config::WorldSpec world = ajar::config::LoadWorldFile(world_path, params_path);
     ajar::sim::EpisodeOptions options;
     if (!controller_name.empty()) {
-      options.controller = *ajar::sim::ControllerKindFromString(controller_name);
+      options.controller = *ajar::robot::ControllerKindFromString(controller_name);
       const std::string mismatch = ajar::sim::ControllerMismatch(world, *options.controller);
       if (!mismatch.empty()) {
         std::cerr << "ajar run: --controller: " << mismatch << "\n";
@@ -170,10 +171,10 @@ int main(int argc, char** argv) {
     if (!controller_plugin.empty()) {  // one that cannot be used: the episode says why
       std::string load_error;
       options.custom_controller =
-          ajar::sim::LoadControllerPluginOrFailing(controller_plugin, &load_error);
+          ajar::robot::LoadControllerPluginOrFailing(controller_plugin, &load_error);
       if (!load_error.empty()) std::cerr << "ajar run: " << load_error << "\n";
     }
-    if (!faults_path.empty()) world.params.faults = ajar::sim::LoadFaultsFile(faults_path);
+    if (!faults_path.empty()) world.params.faults = ajar::config::LoadFaultsFile(faults_path);
     options.seed = noise_seed;
     options.start = *ajar::sim::EpisodeStartFromString(start_name);
     // A start from home needs the world's robot.home_deg: false (after saying so) when the
@@ -185,10 +186,10 @@ int main(int argc, char** argv) {
                    "handle\n";
       return false;
     };
-    std::unique_ptr<ajar::bench::TraceWriter> trace;
+    std::unique_ptr<ajar::sim::TraceWriter> trace;
     if (!trace_path.empty()) {
-      trace = std::make_unique<ajar::bench::TraceWriter>(trace_path,
-                                                         ajar::sim::LoadRobotChain(world).num_joints());
+      trace = std::make_unique<ajar::sim::TraceWriter>(trace_path,
+                                                         ajar::robot::LoadRobotChain(world.robot).num_joints());
       options.observer = [&trace](const ajar::sim::StepSample& sample) { trace->Write(sample); };
     }
     if (hold_base) {
@@ -200,25 +201,25 @@ int main(int argc, char** argv) {
     }
     if (list->parsed()) {
       for (const auto& m : world.mechanisms)
-        std::printf("%s %s\n", m.name.c_str(), ajar::sim::ToString(m.type));
+        std::printf("%s %s\n", m.name.c_str(), ajar::config::ToString(m.type));
       return 0;
     }
     if (!random_seed.empty()) {
-      const std::optional<std::uint64_t> seed = ajar::sim::ParseSeed(random_seed);
+      const std::optional<std::uint64_t> seed = ajar::scenario::ParseSeed(random_seed);
       if (!seed) {
         std::cerr << "ajar run: --random-mechanism: expected a seed of decimal digits in [0, "
                      "18446744073709551615], got '"
                   << random_seed << "'\n";
         return kExitUsage;
       }
-      const ajar::sim::RandomMechanismRanges ranges = ajar::sim::ShippedRandomMechanismRanges();
-      const ajar::sim::RandomMechanism drawn = ajar::sim::DrawRandomMechanism(*seed, ranges, world);
+      const ajar::scenario::RandomMechanismRanges ranges = ajar::scenario::ShippedRandomMechanismRanges();
+      const ajar::scenario::RandomMechanism drawn = ajar::scenario::DrawRandomMechanism(*seed, ranges, world);
       if (describe) {
-        std::cout << ajar::sim::DescribeRanges(ranges) << ajar::sim::DescribeMechanism(drawn);
+        std::cout << ajar::scenario::DescribeRanges(ranges) << ajar::scenario::DescribeMechanism(drawn);
         return 0;
       }
       if (!start_usable()) return kExitUsage;
-      const ajar::sim::WorldSpec drawn_world = ajar::sim::RandomMechanismWorld(world, drawn);
+      const ajar::config::WorldSpec drawn_world = ajar::scenario::RandomMechanismWorld(world, drawn);
       if (trace) {
         trace->Describe(drawn_world, 0, options);
         trace->DescribeExtra("random_mechanism_seed", std::to_string(*seed));
@@ -229,7 +230,7 @@ int main(int argc, char** argv) {
         std::cout << ajar::bench::ToJson(result).dump() << "\n";
       } else {
         std::printf("random mechanism %s: %s, %s\n", drawn.spec.name.c_str(),
-                    ajar::sim::ToString(drawn.kind), drawn.variant.c_str());
+                    ajar::scenario::ToString(drawn.kind), drawn.variant.c_str());
         PrintSummary(result);
       }
       return 0;
@@ -250,7 +251,7 @@ int main(int argc, char** argv) {
     if (json) std::cout << ajar::bench::ToJson(result).dump() << "\n";
     else PrintSummary(result);
     return 0;
-  } catch (const ajar::sim::ConfigError& e) {
+  } catch (const ajar::ConfigError& e) {
     std::cerr << "ajar: " << e.what() << "\n";
     return kExitInputError;
   } catch (const ajar::geometry::ModelError& e) {

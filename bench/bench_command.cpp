@@ -8,7 +8,7 @@
 #include <set>
 #include <thread>
 
-#include "ajar/sim/controller_plugin.h"
+#include "ajar/robot/controller_plugin.h"
 #include "cli_conventions.h"
 #include "suite.h"
 #include "suite_runner.h"
@@ -63,7 +63,7 @@ BenchCommand::BenchCommand(CLI::App* app) : suite_path_(AJAR_DEFAULT_SUITE), job
   command_->add_flag("--quiet", quiet_, "No progress on stderr");
   command_->add_option("--controller-plugin", plugin_path_,
                        "Run every episode with the controller of this shared library "
-                       "(ajar/sim/controller_plugin.h) instead of its group's law; the suite's groups "
+                       "(ajar/robot/controller_plugin.h) instead of its group's law; the suite's groups "
                        "must list one controller each")
       ->check(CLI::ExistingFile);
 }
@@ -78,7 +78,7 @@ int BenchCommand::Run() const {
       // A plugin that cannot be used fails every episode with its reason: the sweep still runs
       // and writes its lines (issue 9), and says so first.
       std::string load_error;
-      UseController(&suite, sim::LoadControllerPluginOrFailing(plugin_path_, &load_error));
+      UseController(&suite, robot::LoadControllerPluginOrFailing(plugin_path_, &load_error));
       if (!load_error.empty())
         std::cerr << "ajar bench: " << load_error << ": every episode ends controller-error\n";
     }

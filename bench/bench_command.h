@@ -28,7 +28,7 @@ class BenchCommand {
   BenchCommand& operator=(const BenchCommand&) = delete;
 
   bool parsed() const { return command_->parsed(); }
-  /// Runs the parsed command; returns the exit code. Throws sim::ConfigError or
+  /// Runs the parsed command; returns the exit code. Throws ConfigError or
   /// geometry::ModelError for an unusable suite or world, std::runtime_error for an unwritable
   /// output.
   int Run() const;
@@ -55,7 +55,7 @@ class SummaryCommand {
   SummaryCommand& operator=(const SummaryCommand&) = delete;
 
   bool parsed() const { return command_->parsed(); }
-  /// Runs the parsed command; returns the exit code. Throws sim::ConfigError for files that are
+  /// Runs the parsed command; returns the exit code. Throws ConfigError for files that are
   /// not one suite's JSON lines, std::runtime_error for an unreadable one.
   int Run() const;
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <vector>
 
+#include "ajar/config/world_file.h"
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/controller/joint_impedance.h"
 #include "ajar/controller/joint_setpoint.h"
@@ -20,22 +21,22 @@
 #include "ajar/geometry/collision_world.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/platform.h"
+#include "ajar/physics/bullet_world.h"
+#include "ajar/robot/mobile_robot_controller.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/setpoint_robot_controller.h"
+#include "ajar/robot/start_grasp.h"
 #include "ajar/sim/approach.h"
-#include "ajar/sim/bullet_world.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/mobile_robot_controller.h"
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/setpoint_robot_controller.h"
-#include "ajar/sim/world_file.h"
 #include "ajar/sim/world_model.h"
 
 namespace {
 
 using ajar::controller::VectorJ;
 
-const ajar::sim::WorldSpec& World() {
-  static const ajar::sim::WorldSpec world =
-      ajar::sim::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/default.yaml");
+const ajar::config::WorldSpec& World() {
+  static const ajar::config::WorldSpec world =
+      ajar::config::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/default.yaml");
   return world;
 }
 
@@ -84,29 +85,29 @@ BENCHMARK(BM_JointSetpointLaw);
 
 // One whole control cycle of the robot: model (FK, J, g, M), estimator, set-point law, impedance.
 void BM_ControlCycle(benchmark::State& state) {
-  const auto kind = static_cast<ajar::sim::ControllerKind>(state.range(0));
-  ajar::sim::SetpointRobotController controller(kind, World().params, Chain(), World().robot.X_WB,
+  const auto kind = static_cast<ajar::robot::ControllerKind>(state.range(0));
+  ajar::robot::SetpointRobotController controller(kind, World().params, Chain(), World().robot.X_WB,
                                                 World().time_step_s);
-  ajar::sim::RobotState robot;
+  ajar::robot::RobotState robot;
   robot.q = SomePosture();
   robot.qdot = VectorJ::Constant(7, 0.01);
-  controller.Start(robot, ajar::sim::TaskHint{});
-  ajar::sim::RobotCommand command;
+  controller.Start(robot, ajar::robot::TaskHint{});
+  ajar::robot::RobotCommand command;
   for (auto _ : state) {
     robot.q[0] += 1e-7;
     controller.Update(robot, &command);
     benchmark::DoNotOptimize(command.q_d_rad.data());
   }
-  state.SetLabel(ajar::sim::ToString(kind));
+  state.SetLabel(ajar::robot::ToString(kind));
 }
-BENCHMARK(BM_ControlCycle)->Arg(static_cast<int>(ajar::sim::ControllerKind::kJoint))
-    ->Arg(static_cast<int>(ajar::sim::ControllerKind::kFollow));
+BENCHMARK(BM_ControlCycle)->Arg(static_cast<int>(ajar::robot::ControllerKind::kJoint))
+    ->Arg(static_cast<int>(ajar::robot::ControllerKind::kFollow));
 
 // The Bullet step of the LWR-and-door scene with the grasp closed (no controller).
 void BM_BulletStepLwrAndDoor(benchmark::State& state) {
   const auto& world = World();
   const int door = *world.FindMechanism("cupboard_door");
-  ajar::sim::BulletWorld sim(world.gravity_W, world.time_step_s);
+  ajar::physics::BulletWorld sim(world.gravity_W, world.time_step_s);
   // The grasped start of the door episode: the model pose whose hand is at the handle.
   ajar::geometry::KinematicsData data(Chain());
   VectorJ q(7);
@@ -126,7 +127,7 @@ BENCHMARK(BM_BulletStepLwrAndDoor);
 
 // Runs mechanism `index` of `world` once per iteration (set-up, IK, the 1 kHz loop to the target)
 // and reports the real-time factor (counter "real_time_factor") and the simulated time.
-void RunEpisodes(benchmark::State& state, const ajar::sim::WorldSpec& world, int index) {
+void RunEpisodes(benchmark::State& state, const ajar::config::WorldSpec& world, int index) {
   double sim_time = 0, wall_time = 0;
   for (auto _ : state) {
     const ajar::sim::EpisodeResult r = ajar::sim::RunEpisode(world, index, {});
@@ -145,9 +146,9 @@ void BM_DoorEpisode(benchmark::State& state) {
 }
 BENCHMARK(BM_DoorEpisode)->Unit(benchmark::kMillisecond)->Iterations(5);
 
-const ajar::sim::WorldSpec& MobileWorld() {
-  static const ajar::sim::WorldSpec world =
-      ajar::sim::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/mobile.yaml");
+const ajar::config::WorldSpec& MobileWorld() {
+  static const ajar::config::WorldSpec world =
+      ajar::config::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/mobile.yaml");
   return world;
 }
 
@@ -163,21 +164,21 @@ BENCHMARK(BM_MobileEpisode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iter
 // law, compensation and the posture term.
 void BM_MobileControlCycle(benchmark::State& state) {
   const auto& world = MobileWorld();
-  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(world);
-  const ajar::geometry::PlatformModel platform = ajar::sim::LoadRobotPlatform(world);
-  const ajar::geometry::Payload sensor = ajar::sim::LoadWristSensor(world, chain);
+  const ajar::geometry::KinematicChain chain = ajar::robot::LoadRobotChain(world.robot);
+  const ajar::geometry::PlatformModel platform = ajar::robot::LoadRobotPlatform(world.robot);
+  const ajar::geometry::Payload sensor = ajar::robot::LoadWristSensor(world.robot, chain);
   const ajar::geometry::CollisionWorld map = ajar::sim::BuildCollisionWorld(world);
-  ajar::sim::MobileRobotController controller(world.params, chain, platform,
+  ajar::robot::MobileRobotController controller(world.params, chain, platform,
                                               *world.robot.mobile_base, sensor, world.gravity_W,
                                               world.time_step_s, &map);
-  ajar::sim::RobotState robot;
+  ajar::robot::RobotState robot;
   robot.q.resize(6);
   for (int i = 0; i < 6; ++i) robot.q[i] = world.robot.seed_posture_rad[i];
   robot.qdot = VectorJ::Constant(6, 0.01);
   robot.has_wrench = robot.has_base = true;
   robot.base_pose_W = Eigen::Vector3d(-0.1, -0.35, 0.0);
-  controller.Start(robot, ajar::sim::TaskHint{});
-  ajar::sim::RobotCommand command;
+  controller.Start(robot, ajar::robot::TaskHint{});
+  ajar::robot::RobotCommand command;
   for (auto _ : state) {
     robot.q[0] += 1e-7;
     controller.Update(robot, &command);
@@ -192,12 +193,12 @@ BENCHMARK(BM_MobileControlCycle);
 void BM_LoadKitchenAndSetUpScene(benchmark::State& state) {
   const std::string path = std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml";
   for (auto _ : state) {
-    const ajar::sim::WorldSpec world = ajar::sim::LoadWorldFile(path);
+    const ajar::config::WorldSpec world = ajar::config::LoadWorldFile(path);
     const ajar::geometry::KinematicChain chain = ajar::geometry::KinematicChain::FromUrdfFile(
         world.robot.urdf_path, world.robot.base_link, world.robot.ee_link);
     VectorJ q(chain.num_joints());
     for (int i = 0; i < chain.num_joints(); ++i) q[i] = world.robot.seed_posture_rad[i];
-    ajar::sim::BulletWorld sim(world.gravity_W, world.time_step_s);
+    ajar::physics::BulletWorld sim(world.gravity_W, world.time_step_s);
     sim.AddArm(chain, world.robot.X_WB, q);
     for (const auto& furniture : world.furniture) sim.AddFurniture(furniture);
     for (const auto& mechanism : world.mechanisms) sim.AddMechanism(mechanism);
@@ -212,8 +213,8 @@ BENCHMARK(BM_LoadKitchenAndSetUpScene)->Unit(benchmark::kMillisecond);
 // (ArmCollisionShapes), and the signed distance of each of them (all 8 links) to the kitchen.
 // Counters: the nearest distance found, the shapes on each side, link-shape queries per second.
 void BM_ArmDistanceToKitchen(benchmark::State& state) {
-  const ajar::sim::WorldSpec kitchen =
-      ajar::sim::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml");
+  const ajar::config::WorldSpec kitchen =
+      ajar::config::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml");
   const ajar::geometry::KinematicChain chain = ajar::geometry::KinematicChain::FromUrdfFile(
       kitchen.robot.urdf_path, kitchen.robot.base_link, kitchen.robot.ee_link);
   const ajar::geometry::CollisionWorld model = ajar::sim::BuildCollisionWorld(kitchen);
@@ -282,9 +283,9 @@ void BM_BaseZoneDistances(benchmark::State& state) {
 }
 BENCHMARK(BM_BaseZoneDistances)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-const ajar::sim::WorldSpec& Kitchen() {
-  static const ajar::sim::WorldSpec world =
-      ajar::sim::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml");
+const ajar::config::WorldSpec& Kitchen() {
+  static const ajar::config::WorldSpec world =
+      ajar::config::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml");
   return world;
 }
 
@@ -294,7 +295,7 @@ const ajar::sim::WorldSpec& Kitchen() {
 // Arg 1 with the bounding-box prefilter, 0 without (every pair solved by GJK). The probe:
 // 0.4 us with a prefilter, 12 us without.
 void BM_ArmValidityCheck(benchmark::State& state) {
-  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(Kitchen());
+  const ajar::geometry::KinematicChain chain = ajar::robot::LoadRobotChain(Kitchen().robot);
   const ajar::geometry::CollisionWorld model = ajar::sim::BuildCollisionWorld(Kitchen());
   const bool prefilter = state.range(0) == 1;
   ajar::geometry::ArmCollisionChecker checker(chain, Kitchen().robot.X_WB, model, 0.01, prefilter);
@@ -319,8 +320,8 @@ BENCHMARK(BM_ArmValidityCheck)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 // median of the repetitions; the bar is 50 ms. Counters: the path's clearance, whether the transit
 // was straight, the transit's and the grasp line's durations.
 void BM_PlanKitchenApproach(benchmark::State& state) {
-  const ajar::sim::WorldSpec& kitchen = Kitchen();
-  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(kitchen);
+  const ajar::config::WorldSpec& kitchen = Kitchen();
+  const ajar::geometry::KinematicChain chain = ajar::robot::LoadRobotChain(kitchen.robot);
   const ajar::geometry::CollisionWorld model = ajar::sim::BuildCollisionWorld(kitchen);
   const auto& mechanism = kitchen.mechanisms.at(static_cast<std::size_t>(state.range(0)));
   const ajar::geometry::ApproachRequest request = ajar::sim::StartApproachRequest(
@@ -348,9 +349,9 @@ BENCHMARK(BM_PlanKitchenApproach)->DenseRange(0, 9)->Unit(benchmark::kMillisecon
 // approach's 50 ms bar. Counters: the placement's travel and limit margin, the base path's
 // waypoints and duration, the arm plan's share.
 void BM_PlanMobileApproach(benchmark::State& state) {
-  const ajar::sim::WorldSpec& world = MobileWorld();
-  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(world);
-  const ajar::geometry::PlatformModel platform = ajar::sim::LoadRobotPlatform(world);
+  const ajar::config::WorldSpec& world = MobileWorld();
+  const ajar::geometry::KinematicChain chain = ajar::robot::LoadRobotChain(world.robot);
+  const ajar::geometry::PlatformModel platform = ajar::robot::LoadRobotPlatform(world.robot);
   const ajar::geometry::CollisionWorld model = ajar::sim::BuildCollisionWorld(world);
   const auto& mechanism = world.mechanisms.at(static_cast<std::size_t>(state.range(0)));
   const ajar::controller::VectorJ home = ajar::sim::RobotHome(world);

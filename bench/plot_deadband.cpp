@@ -8,10 +8,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "ajar/config/world_file.h"
 #include "ajar/controller/mobile_base.h"
-#include "ajar/sim/mobile_robot_controller.h"
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/world_file.h"
+#include "ajar/robot/mobile_robot_controller.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"
 #include "cli_conventions.h"
 #include "plot_command.h"
 #include "plot_script.h"
@@ -29,8 +30,8 @@ controller::ConstraintEstimatorParams WithoutDeadband(controller::ConstraintEsti
 }
 
 // The truth as the controller would see it with perfect sensors: late by the same cycles.
-sim::SensorFaults DelayOnly(const sim::SensorFaults& faults) {
-  sim::SensorFaults delay_only;
+config::SensorFaults DelayOnly(const config::SensorFaults& faults) {
+  config::SensorFaults delay_only;
   delay_only.control_delay_cycles = faults.control_delay_cycles;
   return delay_only;
 }
@@ -77,7 +78,7 @@ struct DeadbandRun {
   }
 };
 
-DeadbandRun RunWithDeadband(const std::string& name, sim::WorldSpec world, int index,
+DeadbandRun RunWithDeadband(const std::string& name, config::WorldSpec world, int index,
                             double deadband_m_per_s, std::uint64_t seed) {
   world.params.estimator.deadband_m_per_s = deadband_m_per_s;
   DeadbandRun run;
@@ -90,7 +91,7 @@ DeadbandRun RunWithDeadband(const std::string& name, sim::WorldSpec world, int i
   options.seed = seed;
   options.observer = [&](const sim::StepSample& sample) {
     replay.Update(*sample.state);
-    const sim::ControllerTelemetry& telemetry = *sample.telemetry;
+    const robot::ControllerTelemetry& telemetry = *sample.telemetry;
     if (p_WH_previous.allFinite()) travel_m += (sample.p_WH - p_WH_previous).norm();
     p_WH_previous = sample.p_WH;
     const controller::ConstraintEstimate& estimate = replay.estimate();
@@ -128,11 +129,11 @@ std::vector<double> NoiseOf(const DeadbandRun& run) {
 }
 
 void WriteCsv(const std::string& path, const std::vector<DeadbandRun>& runs,
-              const sim::WorldSpec& world, int index, const std::string& faults_path,
+              const config::WorldSpec& world, int index, const std::string& faults_path,
               std::uint64_t seed) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) throw std::runtime_error("cannot write the CSV file '" + path + "'");
-  const sim::MechanismSpec& mechanism = world.mechanisms[index];
+  const config::MechanismSpec& mechanism = world.mechanisms[index];
   std::fprintf(f, "# ajar plot deadband: the estimator's dead-band on noisy velocities "
                   "(Lutscher & Cheng, Sec. 2.1)\n");
   std::fprintf(f, "# world: %s\n# mechanism: %s\n# faults: %s\n# seed: %llu\n", world.path.c_str(),
@@ -199,16 +200,16 @@ void PrintSummary(const std::vector<DeadbandRun>& runs, const std::string& mecha
 
 }  // namespace
 
-EstimatorReplay::Channel::Channel(const sim::SensorFaults& faults, std::uint64_t seed,
+EstimatorReplay::Channel::Channel(const config::SensorFaults& faults, std::uint64_t seed,
                                   const controller::ConstraintEstimatorParams& params,
                                   const Eigen::Vector3d& axis_W)
     : sensors(faults, seed), estimator(params) {
   estimator.Reset(axis_W);
 }
 
-EstimatorReplay::EstimatorReplay(const sim::WorldSpec& world, int mechanism_index,
+EstimatorReplay::EstimatorReplay(const config::WorldSpec& world, int mechanism_index,
                                  std::uint64_t seed)
-    : chain_(sim::LoadRobotChain(world)),
+    : chain_(robot::LoadRobotChain(world.robot)),
       robot_(world.RobotForTask(mechanism_index)),
       data_(chain_),
       J_(6, chain_.num_joints()),
@@ -220,7 +221,7 @@ EstimatorReplay::EstimatorReplay(const sim::WorldSpec& world, int mechanism_inde
                  world.mechanisms.at(mechanism_index).initial_direction_W) {
   const Eigen::Vector3d& p_WH = world.mechanisms[mechanism_index].p_WH;
   const auto start =
-      sim::SolveStartGrasp(chain_, robot_, p_WH, sim::StartGraspSeed(chain_, robot_, p_WH));
+      robot::SolveStartGrasp(chain_, robot_, p_WH, robot::StartGraspSeed(chain_, robot_, p_WH));
   if (start) start_q_ = start->q;
   if (robot_.mobile_base) {
     const Eigen::Isometry3d& X_WP = robot_.mobile_base->X_WP;
@@ -229,7 +230,7 @@ EstimatorReplay::EstimatorReplay(const sim::WorldSpec& world, int mechanism_inde
   }
 }
 
-Eigen::Vector3d EstimatorReplay::HandVelocity_W(const sim::RobotState& state) {
+Eigen::Vector3d EstimatorReplay::HandVelocity_W(const robot::RobotState& state) {
   // As SetpointRobotController and MobileRobotController compute it.
   Eigen::Isometry3d X_WB = robot_.X_WB;
   std::optional<Eigen::Isometry3d> X_WP;
@@ -248,14 +249,14 @@ Eigen::Vector3d EstimatorReplay::HandVelocity_W(const sim::RobotState& state) {
   return v_WE;
 }
 
-void EstimatorReplay::Advance(Channel* channel, const sim::RobotState& truth) {
+void EstimatorReplay::Advance(Channel* channel, const robot::RobotState& truth) {
   if (!started_) channel->previous = channel->sensors.Measure(initial_);
   // This step's controller update ran on what the sensors gave after the previous step.
   channel->estimator.Update(HandVelocity_W(channel->previous));
   channel->previous = channel->sensors.Measure(truth);
 }
 
-void EstimatorReplay::Update(const sim::RobotState& truth) {
+void EstimatorReplay::Update(const robot::RobotState& truth) {
   if (!started_) {
     // The state before the first step, as the episode starts: at rest in the start grasp (where
     // the grasp cannot be solved the episode takes no step), the other fields as the first step's.
@@ -298,8 +299,8 @@ PlotDeadbandCommand::PlotDeadbandCommand(CLI::App* app)
 }
 
 int PlotDeadbandCommand::Run() const {
-  sim::WorldSpec world = sim::LoadWorldFile(world_path_, params_path_);
-  world.params.faults = sim::LoadFaultsFile(faults_path_);
+  config::WorldSpec world = config::LoadWorldFile(world_path_, params_path_);
+  world.params.faults = config::LoadFaultsFile(faults_path_);
   int index = 0;
   if (!mechanism_name_.empty()) {
     const std::optional<int> found = world.FindMechanism(mechanism_name_);

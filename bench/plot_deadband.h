@@ -21,7 +21,7 @@
 // share J_bE b_dot at the odometry pose) and a ConstraintEstimator with the run's parameters. It
 // matches the controller's estimate step for step (the CSV's replay_agreement says on how many
 // steps; the state before the first step, which the observer does not see, is taken at rest in
-// the start grasp, sim::SolveStartGrasp, as the episode starts). The same pipeline on the truth (the delay alone, no noise) gives the
+// the start grasp, robot::SolveStartGrasp, as the episode starts). The same pipeline on the truth (the delay alone, no noise) gives the
 // filtered true speed; the difference of the two filtered velocities is the noise the dead-band is
 // there to reject.
 //
@@ -42,8 +42,8 @@
 
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/physics/sensor_faults.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/sensor_faults.h"
 
 namespace ajar::bench {
 
@@ -55,7 +55,7 @@ class PlotDeadbandCommand {
   PlotDeadbandCommand& operator=(const PlotDeadbandCommand&) = delete;
 
   bool parsed() const { return deadband_->parsed(); }
-  /// Runs the parsed command; returns the exit code. Throws sim::ConfigError or
+  /// Runs the parsed command; returns the exit code. Throws ConfigError or
   /// geometry::ModelError for an unusable input file, std::runtime_error for an unwritable CSV.
   int Run() const;
 
@@ -76,10 +76,10 @@ class EstimatorReplay {
  public:
   /// For the episode on mechanism `mechanism_index` of `world` with noise seed `seed`;
   /// `world.params` holds the faults and the estimator's parameters.
-  EstimatorReplay(const sim::WorldSpec& world, int mechanism_index, std::uint64_t seed);
+  EstimatorReplay(const config::WorldSpec& world, int mechanism_index, std::uint64_t seed);
 
   /// One step. Afterwards estimate() is the estimate the controller computed on this step.
-  void Update(const sim::RobotState& truth);
+  void Update(const robot::RobotState& truth);
 
   /// The controller's estimate (its parameters, from the state it saw).
   const controller::ConstraintEstimate& estimate() const { return seen_.estimator.estimate(); }
@@ -91,21 +91,21 @@ class EstimatorReplay {
  private:
   // One way from the truth to the estimator: sensors, the hand velocity, the filter.
   struct Channel {
-    Channel(const sim::SensorFaults& faults, std::uint64_t seed,
+    Channel(const config::SensorFaults& faults, std::uint64_t seed,
             const controller::ConstraintEstimatorParams& params, const Eigen::Vector3d& axis_W);
-    sim::FaultySensors sensors;
+    physics::FaultySensors sensors;
     controller::ConstraintEstimator estimator;
-    sim::RobotState previous;  // what the controller saw last step (the truth through `sensors`)
+    robot::RobotState previous;  // what the controller saw last step (the truth through `sensors`)
   };
-  Eigen::Vector3d HandVelocity_W(const sim::RobotState& state);
-  void Advance(Channel* channel, const sim::RobotState& truth);
+  Eigen::Vector3d HandVelocity_W(const robot::RobotState& state);
+  void Advance(Channel* channel, const robot::RobotState& truth);
 
   geometry::KinematicChain chain_;
-  sim::RobotSpec robot_;
+  robot::RobotSpec robot_;
   geometry::KinematicsData data_;
   controller::Jacobian6 J_;
   controller::VectorJ start_q_;  // the start grasp (empty if out of reach)
-  sim::RobotState initial_;       // the state before the first step
+  robot::RobotState initial_;       // the state before the first step
   bool started_ = false;
   Channel seen_;      // the run's estimator on the faulty state
   Channel seen_raw_;  // dead-band 0: its filtered velocity

@@ -9,12 +9,13 @@
 #include <queue>
 #include <stdexcept>
 
+#include "ajar/config/world_file.h"
 #include "ajar/controller/joint_limit_quality.h"
 #include "ajar/controller/mobile_base.h"
 #include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/inverse_kinematics.h"
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/world_file.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"
 #include "cli_conventions.h"
 #include "plot_command.h"
 #include "plot_script.h"
@@ -76,10 +77,10 @@ Outline ZoneOutline(const std::string& name, const geometry::BaseZone& zone,
 }
 
 // The platform's own footprint and the critical zone around it, the platform where `robot` starts.
-std::vector<Outline> BaseOutlines(const sim::WorldSpec& world, const sim::RobotSpec& robot,
+std::vector<Outline> BaseOutlines(const config::WorldSpec& world, const robot::RobotSpec& robot,
                                   const geometry::KinematicChain& chain) {
   if (!robot.mobile_base || !world.params.mobile) return {};
-  const geometry::PlatformModel platform = sim::LoadRobotPlatform(world);
+  const geometry::PlatformModel platform = robot::LoadRobotPlatform(world.robot);
   const Eigen::Isometry3d& X_WP = robot.mobile_base->X_WP;
   geometry::BaseZoneParams body = world.params.mobile->zone;  // the platform's boxes alone
   body.shape = geometry::BaseZoneParams::Shape::kBox;
@@ -91,7 +92,7 @@ std::vector<Outline> BaseOutlines(const sim::WorldSpec& world, const sim::RobotS
 }
 
 // Eq. (9)'s gradient with respect to base motion (dx, dy, dyaw) at q, the hand held still.
-Eigen::Vector3d BaseGradient(const sim::ControllerParams& params, const sim::RobotSpec& robot,
+Eigen::Vector3d BaseGradient(const robot::ControllerParams& params, const robot::RobotSpec& robot,
                              const geometry::KinematicChain& chain, const VectorJ& q) {
   geometry::KinematicsData data(chain);
   geometry::ForwardKinematics(chain, robot.X_WB, q, &data);
@@ -106,13 +107,13 @@ Eigen::Vector3d BaseGradient(const sim::ControllerParams& params, const sim::Rob
 }
 
 // The map of the start grasp on mechanism `index`; nullopt if that grasp is out of reach.
-std::optional<QualityMap> ComputeMap(const sim::WorldSpec& world, int index, double range_m,
+std::optional<QualityMap> ComputeMap(const config::WorldSpec& world, int index, double range_m,
                                      double resolution_m) {
-  const geometry::KinematicChain chain = sim::LoadRobotChain(world);
-  const sim::RobotSpec robot = world.RobotForTask(index);  // where it starts for this task
+  const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
+  const robot::RobotSpec robot = world.RobotForTask(index);  // where it starts for this task
   const Eigen::Vector3d& p_WH = world.mechanisms[index].p_WH;
   const auto start =
-      sim::SolveStartGrasp(chain, robot, p_WH, sim::StartGraspSeed(chain, robot, p_WH));
+      robot::SolveStartGrasp(chain, robot, p_WH, robot::StartGraspSeed(chain, robot, p_WH));
   if (!start) return std::nullopt;
   QualityMap map;
   map.limits = chain.limits();
@@ -125,9 +126,9 @@ std::optional<QualityMap> ComputeMap(const sim::WorldSpec& world, int index, dou
   map.grad_b_F = BaseGradient(world.params, robot, chain, start->q);
   map.outlines = BaseOutlines(world, robot, chain);
 
-  geometry::IkTarget target = sim::StartGraspTarget(robot, p_WH);
+  geometry::IkTarget target = robot::StartGraspTarget(robot, p_WH);
   map.hand_axis_W = target.direction_W.value_or(Eigen::Vector3d::Zero());
-  geometry::IkOptions ik = sim::StartGraspIkOptions();
+  geometry::IkOptions ik = robot::StartGraspIkOptions();
   ik.limit_margin_rad = 0;
   ik.max_iterations = kCellIkIterations;
   ContinueFromCentre(side, [&](int cell, int seed) {
@@ -154,7 +155,7 @@ std::optional<QualityMap> ComputeMap(const sim::WorldSpec& world, int index, dou
   return map;
 }
 
-void WriteCsv(const std::string& path, const QualityMap& map, const sim::WorldSpec& world,
+void WriteCsv(const std::string& path, const QualityMap& map, const config::WorldSpec& world,
               const std::string& mechanism) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) throw std::runtime_error("cannot write the CSV file '" + path + "'");
@@ -300,7 +301,7 @@ int PlotQualityCommand::Run() const {
                  std::to_string(kMaxCellsPerHalfAxis) +
                  " cells between the centre and the edge of " + "--range " + text(range_m_) + " m");
 
-  const sim::WorldSpec world = sim::LoadWorldFile(world_path_, params_path_);
+  const config::WorldSpec world = config::LoadWorldFile(world_path_, params_path_);
   int index = 0;
   if (!mechanism_name_.empty()) {
     const std::optional<int> found = world.FindMechanism(mechanism_name_);

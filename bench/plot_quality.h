@@ -9,7 +9,7 @@
 //
 // The configuration: the world's robot where it starts for the mechanism's task
 // (WorldSpec::RobotForTask; a mobile robot's arm base at X_WB = X_WP X_PA), holding the handle of
-// the mechanism (default: the first) in its start grasp (sim::SolveStartGrasp, as an episode
+// the mechanism (default: the first) in its start grasp (robot::SolveStartGrasp, as an episode
 // starts). The map: for every cell (dx, dy) of a square grid
 // of half-width --range (default 0.4 m) and spacing --resolution (default 0.02 m) around the hand's
 // start position, at the same height and with the hand's z axis along the same horizontal
@@ -50,7 +50,7 @@ class PlotQualityCommand {
   PlotQualityCommand& operator=(const PlotQualityCommand&) = delete;
 
   bool parsed() const { return quality_->parsed(); }
-  /// Runs the parsed command; returns the exit code. Throws sim::ConfigError or
+  /// Runs the parsed command; returns the exit code. Throws ConfigError or
   /// geometry::ModelError for an unusable world, std::runtime_error for an unwritable CSV.
   int Run() const;
 

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "ajar/sim/world_file.h"
+#include "ajar/config/world_file.h"
 #include "cli_conventions.h"
 #include "plot_command.h"
 #include "plot_script.h"

@@ -88,7 +88,7 @@ int PlotTraceCommand::Run() const {
   const std::vector<std::string> columns = CsvColumnNames(in);
   if (columns.empty()) return input_error("has no header row: not a trace of `ajar run --trace`");
   if (const std::string missing = MissingTraceColumns(columns); !missing.empty())
-    return input_error("not a trace of `ajar run --trace` (bench/trace_writer.h): " + missing);
+    return input_error("not a trace of `ajar run --trace` (ajar/sim/trace_writer.h): " + missing);
   std::string row;
   if (!NextDataLine(in, &row)) return input_error("has no rows (the episode took no step)");
 

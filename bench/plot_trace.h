@@ -47,7 +47,7 @@ class PlotTraceCommand {
   std::string prefix_;
 };
 
-/// The columns of `ajar run --trace` (bench/trace_writer.h) that the figures draw.
+/// The columns of `ajar run --trace` (ajar/sim/trace_writer.h) that the figures draw.
 const std::vector<std::string>& RequiredTraceColumns();
 
 /// The column names of a CSV's header row: its first line that is neither empty nor starts with

@@ -12,13 +12,14 @@
 #include <sstream>
 #include <system_error>
 
+#include "ajar/config/world_file.h"
 #include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/collision_world.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/platform.h"
-#include "ajar/sim/random_mechanism.h"
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/world_file.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"
+#include "ajar/scenario/random_mechanism.h"
 #include "ajar/sim/world_model.h"
 #include "cli_conventions.h"
 
@@ -145,7 +146,7 @@ std::vector<std::size_t> FrameRows(const Trace& trace, int time_column, double r
 int Trace::Column(const std::string& name) const {
   const auto it = std::find(columns.begin(), columns.end(), name);
   if (it == columns.end())
-    throw ReplayError("not a trace of `ajar run --trace` (bench/trace_writer.h): it lacks the column " +
+    throw ReplayError("not a trace of `ajar run --trace` (ajar/sim/trace_writer.h): it lacks the column " +
                       name);
   return static_cast<int>(it - columns.begin());
 }
@@ -154,7 +155,7 @@ const std::string& Trace::Meta(const std::string& key) const {
   const auto it = meta.find(key);
   if (it == meta.end())
     throw ReplayError("it lacks the '# " + key +
-                      ": ...' line (a trace of `ajar run --trace`, bench/trace_writer.h, has one)");
+                      ": ...' line (a trace of `ajar run --trace`, ajar/sim/trace_writer.h, has one)");
   return it->second;
 }
 
@@ -214,16 +215,16 @@ ReplayWorld LoadReplayWorld(const Trace& trace) {
   const std::string& world_path = trace.Meta("world");
   const auto params = trace.meta.find("params");
   // A trace written before the '# params' line: the world's own parameter file.
-  out.world = sim::LoadWorldFile(world_path, params == trace.meta.end() ? "" : params->second);
+  out.world = config::LoadWorldFile(world_path, params == trace.meta.end() ? "" : params->second);
   const std::string& mechanism = trace.Meta("mechanism");
   if (const auto seed_text = trace.meta.find("random_mechanism_seed"); seed_text != trace.meta.end()) {
-    const std::optional<std::uint64_t> seed = sim::ParseSeed(seed_text->second);
+    const std::optional<std::uint64_t> seed = scenario::ParseSeed(seed_text->second);
     if (!seed)
       throw ReplayError("'# random_mechanism_seed': expected a seed of decimal digits, got '" +
                         seed_text->second + "'");
-    const sim::RandomMechanism drawn =
-        sim::DrawRandomMechanism(*seed, sim::ShippedRandomMechanismRanges(), out.world);
-    out.world = sim::RandomMechanismWorld(out.world, drawn);
+    const scenario::RandomMechanism drawn =
+        scenario::DrawRandomMechanism(*seed, scenario::ShippedRandomMechanismRanges(), out.world);
+    out.world = scenario::RandomMechanismWorld(out.world, drawn);
   }
   const std::optional<int> index = out.world.FindMechanism(mechanism);
   if (!index) throw ReplayError(NoSuchMechanism(world_path, mechanism) + ", but the trace is of it");
@@ -240,10 +241,10 @@ Json BuildReplayData(const Trace& trace, const ReplayWorld& replay_world,
   if (!(options.rate_hz > 0 && options.rate_hz <= 1000))
     throw ReplayError("the display rate must be in (0, 1000] Hz, got " +
                       Formatted("%g", options.rate_hz));
-  const sim::WorldSpec& world = replay_world.world;
-  const sim::MechanismSpec& mechanism = world.mechanisms.at(replay_world.mechanism_index);
-  const sim::RobotSpec robot = world.RobotForTask(replay_world.mechanism_index);
-  const geometry::KinematicChain chain = sim::LoadRobotChain(world);
+  const config::WorldSpec& world = replay_world.world;
+  const config::MechanismSpec& mechanism = world.mechanisms.at(replay_world.mechanism_index);
+  const robot::RobotSpec robot = world.RobotForTask(replay_world.mechanism_index);
+  const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
   const int n = chain.num_joints();
 
   // The columns, looked up once; a missing one is a ReplayError naming it.
@@ -328,7 +329,7 @@ Json BuildReplayData(const Trace& trace, const ReplayWorld& replay_world,
   std::optional<geometry::PlatformModel> platform;
   data["zone"] = nullptr;
   if (robot.mobile_base) {
-    platform = sim::LoadRobotPlatform(world);
+    platform = robot::LoadRobotPlatform(world.robot);
     Json body;
     body["name"] = platform->name;
     body["kind"] = "platform";

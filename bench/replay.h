@@ -6,7 +6,7 @@
 //
 //   $ ajar run --mechanism cupboard_left --trace /tmp/door.csv && ajar replay /tmp/door.csv --out /tmp/door.html
 //
-// What it does: reads the trace's '# key: value' metadata (bench/trace_writer.h: world, params,
+// What it does: reads the trace's '# key: value' metadata (ajar/sim/trace_writer.h: world, params,
 // mechanism, controller, ..., and the footer success / reason) and rows, loads the world again
 // (the same world and parameter files, the same drawn mechanism for a random one), and samples the
 // rows at a display rate (default 60 Hz): each frame is the last row at or before its time, so
@@ -40,7 +40,7 @@
 #include <string>
 #include <vector>
 
-#include "ajar/sim/config.h"
+#include "ajar/config/world_spec.h"
 
 namespace ajar::bench {
 
@@ -77,7 +77,7 @@ Trace ReadTrace(std::istream& in, const std::string& source_name);
 /// when the trace's mechanism is not in the world, or its has_base differs from the world's
 /// robot; ConfigError / geometry::ModelError for a world that cannot be loaded.
 struct ReplayWorld {
-  sim::WorldSpec world;
+  config::WorldSpec world;
   int mechanism_index = 0;
 };
 ReplayWorld LoadReplayWorld(const Trace& trace);

@@ -12,14 +12,14 @@
 #include <set>
 #include <sstream>
 
+#include "ajar/config/world_file.h"
 #include "ajar/geometry/kinematic_chain.h"
-#include "ajar/sim/random_mechanism.h"
-#include "ajar/sim/world_file.h"
+#include "ajar/robot/builtin_controllers.h"
+#include "ajar/scenario/random_mechanism.h"
 
 namespace ajar::bench {
 namespace {
 
-using sim::ConfigError;
 
 constexpr int kMaxSeedCount = 1000000;
 constexpr int kMaxRandomMechanisms = 100000;
@@ -80,7 +80,7 @@ class Field {
   }
   std::uint64_t Seed() const {
     const std::optional<std::uint64_t> seed =
-        node_.IsScalar() ? sim::ParseSeed(node_.Scalar()) : std::nullopt;
+        node_.IsScalar() ? scenario::ParseSeed(node_.Scalar()) : std::nullopt;
     if (!seed) Fail("expected a seed of decimal digits in [0, 18446744073709551615], got " + Describe(node_));
     return *seed;
   }
@@ -206,8 +206,8 @@ struct GridValue {
 };
 
 // Reads the parameter file with `values` applied, checked exactly as the file itself is
-// (sim::LoadParamsFromYaml) and against the world; a rejection names `blame`.
-sim::ControllerParams ParamsWith(const YAML::Node& params_file, const sim::WorldSpec& world,
+// (config::LoadParamsFromYaml) and against the world; a rejection names `blame`.
+config::ParameterFile ParamsWith(const YAML::Node& params_file, const config::WorldSpec& world,
                                  const std::vector<const GridValue*>& values, const Field& blame) {
   YAML::Node tree = YAML::Clone(params_file);
   std::string with;
@@ -219,9 +219,9 @@ sim::ControllerParams ParamsWith(const YAML::Node& params_file, const sim::World
   out << tree;
   const std::string source = world.params_path + " with " + with;
   try {
-    sim::WorldSpec checked = world;
-    checked.params = sim::LoadParamsFromYaml(out.c_str(), source);
-    sim::CheckParamsFitWorld(checked);
+    config::WorldSpec checked = world;
+    checked.params = config::LoadParamsFromYaml(out.c_str(), source);
+    config::CheckParamsFitWorld(checked);
     return checked.params;
   } catch (const ConfigError& e) {
     blame.Fail("the parameter file " + world.params_path + " with " + with +
@@ -230,7 +230,7 @@ sim::ControllerParams ParamsWith(const YAML::Node& params_file, const sim::World
 }
 
 // The grid's cross product (the last path varies fastest), each point checked.
-std::vector<ParamSetting> ReadGrid(std::optional<Field> grid, const sim::WorldSpec& world) {
+std::vector<ParamSetting> ReadGrid(std::optional<Field> grid, const config::WorldSpec& world) {
   if (!grid) return {ParamSetting{{}, world.params}};
   const YAML::Node params_file = YAML::Load(ReadText(world.params_path));
   std::vector<std::vector<GridValue>> axes;
@@ -269,7 +269,7 @@ std::vector<ParamSetting> ReadGrid(std::optional<Field> grid, const sim::WorldSp
   }
 }
 
-std::vector<SuiteMechanism> ReadMechanisms(Mapping& g, const std::shared_ptr<const sim::WorldSpec>& world,
+std::vector<SuiteMechanism> ReadMechanisms(Mapping& g, const std::shared_ptr<const config::WorldSpec>& world,
                                            const std::string& world_path) {
   const bool named = g.Has("mechanisms"), random = g.Has("random_mechanisms");
   if (named == random)
@@ -304,13 +304,13 @@ std::vector<SuiteMechanism> ReadMechanisms(Mapping& g, const std::shared_ptr<con
   r.Finish();
   if (first > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(count - 1))
     first_field.Fail("first_seed + count - 1 is beyond 2^64 - 1");
-  const sim::RandomMechanismRanges ranges = sim::ShippedRandomMechanismRanges();
+  const scenario::RandomMechanismRanges ranges = scenario::ShippedRandomMechanismRanges();
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
     try {
-      const sim::RandomMechanism drawn = sim::DrawRandomMechanism(seed, ranges, *world);
+      const scenario::RandomMechanism drawn = scenario::DrawRandomMechanism(seed, ranges, *world);
       out.push_back({drawn.spec.name,
-                     std::make_shared<const sim::WorldSpec>(sim::RandomMechanismWorld(*world, drawn)), 0});
+                     std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(*world, drawn)), 0});
     } catch (const std::exception& e) {  // ConfigError: nothing drawn passes; ModelError
       r.field().Fail("random mechanism of seed " + std::to_string(seed) + ": " + e.what());
     }
@@ -318,16 +318,16 @@ std::vector<SuiteMechanism> ReadMechanisms(Mapping& g, const std::shared_ptr<con
   return out;
 }
 
-std::vector<sim::ControllerKind> ReadControllers(std::optional<Field> f, const sim::WorldSpec& world) {
-  if (!f) return {sim::DefaultController(world.robot)};
-  std::vector<sim::ControllerKind> out;
+std::vector<robot::ControllerKind> ReadControllers(std::optional<Field> f, const config::WorldSpec& world) {
+  if (!f) return {robot::DefaultController(world.robot)};
+  std::vector<robot::ControllerKind> out;
   for (const Field& item : f->Items()) {
     const std::string name = item.String();
-    const std::optional<sim::ControllerKind> kind = sim::ControllerKindFromString(name);
+    const std::optional<robot::ControllerKind> kind = robot::ControllerKindFromString(name);
     if (!kind) item.Fail("expected joint, follow or cartesian, got '" + name + "'");
     const std::string mismatch = sim::ControllerMismatch(world, *kind);
     if (!mismatch.empty()) item.Fail(mismatch);
-    for (sim::ControllerKind earlier : out)
+    for (robot::ControllerKind earlier : out)
       if (earlier == *kind) item.Fail("controller '" + name + "' given twice");
     out.push_back(*kind);
   }
@@ -366,7 +366,7 @@ PerturbRanges ReadPerturb(std::optional<Field> f) {
   return p;
 }
 
-MechanismValues Nominal(const sim::MechanismSpec& m) {
+MechanismValues Nominal(const config::MechanismSpec& m) {
   return {m.inertial.mass_kg, m.damping, m.friction, m.spring_stiffness, m.spring_preload};
 }
 
@@ -377,10 +377,10 @@ SuiteGroup ReadGroup(Mapping g, const std::string& suite_path, std::vector<std::
   group.world = world_field.String();
   std::string params_path;
   if (const std::optional<Field> p = g.Find("params")) params_path = ResolvePath(suite_path, p->String());
-  std::shared_ptr<const sim::WorldSpec> world;
+  std::shared_ptr<const config::WorldSpec> world;
   try {
-    world = std::make_shared<const sim::WorldSpec>(
-        sim::LoadWorldFile(ResolvePath(suite_path, group.world), params_path));
+    world = std::make_shared<const config::WorldSpec>(
+        config::LoadWorldFile(ResolvePath(suite_path, group.world), params_path));
   } catch (const ConfigError& e) {
     world_field.Fail(e.what());
   } catch (const geometry::ModelError& e) {
@@ -422,7 +422,7 @@ std::string Expand(Suite* suite) {
     for (int m = 0; m < static_cast<int>(group.mechanisms.size()); ++m) {
       const SuiteMechanism& mech = group.mechanisms[static_cast<std::size_t>(m)];
       const MechanismValues nominal = Nominal(mech.world->mechanisms[static_cast<std::size_t>(mech.index)]);
-      for (sim::ControllerKind controller : group.controllers) {
+      for (robot::ControllerKind controller : group.controllers) {
         for (int s = 0; s < static_cast<int>(group.settings.size()); ++s) {
           for (std::uint64_t seed : group.seeds) {
             SuiteEpisode e;
@@ -440,7 +440,7 @@ std::string Expand(Suite* suite) {
             suite->episodes.push_back(e);
             char line[256];
             std::snprintf(line, sizeof line, "%ld %d %s %.17g %.17g %.17g %.17g %.17g ", e.id, g,
-                          sim::ToString(controller), e.values.mass_kg, e.values.damping,
+                          robot::ToString(controller), e.values.mass_kg, e.values.damping,
                           e.values.friction, e.values.spring_stiffness, e.values.spring_preload);
             canonical += line + group.name + ' ' + group.world + ' ' + mech.name + ' ' +
                          std::to_string(seed);
@@ -475,7 +475,7 @@ std::uint64_t StableHash(const std::string& bytes) {
 }
 
 MechanismValues Perturb(const MechanismValues& nominal, const PerturbRanges& r, std::uint64_t stream) {
-  sim::PortableRandom random(stream);
+  scenario::PortableRandom random(stream);
   const auto factor = [&random](double range) { return 1.0 + range * (2.0 * random.Uniform01() - 1.0); };
   MechanismValues v;
   v.mass_kg = nominal.mass_kg * factor(r.mass);
@@ -521,12 +521,12 @@ Suite LoadSuite(const std::string& path) {
   return suite;
 }
 
-std::pair<sim::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEpisode& e) {
+std::pair<config::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEpisode& e) {
   const SuiteGroup& group = suite.groups.at(static_cast<std::size_t>(e.group));
   const SuiteMechanism& mech = group.mechanisms.at(static_cast<std::size_t>(e.mechanism));
-  sim::WorldSpec world = *mech.world;
+  config::WorldSpec world = *mech.world;
   world.params = group.settings.at(static_cast<std::size_t>(e.setting)).params;
-  sim::MechanismSpec& m = world.mechanisms.at(static_cast<std::size_t>(mech.index));
+  config::MechanismSpec& m = world.mechanisms.at(static_cast<std::size_t>(mech.index));
   // Scaling the mass scales the inertia tensor with it: the same body, denser or lighter.
   m.inertial.I_C_L *= e.values.mass_kg / m.inertial.mass_kg;
   m.inertial.mass_kg = e.values.mass_kg;
@@ -537,10 +537,10 @@ std::pair<sim::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEpiso
   return {std::move(world), mech.index};
 }
 
-void UseController(Suite* suite, sim::ControllerFactory controller) {
+void UseController(Suite* suite, robot::ControllerFactory controller) {
   for (const SuiteGroup& group : suite->groups)
     if (group.controllers.size() != 1)
-      throw sim::ConfigError(suite->path + ": group '" + group.name + "' lists " +
+      throw ConfigError(suite->path + ": group '" + group.name + "' lists " +
                              std::to_string(group.controllers.size()) +
                              " controllers; a controller plugin replaces them and would run once "
                              "for each: give a suite whose groups list one controller");
@@ -551,7 +551,7 @@ void UseController(Suite* suite, sim::ControllerFactory controller) {
 }
 
 std::string EpisodeControllerName(const Suite& suite, const SuiteEpisode& e) {
-  return suite.custom_controller ? suite.custom_controller->name : sim::ToString(e.controller);
+  return suite.custom_controller ? suite.custom_controller->name : robot::ToString(e.controller);
 }
 
 sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e) {

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "ajar/sim/config.h"
+#include "ajar/config/world_spec.h"
 #include "ajar/sim/episode.h"
 
 namespace ajar::bench {
@@ -44,14 +44,14 @@ struct ParamOverride {
 /// One point of a group's parameter grid and the parameter set it makes.
 struct ParamSetting {
   std::vector<ParamOverride> overrides;  ///< in the suite's order; empty: the file as it is
-  sim::ControllerParams params;
+  config::ParameterFile params;
 };
 
 /// A mechanism of a group and the world it runs in (for a random mechanism, its own world:
-/// sim::RandomMechanismWorld).
+/// scenario::RandomMechanismWorld).
 struct SuiteMechanism {
   std::string name;
-  std::shared_ptr<const sim::WorldSpec> world;
+  std::shared_ptr<const config::WorldSpec> world;
   int index = 0;  ///< in world->mechanisms
 };
 
@@ -59,7 +59,7 @@ struct SuiteGroup {
   std::string name;
   std::string world;  ///< the world file as the suite names it (relative to the suite file)
   std::vector<SuiteMechanism> mechanisms;
-  std::vector<sim::ControllerKind> controllers;
+  std::vector<robot::ControllerKind> controllers;
   /// Where its episodes start (`start:`, default grasped: the figures of the shipped suites are
   /// for the hand on the handle).
   sim::EpisodeStart start = sim::EpisodeStart::kGrasped;
@@ -74,7 +74,7 @@ struct SuiteEpisode {
   int group = 0;      ///< index into Suite::groups
   int mechanism = 0;  ///< index into the group's mechanisms
   int setting = 0;    ///< index into the group's settings
-  sim::ControllerKind controller = sim::ControllerKind::kJoint;
+  robot::ControllerKind controller = robot::ControllerKind::kJoint;
   std::uint64_t seed = 0;
   /// The stream the seed's perturbation is drawn from: a stable hash of (group index, world as
   /// written, mechanism name, seed). The same for every controller and setting of the group, so
@@ -97,23 +97,23 @@ struct Suite {
   std::vector<SuiteEpisode> episodes;  ///< episodes[i].id == i
   /// `ajar bench --controller-plugin`: the controller every episode runs instead of its group's
   /// (UseController); nullopt: the groups' own.
-  std::optional<sim::ControllerFactory> custom_controller;
+  std::optional<robot::ControllerFactory> custom_controller;
 };
 
-/// Reads, checks and expands a suite file. Throws sim::ConfigError naming the suite file, the
+/// Reads, checks and expands a suite file. Throws ConfigError naming the suite file, the
 /// line and the field (and, for a parameter override, the parameter reader's objection), or the
 /// world file's own error.
 Suite LoadSuite(const std::string& path);
 
 /// The world episode `e` runs in (its group's world or random mechanism's, with its setting's
 /// parameters and its perturbed mechanism), and the mechanism's index in it.
-std::pair<sim::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEpisode& e);
+std::pair<config::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEpisode& e);
 
-/// Makes every episode of `suite` run `controller` (a plugin's, sim::LoadControllerPlugin) in
+/// Makes every episode of `suite` run `controller` (a plugin's, robot::LoadControllerPlugin) in
 /// place of its group's law, and changes the suite's hash with the controller's name (so --resume
-/// never mixes its episodes with the built-in law's). Throws sim::ConfigError naming the suite file
+/// never mixes its episodes with the built-in law's). Throws ConfigError naming the suite file
 /// and the group when a group lists more than one controller: the plugin would run twice.
-void UseController(Suite* suite, sim::ControllerFactory controller);
+void UseController(Suite* suite, robot::ControllerFactory controller);
 
 /// The name of the controller episode `e` runs: the custom one's, or its group's law's.
 std::string EpisodeControllerName(const Suite& suite, const SuiteEpisode& e);
@@ -123,7 +123,7 @@ std::string EpisodeControllerName(const Suite& suite, const SuiteEpisode& e);
 /// "error: <what>", so a sweep never aborts on one episode.
 sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e);
 
-/// The perturbation of `nominal` by `ranges` drawn from `stream` (sim::PortableRandom; the five
+/// The perturbation of `nominal` by `ranges` drawn from `stream` (scenario::PortableRandom; the five
 /// factors are drawn in the order of PerturbRanges whatever their ranges).
 MechanismValues Perturb(const MechanismValues& nominal, const PerturbRanges& ranges,
                         std::uint64_t stream);

@@ -10,7 +10,7 @@
 
 #include <time.h>
 
-#include "ajar/sim/world_file.h"
+#include "ajar/config/world_file.h"
 #include "result_json.h"
 #include "summary.h"
 
@@ -95,7 +95,7 @@ std::string DefaultOutputPath(const Suite& suite, const Shard& shard) {
 ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e, const sim::EpisodeResult& result) {
   const SuiteGroup& group = suite.groups.at(static_cast<std::size_t>(e.group));
   const SuiteMechanism& mechanism = group.mechanisms.at(static_cast<std::size_t>(e.mechanism));
-  const sim::MechanismSpec& spec = mechanism.world->mechanisms.at(static_cast<std::size_t>(mechanism.index));
+  const config::MechanismSpec& spec = mechanism.world->mechanisms.at(static_cast<std::size_t>(mechanism.index));
   ordered_json overrides = ordered_json::object();
   for (const ParamOverride& o : group.settings.at(static_cast<std::size_t>(e.setting)).overrides)
     overrides[o.path] = OverrideValue(o.value);
@@ -113,7 +113,7 @@ ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e, const sim:
       {"world", group.world},
       {"mechanism", mechanism.name},
       {"controller", EpisodeControllerName(suite, e)},
-      {"mechanism_type", sim::ToString(spec.type)},
+      {"mechanism_type", config::ToString(spec.type)},
       {"handle_radius_m", spec.handle_radius_m()},
       {"overrides", overrides},
       {"perturbed",
@@ -147,14 +147,14 @@ std::set<long> PrepareResume(const std::string& path, const Suite& suite, const 
     const auto id = r.find("id");
     if (id == r.end() || !id->is_number_integer() || id->get<long>() < 0 ||
         id->get<long>() >= static_cast<long>(suite.episodes.size()))
-      throw sim::ConfigError(where + "no episode id of this suite (field 'id')");
+      throw ConfigError(where + "no episode id of this suite (field 'id')");
     const long value = id->get<long>();
     if (!shard.Holds(value))
       throw UsageError(where + "episode " + std::to_string(value) + " is not of shard " +
                        std::to_string(shard.index) + "/" + std::to_string(shard.count) +
                        ": resume a shard's file with its own --shard");
     if (!done.insert(value).second)
-      throw sim::ConfigError(where + "episode " + std::to_string(value) + " is there twice");
+      throw ConfigError(where + "episode " + std::to_string(value) + " is there twice");
   }
   if (lines.torn_tail) {
     std::filesystem::resize_file(path, lines.complete_bytes);

@@ -54,7 +54,7 @@ nlohmann::ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e,
 
 /// Gets `path` ready for --resume and returns the ids it holds. A torn last line (a kill during
 /// its write) is cut off the file, and its episode runs again. Throws UsageError if the file holds
-/// another suite's episodes (another suite_hash) or ids outside `shard`, sim::ConfigError if it is
+/// another suite's episodes (another suite_hash) or ids outside `shard`, ConfigError if it is
 /// not a file of JSON lines or holds an id twice. A missing file holds nothing.
 std::set<long> PrepareResume(const std::string& path, const Suite& suite, const Shard& shard,
                              bool* cut_torn_line);

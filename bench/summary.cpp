@@ -7,13 +7,12 @@
 #include <map>
 #include <stdexcept>
 
-#include "ajar/sim/world_file.h"
+#include "ajar/config/world_file.h"
 
 namespace ajar::bench {
 namespace {
 
 using nlohmann::ordered_json;
-using sim::ConfigError;
 
 // A field of a record, checked: a file that is not ajar's says so instead of crashing.
 const ordered_json& Need(const ordered_json& record, const char* key, ordered_json::value_t type) {

@@ -21,7 +21,7 @@ struct JsonLines {
   std::uintmax_t complete_bytes = 0;  ///< the file's length up to the end of its last whole line
   bool torn_tail = false;
 };
-/// Reads `path`. Throws sim::ConfigError naming file and line for a whole line that is not a JSON
+/// Reads `path`. Throws ConfigError naming file and line for a whole line that is not a JSON
 /// object, std::runtime_error if it cannot be read.
 JsonLines ReadJsonLines(const std::string& path);
 
@@ -72,7 +72,7 @@ struct Summary {
 /// A grid setting's value as the suite wrote it: a string as it is, a number or true/false as JSON.
 std::string OverrideValueText(const nlohmann::ordered_json& value);
 
-/// Summarizes the records of one suite (in any order). Throws sim::ConfigError for records of
+/// Summarizes the records of one suite (in any order). Throws ConfigError for records of
 /// different suites, an episode id given twice, or a record without the fields it needs.
 Summary Summarize(std::vector<nlohmann::ordered_json> records);
 

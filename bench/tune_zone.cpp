@@ -15,7 +15,7 @@
 #include <thread>
 #include <tuple>
 
-#include "ajar/sim/world_file.h"
+#include "ajar/config/world_file.h"
 #include "cli_conventions.h"
 #include "plot_script.h"
 
@@ -50,7 +50,7 @@ bool Qualifies(const SettingSummary& s, const SafetyBounds& bounds) {
 
 // The episodes of every setting (a world each) on every mechanism, on `jobs` threads:
 // results[setting * mechanisms.size() + task]. Rethrows the first exception in that order.
-std::vector<sim::EpisodeResult> RunEpisodes(const std::vector<sim::WorldSpec>& worlds,
+std::vector<sim::EpisodeResult> RunEpisodes(const std::vector<config::WorldSpec>& worlds,
                                             const std::vector<int>& mechanisms, int jobs) {
   const std::size_t tasks = mechanisms.size();
   const std::size_t count = worlds.size() * tasks;
@@ -299,7 +299,7 @@ int TuneZoneCommand::Run() const {
     return usage("--min-joint-margin: expected a finite angle in deg, got " +
                  Formatted("%g", min_joint_margin_deg_));
 
-  const sim::WorldSpec world = sim::LoadWorldFile(world_path_, params_path_);
+  const config::WorldSpec world = config::LoadWorldFile(world_path_, params_path_);
   if (!world.robot.mobile_base || !world.params.mobile)
     return usage("the robot of " + world_path_ +
                  " has no mobile base: the critical zone is the "
@@ -322,11 +322,11 @@ int TuneZoneCommand::Run() const {
   }
 
   std::vector<ZoneSetting> settings;
-  std::vector<sim::WorldSpec> worlds;
+  std::vector<config::WorldSpec> worlds;
   for (const double margin_m : margins.values) {
     for (const double gain_m_per_s : gains.values) {
       settings.push_back({margin_m, gain_m_per_s});
-      sim::WorldSpec& copy = worlds.emplace_back(world);
+      config::WorldSpec& copy = worlds.emplace_back(world);
       copy.params.mobile->zone.margin_m = margin_m;
       copy.params.mobile->base.zone.gain_m_per_s = gain_m_per_s;
     }

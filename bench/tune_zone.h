@@ -49,7 +49,7 @@ class TuneZoneCommand {
   TuneZoneCommand& operator=(const TuneZoneCommand&) = delete;
 
   bool parsed() const { return command_->parsed(); }
-  /// Runs the parsed command; returns the exit code. Throws sim::ConfigError or
+  /// Runs the parsed command; returns the exit code. Throws ConfigError or
   /// geometry::ModelError for an unusable world, std::runtime_error for an unwritable output.
   int Run() const;
 

@@ -1,7 +1,8 @@
 # `cmake --install`: ajar as a CMake package (find_package(ajar CONFIG REQUIRED), target ajar::ajar).
-#   include/ajar/{controller,geometry,sim,testing}/   the public headers (an explicit list for sim:
-#                                                     the simulator's internals stay out)
-#   lib/libajar_{controller,geometry,sim}.a, libajar_data.so, libajar_testing.a
+#   include/ajar/{controller,geometry,robot,config,    the public headers (ajar::physics's, the
+#                 scenario,sim,testing}/             simulator's internals, stay out)
+#   lib/libajar_{controller,geometry,robot,config,scenario,physics,sim}.a, libajar_data.so,
+#   libajar_testing.a
 #   lib/cmake/ajar/                                   ajarConfig.cmake, version, targets, deps
 #   share/ajar/                                       worlds/: robots, params, faults, the worlds
 # Component `testing` (ajar::testing, the GoogleTest task-test helper) needs GTest.
@@ -10,13 +11,15 @@ include(CMakePackageConfigHelpers)
 
 set(AJAR_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/ajar")
 
-# The umbrella target a user links: the simulator and, through it, the laws and the geometry.
+# The umbrella target a user links: the episode and, through it, every layer below.
 add_library(ajar_umbrella INTERFACE)
 set_target_properties(ajar_umbrella PROPERTIES EXPORT_NAME ajar)
-target_link_libraries(ajar_umbrella INTERFACE ajar::sim ajar::controller ajar::geometry)
+target_link_libraries(ajar_umbrella INTERFACE ajar::sim ajar::scenario ajar::config ajar::robot
+                                              ajar::controller ajar::geometry)
 add_library(ajar::ajar ALIAS ajar_umbrella)
 
-install(TARGETS ajar_controller ajar_geometry ajar_sim ajar_data ajar_umbrella
+install(TARGETS ajar_controller ajar_geometry ajar_robot ajar_config ajar_scenario ajar_physics
+                ajar_sim ajar_data ajar_umbrella
         EXPORT ajarTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -24,15 +27,9 @@ install(TARGETS ajar_controller ajar_geometry ajar_sim ajar_data ajar_umbrella
 install(EXPORT ajarTargets NAMESPACE ajar:: DESTINATION ${AJAR_INSTALL_CMAKEDIR})
 
 install(DIRECTORY controller/include/ajar/controller geometry/include/ajar/geometry
+                  sim/robot/include/ajar/robot sim/config/include/ajar/config
+                  sim/scenario/include/ajar/scenario sim/episode/include/ajar/sim
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ajar FILES_MATCHING PATTERN "*.h")
-# sim's public headers; bullet_world.h, joint_layers.h, sensor_faults.h and start_grasp.h are the
-# simulator's own and are not installed.
-set(AJAR_SIM_PUBLIC_HEADERS
-  config.h config_error.h controller_context.h controller_plugin.h data_dir.h episode.h mobile_robot_controller.h
-  builtin_controllers.h random_mechanism.h robot_controller.h setpoint_robot_controller.h
-  trace_writer.h world_file.h world_model.h)
-list(TRANSFORM AJAR_SIM_PUBLIC_HEADERS PREPEND sim/include/ajar/sim/)
-install(FILES ${AJAR_SIM_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ajar/sim)
 
 if(TARGET ajar_testing)
   install(TARGETS ajar_testing EXPORT ajarTestingTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,5 +1,5 @@
 """The figures of `ajar plot trace` (bench/plot_trace.h): one episode from the trace of
-`ajar run --trace` (bench/trace_writer.h), as four PNGs OUT_DIR/PREFIX_<figure>.png.
+`ajar run --trace` (ajar/sim/trace_writer.h), as four PNGs OUT_DIR/PREFIX_<figure>.png.
 
     python3 bench/plot/trace.py trace.csv OUT_DIR PREFIX
 """

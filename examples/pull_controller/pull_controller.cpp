@@ -4,18 +4,18 @@
 
 namespace pull_example {
 
-PullController::PullController(const ajar::sim::ControllerContext& context, PullParams params)
+PullController::PullController(const ajar::robot::ControllerContext& context, PullParams params)
     : params_(params),
       chain_(context.chain),
       X_WB_(context.X_WB),
       dt_s_(context.control_period_s),
       limits_(context.joint_limits),
       data_(context.chain) {
-  if (!ajar::sim::RobotTakes(context.actuation, ajar::sim::CommandMode::kJointSetpoint))
+  if (!ajar::robot::RobotTakes(context.actuation, ajar::robot::CommandMode::kJointSetpoint))
     throw std::invalid_argument("the pull controller needs a robot that takes joint set-points");
 }
 
-void PullController::Start(const ajar::sim::RobotState& state, const ajar::sim::TaskHint& hint) {
+void PullController::Start(const ajar::robot::RobotState& state, const ajar::robot::TaskHint& hint) {
   u_W_ = hint.initial_direction_W.normalized();
   q_d_ = state.q;
   ajar::geometry::ForwardKinematics(chain_, X_WB_, q_d_, &data_);
@@ -25,8 +25,8 @@ void PullController::Start(const ajar::sim::RobotState& state, const ajar::sim::
   telemetry_.explore_W = u_W_;
 }
 
-void PullController::Update(const ajar::sim::RobotState& state,
-                            ajar::sim::RobotCommand* command) noexcept {
+void PullController::Update(const ajar::robot::RobotState& state,
+                            ajar::robot::RobotCommand* command) noexcept {
   // Where the hand is (the robot's model at the measured q).
   ajar::geometry::ForwardKinematics(chain_, X_WB_, state.q, &data_);
   const Eigen::Vector3d p_WE = data_.X_WE.translation();
@@ -44,7 +44,7 @@ void PullController::Update(const ajar::sim::RobotState& state,
   q_d_ += J_p.transpose() * A.ldlt().solve(e_W);
   q_d_ = q_d_.cwiseMax(limits_.lower).cwiseMin(limits_.upper);
 
-  command->mode = ajar::sim::CommandMode::kJointSetpoint;
+  command->mode = ajar::robot::CommandMode::kJointSetpoint;
   command->q_d_rad = q_d_;
   telemetry_.q_d = q_d_;
   telemetry_.p_d_W = p_d_W_;

@@ -10,8 +10,8 @@
 // within the joint limits. It never learns where the mechanism goes: a straight pull opens a
 // drawer, whose handle moves along u, and stalls on a door, whose handle leaves the line.
 #include "ajar/geometry/kinematic_chain.h"
-#include "ajar/sim/controller_context.h"
-#include "ajar/sim/robot_controller.h"
+#include "ajar/robot/controller_context.h"
+#include "ajar/robot/robot_controller.h"
 
 namespace pull_example {
 
@@ -21,14 +21,14 @@ struct PullParams {
   double damping_m = 0.05;      ///< lambda of the damped least squares, m
 };
 
-class PullController final : public ajar::sim::RobotController {
+class PullController final : public ajar::robot::RobotController {
  public:
   /// Throws std::invalid_argument for a robot that does not take joint set-points.
-  explicit PullController(const ajar::sim::ControllerContext& context, PullParams params = {});
+  explicit PullController(const ajar::robot::ControllerContext& context, PullParams params = {});
 
-  void Start(const ajar::sim::RobotState& state, const ajar::sim::TaskHint& hint) override;
-  void Update(const ajar::sim::RobotState& state, ajar::sim::RobotCommand* command) noexcept override;
-  const ajar::sim::ControllerTelemetry& telemetry() const override { return telemetry_; }
+  void Start(const ajar::robot::RobotState& state, const ajar::robot::TaskHint& hint) override;
+  void Update(const ajar::robot::RobotState& state, ajar::robot::RobotCommand* command) noexcept override;
+  const ajar::robot::ControllerTelemetry& telemetry() const override { return telemetry_; }
 
  private:
   PullParams params_;
@@ -42,7 +42,7 @@ class PullController final : public ajar::sim::RobotController {
   Eigen::Vector3d u_W_ = Eigen::Vector3d::UnitX();
   Eigen::Vector3d p_d_W_ = Eigen::Vector3d::Zero();
   ajar::controller::VectorJ q_d_;
-  ajar::sim::ControllerTelemetry telemetry_;
+  ajar::robot::ControllerTelemetry telemetry_;
 };
 
 }  // namespace pull_example

@@ -9,8 +9,8 @@
 
 #include <memory>
 
-#include "ajar/sim/data_dir.h"
-#include "ajar/sim/world_file.h"
+#include "ajar/config/data_dir.h"
+#include "ajar/config/world_file.h"
 #include "ajar/testing/task_test.h"
 #include "pull_controller.h"
 
@@ -19,14 +19,14 @@ namespace {
 using ajar::testing::RunTask;
 using ajar::testing::TaskExpectations;
 
-const ajar::sim::WorldSpec& Kitchen() {
-  static const ajar::sim::WorldSpec world =
-      ajar::sim::LoadWorldFile(ajar::sim::DataDir() + "/kitchen.yaml");
+const ajar::config::WorldSpec& Kitchen() {
+  static const ajar::config::WorldSpec world =
+      ajar::config::LoadWorldFile(ajar::config::DataDir() + "/kitchen.yaml");
   return world;
 }
 
-ajar::sim::ControllerFactory Pull() {
-  return {"pull", std::nullopt, [](const ajar::sim::ControllerContext& context) {
+ajar::robot::ControllerFactory Pull() {
+  return {"pull", std::nullopt, [](const ajar::robot::ControllerContext& context) {
             return std::make_unique<pull_example::PullController>(context);
           }};
 }
@@ -53,10 +53,10 @@ TEST(PullControllerTask, DoesNotOpenTheMicrowaveDoor) {
   EXPECT_LT(result.opening, 0.6 * result.target);
 }
 
-// The package finds its data beside its installed libraries (ajar/sim/data_dir.h), not in a
+// The package finds its data beside its installed libraries (ajar/config/data_dir.h), not in a
 // source tree.
 TEST(PullControllerTask, TheKitchenComesFromTheInstalledPackage) {
-  const std::string dir = ajar::sim::DataDir();
+  const std::string dir = ajar::config::DataDir();
   EXPECT_EQ(dir.substr(dir.size() - 11), "/share/ajar") << dir;
 }
 

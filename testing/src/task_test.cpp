@@ -4,7 +4,8 @@
 #include <exception>
 #include <memory>
 
-#include "ajar/sim/start_grasp.h"  // LoadRobotChain: the build-tree header, not installed
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"  // LoadRobotChain: the build-tree header, not installed
 #include "ajar/sim/trace_writer.h"
 
 namespace ajar::testing {
@@ -54,14 +55,14 @@ std::string DefaultTracePath(const std::string& mechanism) {
   return ::testing::AssertionFailure() << summary << "failed expectations:\n" << failed;
 }
 
-::testing::AssertionResult RunTask(const sim::WorldSpec& world, const std::string& mechanism,
-                                   const sim::ControllerFactory& controller,
+::testing::AssertionResult RunTask(const config::WorldSpec& world, const std::string& mechanism,
+                                   const robot::ControllerFactory& controller,
                                    const TaskExpectations& expect, const TaskRunOptions& options,
                                    sim::EpisodeResult* result) {
   const std::optional<int> index = world.FindMechanism(mechanism);
   if (!index) {
     std::string known;
-    for (const sim::MechanismSpec& m : world.mechanisms) known += (known.empty() ? "" : ", ") + m.name;
+    for (const config::MechanismSpec& m : world.mechanisms) known += (known.empty() ? "" : ", ") + m.name;
     return ::testing::AssertionFailure()
            << world.path << " has no mechanism '" << mechanism << "' (it has " << known << ")";
   }
@@ -72,7 +73,7 @@ std::string DefaultTracePath(const std::string& mechanism) {
   episode.seed = options.seed;
   sim::EpisodeResult run;
   try {
-    sim::TraceWriter trace(trace_path, sim::LoadRobotChain(world).num_joints());
+    sim::TraceWriter trace(trace_path, robot::LoadRobotChain(world.robot).num_joints());
     trace.Describe(world, *index, episode);
     episode.observer = [&trace](const sim::StepSample& sample) { trace.Write(sample); };
     run = sim::RunEpisode(world, *index, episode);

@@ -13,7 +13,7 @@
 #include <thread>
 #include <unistd.h>
 
-#include "ajar/sim/controller_plugin.h"
+#include "ajar/robot/controller_plugin.h"
 #include "suite_files.h"
 #include "test_text.h"
 
@@ -78,7 +78,7 @@ TEST(BenchCliTest, AControllerPluginRunsEveryEpisodeAndABadOneNeverCrashesTheSwe
 
   for (const auto& [file, reason] :
        {std::pair<std::string, std::string>{"abi.jsonl", "built for controller plugin ABI version " +
-                                           std::to_string(sim::kControllerPluginAbiVersion + 1)},
+                                           std::to_string(robot::kControllerPluginAbiVersion + 1)},
         std::pair<std::string, std::string>{"no_entry.jsonl", "has no entry point ajar_controller_plugin_v1"}}) {
     const std::string plugin =
         file == "abi.jsonl" ? AJAR_TEST_PLUGIN_WRONG_ABI : AJAR_TEST_PLUGIN_NO_ENTRY_POINT;

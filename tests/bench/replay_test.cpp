@@ -11,12 +11,16 @@
 #include <iostream>
 #include <sstream>
 
+#include "ajar/config/world_file.h"
 #include "ajar/geometry/kinematic_chain.h"
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/world_file.h"
-#include "trace_writer.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"
+#include "ajar/sim/trace_writer.h"
 
 namespace ajar::bench {
+
+using sim::TraceWriter;
+
 namespace {
 
 std::string SourcePath(const std::string& relative) { return std::string(AJAR_SOURCE_DIR) + "/" + relative; }
@@ -34,16 +38,16 @@ std::filesystem::path ScratchDir(const std::string& name) {
 // as `ajar run --trace` writes it, with the footer.
 std::string WriteTrace(const std::filesystem::path& path, const std::string& world_path,
                        const std::string& mechanism, double duration_s) {
-  const sim::WorldSpec world = sim::LoadWorldFile(world_path);
+  const config::WorldSpec world = config::LoadWorldFile(world_path);
   const int index = *world.FindMechanism(mechanism);
-  const sim::MechanismSpec& m = world.mechanisms[index];
-  const geometry::KinematicChain chain = sim::LoadRobotChain(world);
+  const config::MechanismSpec& m = world.mechanisms[index];
+  const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
   const int n = chain.num_joints();
   TraceWriter writer(path.string(), n);
   writer.Describe(world, index, sim::EpisodeOptions{});
-  sim::RobotState state;
+  robot::RobotState state;
   state.q = controller::VectorJ::Zero(n);
-  sim::ControllerTelemetry telemetry;
+  robot::ControllerTelemetry telemetry;
   telemetry.q_d = controller::VectorJ::Zero(n);
   sim::StepSample sample;
   sample.state = &state;
@@ -172,7 +176,7 @@ TEST(ReplayTest, TwentySecondsOfTheKitchenDoorAt60HzFitInFiveMegabytes) {
   ASSERT_EQ(frames.at("X_WB").size(), 7 * num_bodies * 1201);
   // The door's pose at frame 600 (t = 10.001 s, opening 10.001 / 20 of the target), to the JSON's
   // 1 mm and 1e-4.
-  const sim::MechanismSpec& door = world.world.mechanisms[world.mechanism_index];
+  const config::MechanismSpec& door = world.world.mechanisms[world.mechanism_index];
   const double opening = door.target * 10.001 / 20.0;
   EXPECT_NEAR(frames.at("opening")[600].get<double>(), opening, 5e-5);
   const Eigen::Isometry3d X_WM = PoseAt(frames.at("X_WB"), 600 * num_bodies + num_bodies - 1);
@@ -224,7 +228,7 @@ TEST(ReplayTest, TheMobileRobotsPlatformCarriesTheArmAndTheZone) {
   const double yaw0 = std::atan2(X_WP0.linear()(1, 0), X_WP0.linear()(0, 0));
   EXPECT_NEAR(std::atan2(X_WP.linear()(1, 0), X_WP.linear()(0, 0)), yaw0 + 0.1001, 5e-4);
   // The arm's base link (the first body) sits at X_WP X_PA.
-  const geometry::PlatformModel model = sim::LoadRobotPlatform(world.world);
+  const geometry::PlatformModel model = robot::LoadRobotPlatform(world.world.robot);
   const Eigen::Isometry3d X_WA = PoseAt(data.at("frames").at("X_WB"), 10 * bodies.size());
   EXPECT_LT((X_WA.translation() - (X_WP * model.X_PA).translation()).norm(), 2e-3);
   std::filesystem::remove_all(dir);

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <map>
 
-#include "ajar/sim/world_file.h"
+#include "ajar/config/world_file.h"
 #include "suite_files.h"
 #include "summary.h"
 #include "test_text.h"
@@ -129,7 +129,7 @@ TEST(SweepTest, AnEpisodeThatThrowsIsAFailedLineAndTheSweepGoesOn) {
   const std::filesystem::path dir = TestDir();
   Suite suite = LoadSuite(WriteFile(dir / "tiny.yaml", testing::TinySuite()));
   SuiteMechanism& mechanism = suite.groups.at(0).mechanisms.at(0);
-  auto broken = std::make_shared<sim::WorldSpec>(*mechanism.world);
+  auto broken = std::make_shared<config::WorldSpec>(*mechanism.world);
   broken->robot.urdf_path = (dir / "gone.urdf").string();
   mechanism.world = broken;
   const std::string path = (dir / "out.jsonl").string();

@@ -6,8 +6,8 @@
 #include <set>
 #include <string>
 
-#include "ajar/sim/random_mechanism.h"
-#include "ajar/sim/world_file.h"
+#include "ajar/config/world_file.h"
+#include "ajar/scenario/random_mechanism.h"
 #include "suite_files.h"
 #include "test_text.h"
 
@@ -55,7 +55,7 @@ std::string LoadError(const std::string& text) {
   const std::string path = Write(text);
   try {
     LoadSuite(path);
-  } catch (const sim::ConfigError& e) {
+  } catch (const ConfigError& e) {
     return e.what();
   }
   ADD_FAILURE() << "no error for:\n" << text;
@@ -75,24 +75,24 @@ TEST(SuiteTest, ExpandsGroupByMechanismByControllerBySettingBySeed) {
   const SuiteEpisode& e5 = suite.episodes[5];  // drawer, follow, kappa_d 100, seed 1
   EXPECT_EQ(e5.group, 0);
   EXPECT_EQ(lwr.mechanisms[static_cast<std::size_t>(e5.mechanism)].name, "drawer");
-  EXPECT_EQ(e5.controller, sim::ControllerKind::kFollow);
+  EXPECT_EQ(e5.controller, robot::ControllerKind::kFollow);
   EXPECT_EQ(e5.setting, 0);
   EXPECT_EQ(e5.seed, 1u);
   const SuiteEpisode& e10 = suite.episodes[10];  // sash, joint, kappa_d 200, seed 0
   EXPECT_EQ(lwr.mechanisms[static_cast<std::size_t>(e10.mechanism)].name, "sash");
-  EXPECT_EQ(e10.controller, sim::ControllerKind::kJoint);
+  EXPECT_EQ(e10.controller, robot::ControllerKind::kJoint);
   EXPECT_EQ(e10.setting, 1);
   EXPECT_EQ(e10.seed, 0u);
   const SuiteEpisode& last = suite.episodes.back();
   EXPECT_EQ(last.group, 1);
   EXPECT_EQ(last.seed, 7u);
-  EXPECT_EQ(last.controller, sim::ControllerKind::kCartesian);  // the mobile robot's own
+  EXPECT_EQ(last.controller, robot::ControllerKind::kCartesian);  // the mobile robot's own
   EXPECT_EQ(suite.groups[1].mechanisms.size(), 3u);              // all
 }
 
 TEST(SuiteTest, OverridesReachTheParametersAndNothingElseChanges) {
   const Suite suite = LoadSuite(Write(GoodSuite()));
-  const sim::ControllerParams file = sim::LoadParamsFile(SourcePath("worlds/params/default.yaml"));
+  const robot::ControllerParams file = config::LoadParamsFile(SourcePath("worlds/params/default.yaml"));
   const SuiteGroup& lwr = suite.groups[0];
   for (int s = 0; s < 2; ++s) {
     const ParamSetting& setting = lwr.settings[static_cast<std::size_t>(s)];
@@ -131,7 +131,7 @@ TEST(SuiteTest, PerturbDrawsFromTheStreamAloneInAFixedOrder) {
   const MechanismValues a = Perturb(nominal, ranges, 42), b = Perturb(nominal, ranges, 42);
   EXPECT_EQ(a.mass_kg, b.mass_kg);
   EXPECT_EQ(a.spring_preload, b.spring_preload);
-  sim::PortableRandom random(42);
+  scenario::PortableRandom random(42);
   EXPECT_DOUBLE_EQ(a.mass_kg, 2.0 * (1 + 0.2 * (2 * random.Uniform01() - 1)));
   EXPECT_DOUBLE_EQ(a.damping, 1.0 * (1 + 0.1 * (2 * random.Uniform01() - 1)));
   // A zero range still takes its draw: widening one range leaves the others' values alone.
@@ -146,8 +146,8 @@ TEST(SuiteTest, TheEpisodeWorldCarriesThePerturbedMechanismAndTheSettingsParamet
   const Suite suite = LoadSuite(Write(GoodSuite()));
   const SuiteEpisode& e = suite.episodes[10];  // sash, joint, kappa_d 200
   const auto [world, index] = EpisodeWorld(suite, e);
-  const sim::MechanismSpec& nominal = suite.groups[0].mechanisms[1].world->mechanisms[2];
-  const sim::MechanismSpec& m = world.mechanisms[static_cast<std::size_t>(index)];
+  const config::MechanismSpec& nominal = suite.groups[0].mechanisms[1].world->mechanisms[2];
+  const config::MechanismSpec& m = world.mechanisms[static_cast<std::size_t>(index)];
   EXPECT_EQ(m.name, "sash");
   EXPECT_EQ(m.inertial.mass_kg, e.values.mass_kg);
   EXPECT_NEAR(m.inertial.I_C_L(0, 0) / nominal.inertial.I_C_L(0, 0),

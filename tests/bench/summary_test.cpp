@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "ajar/sim/world_file.h"
+#include "ajar/config/world_file.h"
 #include "suite_files.h"
 #include "test_text.h"
 
@@ -100,7 +100,7 @@ TEST(SummaryTest, RefusesAnIdTwiceAnotherSuiteAndForeignLines) {
   const auto error = [](std::vector<ordered_json> records) {
     try {
       Summarize(std::move(records));
-    } catch (const sim::ConfigError& e) {
+    } catch (const ConfigError& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -129,7 +129,7 @@ TEST(JsonLinesTest, ATornLastLineIsLeftOutAndABadWholeLineIsAnError) {
   try {
     ReadJsonLines(bad);
     ADD_FAILURE() << "no error";
-  } catch (const sim::ConfigError& e) {
+  } catch (const ConfigError& e) {
     EXPECT_TRUE(Contains(e.what(), "bad.jsonl:2: not a JSON object"));
   }
 }

@@ -628,7 +628,7 @@ TEST(UrdfUr5ModelTest, InertialsAreDiagonalWithoutRotationForBullet) {
 }
 
 TEST(UrdfUr5ModelTest, MergedInertiasStayDiagonalInTheLinkFramesForBullet) {
-  // sim/src/bullet_world.cpp (DiagonalInertia) rejects a merged link whose inertia has off-diagonal
+  // sim/physics/src/bullet_world.cpp (DiagonalInertia) rejects a merged link whose inertia has off-diagonal
   // terms above 1e-6 of its norm; the hand's COM on the flange axis keeps wrist_3's exact.
   const KinematicChain chain = Ur5();
   for (const ChainLink& link : chain.links()) {

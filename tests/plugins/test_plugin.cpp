@@ -3,26 +3,26 @@
 #include <limits>
 #include <stdexcept>
 
-#include "ajar/sim/controller_plugin.h"
+#include "ajar/robot/controller_plugin.h"
 
 namespace {
 
 // Holds the start posture through joint set-points; the NAN and WRONG_SIZE variants spoil the
 // command from the fifth cycle on.
-class HoldController final : public ajar::sim::RobotController {
+class HoldController final : public ajar::robot::RobotController {
  public:
-  explicit HoldController(const ajar::sim::ControllerContext& context) {
+  explicit HoldController(const ajar::robot::ControllerContext& context) {
 #ifdef AJAR_TEST_PLUGIN_THROWING_CREATE
     throw std::runtime_error("this plugin refuses every robot");
 #endif
     (void)context;
   }
-  void Start(const ajar::sim::RobotState& state, const ajar::sim::TaskHint&) override {
+  void Start(const ajar::robot::RobotState& state, const ajar::robot::TaskHint&) override {
     q_ = state.q;
     telemetry_.q_d = state.q;
   }
-  void Update(const ajar::sim::RobotState&, ajar::sim::RobotCommand* command) noexcept override {
-    command->mode = ajar::sim::CommandMode::kJointSetpoint;
+  void Update(const ajar::robot::RobotState&, ajar::robot::RobotCommand* command) noexcept override {
+    command->mode = ajar::robot::CommandMode::kJointSetpoint;
     command->q_d_rad = q_;
     if (++cycle_ < 5) return;
 #if defined(AJAR_TEST_PLUGIN_NAN)
@@ -31,12 +31,12 @@ class HoldController final : public ajar::sim::RobotController {
     command->q_d_rad.resize(3);
 #endif
   }
-  const ajar::sim::ControllerTelemetry& telemetry() const override { return telemetry_; }
+  const ajar::robot::ControllerTelemetry& telemetry() const override { return telemetry_; }
 
  private:
   ajar::controller::VectorJ q_;
   int cycle_ = 0;
-  ajar::sim::ControllerTelemetry telemetry_;
+  ajar::robot::ControllerTelemetry telemetry_;
 };
 
 }  // namespace
@@ -44,7 +44,7 @@ class HoldController final : public ajar::sim::RobotController {
 #if defined(AJAR_TEST_PLUGIN_WRONG_ABI)
 extern "C" __attribute__((visibility("default"))) const AjarControllerPluginV1*
 ajar_controller_plugin_v1(void) {
-  static const AjarControllerPluginV1 plugin{ajar::sim::kControllerPluginAbiVersion + 1, "future",
+  static const AjarControllerPluginV1 plugin{ajar::robot::kControllerPluginAbiVersion + 1, "future",
                                              0.0, nullptr, nullptr};
   return &plugin;
 }

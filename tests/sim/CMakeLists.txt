@@ -1,18 +1,9 @@
-# sim/ tests. `unit`: parsers and single Bullet scenes; `e2e`: whole episodes in Bullet.
+# ajar::sim's tests. `unit`: the robot's model of the world and the approach's plans; `e2e`: whole
+# episodes in Bullet, the program, controllers of one's own.
 ajar_add_test(sim_tests
-  SOURCES world_file_test.cpp bullet_world_test.cpp setpoint_robot_controller_test.cpp
-          world_model_test.cpp mobile_robot_test.cpp sensor_faults_test.cpp parser_fuzz_test.cpp
-          approach_test.cpp
+  SOURCES world_model_test.cpp approach_test.cpp
   LIBS ajar::sim ajar_test_support
   LABELS unit)
-ajar_add_test(random_mechanism_tests
-  SOURCES random_mechanism_test.cpp
-  LIBS ajar::sim
-  LABELS unit)
-ajar_add_test(random_mechanism_e2e_tests
-  SOURCES random_mechanism_e2e_test.cpp
-  LIBS ajar::sim
-  LABELS e2e)
 ajar_add_test(episode_tests
   SOURCES episode_test.cpp startup_search_test.cpp mobile_episode_test.cpp robustness_test.cpp
           approach_episode_test.cpp mobile_approach_episode_test.cpp
@@ -25,7 +16,7 @@ ajar_add_test(cli_tests
 target_compile_definitions(cli_tests PRIVATE AJAR_BINARY="$<TARGET_FILE:ajar>")
 add_dependencies(cli_tests ajar)
 ajar_add_test(controller_interface_tests
-  SOURCES controller_interface_test.cpp controller_plugin_test.cpp data_dir_test.cpp
+  SOURCES controller_interface_test.cpp controller_plugin_test.cpp
   LIBS ajar::sim
   LABELS e2e)
 foreach(kind IN LISTS AJAR_TEST_PLUGINS)

@@ -12,14 +12,22 @@
 #include <string>
 #include <utility>
 
+#include "ajar/config/world_file.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"
 #include "ajar/sim/approach.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/world_file.h"
 #include "ajar/sim/world_model.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using config::FurnitureSpec;
+using config::LoadWorldFile;
+using config::MechanismSpec;
+using config::WorldSpec;
+using robot::LoadRobotChain;
+
 namespace {
 
 const WorldSpec& Kitchen() {
@@ -75,7 +83,7 @@ TEST(FromHomeTest, TheSameSeedGivesTheSameEpisode) {
 TEST(FromHomeTest, APlannedPathAroundAnObstacleTouchesNothingInBullet) {
   WorldSpec world = Kitchen();
   const int door = *world.FindMechanism("cupboard_left");
-  const geometry::KinematicChain chain = LoadRobotChain(world);
+  const geometry::KinematicChain chain = LoadRobotChain(world.robot);
   const auto plan = [&]() {
     const geometry::CollisionWorld model = BuildCollisionWorld(world);
     return geometry::PlanApproach(
@@ -108,7 +116,7 @@ TEST(FromHomeTest, APlannedPathAroundAnObstacleTouchesNothingInBullet) {
 
 // The kitchen's plan to the left cupboard door (its transit is the straight joint segment).
 geometry::ApproachPlan PlanToTheLeftDoor(const WorldSpec& world) {
-  const geometry::KinematicChain chain = LoadRobotChain(world);
+  const geometry::KinematicChain chain = LoadRobotChain(world.robot);
   const geometry::CollisionWorld model = BuildCollisionWorld(world);
   const auto door = static_cast<std::size_t>(*world.FindMechanism("cupboard_left"));
   return geometry::PlanApproach(chain, world.robot.X_WB, model,
@@ -126,7 +134,7 @@ TEST(FromHomeTest, AnObstacleTheRobotsModelLacksEndsTheApproachAtTheContact) {
   const geometry::ApproachPlan free = PlanToTheLeftDoor(kitchen);
   ASSERT_EQ(free.status, geometry::ApproachStatus::kSolved) << free.detail;
   ASSERT_TRUE(free.straight_transit);
-  const geometry::KinematicChain chain = LoadRobotChain(kitchen);
+  const geometry::KinematicChain chain = LoadRobotChain(kitchen.robot);
   geometry::KinematicsData data(chain);
   geometry::ForwardKinematics(chain, kitchen.robot.X_WB,
                               0.5 * (RobotHome(kitchen) + free.pregrasp->q_pregrasp), &data);
@@ -185,7 +193,7 @@ TEST(FromHomeTest, MotorsTooWeakToHoldTheGraspMissTheHandle) {
   const int door = *kitchen.FindMechanism("cupboard_left");
   const geometry::ApproachPlan plan = PlanToTheLeftDoor(kitchen);
   ASSERT_EQ(plan.status, geometry::ApproachStatus::kSolved) << plan.detail;
-  const geometry::KinematicChain chain = LoadRobotChain(kitchen);
+  const geometry::KinematicChain chain = LoadRobotChain(kitchen.robot);
   geometry::KinematicsData data(chain);
   // |g(q)| / the effort limits (n x 1): the share of each motor's torque that holds the arm at q.
   const auto share_of_limits = [&](const controller::VectorJ& q) {

@@ -11,13 +11,22 @@
 #include <iterator>
 #include <string>
 
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/world_file.h"
+#include "ajar/config/world_file.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"
 #include "ajar/sim/world_model.h"
 #include "test_text.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using config::ApproachParams;
+using config::LoadParamsFromYaml;
+using config::LoadWorldFile;
+using config::MechanismSpec;
+using config::WorldSpec;
+using robot::LoadRobotChain;
+
 namespace {
 
 const WorldSpec& Kitchen() {
@@ -31,7 +40,7 @@ TEST_P(KitchenApproachTest, FromHomeToTheHandle) {
   const WorldSpec& kitchen = Kitchen();
   const MechanismSpec& mechanism = kitchen.mechanisms.at(static_cast<std::size_t>(GetParam()));
   SCOPED_TRACE(mechanism.name);
-  const geometry::KinematicChain chain = LoadRobotChain(kitchen);
+  const geometry::KinematicChain chain = LoadRobotChain(kitchen.robot);
   const geometry::CollisionWorld model = BuildCollisionWorld(kitchen);
   const geometry::ApproachRequest request =
       StartApproachRequest(kitchen, chain, model, mechanism, RobotHome(kitchen));
@@ -143,7 +152,7 @@ TEST(ApproachSeedTest, EveryBitOfTheEpisodeSeedReachesThePlanner) {
 // seeds come from the folded seed).
 TEST(ApproachSeedTest, TheSameSeedPlansTheSameApproach) {
   const WorldSpec& kitchen = Kitchen();
-  const geometry::KinematicChain chain = LoadRobotChain(kitchen);
+  const geometry::KinematicChain chain = LoadRobotChain(kitchen.robot);
   const geometry::CollisionWorld model = BuildCollisionWorld(kitchen);
   const geometry::ApproachRequest request =
       StartApproachRequest(kitchen, chain, model, kitchen.mechanisms.at(0), RobotHome(kitchen));
@@ -166,7 +175,7 @@ TEST(RobotHomeTest, AHomeOfTheWrongSizeOrOutsideTheLimitsIsAConfigError) {
   const auto error = [&](const std::vector<double>& home) {
     kitchen.robot.home_rad = home;
     try {
-      LoadRobotChain(kitchen);
+      LoadRobotChain(kitchen.robot);
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }

@@ -12,9 +12,10 @@
 #include <tuple>
 #include <vector>
 
+#include "ajar/config/world_file.h"
 #include "ajar/controller/joint_limit_quality.h"
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/world_file.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"
 #include "test_text.h"
 #include "test_worlds.h"
 
@@ -246,12 +247,12 @@ TEST(CliTest, PlotQualityMapsFAroundTheStartGraspOfTheMobileRobot) {
   EXPECT_EQ(csv.meta.count("outline zone"), 1u);
 
   // The centre cell is the start grasp: F there is eq. (9) at the episode's own start.
-  const ajar::sim::WorldSpec world =
-      ajar::sim::LoadWorldFile(ajar::sim::testing::MobileWorldPath());
-  const ajar::sim::MechanismSpec& drawer = world.mechanisms[*world.FindMechanism("drawer")];
-  const ajar::geometry::KinematicChain chain = ajar::sim::LoadRobotChain(world);
-  const auto start = ajar::sim::SolveStartGrasp(
-      chain, world.robot, drawer.p_WH, ajar::sim::StartGraspSeed(chain, world.robot, drawer.p_WH));
+  const ajar::config::WorldSpec world =
+      ajar::config::LoadWorldFile(ajar::sim::testing::MobileWorldPath());
+  const ajar::config::MechanismSpec& drawer = world.mechanisms[*world.FindMechanism("drawer")];
+  const ajar::geometry::KinematicChain chain = ajar::robot::LoadRobotChain(world.robot);
+  const auto start = ajar::robot::SolveStartGrasp(
+      chain, world.robot, drawer.p_WH, ajar::robot::StartGraspSeed(chain, world.robot, drawer.p_WH));
   ASSERT_TRUE(start.has_value());
   const double F_start = ajar::controller::JointLimitQuality(start->q, chain.limits());
   const std::map<std::string, std::string>& centre = csv.rows[5 * 11 + 5];
@@ -487,7 +488,7 @@ TEST(CliTest, PlotTraceRejectsWhatIsNotATraceNamingIt) {
   for (const auto& [args, code, says] : std::vector<std::tuple<std::string, int, std::string>>{
            {"plot trace /nonexistent/trace.csv", 1, "/nonexistent/trace.csv: no such file"},
            {"plot trace " + not_trace, 1,
-            "not a trace of `ajar run --trace` (bench/trace_writer.h): it lacks the columns "
+            "not a trace of `ajar run --trace` (ajar/sim/trace_writer.h): it lacks the columns "
             "f_WH_N_x, f_WH_N_y"},
            {"plot trace " + header_only, 1, "has no rows"},
            {"plot trace", 2, "trace is required"},

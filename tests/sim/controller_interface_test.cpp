@@ -8,12 +8,29 @@
 #include <memory>
 #include <stdexcept>
 
-#include "ajar/sim/builtin_controllers.h"
+#include "ajar/config/world_file.h"
+#include "ajar/robot/builtin_controllers.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/world_file.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using controller::VectorJ;
+using config::LoadWorldFile;
+using config::WorldSpec;
+using robot::Actuation;
+using robot::BuiltinController;
+using robot::CommandMode;
+using robot::ControllerContext;
+using robot::ControllerFactory;
+using robot::ControllerKind;
+using robot::ControllerTelemetry;
+using robot::RobotCommand;
+using robot::RobotController;
+using robot::RobotState;
+using robot::RobotTakes;
+using robot::TaskHint;
+
 namespace {
 
 const WorldSpec& Kitchen() {

@@ -1,15 +1,23 @@
 // Controller plugins (controller_plugin.h): one that cannot be loaded, lacks the entry point or
 // was built for another ABI is refused with a message naming the file; one whose controller
 // cannot be made or sends NaN or wrongly sized commands ends each episode `controller-error: ...`.
-#include "ajar/sim/controller_plugin.h"
+#include "ajar/robot/controller_plugin.h"
 
 #include <gtest/gtest.h>
 
+#include "ajar/config/world_file.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/world_file.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using config::LoadWorldFile;
+using config::WorldSpec;
+using robot::ControllerFactory;
+using robot::LoadControllerPlugin;
+using robot::LoadControllerPluginOrFailing;
+using robot::kControllerPluginAbiVersion;
+
 namespace {
 
 const WorldSpec& Kitchen() {

@@ -5,11 +5,17 @@
 
 #include <cmath>
 
+#include "ajar/config/world_file.h"
 #include "ajar/geometry/kinematic_chain.h"
-#include "ajar/sim/world_file.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using config::LoadWorldFile;
+using config::MechanismSpec;
+using config::WorldSpec;
+using robot::ControllerKind;
+
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;

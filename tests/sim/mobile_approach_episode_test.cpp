@@ -7,15 +7,24 @@
 
 #include <string>
 
+#include "ajar/config/world_file.h"
 #include "ajar/geometry/base_placement.h"
+#include "ajar/robot/robot_model.h"
+#include "ajar/robot/start_grasp.h"
 #include "ajar/sim/approach.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/start_grasp.h"
-#include "ajar/sim/world_file.h"
 #include "ajar/sim/world_model.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using config::FurnitureSpec;
+using config::LoadWorldFile;
+using config::MechanismSpec;
+using config::WorldSpec;
+using robot::LoadRobotChain;
+using robot::LoadRobotPlatform;
+
 namespace {
 
 const WorldSpec& Mobile() {
@@ -162,8 +171,8 @@ TEST(MobileHomeStartTest, ACrateInTheWayIsDrivenRound) {
   WorldSpec world = Mobile();
   const int microwave = *world.FindMechanism("microwave");
   const MechanismSpec& mechanism = world.mechanisms[static_cast<std::size_t>(microwave)];
-  const geometry::KinematicChain chain = LoadRobotChain(world);
-  const geometry::PlatformModel platform = LoadRobotPlatform(world);
+  const geometry::KinematicChain chain = LoadRobotChain(world.robot);
+  const geometry::PlatformModel platform = LoadRobotPlatform(world.robot);
   const auto plan = [&]() {
     const geometry::CollisionWorld model = BuildCollisionWorld(world);
     return PlanBase(world, chain, platform, model, mechanism, RobotHome(world), 0);
@@ -204,7 +213,7 @@ TEST(MobileHomeStartTest, AHandleOutOfReachIsNoIkBeforeAnySimulation) {
 TEST(MobileHomeStartTest, AWorldWithoutTheZoneIsUnusableInput) {
   WorldSpec world = Mobile();
   world.params.mobile.reset();
-  EXPECT_THROW(PlanBase(world, LoadRobotChain(world), LoadRobotPlatform(world),
+  EXPECT_THROW(PlanBase(world, LoadRobotChain(world.robot), LoadRobotPlatform(world.robot),
                         BuildCollisionWorld(world), world.mechanisms[0], RobotHome(world), 0),
                ConfigError);
 }

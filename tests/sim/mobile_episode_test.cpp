@@ -4,11 +4,16 @@
 
 #include <cmath>
 
+#include "ajar/config/world_file.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/world_file.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using config::LoadWorldFile;
+using config::WorldSpec;
+using robot::ControllerKind;
+
 namespace {
 
 constexpr double kForceBound_N = 66;       // the force limit (60 N) plus 10 %

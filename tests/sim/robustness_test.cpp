@@ -1,11 +1,17 @@
 // Issue 7's promises in whole episodes: realistic sensor and actuator faults, a grasp that lets go.
 #include <gtest/gtest.h>
 
+#include "ajar/config/world_file.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/world_file.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using config::LoadFaultsFile;
+using config::LoadWorldFile;
+using config::MechanismSpec;
+using config::WorldSpec;
+
 namespace {
 
 // The kitchen with the faults of worlds/faults/realistic.yaml (encoder noise and resolution,
@@ -85,7 +91,7 @@ TEST(RobustnessTest, UncooperativeMechanismsEndBlockedWithinFiveSecondsAndTheFor
       EXPECT_EQ(r.reason, "blocked");
       EXPECT_LE(r.time_s, 5.0);
       // Arriving at the stop is an impact through the rigid grasp: the compliant stop
-      // (sim/src/bullet_world.cpp) spreads it over milliseconds, as a real one does.
+      // (sim/physics/src/bullet_world.cpp) spreads it over milliseconds, as a real one does.
       EXPECT_LE(peak_N, 1.10 * limit_N);
       EXPECT_LT(std::abs(r.opening), 0.01);
     }

@@ -3,11 +3,16 @@
 
 #include <cmath>
 
+#include "ajar/config/world_file.h"
 #include "ajar/sim/episode.h"
-#include "ajar/sim/world_file.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using config::LoadWorldFile;
+using config::MechanismSpec;
+using config::WorldSpec;
+
 namespace {
 
 struct SearchRun {

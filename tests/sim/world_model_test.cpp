@@ -4,11 +4,16 @@
 
 #include <gtest/gtest.h>
 
-#include "ajar/sim/world_file.h"
+#include "ajar/config/world_file.h"
 #include "test_shapes.h"
 #include "test_worlds.h"
 
 namespace ajar::sim {
+
+using config::FurnitureSpec;
+using config::LoadWorldFile;
+using config::WorldSpec;
+
 namespace {
 
 constexpr double kTol = 1e-6;

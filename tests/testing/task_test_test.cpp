@@ -7,9 +7,9 @@
 #include <fstream>
 #include <memory>
 
-#include "ajar/sim/builtin_controllers.h"
-#include "ajar/sim/world_file.h"
-#include "../sim/test_worlds.h"
+#include "ajar/config/world_file.h"
+#include "ajar/robot/builtin_controllers.h"
+#include "test_worlds.h"
 
 namespace ajar {
 namespace {
@@ -18,11 +18,11 @@ using ajar::testing::CheckTask;
 using ajar::testing::RunTask;
 using ajar::testing::TaskExpectations;
 
-const sim::WorldSpec& Kitchen() {
-  static const sim::WorldSpec world = sim::LoadWorldFile(sim::testing::KitchenWorldPath());
+const config::WorldSpec& Kitchen() {
+  static const config::WorldSpec world = config::LoadWorldFile(sim::testing::KitchenWorldPath());
   return world;
 }
-sim::ControllerFactory Joint() { return sim::BuiltinController(sim::ControllerKind::kJoint, Kitchen().params); }
+robot::ControllerFactory Joint() { return robot::BuiltinController(robot::ControllerKind::kJoint, Kitchen().params); }
 
 sim::EpisodeResult Result() {
   sim::EpisodeResult r;
@@ -91,23 +91,23 @@ TEST(TaskTestTest, AFailedTaskNamesItsTrace) {
 }
 
 // A controller that reports no telemetry (no q_d) still gets its trace: nan in the q_d columns.
-class SilentController final : public sim::RobotController {
+class SilentController final : public robot::RobotController {
  public:
-  void Start(const sim::RobotState& state, const sim::TaskHint&) override { q_ = state.q; }
-  void Update(const sim::RobotState&, sim::RobotCommand* command) noexcept override {
-    command->mode = sim::CommandMode::kJointSetpoint;
+  void Start(const robot::RobotState& state, const robot::TaskHint&) override { q_ = state.q; }
+  void Update(const robot::RobotState&, robot::RobotCommand* command) noexcept override {
+    command->mode = robot::CommandMode::kJointSetpoint;
     command->q_d_rad = q_;
   }
-  const sim::ControllerTelemetry& telemetry() const override { return telemetry_; }
+  const robot::ControllerTelemetry& telemetry() const override { return telemetry_; }
 
  private:
   controller::VectorJ q_;
-  sim::ControllerTelemetry telemetry_;  // q_d left empty
+  robot::ControllerTelemetry telemetry_;  // q_d left empty
 };
 
 TEST(TaskTestTest, AControllerWithoutTelemetryGetsNanSetPointsInItsTrace) {
   const std::string trace = ::testing::TempDir() + "ajar_task_test_silent.csv";
-  const sim::ControllerFactory silent{"silent", std::nullopt, [](const sim::ControllerContext&) {
+  const robot::ControllerFactory silent{"silent", std::nullopt, [](const robot::ControllerContext&) {
                                         return std::make_unique<SilentController>();
                                       }};
   sim::EpisodeResult result;

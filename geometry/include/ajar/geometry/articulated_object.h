@@ -2,7 +2,7 @@
 // An articulated piece of furniture read from URDF in the PartNet-Mobility style: a fixed base
 // link, exactly one movable joint (revolute, prismatic or continuous) and the moving link it
 // carries, primitive collision shapes, an <inertial> on the moving link. URDF has no springs and
-// Bullet ignores URDF damping and friction, so a world file adds those (sim/src/world_file.cpp).
+// Bullet ignores URDF damping and friction, so a world file adds those (sim/config/src/world_file.cpp).
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>

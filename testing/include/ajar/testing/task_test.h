@@ -2,7 +2,7 @@
 // End-to-end task tests for GoogleTest: run one task of a world with a controller and assert
 // what matters for it, in one line,
 //
-//   const sim::WorldSpec kitchen = sim::LoadWorldFile(sim::DataDir() + "/kitchen.yaml");
+//   const config::WorldSpec kitchen = config::LoadWorldFile(config::DataDir() + "/kitchen.yaml");
 //   using ajar::testing::TaskExpectations;
 //   EXPECT_TRUE(ajar::testing::RunTask(kitchen, "drawer", MyController(),
 //                                      TaskExpectations().OpenedToTarget().WithinTime(10)
@@ -18,8 +18,8 @@
 #include <optional>
 #include <string>
 
-#include "ajar/sim/config.h"
-#include "ajar/sim/controller_context.h"
+#include "ajar/config/world_spec.h"
+#include "ajar/robot/controller_context.h"
 #include "ajar/sim/episode.h"
 
 namespace ajar::testing {
@@ -67,10 +67,10 @@ struct TaskRunOptions {
 /// Runs mechanism `mechanism` (its name in the world file) of `world` with `controller` and checks
 /// `expect`. Success, or a failure whose message says which expectations failed and by how much,
 /// and where the trace is. `result`, when not null, receives the episode's result. An unknown
-/// mechanism, a world or controller that cannot run (sim::ConfigError, geometry::ModelError) fails
+/// mechanism, a world or controller that cannot run (ConfigError, geometry::ModelError) fails
 /// with the error's message instead of throwing.
-::testing::AssertionResult RunTask(const sim::WorldSpec& world, const std::string& mechanism,
-                                   const sim::ControllerFactory& controller,
+::testing::AssertionResult RunTask(const config::WorldSpec& world, const std::string& mechanism,
+                                   const robot::ControllerFactory& controller,
                                    const TaskExpectations& expect,
                                    const TaskRunOptions& options = {},
                                    sim::EpisodeResult* result = nullptr);

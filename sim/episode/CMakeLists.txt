@@ -1,0 +1,18 @@
+# ajar::sim: an episode. It builds the simulated world from a world file's structs, plans and
+# executes the approach on the robot's own models, steps the robot side and the physics, and
+# measures the outcome from ground truth the robot never sees; traces of it.
+add_library(ajar_sim
+  src/episode.cpp
+  src/approach.cpp
+  src/world_model.cpp
+  src/trace_writer.cpp
+)
+add_library(ajar::sim ALIAS ajar_sim)
+set_target_properties(ajar_sim PROPERTIES EXPORT_NAME sim)
+target_include_directories(ajar_sim PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ajar_sim
+  PUBLIC ajar::robot ajar::config ajar::scenario ajar::geometry ajar::controller
+  PRIVATE ajar::physics)
+ajar_set_warnings(ajar_sim)

@@ -1,0 +1,40 @@
+#pragma once
+// The robot's own model of itself from its description (robot_spec.h): the kinematic chain, the
+// platform of a mobile robot and the wrist sensor's payload, read from its URDF by geometry/. The
+// world file's reader (ajar/config/world_file.h) checks the same when it reads the file, naming
+// the file and the line; these name the field only.
+#include <optional>
+#include <string>
+
+#include "ajar/geometry/kinematic_chain.h"
+#include "ajar/geometry/platform.h"
+#include "ajar/robot/robot_spec.h"
+
+namespace ajar::robot {
+
+/// Where a robot description does not fit its chain: the field of the world file's `robot:`
+/// section ("seed_posture", "home") and what is wrong with it.
+struct RobotMismatch {
+  std::string field;
+  std::string what;  ///< "expected 7 angles for <urdf>, got 3"
+};
+
+/// Why `robot` does not fit its chain, or nullopt: robot.seed_posture needs one angle per joint,
+/// and robot.home (if any) too, each inside its joint's limits by kStartGraspLimitMargin_rad (the
+/// approach plans there).
+std::optional<RobotMismatch> RobotChainMismatch(const RobotSpec& robot,
+                                                const geometry::KinematicChain& chain);
+
+/// The robot's chain from base_link to ee_link of its URDF. Throws geometry::ModelError for a URDF
+/// it cannot use, ConfigError with RobotChainMismatch's reason ("field 'robot.home_deg': ...").
+geometry::KinematicChain LoadRobotChain(const RobotSpec& robot);
+
+/// The platform of a mobile robot (robot.mobile_base set), from its URDF. Throws
+/// geometry::ModelError for a URDF it cannot use, ConfigError for a robot without a mobile base.
+geometry::PlatformModel LoadRobotPlatform(const RobotSpec& robot);
+
+/// The wrist sensor's frame and the payload beyond it, for a robot with robot.ft_sensor_link;
+/// throws ConfigError if that link is not rigidly part of the chain's last link.
+geometry::Payload LoadWristSensor(const RobotSpec& robot, const geometry::KinematicChain& chain);
+
+}  // namespace ajar::robot

@@ -1,0 +1,222 @@
+#include "ajar/robot/mobile_robot_controller.h"
+
+#include <algorithm>
+
+#include "ajar/controller/cartesian_setpoint.h"
+#include "ajar/controller/config_error.h"
+#include "ajar/controller/force_limit.h"
+#include "ajar/controller/joint_limit_quality.h"
+#include "ajar/controller/linear_algebra.h"
+#include "ajar/controller/null_space_posture.h"
+
+namespace ajar::robot {
+namespace {
+
+const MobileControllerParams& MobileSection(const ControllerParams& params) {
+  if (!params.mobile)
+    throw ConfigError("the mobile manipulator's controller needs the parameter file's 'mobile' section");
+  return *params.mobile;
+}
+
+// The base law's limits come from the platform's drives (the robot), its gains from the parameters.
+controller::BaseLawParams WithLimits(controller::BaseLawParams law, const MobileBaseSpec& base,
+                                     const controller::JointLimits& arm_limits) {
+  law.arm_limits = arm_limits;
+  law.limits.max_speed_m_per_s = base.max_speed_m_per_s;
+  law.limits.max_yaw_rate_rad_per_s = base.max_yaw_rate_rad_per_s;
+  law.limits.max_accel_m_per_s2 = base.max_accel_m_per_s2;
+  law.limits.max_yaw_accel_rad_per_s2 = base.max_yaw_accel_rad_per_s2;
+  return law;
+}
+
+}  // namespace
+
+MobileRobotController::MobileRobotController(const ControllerParams& params,
+                                             const geometry::KinematicChain& chain,
+                                             const geometry::PlatformModel& platform,
+                                             const MobileBaseSpec& base,
+                                             const geometry::Payload& sensor,
+                                             const Eigen::Vector3d& gravity_W,
+                                             double control_period_s,
+                                             const geometry::CollisionWorld* world_model)
+    : mobile_(MobileSection(params)),
+      pinv_damping_(params.joint.pinv_damping),
+      null_space_(params.joint.null_space),
+      chain_(chain),
+      platform_(platform),
+      sensor_(sensor),
+      gravity_W_(gravity_W),
+      dt_(control_period_s),
+      limits_(chain.limits()),
+      qdot_limit_(chain.velocity_limits()),
+      estimator_(params.estimator),
+      search_(params.startup_search),
+      give_up_(params.give_up),
+      limit_margin_rad_(params.setpoint_limit_margin_rad),
+      admittance_(mobile_.admittance),
+      base_law_(WithLimits(mobile_.base, base, chain.limits())),
+      zone_(chain, platform, mobile_.zone),
+      data_(chain) {
+  const int n = chain.num_joints();
+  J_.resize(6, n);
+  J_point_.resize(6, n);
+  unit_stiffness_ = controller::VectorJ::Ones(n);
+  for (auto& link : base_input_.links) link.Jp_link.resize(3, n);
+  if (base_law_.obstacles.enabled) {
+    if (world_model == nullptr)
+      throw ConfigError("controller 'cartesian': the base's obstacle field (mobile.base.obstacles) "
+                        "needs the robot's map of the world (ControllerContext::world_model)");
+    obstacles_.emplace(platform, *world_model);
+  }
+}
+
+void MobileRobotController::Start(const RobotState& state, const TaskHint& hint) {
+  estimator_.Reset(hint.initial_direction_W);
+  search_.Reset(hint.initial_direction_W);
+  const Eigen::Isometry3d X_WB = geometry::PlatformPoseFromPlanar(state.base_pose_W) * platform_.X_PA;
+  geometry::ForwardKinematics(chain_, X_WB, state.q, &data_);
+  admittance_.Reset(data_.X_WE);
+  p_d_W_ = data_.X_WE.translation();  // no offset: no force at the start
+  p_WE_start_ = p_d_W_;
+  give_up_.Reset(p_WE_start_);
+  b_dot_W_.setZero();
+  exploration_scale_ = 1;
+  telemetry_ = ControllerTelemetry{};
+  telemetry_.q_d = state.q;
+  telemetry_.p_d_W = p_d_W_;
+  telemetry_.d_hat_W = hint.initial_direction_W.normalized();
+}
+
+void MobileRobotController::Update(const RobotState& state, RobotCommand* command) noexcept {
+  const Eigen::Isometry3d X_WP = geometry::PlatformPoseFromPlanar(state.base_pose_W);
+  geometry::ForwardKinematics(chain_, X_WP * platform_.X_PA, state.q, &data_);
+  geometry::EndEffectorJacobian(chain_, data_, &J_);
+  const Eigen::Vector3d p_WE = data_.X_WE.translation();
+  const Eigen::Matrix<double, 6, 3> J_bE = controller::BaseMotionJacobian(p_WE, X_WP.translation());
+
+  // Sec. 2.1 on the hand's velocity in W: the arm's share and the platform's.
+  const Eigen::Vector3d v_WE =
+      J_.topRows<3>() * state.qdot + J_bE.topRows<3>() * state.base_velocity_W;
+  const controller::ConstraintEstimate& estimate = estimator_.Update(v_WE);
+  const Eigen::Vector3d& explore_W =
+      search_.Update(estimate, exploration_scale_, (p_WE - p_WE_start_).norm(), dt_);
+
+  // The hand force from the wrist sensor, the hand's weight removed (tool-load compensation from
+  // the model; the hand's inertia is left in, as a real robot's compensation leaves it).
+  const Eigen::Isometry3d X_WS = data_.X_WL[sensor_.link_index] * sensor_.X_LS;
+  const Eigen::Vector3d p_WS = X_WS.translation();
+  const Eigen::Vector3d load_W = -sensor_.inertial_S.mass_kg * gravity_W_;
+  const Eigen::Vector3d p_W_load = X_WS * sensor_.inertial_S.p_LC;
+  const Eigen::Vector3d f_WH = X_WS.linear() * state.f_S - load_W;
+  const Eigen::Vector3d m_WH = X_WS.linear() * state.m_S - (p_W_load - p_WS).cross(load_W) -
+                               (p_WE - p_WS).cross(f_WH);  // about the grasp point E
+
+  // Eqs. (4)-(5) on p_d, the force limit on the commanded static force K_p (p_d - p).
+  const Eigen::Vector3d dp_W = p_d_W_ - p_WE;
+  exploration_scale_ = controller::ExplorationScale(
+      mobile_.admittance.stiffness_N_per_m * dp_W.norm(), mobile_.force_limit);
+  p_d_W_ += dt_ * controller::CartesianSetpointVelocity(explore_W, dp_W, exploration_scale_,
+                                                         mobile_.cartesian);
+  // Eq. (3).
+  admittance_.Update(f_WH, m_WH, p_d_W_, dt_);
+  // A hand that cannot follow C (a joint at its limit, an obstacle) must not let C run away: C is
+  // pulled back to within max_error of the hand, and comes to rest there.
+  const Eigen::Vector3d lag_W = admittance_.X_WC().translation() - p_WE;
+  const bool lagging = lag_W.norm() > mobile_.max_tracking_error_m;
+  if (lagging) {
+    Eigen::Isometry3d X_WC = admittance_.X_WC();
+    X_WC.translation() = p_WE + mobile_.max_tracking_error_m * lag_W.normalized();
+    admittance_.Reset(X_WC);
+  }
+
+  // Sec. 2.3: the base.
+  double min_zone_m = 0;
+  int active = 0;
+  double quality = controller::JointLimitQuality(state.q, limits_);
+  if (mobile_.base_enabled) {
+    const int count = zone_.Distances(data_, X_WP, zone_distances_.data());
+    base_input_.num_links = count;
+    for (int i = 0; i < count; ++i) {
+      const geometry::ZoneDistance& d = zone_distances_[i];
+      controller::ZoneLinkInput& link = base_input_.links[i];
+      link.distance_m = d.distance_m;
+      link.p_link_W = d.p_W_on_link;
+      link.p_zone_W = d.p_W_on_zone;
+      link.n_W = d.n_W;
+      geometry::PointJacobian(chain_, data_, d.link_index, d.p_W_on_link, &J_point_);
+      link.Jp_link = J_point_.topRows<3>();
+    }
+    base_input_.num_obstacles = 0;
+    if (obstacles_) {
+      const int near = obstacles_->Nearest(X_WP, base_law_.obstacles.influence_m,
+                                           obstacle_distances_.data(), controller::kMaxObstacles);
+      for (int k = 0; k < near; ++k) {
+        const geometry::PlatformObstacle& o = obstacle_distances_[static_cast<std::size_t>(k)];
+        controller::ObstacleInput& input = base_input_.obstacles[static_cast<std::size_t>(k)];
+        input.distance_m = o.distance_m;
+        input.n_W = o.n_W;
+        input.p_platform_W = o.p_W_on_platform;
+      }
+      base_input_.num_obstacles = near;
+    }
+    base_input_.J_arm_WE = J_;
+    base_input_.p_WE = p_WE;
+    base_input_.p_WP = X_WP.translation();
+    base_input_.q = state.q;
+    const controller::BaseCommand base =
+        controller::ComputeBaseCommand(base_input_, base_law_, b_dot_W_, dt_);
+    b_dot_W_ = base.b_dot_W;
+    quality = base.quality;
+    min_zone_m = base.min_distance_m;
+    telemetry_.min_obstacle_distance_m = base.min_obstacle_distance_m;
+    telemetry_.active_obstacles = base.active_obstacles;
+    active = base.active_links;
+    telemetry_.quality_gradient = base.quality_gradient;
+  } else {
+    b_dot_W_.setZero();
+  }
+
+  // Eq. (8): the arm tracks C's twist (plus a position-error correction: the servo's
+  // integration drifts) minus what the platform's motion already does to the hand. The hand's
+  // orientation has no target (zero rotational stiffness at a caging grasp): it follows C's
+  // damped rotation and, in the arm's null space of hand translation, the ascent of eq. (9)
+  // (the posture term the joint laws use, here with unit stiffness: no hand motion).
+  controller::Twist6 twist_W;
+  twist_W.head<3>() = admittance_.v_WC() +
+                      mobile_.tracking_gain_per_s * (admittance_.X_WC().translation() - p_WE);
+  twist_W.tail<3>() = admittance_.w_WC();
+  // A real arm's Cartesian speed limits: a force spike must not fling the hand.
+  const double speed = twist_W.head<3>().norm();
+  if (speed > mobile_.max_speed_m_per_s) twist_W.head<3>() *= mobile_.max_speed_m_per_s / speed;
+  const double rate = twist_W.tail<3>().norm();
+  if (rate > mobile_.max_rate_rad_per_s) twist_W.tail<3>() *= mobile_.max_rate_rad_per_s / rate;
+  const controller::Twist6 arm_twist_W = controller::CompensatedArmTwist(twist_W, J_bE, b_dot_W_);
+  controller::VectorJ qdot = controller::DampedPseudoInverseTimes(J_, arm_twist_W, pinv_damping_);
+  qdot += controller::NullSpacePostureVelocity(state.q, J_.topRows<3>(), unit_stiffness_, limits_,
+                                               null_space_);
+  // Within the joints' speed limits, direction kept.
+  double over = 1;
+  for (int i = 0; i < qdot.size(); ++i) over = std::max(over, std::abs(qdot[i]) / qdot_limit_[i]);
+  command->mode = CommandMode::kJointVelocity;
+  command->qdot_rad_per_s = qdot / over;
+  command->base_velocity_W = b_dot_W_;
+
+  // Pinned: a joint at its limit margin, or the hand unable to follow C.
+  const bool pinned = lagging || (state.q - limits_.lower).minCoeff() <= limit_margin_rad_ ||
+                      (limits_.upper - state.q).minCoeff() <= limit_margin_rad_;
+  telemetry_.verdict = give_up_.Update(exploration_scale_, p_WE, pinned, dt_);
+  telemetry_.q_d = state.q;
+  telemetry_.p_d_W = p_d_W_;
+  telemetry_.d_hat_W = estimate.d_hat_W;
+  telemetry_.estimate_valid = estimate.valid();
+  telemetry_.explore_W = explore_W;
+  telemetry_.searching = search_.phase() == controller::SearchPhase::kSearching;
+  telemetry_.f_hat_WE = mobile_.admittance.stiffness_N_per_m * dp_W;
+  telemetry_.exploration_scale = exploration_scale_;
+  telemetry_.quality = quality;
+  telemetry_.min_zone_distance_m = min_zone_m;
+  telemetry_.zone_active_links = active;
+  telemetry_.base_command_W = b_dot_W_;
+}
+
+}  // namespace ajar::robot

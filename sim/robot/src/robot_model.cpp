@@ -1,0 +1,60 @@
+#include "ajar/robot/robot_model.h"
+
+#include <cmath>
+#include <string>
+
+#include "ajar/controller/config_error.h"
+#include "ajar/robot/start_grasp.h"
+
+namespace ajar::robot {
+
+std::optional<RobotMismatch> RobotChainMismatch(const RobotSpec& robot,
+                                                const geometry::KinematicChain& chain) {
+  const int n = chain.num_joints();
+  const auto angles = [&](std::size_t count) {
+    return "expected " + std::to_string(n) + " angles for " + robot.urdf_path + ", got " +
+           std::to_string(count);
+  };
+  if (static_cast<int>(robot.seed_posture_rad.size()) != n)
+    return RobotMismatch{"seed_posture", angles(robot.seed_posture_rad.size())};
+  if (!robot.home_rad) return std::nullopt;
+  const std::vector<double>& home = *robot.home_rad;
+  if (static_cast<int>(home.size()) != n) return RobotMismatch{"home", angles(home.size())};
+  const double margin = kStartGraspLimitMargin_rad;
+  const auto deg = [](double rad) { return std::to_string(rad * 180.0 / M_PI); };
+  for (int i = 0; i < n; ++i) {
+    const geometry::ChainJoint& joint = chain.joints()[static_cast<std::size_t>(i)];
+    const double q = home[static_cast<std::size_t>(i)];
+    if (q < joint.lower + margin || q > joint.upper - margin)
+      return RobotMismatch{"home", "joint " + std::to_string(i + 1) + " ('" + joint.name +
+                                       "') at " + deg(q) + " deg is not inside its limits [" +
+                                       deg(joint.lower) + ", " + deg(joint.upper) +
+                                       "] deg by the planner's margin of " + deg(margin) + " deg"};
+  }
+  return std::nullopt;
+}
+
+geometry::KinematicChain LoadRobotChain(const RobotSpec& robot) {
+  geometry::KinematicChain chain =
+      geometry::KinematicChain::FromUrdfFile(robot.urdf_path, robot.base_link, robot.ee_link);
+  // The world file writes angles with their unit; a description made in code names it _deg.
+  if (const std::optional<RobotMismatch> mismatch = RobotChainMismatch(robot, chain))
+    throw ConfigError("field 'robot." + mismatch->field + "_deg': " + mismatch->what);
+  return chain;
+}
+
+geometry::PlatformModel LoadRobotPlatform(const RobotSpec& robot) {
+  if (!robot.mobile_base) throw ConfigError("field 'robot': the robot has no mobile base");
+  return geometry::ReadPlatform(robot.urdf_path, robot.mobile_base->platform_link, robot.base_link);
+}
+
+geometry::Payload LoadWristSensor(const RobotSpec& robot, const geometry::KinematicChain& chain) {
+  const std::string& link = robot.ft_sensor_link;
+  const std::optional<geometry::Payload> payload = chain.PayloadBeyond(link);
+  if (!payload || payload->link_index != chain.num_joints())
+    throw ConfigError("field 'robot': the wrist sensor link '" + link + "' of " + robot.urdf_path +
+                      " is not rigidly part of the chain's last link");
+  return *payload;
+}
+
+}  // namespace ajar::robot

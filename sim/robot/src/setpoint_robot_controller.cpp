@@ -1,0 +1,93 @@
+#include "ajar/robot/setpoint_robot_controller.h"
+
+namespace ajar::robot {
+namespace {
+
+controller::VectorJ Uniform(int n, double value) {
+  controller::VectorJ v(n);
+  v.setConstant(value);
+  return v;
+}
+
+// The search is ajar's addition to eqs. (6)-(7); the baseline stays as the paper describes it.
+controller::DirectionSearchParams SearchFor(ControllerKind kind, controller::DirectionSearchParams p) {
+  if (kind != ControllerKind::kJoint) p.enabled = false;
+  return p;
+}
+
+}  // namespace
+
+SetpointRobotController::SetpointRobotController(ControllerKind kind, const ControllerParams& params,
+                                                 const geometry::KinematicChain& chain,
+                                                 const Eigen::Isometry3d& X_WB,
+                                                 double control_period_s)
+    : kind_(kind),
+      params_(params),
+      chain_(chain),
+      X_WB_(X_WB),
+      dt_(control_period_s),
+      limits_(chain.limits()),
+      estimator_(params.estimator),
+      search_(SearchFor(kind, params.startup_search)),
+      give_up_(params.give_up),
+      joint_law_(params.joint, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
+      follow_law_(params.follow, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
+      data_(chain),
+      data_d_(chain) {
+  const int n = chain.num_joints();
+  J_.resize(6, n);
+  J_d_.resize(6, n);
+  q_d_.resize(n);
+}
+
+void SetpointRobotController::Start(const RobotState& state, const TaskHint& hint) {
+  estimator_.Reset(hint.initial_direction_W);
+  search_.Reset(hint.initial_direction_W);
+  q_d_ = state.q;  // no deflection: no force at the start
+  command_.exploration_scale = 1;  // nothing has stalled yet
+  geometry::ForwardKinematics(chain_, X_WB_, state.q, &data_);
+  p_WE_start_ = data_.X_WE.translation();
+  give_up_.Reset(p_WE_start_);
+  telemetry_ = ControllerTelemetry{};
+  telemetry_.q_d = q_d_;
+  telemetry_.d_hat_W = hint.initial_direction_W.normalized();
+}
+
+void SetpointRobotController::Update(const RobotState& state, RobotCommand* command) noexcept {
+  geometry::ForwardKinematics(chain_, X_WB_, state.q, &data_);
+  geometry::EndEffectorJacobian(chain_, data_, &J_);
+  const Eigen::Vector3d v_WE = J_.topRows<3>() * state.qdot;
+  const controller::ConstraintEstimate& estimate = estimator_.Update(v_WE);
+  // command_ still holds the previous cycle's force-limit scale. The hand's net displacement, not
+  // its path length: a hand that jitters against a stop has gone nowhere.
+  const double hand_displacement_m = (data_.X_WE.translation() - p_WE_start_).norm();
+  const Eigen::Vector3d& explore_W =
+      search_.Update(estimate, command_.exploration_scale, hand_displacement_m, dt_);
+
+  if (kind_ == ControllerKind::kJoint) {
+    joint_law_.Compute(state.q, q_d_, J_, explore_W, &command_);
+  } else {
+    geometry::ForwardKinematics(chain_, X_WB_, q_d_, &data_d_);
+    geometry::EndEffectorJacobian(chain_, data_d_, &J_d_);
+    follow_law_.Compute(state.q, q_d_, J_, J_d_, data_.X_WE.translation(),
+                        data_d_.X_WE.translation(), explore_W, &command_);
+  }
+  controller::IntegrateSetpoint(command_.u, dt_, limits_, params_.setpoint_limit_margin_rad, &q_d_);
+  command->mode = CommandMode::kJointSetpoint;
+  command->q_d_rad = q_d_;
+  // Pinned: some joint's set-point on its bound (IntegrateSetpoint keeps it there).
+  const double margin = params_.setpoint_limit_margin_rad + 1e-9;
+  const bool pinned = ((q_d_ - limits_.lower).minCoeff() <= margin) ||
+                      ((limits_.upper - q_d_).minCoeff() <= margin);
+  telemetry_.verdict = give_up_.Update(command_.exploration_scale, data_.X_WE.translation(), pinned, dt_);
+
+  telemetry_.q_d = q_d_;
+  telemetry_.d_hat_W = estimate.d_hat_W;
+  telemetry_.estimate_valid = estimate.valid();
+  telemetry_.explore_W = explore_W;
+  telemetry_.searching = search_.phase() == controller::SearchPhase::kSearching;
+  telemetry_.f_hat_WE = command_.f_hat_WE;
+  telemetry_.exploration_scale = command_.exploration_scale;
+}
+
+}  // namespace ajar::robot

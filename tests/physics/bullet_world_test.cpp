@@ -1,0 +1,374 @@
+#include "ajar/physics/bullet_world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "ajar/config/world_file.h"
+#include "ajar/geometry/kinematic_chain.h"
+#include "test_worlds.h"
+
+namespace ajar::physics {
+
+using config::FurnitureSpec;
+using config::MechanismSpec;
+using controller::VectorJ;
+using config::FurnitureSpec;
+using config::MechanismSpec;
+
+namespace {
+
+const Eigen::Vector3d kGravity(0, 0, -9.81);
+constexpr double kDt = 0.001;
+
+geometry::KinematicChain LoadLwr() {
+  return geometry::KinematicChain::FromUrdfFile(sim::testing::SourcePath("worlds/robots/lwr4.urdf"),
+                                                "lwr_base", "lwr_ee");
+}
+
+Eigen::Isometry3d SomeBasePose() {
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.1, -0.2, 0.3);
+  X_WB.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 0.3, 1).normalized()).toRotationMatrix();
+  return X_WB;
+}
+
+// A mechanism with nothing but the fields under test set.
+MechanismSpec Slider(const Eigen::Vector3d& axis_W, double mass_kg, double friction_N) {
+  MechanismSpec s;
+  s.name = "slider";
+  s.type = MechanismSpec::Type::kPrismatic;
+  s.axis_W = axis_W.normalized();
+  s.p_WH = Eigen::Vector3d(0.6, 0.0, 0.5);
+  s.SetBox(Eigen::Vector3d(0.2, 0.2, 0.2), Eigen::Isometry3d(Eigen::Translation3d(0.7, 0.0, 0.5)), mass_kg);
+  s.friction = friction_N;
+  s.lower = -2;
+  s.upper = 2;
+  s.target = 1;
+  s.time_limit_s = 1;
+  return s;
+}
+
+TEST(BulletWorldTest, ArmLinkPosesMatchTheKinematicModel) {
+  const geometry::KinematicChain chain = LoadLwr();
+  const int n = chain.num_joints();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  geometry::KinematicsData data(chain);
+  for (int trial = 0; trial < 5; ++trial) {
+    VectorJ q(n);
+    for (int i = 0; i < n; ++i) q[i] = 0.9 * chain.joints()[i].upper * unit(rng);
+    BulletWorld world(kGravity, kDt);
+    world.AddArm(chain, SomeBasePose(), q);
+    geometry::ForwardKinematics(chain, SomeBasePose(), q, &data);
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Isometry3d X_bullet = world.ArmLinkPose(k);
+      EXPECT_LT((X_bullet.translation() - data.X_WL[k].translation()).norm(), 1e-9) << "link " << k;
+      EXPECT_LT((X_bullet.linear() - data.X_WL[k].linear()).norm(), 1e-9) << "link " << k;
+    }
+    const ArmReading reading = world.ReadArm();
+    EXPECT_LT((reading.q - q).norm(), 1e-12);
+  }
+}
+
+TEST(BulletWorldTest, ModelGravityTorquesHoldTheSimulatedArmStill) {
+  const geometry::KinematicChain chain = LoadLwr();
+  const int n = chain.num_joints();
+  VectorJ q0(n);
+  q0 << 0.3, 0.7, -0.4, 1.1, 0.5, -0.6, 0.2;
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+  geometry::KinematicsData data(chain);
+  VectorJ g(n);
+  for (int step = 0; step < 1000; ++step) {
+    geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), world.ReadArm().q, &data);
+    geometry::GravityTorques(chain, data, kGravity, &g);
+    world.SetArmTorques(g);
+    world.Step();
+  }
+  // Without compensation the arm falls by radians in a second; with it, it drifts by nothing.
+  EXPECT_LT((world.ReadArm().q - q0).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(world.time_s(), 1.0, 1e-9);
+}
+
+TEST(BulletWorldTest, UncompensatedArmFalls) {
+  const geometry::KinematicChain chain = LoadLwr();
+  VectorJ q0(7);
+  q0 << 0.0, 0.7, 0.0, 0.5, 0.0, 0.0, 0.0;
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+  for (int step = 0; step < 200; ++step) world.Step();
+  EXPECT_GT(world.ReadArm().q[1] - q0[1], 0.05);  // J2 tips further forward under gravity
+}
+
+// A 4 kg vertical slider held by the arm: the arm's torques are g(q) plus J_p^T of the weight,
+// so the grasp must carry exactly the weight, upwards. This pins down the sign, frame and scale of
+// GraspForce_W().
+TEST(BulletWorldTest, GraspForceIsTheForceTheRobotAppliesToTheHandle) {
+  const geometry::KinematicChain chain = LoadLwr();
+  const int n = chain.num_joints();
+  VectorJ q0(n);
+  q0 << 0.0, 0.6, 0.0, 1.2, 0.0, -0.4, 0.0;
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q0, &data);
+  MechanismSpec slider = Slider(Eigen::Vector3d::UnitZ(), 4.0, 0.0);
+  slider.p_WH = data.X_WE.translation();
+  slider.SetBox(Eigen::Vector3d(0.2, 0.2, 0.2),
+                Eigen::Isometry3d(Eigen::Translation3d(slider.p_WH + Eigen::Vector3d(0.15, 0, 0))), 4.0);
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+  const int index = world.AddMechanism(slider);
+  world.Grasp(index);
+  const Eigen::Vector3d weight_support_W(0, 0, 4.0 * 9.81);
+  geometry::Jacobian6 J(6, n);
+  VectorJ g(n);
+  for (int step = 0; step < 300; ++step) {
+    geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), world.ReadArm().q, &data);
+    geometry::EndEffectorJacobian(chain, data, &J);
+    geometry::GravityTorques(chain, data, kGravity, &g);
+    world.SetArmTorques(g + J.topRows<3>().transpose() * weight_support_W);
+    world.Step();
+  }
+  EXPECT_LT((world.GraspForce_W() - weight_support_W).norm(), 0.01 * weight_support_W.norm())
+      << world.GraspForce_W().transpose();
+  EXPECT_LT(std::abs(world.ReadMechanism(index).q), 1e-4);
+  EXPECT_LT(world.GraspError_m(), 1e-4);
+}
+
+TEST(BulletWorldTest, PrismaticJointSlidesAlongItsAxisWithCoulombFriction) {
+  // A 2 kg slider on an inclined axis, friction 5 N: gravity along the axis is 2 * 9.81 * sin(45)
+  // = 13.87 N, so it accelerates at (13.87 - 5) / 2 = 4.436 m/s^2 down the axis.
+  const Eigen::Vector3d axis_W = Eigen::Vector3d(1, 0, 1).normalized();
+  BulletWorld world(kGravity, kDt);
+  const int index = world.AddMechanism(Slider(axis_W, 2.0, 5.0));
+  const Eigen::Vector3d p0 = world.ReadMechanism(index).p_WH;
+  for (int step = 0; step < 500; ++step) world.Step();
+  const MechanismState s = world.ReadMechanism(index);
+  const double expected_q = -0.5 * (2 * 9.81 * std::sqrt(0.5) - 5.0) / 2.0 * 0.5 * 0.5;
+  EXPECT_NEAR(s.q, expected_q, 0.01 * std::abs(expected_q));
+  EXPECT_LT((s.p_WH - (p0 + s.q * axis_W)).norm(), 1e-9);
+  EXPECT_LT((s.tangent_W - axis_W).norm(), 1e-12);
+}
+
+TEST(BulletWorldTest, FrictionAboveTheLoadHoldsTheSlider) {
+  BulletWorld world(kGravity, kDt);
+  const int index = world.AddMechanism(Slider(Eigen::Vector3d::UnitZ(), 2.0, 25.0));  // > 19.6 N
+  for (int step = 0; step < 500; ++step) world.Step();
+  EXPECT_LT(std::abs(world.ReadMechanism(index).q), 1e-4);
+}
+
+TEST(BulletWorldTest, RevoluteHandleMovesAlongTheReportedTangent) {
+  // An oven-style door: horizontal hinge along y at z = 0.2; gravity swings it open.
+  MechanismSpec door;
+  door.name = "oven";
+  door.type = MechanismSpec::Type::kRevolute;
+  door.p_WA = Eigen::Vector3d(0.6, 0, 0.2);
+  door.axis_W = Eigen::Vector3d::UnitY();  // positive rotation tips the top towards +x
+  door.p_WH = Eigen::Vector3d(0.6, 0, 0.6);
+  door.lower = -0.1;
+  door.upper = 1.6;
+  door.damping = 0.5;
+  door.SetBox(Eigen::Vector3d(0.02, 0.5, 0.45),  // its COM just off balance, 1 mm towards +x
+              Eigen::Isometry3d(Eigen::Translation3d(0.601, 0, 0.425)), 3.0);
+  BulletWorld tipped(kGravity, kDt);
+  const int tipped_index = tipped.AddMechanism(door);
+  Eigen::Vector3d previous = tipped.ReadMechanism(tipped_index).p_WH;
+  for (int step = 0; step < 2000; ++step) {
+    tipped.Step();
+    const MechanismState s = tipped.ReadMechanism(tipped_index);
+    EXPECT_NEAR((s.p_WH - door.p_WA).norm(), 0.4, 1e-9);
+    const Eigen::Vector3d moved = s.p_WH - previous;
+    // The tangent points the opening way; after the bounce off the limit the door moves back.
+    if (moved.norm() > 1e-6) {
+      EXPECT_GT(std::copysign(1.0, s.qdot) * moved.normalized().dot(s.tangent_W), 0.999);
+    }
+    previous = s.p_WH;
+  }
+  EXPECT_GT(tipped.ReadMechanism(tipped_index).q, 1.5);  // fell open onto its upper limit
+}
+
+TEST(BulletWorldTest, TorsionalSpringWithPreloadSettlesAtItsEquilibrium) {
+  // Vertical hinge (gravity does nothing), spring 2 N m/rad with 1 N m preload, limits open below
+  // zero: it settles where -(1 + 2 q) = 0, q = -0.5 rad.
+  MechanismSpec door;
+  door.name = "spring_door";
+  door.type = MechanismSpec::Type::kRevolute;
+  door.p_WA = Eigen::Vector3d(0.6, 0.3, 0.5);
+  door.axis_W = Eigen::Vector3d::UnitZ();
+  door.p_WH = Eigen::Vector3d(0.6, 0.0, 0.5);
+  door.SetBox(Eigen::Vector3d(0.02, 0.4, 0.5), Eigen::Isometry3d(Eigen::Translation3d(0.61, 0.1, 0.5)), 2.0);
+  door.damping = 0.3;
+  door.spring_stiffness = 2.0;
+  door.spring_preload = 1.0;
+  door.lower = -1.5;
+  door.upper = 1.5;
+  BulletWorld world(kGravity, kDt);
+  const int index = world.AddMechanism(door);
+  for (int step = 0; step < 8000; ++step) world.Step();
+  EXPECT_NEAR(world.ReadMechanism(index).q, -0.5, 1e-3);
+}
+
+TEST(BulletWorldTest, ReportsArmContactWithFurniture) {
+  const geometry::KinematicChain chain = LoadLwr();
+  VectorJ q0 = VectorJ::Zero(7);
+  q0[1] = 0.3;  // leaning towards the wall
+  // A box wall, and a cylindrical pillar (axis along the piece's z) with the same front face x = 0.45.
+  FurnitureSpec wall;
+  wall.name = "wall";
+  wall.shape.box_size_m = Eigen::Vector3d(0.1, 1, 2);
+  wall.X_WF.translation() = Eigen::Vector3d(0.5, 0, 1);
+  FurnitureSpec pillar;
+  pillar.name = "pillar";
+  pillar.shape.kind = geometry::CollisionShape::Kind::kCylinder;
+  pillar.shape.radius_m = 0.05;
+  pillar.shape.length_m = 2;
+  pillar.X_WF.translation() = Eigen::Vector3d(0.5, 0, 1);
+  for (const FurnitureSpec& piece : {wall, pillar}) {
+    BulletWorld world(kGravity, kDt);
+    world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+    world.AddFurniture(piece);
+    for (int step = 0; step < 20; ++step) world.Step();
+    EXPECT_TRUE(world.Contacts().empty()) << piece.name;  // the arm starts 0.2 m clear of it
+    for (int step = 0; step < 1500; ++step) world.Step();  // uncompensated, it falls onto it
+    bool touched = false;
+    for (const ContactReport& c : world.Contacts())
+      touched |= (c.body_a == "furniture/" + piece.name || c.body_b == "furniture/" + piece.name);
+    EXPECT_TRUE(touched) << piece.name;
+  }
+}
+
+// A crank: a balanced 2 kg disc (radius 0.15 m) on a continuous joint about a horizontal axis,
+// driven by a constant 0.1 N m (a negative preload) against 0.05 N m s/rad of damping. With
+// I = m r^2 / 2 = 0.0225 kg m^2 the angle is q(t) = (tau/c) (t - (I/c)(1 - exp(-c t / I))): it
+// turns past 2 pi without a limit or a wrap, and the knob stays on its circle.
+TEST(BulletWorldTest, CrankTurnsPastOneTurnOnItsCircle) {
+  MechanismSpec crank;
+  crank.name = "crank";
+  crank.type = MechanismSpec::Type::kContinuous;
+  crank.axis_W = Eigen::Vector3d::UnitY();
+  crank.p_WA = Eigen::Vector3d(0.6, 0, 0.5);
+  crank.p_WH = Eigen::Vector3d(0.6, 0, 0.62);  // knob 0.12 m above the axis
+  geometry::CollisionShape disc;
+  disc.kind = geometry::CollisionShape::Kind::kCylinder;
+  disc.radius_m = 0.15;
+  disc.length_m = 0.03;
+  crank.shapes = {disc};
+  crank.X_WM.translation() = crank.p_WA;
+  crank.X_WM.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();  // disc z along -y
+  crank.inertial.mass_kg = 2;
+  crank.inertial.I_C_L = Eigen::Vector3d(2 * (3 * 0.0225 + 0.0009) / 12, 2 * (3 * 0.0225 + 0.0009) / 12,
+                                         0.5 * 2 * 0.0225).asDiagonal();
+  crank.damping = 0.05;
+  crank.spring_preload = -0.1;  // a constant torque in the opening direction
+  crank.lower = -std::numeric_limits<double>::infinity();
+  crank.upper = std::numeric_limits<double>::infinity();
+  BulletWorld world(kGravity, kDt);
+  const int index = world.AddMechanism(crank);
+  const double tau = 0.1, c = 0.05, inertia = 0.0225;
+  Eigen::Vector3d previous = world.ReadMechanism(index).p_WH;
+  for (int step = 1; step <= 5000; ++step) {
+    world.Step();
+    const MechanismState s = world.ReadMechanism(index);
+    // The knob is where rotating the closed knob by q about the axis puts it.
+    const Eigen::Vector3d expected_p =
+        crank.p_WA + Eigen::AngleAxisd(s.q, crank.axis_W) * (crank.p_WH - crank.p_WA);
+    ASSERT_LT((s.p_WH - expected_p).norm(), 1e-9) << "step " << step;
+    // The tangent is the direction the knob moves in as q grows.
+    const Eigen::Vector3d moved = s.p_WH - previous;
+    if (moved.norm() > 1e-6) {
+      ASSERT_GT(moved.normalized().dot(s.tangent_W), 0.999) << "step " << step;
+    }
+    previous = s.p_WH;
+  }
+  const double t = 5.0;
+  const double expected_q = tau / c * (t - inertia / c * (1 - std::exp(-c * t / inertia)));
+  const MechanismState end = world.ReadMechanism(index);
+  EXPECT_GT(end.q, 2 * M_PI);  // accumulated, not wrapped
+  EXPECT_NEAR(end.q, expected_q, 0.005 * expected_q);
+  EXPECT_NEAR(end.qdot, tau / c, 0.005 * tau / c);
+}
+
+// The simulator puts a link's frame at its centre of mass on the principal axes. A body given with
+// a non-diagonal inertia in a frame off its centre must move exactly like the same body given as a
+// box in its own (principal) frame: here a tilted box swinging on a horizontal hinge.
+TEST(BulletWorldTest, NonDiagonalInertiaMovesLikeTheSameBodyInItsPrincipalFrame) {
+  const Eigen::Matrix3d R_WBox = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
+                                  Eigen::AngleAxisd(-0.4, Eigen::Vector3d::UnitY()) *
+                                  Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Vector3d p_WBox(0.7, 0.1, 0.3);
+  MechanismSpec principal;
+  principal.name = "principal";
+  principal.type = MechanismSpec::Type::kRevolute;
+  principal.axis_W = Eigen::Vector3d(0.2, 1, 0.1).normalized();
+  principal.p_WA = Eigen::Vector3d(0.6, 0, 0.6);
+  principal.p_WH = Eigen::Vector3d(0.75, 0.1, 0.3);
+  Eigen::Isometry3d X_WBox = Eigen::Isometry3d::Identity();
+  X_WBox.linear() = R_WBox;
+  X_WBox.translation() = p_WBox;
+  principal.SetBox(Eigen::Vector3d(0.1, 0.3, 0.05), X_WBox, 2.0);
+  principal.lower = -3;
+  principal.upper = 3;
+
+  // The same body in a frame M with W's axes at the hinge point: COM off M's origin, inertia full.
+  MechanismSpec general = principal;
+  general.name = "general";
+  general.X_WM = Eigen::Isometry3d(Eigen::Translation3d(principal.p_WA));
+  general.inertial.p_LC = p_WBox - principal.p_WA;
+  general.inertial.I_C_L = R_WBox * principal.inertial.I_C_L * R_WBox.transpose();
+  general.shapes[0].X_LS = general.X_WM.inverse() * X_WBox;
+  ASSERT_GT(std::abs(general.inertial.I_C_L(0, 1)), 1e-4);  // really not diagonal
+
+  BulletWorld a(kGravity, kDt), b(kGravity, kDt);
+  const int ia = a.AddMechanism(principal), ib = b.AddMechanism(general);
+  for (int step = 0; step < 1500; ++step) {
+    a.Step();
+    b.Step();
+  }
+  const MechanismState sa = a.ReadMechanism(ia), sb = b.ReadMechanism(ib);
+  EXPECT_GT(std::abs(sa.q), 0.2);  // it swung
+  EXPECT_NEAR(sa.q, sb.q, 1e-9);
+  EXPECT_NEAR(sa.qdot, sb.qdot, 1e-9);
+  EXPECT_LT((sa.p_WH - sb.p_WH).norm(), 1e-9);
+}
+
+// A handle shape that overlaps the hand when the scene is built: the grasp must still exempt the
+// hand from touching the body it holds (the broadphase pairs overlapping objects on insertion).
+TEST(BulletWorldTest, GraspedHandleOverlappingTheHandIsNoContact) {
+  const geometry::KinematicChain chain = LoadLwr();
+  VectorJ q0(7);
+  q0 << 0.0, 0.6, 0.0, 1.2, 0.0, -0.4, 0.0;
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q0, &data);
+  MechanismSpec slider = Slider(Eigen::Vector3d::UnitY(), 1.0, 0.0);
+  slider.p_WH = data.X_WE.translation();
+  slider.SetBox(Eigen::Vector3d(0.2, 0.2, 0.2),
+                Eigen::Isometry3d(Eigen::Translation3d(slider.p_WH + Eigen::Vector3d(0.15, 0, 0))), 1.0);
+  geometry::CollisionShape bar;  // a bar through the grasp point, inside the hand
+  bar.kind = geometry::CollisionShape::Kind::kCylinder;
+  bar.radius_m = 0.012;
+  bar.length_m = 0.15;
+  bar.X_LS = slider.X_WM.inverse() * Eigen::Isometry3d(Eigen::Translation3d(slider.p_WH));
+  slider.handle_shape = bar;
+  for (const bool grasped : {false, true}) {
+    BulletWorld world(kGravity, kDt);
+    world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+    const int index = world.AddMechanism(slider);
+    if (grasped) world.Grasp(index);
+    VectorJ g(7);
+    bool touched = false;
+    for (int step = 0; step < 5; ++step) {
+      geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), world.ReadArm().q, &data);
+      geometry::GravityTorques(chain, data, kGravity, &g);
+      world.SetArmTorques(g);
+      world.Step();
+      for (const ContactReport& c : world.Contacts())
+        touched |= c.body_a == "mechanism/slider" || c.body_b == "mechanism/slider";
+    }
+    EXPECT_EQ(touched, !grasped) << (grasped ? "grasped" : "not grasped");
+  }
+}
+
+}  // namespace
+}  // namespace ajar::physics
