@@ -4,6 +4,8 @@
 # of the interface.
 add_library(ajar_physics
   src/bullet_world.cpp
+  src/bullet_world_impl.cpp
+  src/mechanism_joint_limit.cpp
   src/sensor_faults.cpp
 )
 add_library(ajar::physics ALIAS ajar_physics)

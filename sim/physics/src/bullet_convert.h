@@ -1,0 +1,47 @@
+#pragma once
+// Bullet at ajar's boundary (private to sim/physics/src): conversions between Eigen's frame-named
+// types and Bullet's, the collision groups, and the link inertia Bullet can take.
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+
+#include "ajar/geometry/kinematic_chain.h"
+
+namespace ajar::physics::internal {
+
+// Collision groups: the arm meets furniture and mechanisms; mechanisms and furniture do not meet
+// each other (their joints already hold them, and a closed door may touch its carcass).
+inline constexpr int kGroupArm = 1 << 6;
+inline constexpr int kGroupMechanism = 1 << 7;
+inline constexpr int kGroupFurniture = 1 << 8;
+
+
+inline btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+inline Eigen::Vector3d ToEigen(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+inline btQuaternion ToBtQuat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+inline btTransform ToBtTransform(const Eigen::Isometry3d& X) {
+  return btTransform(ToBtQuat(X.linear()), ToBt(Eigen::Vector3d(X.translation())));
+}
+inline Eigen::Isometry3d ToEigen(const btTransform& X) {
+  const btQuaternion q = X.getRotation();
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+  out.translation() = ToEigen(X.getOrigin());
+  return out;
+}
+
+// Bullet wants a link's inertia diagonal in its frame; the chain gives it about the COM in link axes.
+inline btVector3 DiagonalInertia(const geometry::ChainLink& link) {
+  const Eigen::Matrix3d& I = link.inertial.I_C_L;
+  const double off = I(0, 1) * I(0, 1) + I(0, 2) * I(0, 2) + I(1, 2) * I(1, 2);
+  if (off > 1e-12 * std::max(1e-12, I.squaredNorm()))
+    throw geometry::ModelError("link '" + link.name +
+                               "': the simulator needs an inertia tensor diagonal in the link frame");
+  return btVector3(I(0, 0), I(1, 1), I(2, 2));
+}
+
+}  // namespace ajar::physics::internal

@@ -1,0 +1,175 @@
+// BulletWorld::Impl's building blocks: shapes, colliders, the arm's multibody, the wrist sensor.
+#include "bullet_world_impl.h"
+
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+
+#include <algorithm>
+
+#include "bullet_convert.h"
+
+namespace ajar::physics {
+
+using internal::DiagonalInertia;
+using internal::kGroupArm;
+using internal::kGroupFurniture;
+using internal::kGroupMechanism;
+using internal::ToBt;
+using internal::ToBtQuat;
+using internal::ToBtTransform;
+using internal::ToEigen;
+
+btCollisionShape* BulletWorld::Impl::Keep(std::unique_ptr<btCollisionShape> shape) {
+  shapes.push_back(std::move(shape));
+  return shapes.back().get();
+}
+
+btCollisionShape* BulletWorld::Impl::MakeShape(const geometry::CollisionShape& part) {
+  switch (part.kind) {
+    case geometry::CollisionShape::Kind::kBox:
+      return Keep(std::make_unique<btBoxShape>(ToBt(Eigen::Vector3d(part.box_size_m / 2))));
+    case geometry::CollisionShape::Kind::kCylinder:
+      return Keep(std::make_unique<btCylinderShapeZ>(
+          btVector3(part.radius_m, part.radius_m, part.length_m / 2)));
+    case geometry::CollisionShape::Kind::kSphere:
+      return Keep(std::make_unique<btSphereShape>(part.radius_m));
+  }
+  return nullptr;
+}
+
+btCollisionShape* BulletWorld::Impl::MakeCompound(
+    const std::vector<geometry::CollisionShape>& parts, const Eigen::Isometry3d& X_CL) {
+  auto compound = std::make_unique<btCompoundShape>();
+  for (const auto& part : parts) compound->addChildShape(ToBtTransform(X_CL * part.X_LS), MakeShape(part));
+  return Keep(std::move(compound));
+}
+
+btMultiBodyLinkCollider* BulletWorld::Impl::AddCollider(btMultiBody* body, int link,
+                                                        btCollisionShape* shape, int group,
+                                                        int mask, double friction,
+                                                        std::string name) {
+  colliders.push_back(std::make_unique<btMultiBodyLinkCollider>(body, link));
+  btMultiBodyLinkCollider* col = colliders.back().get();
+  col->setCollisionShape(shape);
+  col->setFriction(friction);
+  names[col] = std::move(name);
+  world->addCollisionObject(col, group, mask);
+  if (link < 0) body->setBaseCollider(col);
+  else body->getLink(link).m_collider = col;
+  return col;
+}
+
+void BulletWorld::Impl::SyncTransforms(btMultiBody* body) {
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  body->forwardKinematics(scratch_q, scratch_m);
+  body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+}
+
+void BulletWorld::Impl::UpdateWrench() {
+  const int last = LastArmLink();
+  const Eigen::Isometry3d X_WL = ToEigen(btTransform(
+      arm->localFrameToWorld(last, btMatrix3x3::getIdentity()), arm->localPosToWorld(last, btVector3(0, 0, 0))));
+  // Bullet's link frame is the link's COM frame: shift to the chain link frame L.
+  Eigen::Isometry3d X_WLchain = X_WL;
+  X_WLchain.translation() -= X_WL.linear() * arm_p_LC.back();
+  const Eigen::Isometry3d X_WS = X_WLchain * sensor->X_LS;
+  const Eigen::Vector3d p_WS = X_WS.translation();
+  const Eigen::Vector3d p_WC = X_WS * sensor->inertial_S.p_LC;
+  for (int k = 2; k > 0; --k) sensor_p_WC[k] = sensor_p_WC[k - 1];
+  sensor_p_WC[0] = p_WC;
+  sensor_history = std::min(sensor_history + 1, 3);
+  const Eigen::Vector3d a_WC =
+      sensor_history < 3 ? Eigen::Vector3d::Zero()
+                         : Eigen::Vector3d((sensor_p_WC[0] - 2 * sensor_p_WC[1] + sensor_p_WC[2]) / (dt * dt));
+  const Eigen::Vector3d inertial_W = sensor->inertial_S.mass_kg * (a_WC - gravity_W);
+  Eigen::Vector3d f_W = inertial_W;
+  Eigen::Vector3d m_W = (p_WC - p_WS).cross(inertial_W);
+  if (grasp != nullptr) {
+    Eigen::Vector3d impulse;
+    for (int i = 0; i < 3; ++i) impulse[i] = grasp->getAppliedImpulse(i);
+    const Eigen::Vector3d f_WH = impulse / dt;
+    const Eigen::Vector3d p_WE = ToEigen(arm->localPosToWorld(last, arm_pivot_in_last));
+    f_W += f_WH;
+    m_W += (p_WE - p_WS).cross(f_WH);
+  }
+  const btCollisionObject* hand = arm->getLinkCollider(last);
+  for (int i = 0; hand != nullptr && i < dispatcher->getNumManifolds(); ++i) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(i);
+    const bool hand_is_a = manifold->getBody0() == hand;
+    if (!hand_is_a && manifold->getBody1() != hand) continue;
+    for (int j = 0; j < manifold->getNumContacts(); ++j) {
+      const btManifoldPoint& point = manifold->getContactPoint(j);
+      const btVector3 impulse_on_a = point.m_normalWorldOnB * point.getAppliedImpulse() +
+                                     point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
+                                     point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2;
+      const Eigen::Vector3d f_on_hand = ToEigen(hand_is_a ? impulse_on_a : -impulse_on_a) / dt;
+      const Eigen::Vector3d p_Wk = ToEigen(hand_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB());
+      f_W -= f_on_hand;
+      m_W -= (p_Wk - p_WS).cross(f_on_hand);
+    }
+  }
+  wrench.f_S = X_WS.linear().transpose() * f_W;
+  wrench.m_S = X_WS.linear().transpose() * m_W;
+}
+
+void BulletWorld::Impl::BuildArm(const geometry::KinematicChain& chain, const VectorJ& q0,
+                                 std::unique_ptr<btMultiBody> body) {
+  const int n = chain.num_joints();
+  const auto& links = chain.links();
+  const auto& joints = chain.joints();
+  arm_p_LC.clear();
+  for (const auto& link : links) arm_p_LC.push_back(link.inertial.p_LC);
+  for (int i = 0; i < n; ++i) {
+    const geometry::ChainJoint& joint = joints[i];
+    const Eigen::Vector3d& c_parent = links[i].inertial.p_LC;
+    const Eigen::Vector3d& c_child = links[i + 1].inertial.p_LC;
+    const btQuaternion rot_parent_to_this =
+        ToBtQuat(Eigen::Matrix3d(joint.X_PJ.linear().transpose()));
+    const btVector3 parent_com_to_pivot = ToBt(Eigen::Vector3d(joint.X_PJ.translation() - c_parent));
+    const btVector3 pivot_to_com = ToBt(c_child);
+    const double mass = links[i + 1].inertial.mass_kg;
+    const int link = arm_link0 + 1 + i;
+    if (joint.type == geometry::JointType::kRevolute) {
+      body->setupRevolute(link, mass, DiagonalInertia(links[i + 1]), link - 1, rot_parent_to_this,
+                          ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
+    } else {
+      body->setupPrismatic(link, mass, DiagonalInertia(links[i + 1]), link - 1, rot_parent_to_this,
+                           ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
+    }
+  }
+  body->finalizeMultiDof();
+  Configure(body.get());
+  world->addMultiBody(body.get(), kGroupArm, kGroupMechanism | kGroupFurniture);
+  for (int i = 0; i < n; ++i) {
+    body->setJointPos(arm_link0 + 1 + i, q0[i]);
+    body->setJointVel(arm_link0 + 1 + i, 0);
+  }
+  for (int k = 0; k <= n; ++k) {
+    if (links[k].collisions.empty()) continue;
+    const Eigen::Isometry3d X_CL(Eigen::Translation3d(-links[k].inertial.p_LC));  // same axes
+    AddCollider(body.get(), arm_link0 + k, MakeCompound(links[k].collisions, X_CL), kGroupArm,
+                kGroupMechanism | kGroupFurniture, 0.5, "arm/" + links[k].name);
+  }
+  for (int i = 0; i < n; ++i) {
+    constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
+        body.get(), arm_link0 + 1 + i, joints[i].lower, joints[i].upper));
+    world->addMultiBodyConstraint(constraints.back().get());
+  }
+  arm_pivot_in_last = ToBt(Eigen::Vector3d(chain.X_LE().translation() - links[n].inertial.p_LC));
+  arm = body.get();
+  arm_dofs = n;
+  SyncTransforms(arm);
+  bodies.push_back(std::move(body));
+}
+
+void BulletWorld::Impl::Configure(btMultiBody* body) {
+  // Bullet's hidden defaults: link damping 0.04 and a 100 rad/s joint speed clamp.
+  body->setLinearDamping(0);
+  body->setAngularDamping(0);
+  body->setMaxCoordinateVelocity(1e4);
+  body->setUseGyroTerm(true);
+  body->setHasSelfCollision(false);
+  body->setCanSleep(false);
+}
+
+}  // namespace ajar::physics
