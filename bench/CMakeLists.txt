@@ -29,7 +29,7 @@ target_compile_definitions(ajar_cli_tools PRIVATE
   AJAR_REPLAY_VIEWER_JS="${AJAR_REPLAY_VIEWER_JS}")
 ajar_set_warnings(ajar_cli_tools)
 
-add_executable(ajar ajar_main.cpp)
+add_executable(ajar ajar_main.cpp run_command.cpp)
 target_link_libraries(ajar PRIVATE ajar_cli_tools ajar::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ajar PRIVATE
   AJAR_DEFAULT_WORLD="${AJAR_DEFAULT_WORLD}"

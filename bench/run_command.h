@@ -1,0 +1,84 @@
+#pragma once
+// `ajar run` and `ajar list`: one episode, and a world's mechanisms.
+//
+//   ajar run  [--world FILE] [--mechanism NAME | --random-mechanism SEED [--describe]]
+//             [--start home|grasped] [--controller joint|follow|cartesian | --controller-plugin LIB]
+//             [--hold-base] [--params FILE] [--faults FILE] [--seed N] [--trace FILE.csv] [--json]
+//   ajar list [--world FILE]
+//
+// `run` starts from the robot's home by default (README.md, "Using it"); it prints a summary, or
+// with --json one object of every EpisodeResult field (result_json.h). Exit codes
+// (cli_conventions.h): 0 it ran (a failed episode is a result), 1 an unusable input file, 2 a bad
+// command line.
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "ajar/config/world_spec.h"
+#include "ajar/sim/episode.h"
+#include "ajar/sim/trace_writer.h"
+
+namespace ajar::bench {
+
+class RunCommand {
+ public:
+  /// Adds the subcommand `run` to `app` (which must outlive this object).
+  explicit RunCommand(CLI::App* app);
+  RunCommand(const RunCommand&) = delete;
+  RunCommand& operator=(const RunCommand&) = delete;
+
+  bool parsed() const { return run_->parsed(); }
+  /// Runs the parsed command; returns the exit code. Throws ConfigError (geometry::ModelError
+  /// among them) for an unusable input file, std::runtime_error for an unwritable trace.
+  int Run() const;
+
+ private:
+  // --hold-base applied to `world`; false (having said why) for a robot without a base.
+  bool HoldBase(config::WorldSpec* world) const;
+  // The options of --controller, --controller-plugin, --seed and --start; false (having said why)
+  // for a law the robot cannot run.
+  bool MakeOptions(const config::WorldSpec& world, sim::EpisodeOptions* options) const;
+  // A start from home needs the world's robot.home_deg: false (having said so) when the episode
+  // cannot start where asked.
+  bool StartUsable(const config::WorldSpec& world, const sim::EpisodeOptions& options) const;
+  // Runs mechanism `index` of `world` (traced when `trace`) and prints the result: the JSON
+  // object, or `heading` and the summary.
+  void RunAndPrint(const config::WorldSpec& world, int index, const sim::EpisodeOptions& options,
+                   sim::TraceWriter* trace, const std::string& heading) const;
+  // --random-mechanism: draws it, and describes or runs it.
+  int RunRandom(const config::WorldSpec& world, sim::EpisodeOptions options,
+                sim::TraceWriter* trace) const;
+
+  CLI::App* run_ = nullptr;
+  std::string world_path_;
+  std::string mechanism_name_;
+  std::string controller_name_;  // empty: the robot's own
+  std::string start_name_ = "home";
+  std::string controller_plugin_;  // a user's controller (ajar/robot/controller_plugin.h)
+  bool hold_base_ = false;
+  std::string trace_path_;
+  std::string faults_path_;
+  std::uint64_t noise_seed_ = 0;
+  std::string params_path_;
+  bool json_ = false;
+  std::string random_seed_;
+  bool describe_ = false;
+};
+
+class ListCommand {
+ public:
+  /// Adds the subcommand `list` to `app` (which must outlive this object).
+  explicit ListCommand(CLI::App* app);
+  bool parsed() const { return list_->parsed(); }
+  /// Prints the world's mechanisms, one a line: the name, then the joint type. Exit code 0;
+  /// throws ConfigError for an unusable world file.
+  int Run() const;
+
+ private:
+  CLI::App* list_ = nullptr;
+  std::string world_path_;
+};
+
+}  // namespace ajar::bench
