@@ -150,6 +150,20 @@ void PrintRecommendation(const std::vector<SettingSummary>& summaries,
   std::printf(".\n");
 }
 
+// One summary per setting of `results` (setting-major, `tasks` episodes each).
+std::vector<SettingSummary> SummarizeSettings(const std::vector<ZoneSetting>& settings,
+                                              const std::vector<sim::EpisodeResult>& results,
+                                              std::size_t tasks) {
+  std::vector<SettingSummary> summaries;
+  for (std::size_t s = 0; s < settings.size(); ++s) {
+    const auto first = results.begin() + static_cast<std::ptrdiff_t>(s * tasks);
+    summaries.push_back(Summarize(
+        settings[s],
+        std::vector<sim::EpisodeResult>(first, first + static_cast<std::ptrdiff_t>(tasks))));
+  }
+  return summaries;
+}
+
 }  // namespace
 
 ParsedList<double> ParseNumberList(const std::string& text, const std::string& flag, double lowest,
@@ -283,6 +297,22 @@ TuneZoneCommand::TuneZoneCommand(CLI::App* app) : world_path_(AJAR_MOBILE_WORLD)
       ->capture_default_str();
 }
 
+std::string TuneZoneCommand::TaskIndices(const config::WorldSpec& world,
+                                         std::vector<int>* mechanisms) const {
+  if (mechanisms_.empty()) {
+    for (int i = 0; i < static_cast<int>(world.mechanisms.size()); ++i) mechanisms->push_back(i);
+    return "";
+  }
+  const ParsedList<std::string> names = ParseNameList(mechanisms_, "--mechanisms");
+  if (!names.error.empty()) return names.error;
+  for (const std::string& name : names.values) {
+    const std::optional<int> found = world.FindMechanism(name);
+    if (!found) return "--mechanisms: " + NoSuchMechanism(world_path_, name);
+    mechanisms->push_back(*found);
+  }
+  return "";
+}
+
 int TuneZoneCommand::Run() const {
   const auto usage = [](const std::string& message) {
     std::cerr << "ajar tune-zone: " << message << "\n";
@@ -309,17 +339,7 @@ int TuneZoneCommand::Run() const {
                  ") hold the base " +
                  "still (mobile.base.enabled: false): the zone's field would never act");
   std::vector<int> mechanisms;
-  if (mechanisms_.empty()) {
-    for (int i = 0; i < static_cast<int>(world.mechanisms.size()); ++i) mechanisms.push_back(i);
-  } else {
-    const ParsedList<std::string> names = ParseNameList(mechanisms_, "--mechanisms");
-    if (!names.error.empty()) return usage(names.error);
-    for (const std::string& name : names.values) {
-      const std::optional<int> found = world.FindMechanism(name);
-      if (!found) return usage("--mechanisms: " + NoSuchMechanism(world_path_, name));
-      mechanisms.push_back(*found);
-    }
-  }
+  if (const std::string error = TaskIndices(world, &mechanisms); !error.empty()) return usage(error);
 
   std::vector<ZoneSetting> settings;
   std::vector<config::WorldSpec> worlds;
@@ -344,13 +364,7 @@ int TuneZoneCommand::Run() const {
   const std::vector<sim::EpisodeResult> results = RunEpisodes(worlds, mechanisms, jobs);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  std::vector<SettingSummary> summaries;
-  for (std::size_t s = 0; s < settings.size(); ++s) {
-    const auto first = results.begin() + static_cast<std::ptrdiff_t>(s * mechanisms.size());
-    summaries.push_back(
-        Summarize(settings[s], std::vector<sim::EpisodeResult>(
-                                   first, first + static_cast<std::ptrdiff_t>(mechanisms.size()))));
-  }
+  const std::vector<SettingSummary> summaries = SummarizeSettings(settings, results, mechanisms.size());
   const SafetyBounds bounds{min_clearance_m_, min_joint_margin_deg_};
   const std::optional<std::size_t> recommended = Recommend(summaries, bounds);
 

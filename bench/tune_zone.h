@@ -54,6 +54,9 @@ class TuneZoneCommand {
   int Run() const;
 
  private:
+  // The indices of --mechanisms in `world` (default: all) into *mechanisms; the usage error, or "".
+  std::string TaskIndices(const config::WorldSpec& world, std::vector<int>* mechanisms) const;
+
   CLI::App* command_ = nullptr;
   std::string world_path_;
   std::string params_path_;
