@@ -258,6 +258,25 @@ std::optional<PreGrasp> PreGraspIk(const KinematicChain& chain, const Eigen::Iso
   return best;
 }
 
+namespace {
+
+// Why the approach cannot start at q_start, or "": outside the planning space `bounds`, or within
+// the transit's clearance of the world or of the arm itself.
+std::string StartProblem(const VectorJ& q_start, const JointLimits& bounds,
+                         ArmCollisionChecker* checker, const ClearanceQuery& query) {
+  for (int i = 0; i < q_start.size(); ++i) {
+    if (q_start[i] < bounds.lower[i] || q_start[i] > bounds.upper[i])
+      return "joint " + std::to_string(i) + " starts at " + Format(q_start[i]) +
+             " rad, outside the planning space [" + Format(bounds.lower[i]) + ", " +
+             Format(bounds.upper[i]) + "]";
+  }
+  if (!checker->IsValid(q_start, query))
+    return "the start is within the clearance of the world or of the arm itself";
+  return "";
+}
+
+}  // namespace
+
 ApproachPlan PlanApproach(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
                           const CollisionWorld& world, const ApproachRequest& request,
                           const ApproachOptions& options) {
@@ -281,16 +300,9 @@ ApproachPlan PlanApproach(const KinematicChain& chain, const Eigen::Isometry3d& 
   JointLimits bounds = chain.limits();
   bounds.lower.array() += options.limit_margin_rad;
   bounds.upper.array() -= options.limit_margin_rad;
-  for (int i = 0; i < chain.num_joints(); ++i) {
-    if (request.q_start[i] < bounds.lower[i] || request.q_start[i] > bounds.upper[i])
-      return finish(ApproachStatus::kStartInvalid,
-                    "joint " + std::to_string(i) + " starts at " + Format(request.q_start[i]) +
-                        " rad, outside the planning space [" + Format(bounds.lower[i]) + ", " +
-                        Format(bounds.upper[i]) + "]");
-  }
-  if (!checker.IsValid(request.q_start, transit_query))
-    return finish(ApproachStatus::kStartInvalid,
-                  "the start is within the clearance of the world or of the arm itself");
+  if (const std::string invalid = StartProblem(request.q_start, bounds, &checker, transit_query);
+      !invalid.empty())
+    return finish(ApproachStatus::kStartInvalid, invalid);
 
   plan.pregrasp = PreGraspIk(chain, X_WB, &checker, request, options);
   if (!plan.pregrasp)

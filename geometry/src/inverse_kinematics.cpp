@@ -76,6 +76,49 @@ Eigen::VectorXd DampedStep(const Eigen::MatrixXd& A, const Eigen::VectorXd& e,
   return dq;
 }
 
+// The angle from axis_W to direction_W (both unit), and in *e_d the rotation vector that turns
+// the one onto the other.
+double DirectionError(const Eigen::Vector3d& axis_W, const Eigen::Vector3d& direction_W,
+                      Eigen::Vector3d* e_d) {
+  const Eigen::Vector3d cross = axis_W.cross(direction_W);
+  const double angle_rad = std::atan2(cross.norm(), axis_W.dot(direction_W));
+  if (cross.norm() > 1e-12) {
+    *e_d = cross.normalized() * angle_rad;
+  } else if (angle_rad > 1.0) {  // anti-parallel: any perpendicular axis will do
+    *e_d = Perpendicular(axis_W) * angle_rad;
+  }
+  return angle_rad;
+}
+
+// One damped step of the task (A, e) with the posture pull towards q_rest. A joint resting on its
+// bound that the step would push further out is locked for this iteration (its column removed)
+// and the step solved again; otherwise clamping would undo the same part of every step and the
+// solver would stall against the limit. *locked is the workspace of the locks (n entries).
+Eigen::VectorXd StepWithinLimits(const Eigen::MatrixXd& A, const Eigen::VectorXd& e, const VectorJ& q,
+                                 const VectorJ& q_rest, const VectorJ& lower, const VectorJ& upper,
+                                 double lambda2, double posture_gain, std::vector<bool>* locked) {
+  const int n = static_cast<int>(q.size());
+  Eigen::VectorXd dq(n);
+  std::fill(locked->begin(), locked->end(), false);
+  for (int pass = 0; pass <= n; ++pass) {
+    Eigen::MatrixXd A_free = A;
+    for (int i = 0; i < n; ++i) {
+      if ((*locked)[static_cast<std::size_t>(i)]) A_free.col(i).setZero();
+    }
+    dq = DampedStep(A_free, e, q_rest - q, lambda2, posture_gain, *locked);
+    bool changed = false;
+    for (int i = 0; i < n; ++i) {
+      const bool pushes_out = (q(i) <= lower(i) && dq(i) < 0) || (q(i) >= upper(i) && dq(i) > 0);
+      if (pushes_out && !(*locked)[static_cast<std::size_t>(i)]) {
+        (*locked)[static_cast<std::size_t>(i)] = true;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  return dq;
+}
+
 }  // namespace
 
 std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
@@ -113,13 +156,7 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
     Eigen::Vector3d axis_W = Eigen::Vector3d::UnitZ();
     if (with_direction) {
       axis_W = data.X_WE.linear() * axis_E;
-      const Eigen::Vector3d cross = axis_W.cross(direction_W);
-      direction_error_rad = std::atan2(cross.norm(), axis_W.dot(direction_W));
-      if (cross.norm() > 1e-12) {
-        e_d = cross.normalized() * direction_error_rad;
-      } else if (direction_error_rad > 1.0) {  // anti-parallel: any perpendicular axis will do
-        e_d = Perpendicular(axis_W) * direction_error_rad;
-      }
+      direction_error_rad = DirectionError(axis_W, direction_W, &e_d);
     }
     if (e_p.norm() < options.position_tolerance_m &&
         direction_error_rad < options.direction_tolerance_rad) {
@@ -140,26 +177,7 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
       e(3) = u1.dot(e_d);
       e(4) = u2.dot(e_d);
     }
-    // A joint resting on its bound that the step would push further out is locked for this
-    // iteration (its column removed) and the step solved again; otherwise clamping would undo
-    // the same part of every step and the solver would stall against the limit.
-    std::fill(locked.begin(), locked.end(), false);
-    for (int pass = 0; pass <= n; ++pass) {
-      Eigen::MatrixXd A_free = A;
-      for (int i = 0; i < n; ++i) {
-        if (locked[static_cast<std::size_t>(i)]) A_free.col(i).setZero();
-      }
-      dq = DampedStep(A_free, e, q_rest - q, lambda2, options.posture_gain, locked);
-      bool changed = false;
-      for (int i = 0; i < n; ++i) {
-        const bool pushes_out = (q(i) <= lower(i) && dq(i) < 0) || (q(i) >= upper(i) && dq(i) > 0);
-        if (pushes_out && !locked[static_cast<std::size_t>(i)]) {
-          locked[static_cast<std::size_t>(i)] = true;
-          changed = true;
-        }
-      }
-      if (!changed) break;
-    }
+    dq = StepWithinLimits(A, e, q, q_rest, lower, upper, lambda2, options.posture_gain, &locked);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > kMaxStep) dq *= kMaxStep / largest;
     q = (q + dq).cwiseMax(lower).cwiseMin(upper);
