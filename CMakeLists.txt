@@ -36,6 +36,7 @@ endif()
 include(GNUInstallDirs)  # the install layout (CMAKE_INSTALL_LIBDIR...), used by every layer
 include(cmake/AjarDependencies.cmake)
 include(cmake/AjarWarnings.cmake)
+include(cmake/AjarLayers.cmake)
 
 add_subdirectory(controller)
 add_subdirectory(geometry)
@@ -52,3 +53,5 @@ if(AJAR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+ajar_check_layers()
