@@ -1,7 +1,7 @@
-# ajar::sim's tests. `unit`: the robot's model of the world and the approach's plans; `e2e`: whole
-# episodes in Bullet, the program, controllers of one's own.
+# ajar::sim's tests. `unit`: the robot's model of the world, the approach's plans, the trace file;
+# `e2e`: whole episodes in Bullet, the program, controllers of one's own.
 ajar_add_test(sim_tests
-  SOURCES world_model_test.cpp approach_test.cpp
+  SOURCES world_model_test.cpp approach_test.cpp trace_writer_test.cpp
   LIBS ajar::sim ajar_test_support
   LABELS unit)
 ajar_add_test(episode_tests
