@@ -1,6 +1,7 @@
 // The approach from the kitchen's home (sim/approach.h on geometry::PlanApproach): every mechanism
 // of worlds/kitchen.yaml gets a pre-grasp 10 cm in front of its handle, a transit that keeps 2 cm
-// from the kitchen and a grasp line that ends on the handle; the home is read and checked.
+// from the kitchen and a grasp line that ends on the handle; the home is read (its check against
+// the arm: tests/robot/robot_model_test.cpp).
 #include "ajar/sim/approach.h"
 
 #include <gtest/gtest.h>
@@ -168,25 +169,6 @@ TEST(ApproachSeedTest, TheSameSeedPlansTheSameApproach) {
   EXPECT_EQ(a.transit.waypoints(), b.transit.waypoints());
   EXPECT_EQ(a.grasp.waypoints(), b.grasp.waypoints());
   EXPECT_EQ(a.path_clearance_m, b.path_clearance_m);
-}
-
-TEST(RobotHomeTest, AHomeOfTheWrongSizeOrOutsideTheLimitsIsAConfigError) {
-  WorldSpec kitchen = Kitchen();
-  const auto error = [&](const std::vector<double>& home) {
-    kitchen.robot.home_rad = home;
-    try {
-      LoadRobotChain(kitchen.robot);
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(error({0, 0, 0}).find("field 'robot.home_deg': expected 7 angles"), std::string::npos);
-  // Joint 2's limit is 120 deg: 118 deg is inside it but not by the planner's 5 deg.
-  const std::string outside = error({0, 118 * M_PI / 180, 0, 0, 0, 0, 0});
-  EXPECT_NE(outside.find("joint 2 ('lwr_j2') at 118"), std::string::npos) << outside;
-  EXPECT_NE(outside.find("by the planner's margin of 5"), std::string::npos) << outside;
-  EXPECT_EQ(error({0, 110 * M_PI / 180, 0, 0, 0, 0, 0}), "");
 }
 
 }  // namespace
