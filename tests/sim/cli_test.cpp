@@ -1,7 +1,9 @@
 // The `ajar` program as a user meets it: exit codes, JSON output, messages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +45,36 @@ Output Ajar(const std::string& args, const std::string& environment = "") {
 
 std::string World() { return ajar::sim::testing::DefaultWorldPath(); }
 
+// The field of a JSON object printed on one line, as text ("true", "4.886").
+std::string JsonField(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return "";
+  const std::size_t begin = at + key.size() + 3;
+  return json.substr(begin, json.find_first_of(",}", begin) - begin);
+}
+
+// The field `key` of a JSON object printed on one line, as a number (nan when it is absent).
+double JsonNumber(const std::string& json, const std::string& key) {
+  const std::string text = JsonField(json, key);
+  return text.empty() ? std::nan("") : std::stod(text);
+}
+
+// `text` cut into its lines (without the newlines).
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream stream(text);
+  for (std::string line; std::getline(stream, line);) lines.push_back(line);
+  return lines;
+}
+
+// printf into a std::string, for the lines the summary prints.
+template <typename... Args>
+std::string Format(const char* format, Args... args) {
+  std::array<char, 512> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), format, args...);
+  return buffer.data();
+}
+
 // A fresh scratch folder for one test.
 std::filesystem::path ScratchDir(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ajar_cli_" + name);
@@ -61,20 +93,71 @@ TEST(CliTest, RunJsonPrintsOneObjectWithTheOutcome) {
                           "\"perp_force_ratio\":", "\"max_estimate_error_deg\":", "\"sim_time_s\":",
                           "\"wall_time_s\":", "\"controller\":\"joint\"", "\"mechanism\":\"sash\""})
     EXPECT_NE(out.text.find(key), std::string::npos) << key << " in " << out.text;
+  // The values: the world as given, the sash's task (worlds/default.yaml: 0.25 m, a slide), the
+  // target reached (the opening is at least the target, the handle travelled at least that far),
+  // no contact, and on the handle from the start all simulated time is the task's, one step a ms.
+  EXPECT_EQ(JsonField(out.text, "world"), "\"" + World() + "\"");
+  EXPECT_EQ(JsonField(out.text, "opening_unit"), "\"m\"");
+  const double opening = JsonNumber(out.text, "opening");
+  EXPECT_GE(opening, 0.25);
+  EXPECT_LT(opening, 0.26);
+  EXPECT_GE(JsonNumber(out.text, "handle_travel_m"), opening - 1e-9);
+  EXPECT_EQ(JsonNumber(out.text, "arm_contact_time_s"), 0.0);
+  EXPECT_EQ(JsonField(out.text, "first_contact"), "\"\"");
+  const double time_s = JsonNumber(out.text, "time_s");
+  EXPECT_GT(time_s, 0.0);
+  EXPECT_LT(time_s, 5.0);  // the task's time limit
+  EXPECT_EQ(JsonNumber(out.text, "sim_time_s"), time_s);
+  EXPECT_NEAR(JsonNumber(out.text, "steps") * 0.001, time_s, 1e-9);
+  EXPECT_GT(JsonNumber(out.text, "peak_force_N"), 0.0);
+  const double perp = JsonNumber(out.text, "perp_force_ratio");
+  EXPECT_GE(perp, 0.0);
+  EXPECT_LE(perp, 1.0);
+  EXPECT_GE(JsonNumber(out.text, "max_estimate_error_deg"), 0.0);
+  EXPECT_GT(JsonNumber(out.text, "wall_time_s"), 0.0);
+  EXPECT_EQ(out.text.find("\"plan_time_ms\""), std::string::npos) << out.text;  // no approach
+  EXPECT_EQ(out.text.find("\"base_travel_m\""), std::string::npos) << out.text;  // no base
 }
 
+// The baseline cannot lift the sash: the robot gives up before the time limit, the sash shut.
 TEST(CliTest, AFailedEpisodeIsAResultNotAnError) {
   const Output out = Ajar("run --world " + World() + " --start grasped --mechanism sash --controller follow --json");
   EXPECT_EQ(out.exit_code, 0) << out.text;
   EXPECT_NE(out.text.find("\"success\":false"), std::string::npos) << out.text;
   EXPECT_NE(out.text.find("\"reason\":\"blocked\""), std::string::npos) << out.text;
+  EXPECT_EQ(JsonField(out.text, "controller"), "\"follow\"");
+  EXPECT_LT(std::abs(JsonNumber(out.text, "opening")), 1e-3) << out.text;
+  EXPECT_LT(JsonNumber(out.text, "time_s"), 5.0) << out.text;
+  const Output human = Ajar("run --world " + World() + " --start grasped --mechanism sash --controller follow");
+  EXPECT_EQ(human.exit_code, 0) << human.text;
+  EXPECT_EQ(human.text.rfind("FAILED: did not open on 'sash' with the follow controller (blocked)\n", 0), 0u)
+      << human.text;
 }
 
+// The summary is the JSON's numbers in three lines: what happened, how far in how long, the forces.
 TEST(CliTest, HumanSummarySaysWhatHappened) {
-  const Output out = Ajar("run --world " + World() + " --start grasped --mechanism drawer");
+  const std::string args = "run --world " + World() + " --start grasped --mechanism drawer";
+  const Output out = Ajar(args);
   EXPECT_EQ(out.exit_code, 0) << out.text;
-  EXPECT_NE(out.text.find("SUCCESS"), std::string::npos) << out.text;
-  EXPECT_NE(out.text.find("drawer"), std::string::npos) << out.text;
+  const Output json = Ajar(args + " --json");  // the same episode (runs are deterministic)
+  ASSERT_EQ(json.exit_code, 0) << json.text;
+  const std::vector<std::string> lines = Lines(out.text);
+  ASSERT_EQ(lines.size(), 3u) << out.text;
+  EXPECT_EQ(lines[0], "SUCCESS: opened on 'drawer' with the joint controller (target-reached)");
+  // The wall time and the speed-up differ from run to run: the line up to them.
+  EXPECT_EQ(lines[1].rfind(Format("  opening %.3f of 0.300 m in %.3f s simulated (",
+                                  JsonNumber(json.text, "opening"), JsonNumber(json.text, "time_s")),
+                           0),
+            0u)
+      << lines[1] << "\n" << json.text;
+  EXPECT_NE(lines[1].find(" s wall, "), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 12), "x real time)") << lines[1];
+  EXPECT_EQ(lines[2], Format("  peak handle force %.1f N, force across the motion %.1f%%, estimate "
+                             "error at most %.2f deg",
+                             JsonNumber(json.text, "peak_force_N"),
+                             100 * JsonNumber(json.text, "perp_force_ratio"),
+                             JsonNumber(json.text, "max_estimate_error_deg")))
+      << json.text;
 }
 
 TEST(CliTest, ListNamesEveryMechanismFirstOnItsLine) {
@@ -99,6 +182,15 @@ TEST(CliTest, RunDefaultsToTheKitchensFirstMechanismFromHome) {
   EXPECT_NE(out.text.find("\"success\":true"), std::string::npos) << out.text;
   for (const char* key : {"\"plan_time_ms\":", "\"approach_time_s\":", "\"path_clearance_m\":"})
     EXPECT_NE(out.text.find(key), std::string::npos) << key << " in " << out.text;
+  // The approach took planning and simulated time before the hand-over, and kept the parameter
+  // file's 2 cm from the kitchen (worlds/params/default.yaml, approach.world_clearance_m).
+  EXPECT_GT(JsonNumber(out.text, "plan_time_ms"), 0.0);
+  const double approach_s = JsonNumber(out.text, "approach_time_s");
+  EXPECT_GT(approach_s, 0.0);
+  EXPECT_GT(JsonNumber(out.text, "path_clearance_m"), 0.02);
+  EXPECT_NEAR(JsonNumber(out.text, "sim_time_s"), approach_s + JsonNumber(out.text, "time_s"), 1e-9);
+  EXPECT_EQ(JsonNumber(out.text, "target"), 80 * M_PI / 180);  // worlds/kitchen.yaml: target_deg 80
+  EXPECT_EQ(JsonField(out.text, "opening_unit"), "\"rad\"");
   // On the handle from the start: no approach to report.
   const Output grasped = Ajar("run --start grasped --json");
   ASSERT_EQ(grasped.exit_code, 0) << grasped.text;
@@ -112,15 +204,24 @@ TEST(CliTest, AStartFromHomeNeedsAHome) {
   EXPECT_EQ(no_home.exit_code, 2) << no_home.text;
   EXPECT_NE(no_home.text.find("has no robot.home_deg; pass --start grasped"), std::string::npos)
       << no_home.text;
-  EXPECT_EQ(Ajar("run --start sideways").exit_code, 2);
+  const Output sideways = Ajar("run --start sideways");
+  EXPECT_EQ(sideways.exit_code, 2) << sideways.text;
+  EXPECT_NE(sideways.text.find("--start: sideways not in {home,grasped}"), std::string::npos)
+      << sideways.text;
 }
 
 TEST(CliTest, BadArgumentsGiveUsageAndExitCode2) {
-  for (const std::string args : {"run --bogus", "run --controller magic", "", "fly",
-                                 "run --world /nonexistent.yaml"}) {
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"run --bogus", "The following argument was not expected: --bogus"},
+           {"run --controller magic", "--controller: magic not in {joint,follow,cartesian}"},
+           {"", "A subcommand is required"},
+           {"fly", "A subcommand is required"},
+           {"run --world /nonexistent.yaml", "--world: File does not exist: /nonexistent.yaml"}}) {
     const Output out = Ajar(args);
     EXPECT_EQ(out.exit_code, 2) << "ajar " << args << ": " << out.text;
-    EXPECT_FALSE(out.text.empty()) << args;
+    EXPECT_NE(out.text.find(says), std::string::npos) << "ajar " << args << ": " << out.text;
+    EXPECT_NE(out.text.find("Run with --help for more information."), std::string::npos)
+        << "ajar " << args << ": " << out.text;
   }
   const Output out = Ajar("run --world " + World() + " --start grasped --mechanism oven");
   EXPECT_EQ(out.exit_code, 2) << out.text;
@@ -132,10 +233,24 @@ TEST(CliTest, RandomMechanismRunsTheDrawnMechanismWithTheRobotAlone) {
   ASSERT_EQ(out.exit_code, 0) << out.text;
   EXPECT_EQ(out.text.front(), '{');
   EXPECT_NE(out.text.find("\"mechanism\":\"random_1\""), std::string::npos) << out.text;
-  EXPECT_NE(out.text.find("\"success\":"), std::string::npos) << out.text;
+  // Seed 1 draws a side door (a hinge: radians), which the joint law opens.
+  EXPECT_EQ(JsonField(out.text, "success"), "true") << out.text;
+  EXPECT_EQ(JsonField(out.text, "reason"), "\"target-reached\"") << out.text;
+  EXPECT_EQ(JsonField(out.text, "opening_unit"), "\"rad\"") << out.text;
+  EXPECT_GE(JsonNumber(out.text, "opening"), JsonNumber(out.text, "target")) << out.text;
   const Output human = Ajar("run --world " + World() + " --start grasped --random-mechanism 1");
   EXPECT_EQ(human.exit_code, 0) << human.text;
-  EXPECT_EQ(human.text.rfind("random mechanism random_1: ", 0), 0u) << human.text;
+  const std::vector<std::string> lines = Lines(human.text);
+  ASSERT_EQ(lines.size(), 4u) << human.text;
+  EXPECT_EQ(lines[0], "random mechanism random_1: side-door, hinge left");
+  EXPECT_EQ(lines[1], "SUCCESS: opened on 'random_1' with the joint controller (target-reached)");
+  // A hinge's opening in degrees.
+  EXPECT_EQ(lines[2].rfind(Format("  opening %.3f of %.3f deg in ",
+                                  JsonNumber(out.text, "opening") * 180 / M_PI,
+                                  JsonNumber(out.text, "target") * 180 / M_PI),
+                           0),
+            0u)
+      << lines[2];
 }
 
 TEST(CliTest, DescribePrintsTheRangesAndAPastableMechanism) {
@@ -161,13 +276,19 @@ TEST(CliTest, DescribePrintsTheRangesAndAPastableMechanism) {
 }
 
 TEST(CliTest, BadRandomMechanismArgumentsExit2) {
-  for (const std::string args : {"--random-mechanism abc", "--random-mechanism -1",
-                                 "--random-mechanism 18446744073709551616", "--random-mechanism 1.5",
-                                 "--random-mechanism 3 --mechanism sash", "--describe",
-                                 "--random-mechanism 3 --describe --json"}) {
+  const std::string seed = "ajar run: --random-mechanism: expected a seed of decimal digits in [0, "
+                           "18446744073709551615], got ";
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"--random-mechanism abc", seed + "'abc'"},
+           {"--random-mechanism -1", seed + "'-1'"},
+           {"--random-mechanism 18446744073709551616", seed + "'18446744073709551616'"},
+           {"--random-mechanism 1.5", seed + "'1.5'"},
+           {"--random-mechanism 3 --mechanism sash", "--mechanism excludes --random-mechanism"},
+           {"--describe", "--describe requires --random-mechanism"},
+           {"--random-mechanism 3 --describe --json", "--json excludes --describe"}}) {
     const Output out = Ajar("run --world " + World() + " " + args);
     EXPECT_EQ(out.exit_code, 2) << "ajar run " << args << ": " << out.text;
-    EXPECT_FALSE(out.text.empty()) << args;
+    EXPECT_NE(out.text.find(says), std::string::npos) << "ajar run " << args << ": " << out.text;
   }
   const Output out = Ajar("run --world " + World() + " --start grasped --random-mechanism 12abc");
   EXPECT_NE(out.text.find("--random-mechanism: expected a seed of decimal digits"), std::string::npos)
@@ -319,14 +440,6 @@ TEST(CliTest, BadPlotQualityArgumentsExit2NamingTheFlag) {
     EXPECT_EQ(out.exit_code, 2) << "ajar " << args << ": " << out.text;
     EXPECT_NE(out.text.find(says), std::string::npos) << "ajar " << args << ": " << out.text;
   }
-}
-
-// The field of a JSON object printed on one line, as text ("true", "4.886").
-std::string JsonField(const std::string& json, const std::string& key) {
-  const std::size_t at = json.find("\"" + key + "\":");
-  if (at == std::string::npos) return "";
-  const std::size_t begin = at + key.size() + 3;
-  return json.substr(begin, json.find_first_of(",}", begin) - begin);
 }
 
 TEST(CliTest, TuneZoneWritesOneRowPerSettingThatAgreesWithRun) {
