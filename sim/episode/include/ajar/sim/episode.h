@@ -5,6 +5,7 @@
 // measured from ground truth the controller never sees.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -76,6 +77,8 @@ struct EpisodeResult {
   /// its base path's and its arm's).
   double path_clearance_m = 0;
   double sim_time_s = 0;        ///< all simulated time, the approach included
+  /// Wall time of Reset() and the steps (the loading of the robot's models when an Episode is
+  /// constructed not counted).
   double wall_time_s = 0;
   long steps = 0;
 };
@@ -133,10 +136,101 @@ std::string ControllerMismatch(const config::WorldSpec& world, robot::Controller
 robot::ControllerFactory EpisodeController(const config::WorldSpec& world, int mechanism_index,
                                     const EpisodeOptions& options);
 
+/// Ground truth of the episode's mechanism: the simulator's, which the robot never sees.
+struct MechanismTruth {
+  double opening = 0;       ///< rad or m (0 closed; a crank's accumulated angle)
+  double opening_rate = 0;  ///< rad/s or m/s
+  Eigen::Vector3d p_WH = Eigen::Vector3d::Zero();  ///< the handle point, m
+  /// Unit tangent of the handle's path in the opening direction (the constraint the robot must
+  /// discover).
+  Eigen::Vector3d tangent_W = Eigen::Vector3d::UnitX();
+};
+
+/// Where an Episode stands.
+enum class EpisodePhase {
+  kNotReset,  ///< constructed (or its last Reset() threw): Step() does nothing
+  kControl,   ///< the set-point controller drives the robot: each Step() is one control period
+  kDone,      ///< over: Result() is final, Step() does nothing
+};
+
+/// One episode as an object to step by hand (a debugger; Python's reset/step): RunEpisode is
+/// `Episode e(world, i, options); e.Reset(); while (!e.done()) e.Step(); return e.Result();`.
+///
+/// Two views of the robot are kept apart. Ground truth (`true_*`) is the simulator's: the metrics
+/// and the robot's own low-level layer (its encoders) use it. The robot's view (`seen_state`,
+/// `last_command`, `telemetry`) is what the controller got and did: the truth through the sensor
+/// faults of the parameter file (params.faults), the same values without faults.
+///
+/// All memory of a control cycle is taken in Reset(): Step() allocates nothing unless the episode
+/// ends in it (its reason) or an observer does (EpisodeOptions::observer).
+class Episode {
+ public:
+  /// An episode on mechanism `mechanism_index` of `world` (both copied) with `options`: loads the
+  /// robot's models and picks its controller (EpisodeController). Throws what EpisodeController and
+  /// the model loaders throw (ConfigError, geometry::ModelError, std::out_of_range for an index
+  /// beyond the world's mechanisms).
+  Episode(const config::WorldSpec& world, int mechanism_index, const EpisodeOptions& options);
+  ~Episode();
+  Episode(Episode&&) noexcept;
+  Episode& operator=(Episode&&) noexcept;
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  /// Starts the episode afresh: builds the simulated world; on a start from home plans and
+  /// executes the approach up to the hand-over (the grasp closed and settled), else finds the
+  /// start grasp; makes and starts the controller. The episode may be over after it (no-ik,
+  /// no-path, approach-collision, approach-missed, controller-error: done()). Called again it runs
+  /// the same episode bit for bit (the same inputs and seed). Throws ConfigError /
+  /// geometry::ModelError for unusable input (as RunEpisode), and leaves the episode kNotReset.
+  void Reset();
+  /// One control period: the robot's sensors (through the faults) to the controller, its command
+  /// checked against the controller contract, the robot's low-level layer and its motors'
+  /// saturation, one physics step, the ground-truth checks (divergence, the grasp's hold, the
+  /// target, the robot giving up, the time limit) and metrics, then the observer. Does nothing
+  /// unless phase() is kControl.
+  void Step();
+
+  EpisodePhase phase() const;
+  bool done() const { return phase() == EpisodePhase::kDone; }
+  /// The outcome: final once done(); before, the figures so far (reason empty, success false).
+  EpisodeResult Result() const;
+
+  // Time.
+  double sim_time_s() const;  ///< all simulated time, the approach included
+  /// Simulated time since the hand-over (the controller's clock: RobotState::time_s); 0 before.
+  double time_s() const;
+  long steps() const;  ///< physics steps so far, the approach's included
+
+  // Ground truth (the simulator's; the controller never sees it). Before Reset() or when the
+  // episode ended before the hand-over: what was last read (empty joint vectors before any).
+  /// The robot's sensors as they truly are after the last step: time since the hand-over, q,
+  /// qdot, and the wrist wrench and base odometry where the robot has them.
+  const robot::RobotState& true_state() const;
+  const MechanismTruth& true_mechanism() const;
+  /// The force the robot applied to the handle through the grasp in the last step, N, in W.
+  const Eigen::Vector3d& true_handle_force_W() const;
+  /// The platform frame P in W; identity for a stationary arm.
+  const Eigen::Isometry3d& true_platform_pose() const;
+
+  // The robot's view.
+  /// What the controller gets in the next Step() (and got in the last one's sensors): true_state()
+  /// through the sensor faults (their noise, bias and delay); equal to it without faults.
+  const robot::RobotState& seen_state() const;
+  /// The controller's last command (at the hand-over: zero torques, q_d = q, zero velocities).
+  const robot::RobotCommand& last_command() const;
+  /// The controller's internal state; default values while there is no controller.
+  const robot::ControllerTelemetry& telemetry() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// Runs the episode on mechanism `mechanism_index` of `world` with the controller EpisodeController
-/// picks. Never throws for a failed episode (that is a result, and so is a controller that breaks
-/// its contract: a command of the wrong mode, size or a non-finite one, an exception from its
-/// Start(): `controller-error: ...`); throws ConfigError / geometry::ModelError for unusable input.
+/// picks: Episode's Reset() and Step() until done. Never throws for a failed episode (that is a
+/// result, and so is a controller that breaks its contract: a command of the wrong mode, size or a
+/// non-finite one, an exception from its Start(): `controller-error: ...`); throws ConfigError /
+/// geometry::ModelError for unusable input.
 EpisodeResult RunEpisode(const config::WorldSpec& world, int mechanism_index, const EpisodeOptions& options);
 
 }  // namespace ajar::sim

@@ -1,0 +1,158 @@
+#include "episode_metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ajar::sim {
+
+using controller::VectorJ;
+
+namespace {
+
+// The platform's own boxes: a box zone with no margin, no higher than the platform.
+geometry::BaseZoneParams BodyOnly(geometry::BaseZoneParams zone) {
+  zone.shape = geometry::BaseZoneParams::Shape::kBox;
+  zone.margin_m = 0;
+  zone.height_m = 0;
+  return zone;
+}
+
+bool IsBase(const std::string& body) { return body.rfind("base/", 0) == 0; }
+
+}  // namespace
+
+BaseMetrics::BaseMetrics(const geometry::KinematicChain& chain,
+                         const geometry::PlatformModel& platform,
+                         const geometry::BaseZoneParams& zone)
+    : chain_(chain),
+      platform_(platform),
+      zone_(chain, platform, zone),
+      body_(chain, platform, BodyOnly(zone)),
+      data_(chain),
+      distances_(static_cast<std::size_t>(std::max(zone_.num_links(), body_.num_links()))) {}
+
+void BaseMetrics::Observe(const Eigen::Isometry3d& X_WP, const VectorJ& q) {
+  geometry::ForwardKinematics(chain_, X_WP * platform_.X_PA, q, &data_);
+  const auto smallest = [&](const geometry::BaseZone& zone) {
+    const int count = zone.Distances(data_, X_WP, distances_.data());
+    double d = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < count; ++i) d = std::min(d, distances_[i].distance_m);
+    return d;
+  };
+  const double zone_m = smallest(zone_);
+  // The zone holds the platform, so no link is nearer the platform than the zone: a step whose
+  // zone distance is no smaller than the closest approach to the platform so far cannot set a
+  // new one, and its platform distance is not computed (the minimum stays exact).
+  if (first_ || zone_m < min_body_m_) {
+    const double body_m = smallest(body_);
+    min_body_m_ = first_ ? body_m : std::min(min_body_m_, body_m);
+  }
+  if (first_) {
+    min_zone_m_ = zone_m;
+  } else {
+    min_zone_m_ = std::min(min_zone_m_, zone_m);
+    travel_m_ += (X_WP.translation() - last_X_WP_.translation()).norm();
+    const Eigen::AngleAxisd turn(last_X_WP_.linear().transpose() * X_WP.linear());
+    rotation_deg_ += std::abs(turn.angle()) * 180.0 / M_PI;
+  }
+  first_ = false;
+  last_X_WP_ = X_WP;
+}
+
+void BaseMetrics::WriteTo(EpisodeResult* result) const {
+  result->min_arm_base_distance_m = min_body_m_;
+  result->min_arm_zone_distance_m = min_zone_m_;
+  result->base_travel_m = travel_m_;
+  result->base_rotation_deg = rotation_deg_;
+}
+
+EpisodeMetrics::EpisodeMetrics(const controller::JointLimits& limits) : limits_(limits) {}
+
+void EpisodeMetrics::MeasureBase(const geometry::KinematicChain& chain,
+                                 const geometry::PlatformModel& platform,
+                                 const geometry::BaseZoneParams& zone) {
+  base_.emplace(chain, platform, zone);
+}
+
+bool EpisodeMetrics::RecordContacts(const std::vector<physics::ContactReport>& contacts,
+                                    double dt_s) {
+  if (contacts.empty()) return false;
+  arm_contact_time_s_ += dt_s;
+  if (first_contact_.empty())
+    first_contact_ = contacts.front().body_a + " ~ " + contacts.front().body_b;
+  bool base_touched = false;
+  for (const physics::ContactReport& contact : contacts) {
+    max_contact_force_N_ = std::max(max_contact_force_N_, contact.normal_force_N);
+    const bool base = IsBase(contact.body_a) || IsBase(contact.body_b);
+    if (base && first_base_contact_.empty())
+      first_base_contact_ = contact.body_a + " ~ " + contact.body_b;
+    base_touched = base_touched || base;
+  }
+  if (base_touched) base_contact_time_s_ += dt_s;
+  return true;
+}
+
+namespace {
+
+// The smallest distance of q (n x 1) from either of its limits, rad (< 0: beyond one).
+double LimitMargin_rad(const controller::JointLimits& limits, const VectorJ& q) {
+  return std::min((q - limits.lower).minCoeff(), (limits.upper - q).minCoeff());
+}
+
+}  // namespace
+
+void EpisodeMetrics::StartControl(const VectorJ& q, const Eigen::Isometry3d& X_WP,
+                                  const Eigen::Vector3d& p_WH) {
+  min_limit_margin_rad_ = LimitMargin_rad(limits_, q);
+  if (base_) base_->Observe(X_WP, q);
+  p_WH_last_ = p_WH;
+}
+
+void EpisodeMetrics::ObservePosture(const VectorJ& q, const Eigen::Isometry3d& X_WP,
+                                    double grasp_error_m) {
+  min_limit_margin_rad_ = std::min(min_limit_margin_rad_, LimitMargin_rad(limits_, q));
+  if (base_) base_->Observe(X_WP, q);
+  max_grasp_error_m_ = std::max(max_grasp_error_m_, grasp_error_m);
+}
+
+void EpisodeMetrics::ObserveHandle(double time_s, const Eigen::Vector3d& p_WH,
+                                   const Eigen::Vector3d& tangent_W, const Eigen::Vector3d& f_WH,
+                                   const Eigen::Vector3d& d_hat_W) {
+  handle_travel_m_ += (p_WH - p_WH_last_).norm();
+  p_WH_last_ = p_WH;
+  const double force = f_WH.norm();
+  if (time_s > kForceSettleTime_s) {
+    peak_force_N_ = std::max(peak_force_N_, force);
+    if (force > kMinForceForRatio_N) {
+      const Eigen::Vector3d f_perp = f_WH - f_WH.dot(tangent_W) * tangent_W;
+      perp_sum_ += f_perp.norm() / force;
+      ++perp_count_;
+    }
+  }
+  if (handle_travel_m_ >= kEstimateTravel_m) {
+    const double cosine = std::clamp(d_hat_W.dot(tangent_W), -1.0, 1.0);
+    max_estimate_error_deg_ = std::max(max_estimate_error_deg_, std::acos(cosine) * 180.0 / M_PI);
+  }
+}
+
+void EpisodeMetrics::ObserveGraspLoss(const Eigen::Vector3d& f_WH) {
+  peak_force_N_ = std::max(peak_force_N_, f_WH.norm());
+}
+
+void EpisodeMetrics::WriteTo(EpisodeResult* result) const {
+  result->peak_force_N = peak_force_N_;
+  result->perp_force_ratio = perp_count_ > 0 ? perp_sum_ / static_cast<double>(perp_count_) : 0.0;
+  result->max_estimate_error_deg = max_estimate_error_deg_;
+  result->handle_travel_m = handle_travel_m_;
+  result->max_grasp_error_m = max_grasp_error_m_;
+  result->min_joint_limit_margin_deg = min_limit_margin_rad_ * 180.0 / M_PI;
+  result->arm_contact_time_s = arm_contact_time_s_;
+  result->max_contact_force_N = max_contact_force_N_;
+  result->first_contact = first_contact_;
+  result->base_contact_time_s = base_contact_time_s_;
+  result->first_base_contact = first_base_contact_;
+  if (base_) base_->WriteTo(result);
+}
+
+}  // namespace ajar::sim

@@ -1,0 +1,46 @@
+#include "simulated_robot.h"
+
+namespace ajar::sim {
+
+using controller::VectorJ;
+using robot::CommandMode;
+
+SimulatedRobot::SimulatedRobot(physics::BulletWorld* sim, const config::WorldSpec& world,
+                               const robot::RobotSpec& spec, const geometry::KinematicChain& chain,
+                               const geometry::PlatformModel* platform)
+    : sim_(sim),
+      platform_(platform),
+      X_WB_fixed_(spec.X_WB),
+      motor_limit_Nm_(world.params.faults.torque_limit_scale * chain.effort_limits()) {
+  if (spec.actuation == robot::Actuation::kVelocity)
+    servo_ = std::make_unique<robot::JointServo>(chain, spec.servo, world.gravity_W,
+                                                 world.time_step_s);
+  else
+    impedance_ = std::make_unique<robot::JointImpedanceLayer>(chain, world.params, world.gravity_W);
+}
+
+Eigen::Isometry3d SimulatedRobot::X_WB() const {
+  return platform_ != nullptr ? sim_->PlatformPose() * platform_->X_PA : X_WB_fixed_;
+}
+
+void SimulatedRobot::Step(const robot::RobotCommand& command, const VectorJ& q,
+                          const VectorJ& qdot, const Eigen::Isometry3d& X_WB) {
+  VectorJ tau_Nm(q.size());
+  switch (command.mode) {
+    case CommandMode::kJointTorque:
+      tau_Nm = command.tau_Nm;
+      break;
+    case CommandMode::kJointSetpoint:
+      tau_Nm = impedance_->Update(q, qdot, command.q_d_rad, X_WB);
+      break;
+    case CommandMode::kJointVelocity:
+      tau_Nm = servo_->Update(q, qdot, command.qdot_rad_per_s, X_WB);
+      sim_->SetBaseVelocity(command.base_velocity_W);
+      break;
+  }
+  sim_->SetArmTorques(tau_Nm.cwiseMax(-motor_limit_Nm_).cwiseMin(motor_limit_Nm_));
+  sim_->Step();
+  ++steps_;
+}
+
+}  // namespace ajar::sim
