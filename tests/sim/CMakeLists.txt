@@ -1,13 +1,15 @@
-# ajar::sim's tests. `unit`: the robot's model of the world and the approach's plans; `e2e`: whole
-# episodes in Bullet, the program, controllers of one's own.
+# ajar::sim's tests. `unit`: the robot's model of the world, the approach's plans, the episode's
+# metrics; `e2e`: whole episodes in Bullet, the program, controllers of one's own.
 ajar_add_test(sim_tests
-  SOURCES world_model_test.cpp approach_test.cpp
-  LIBS ajar::sim ajar_test_support
+  SOURCES world_model_test.cpp approach_test.cpp episode_metrics_test.cpp
+  LIBS ajar::sim ajar::physics ajar_test_support
   LABELS unit)
+# The metrics accumulator is internal to ajar::sim (sim/episode/src).
+target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/episode/src)
 ajar_add_test(episode_tests
-  SOURCES episode_test.cpp startup_search_test.cpp mobile_episode_test.cpp robustness_test.cpp
-          approach_episode_test.cpp mobile_approach_episode_test.cpp
-  LIBS ajar::sim
+  SOURCES episode_test.cpp episode_step_test.cpp startup_search_test.cpp mobile_episode_test.cpp
+          robustness_test.cpp approach_episode_test.cpp mobile_approach_episode_test.cpp
+  LIBS ajar::sim ajar_test_support
   LABELS e2e)
 ajar_add_test(cli_tests
   SOURCES cli_test.cpp

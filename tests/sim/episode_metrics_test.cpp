@@ -1,0 +1,162 @@
+// The episode's metrics from hand-made samples: every figure below is worked out by hand.
+#include "episode_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ajar/config/world_file.h"
+#include "ajar/robot/robot_model.h"
+#include "test_worlds.h"
+
+namespace ajar::sim {
+namespace {
+
+using controller::VectorJ;
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Two joints, each within [-1, 2] rad.
+controller::JointLimits TwoJoints() {
+  controller::JointLimits limits;
+  limits.lower = VectorJ::Constant(2, -1.0);
+  limits.upper = VectorJ::Constant(2, 2.0);
+  return limits;
+}
+
+VectorJ Q(double q0, double q1) {
+  VectorJ q(2);
+  q << q0, q1;
+  return q;
+}
+
+const Eigen::Isometry3d kStill = Eigen::Isometry3d::Identity();
+
+TEST(EpisodeMetricsTest, ForceAcrossTheTangentMakesThePerpendicularRatio) {
+  EpisodeMetrics metrics(TwoJoints());
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  metrics.StartControl(Q(0, 0), kStill, Eigen::Vector3d::Zero());
+  // Within the first 20 ms: 10 N straight across the tangent counts for nothing but the travel.
+  metrics.ObserveHandle(0.01, {0.01, 0, 0}, x, {0, 10, 0}, x);
+  // (3, 4, 0) N against the tangent x: |f| 5 N, |f_perp| 4 N, ratio 0.8.
+  metrics.ObserveHandle(0.03, {0.02, 0, 0}, x, {3, 4, 0}, x);
+  // Under 1 N: the peak sees it, the ratio does not.
+  metrics.ObserveHandle(0.04, {0.03, 0, 0}, x, {0.5, 0, 0}, x);
+  // (6, 0, 8) N: |f| 10 N, |f_perp| 8 N, ratio 0.8; and 2 N straight across: ratio 1. The
+  // estimate 30 deg off the tangent in the xy plane.
+  metrics.ObserveHandle(0.05, {0.04, 0, 0}, x, {6, 0, 8}, x);
+  const Eigen::Vector3d d_hat(std::cos(30 * kDeg), std::sin(30 * kDeg), 0);
+  metrics.ObserveHandle(0.06, {0.04, 0.03, 0}, x, {0, 2, 0}, d_hat);
+  EpisodeResult r;
+  metrics.WriteTo(&r);
+  EXPECT_DOUBLE_EQ(r.perp_force_ratio, (0.8 + 0.8 + 1.0) / 3);
+  EXPECT_DOUBLE_EQ(r.peak_force_N, 10.0);
+  // 1 cm four times along x, then 3 cm along y.
+  EXPECT_NEAR(r.handle_travel_m, 0.07, 1e-12);
+  EXPECT_NEAR(r.max_estimate_error_deg, 30.0, 1e-9);
+}
+
+TEST(EpisodeMetricsTest, TheEstimateCountsOnlyAfterTwoCentimetres) {
+  EpisodeMetrics metrics(TwoJoints());
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
+  metrics.StartControl(Q(0, 0), kStill, Eigen::Vector3d::Zero());
+  metrics.ObserveHandle(0.03, {0.015, 0, 0}, x, {1, 0, 0}, y);  // 90 deg off, 1.5 cm: not yet
+  EpisodeResult r;
+  metrics.WriteTo(&r);
+  EXPECT_EQ(r.max_estimate_error_deg, 0.0);
+  metrics.ObserveHandle(0.04, {0.025, 0, 0}, x, {1, 0, 0}, -x);  // opposite, 2.5 cm: 180 deg
+  metrics.WriteTo(&r);
+  EXPECT_NEAR(r.max_estimate_error_deg, 180.0, 1e-9);
+}
+
+TEST(EpisodeMetricsTest, PostureGivesTheLimitMarginAndTheGraspError) {
+  EpisodeMetrics metrics(TwoJoints());
+  // Joint 1 at 1.5 rad is 0.5 rad from its upper limit.
+  metrics.StartControl(Q(0, 1.5), kStill, Eigen::Vector3d::Zero());
+  EpisodeResult r;
+  metrics.WriteTo(&r);
+  EXPECT_DOUBLE_EQ(r.min_joint_limit_margin_deg, 0.5 * 180.0 / M_PI);
+  // Joint 0 at -0.9 rad: 0.1 rad from its lower limit.
+  metrics.ObservePosture(Q(-0.9, 0), kStill, 0.003);
+  metrics.ObservePosture(Q(0, 0), kStill, 0.001);
+  metrics.WriteTo(&r);
+  EXPECT_DOUBLE_EQ(r.min_joint_limit_margin_deg, (-0.9 - -1.0) * 180.0 / M_PI);
+  EXPECT_DOUBLE_EQ(r.max_grasp_error_m, 0.003);
+}
+
+TEST(EpisodeMetricsTest, ContactsCountTimeFirstPairAndLargestForce) {
+  EpisodeMetrics metrics(TwoJoints());
+  const double dt = 0.001;
+  EXPECT_FALSE(metrics.RecordContacts({}, dt));
+  EXPECT_TRUE(metrics.RecordContacts({{"arm/link_7", "furniture/cabinet", 12.0}}, dt));
+  EXPECT_TRUE(metrics.RecordContacts(
+      {{"arm/link_5", "furniture/wall", 3.0}, {"furniture/wall", "base/platform", 30.0}}, dt));
+  EpisodeResult r;
+  metrics.WriteTo(&r);
+  EXPECT_DOUBLE_EQ(r.arm_contact_time_s, 2 * dt);
+  EXPECT_EQ(r.first_contact, "arm/link_7 ~ furniture/cabinet");
+  EXPECT_DOUBLE_EQ(r.max_contact_force_N, 30.0);
+  EXPECT_DOUBLE_EQ(r.base_contact_time_s, dt);
+  EXPECT_EQ(r.first_base_contact, "furniture/wall ~ base/platform");
+}
+
+TEST(EpisodeMetricsTest, TheGraspLettingGoCountsItsForceAtOnce) {
+  EpisodeMetrics metrics(TwoJoints());
+  metrics.StartControl(Q(0, 0), kStill, Eigen::Vector3d::Zero());
+  metrics.ObserveGraspLoss({0, 30, 40});  // at any time: 50 N
+  EpisodeResult r;
+  metrics.WriteTo(&r);
+  EXPECT_DOUBLE_EQ(r.peak_force_N, 50.0);
+}
+
+TEST(EpisodeMetricsTest, NothingMeasuredIsZero) {
+  EpisodeResult r;
+  r.peak_force_N = r.min_joint_limit_margin_deg = r.perp_force_ratio = 1;
+  EpisodeMetrics(TwoJoints()).WriteTo(&r);
+  EXPECT_EQ(r.peak_force_N, 0.0);
+  EXPECT_EQ(r.min_joint_limit_margin_deg, 0.0);
+  EXPECT_EQ(r.perp_force_ratio, 0.0);
+  EXPECT_EQ(r.first_contact, "");
+}
+
+// The platform drives 1 m along x turning 90 deg, then 0.5 m along y turning back 30 deg: 1.5 m
+// and 120 deg. The arm's posture in the platform frame stays, so do its distances to the platform
+// and the zone: those of the first pose.
+TEST(EpisodeMetricsTest, ThePlatformsTravelTurnAndDistances) {
+  const config::WorldSpec world = config::LoadWorldFile(testing::MobileWorldPath());
+  const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
+  const geometry::PlatformModel platform = robot::LoadRobotPlatform(world.robot);
+  const geometry::BaseZoneParams& zone = world.params.mobile->zone;
+  VectorJ q(chain.num_joints());
+  for (int i = 0; i < q.size(); ++i) q[i] = (*world.robot.home_rad)[static_cast<std::size_t>(i)];
+  const auto pose = [](double x, double y, double yaw_deg) {
+    Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+    X_WP.translation() = Eigen::Vector3d(x, y, 0);
+    X_WP.linear() = Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return X_WP;
+  };
+  EpisodeMetrics once(chain.limits());
+  once.MeasureBase(chain, platform, zone);
+  once.StartControl(q, pose(0, 0, 0), Eigen::Vector3d::Zero());
+  EpisodeResult at_start;
+  once.WriteTo(&at_start);
+
+  EpisodeMetrics metrics(chain.limits());
+  metrics.MeasureBase(chain, platform, zone);
+  metrics.StartControl(q, pose(0, 0, 0), Eigen::Vector3d::Zero());
+  metrics.ObservePosture(q, pose(1, 0, 90), 0);
+  metrics.ObservePosture(q, pose(1, 0.5, 60), 0);
+  EpisodeResult r;
+  metrics.WriteTo(&r);
+  EXPECT_NEAR(r.base_travel_m, 1.5, 1e-12);
+  EXPECT_NEAR(r.base_rotation_deg, 120.0, 1e-9);
+  EXPECT_EQ(at_start.base_travel_m, 0.0);
+  EXPECT_NEAR(r.min_arm_zone_distance_m, at_start.min_arm_zone_distance_m, 1e-9);
+  EXPECT_NEAR(r.min_arm_base_distance_m, at_start.min_arm_base_distance_m, 1e-9);
+  // The zone holds the platform: no link is nearer the platform than the zone.
+  EXPECT_GE(r.min_arm_base_distance_m, r.min_arm_zone_distance_m);
+}
+
+}  // namespace
+}  // namespace ajar::sim
