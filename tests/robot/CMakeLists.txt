@@ -2,7 +2,7 @@
 # only (no ajar::config, no ajar::physics, no ajar::sim), so what they include is what a real
 # robot's controller would build with. Tiny robots written inline, values worked out by hand.
 ajar_add_test(robot_tests
-  SOURCES robot_model_test.cpp start_grasp_test.cpp
+  SOURCES robot_model_test.cpp start_grasp_test.cpp joint_layers_test.cpp
   LIBS ajar::robot ajar::controller ajar::geometry ajar_test_support
   LABELS unit)
 # The control stacks and the joint layers on the shipped robots' models, some in Bullet scenes.

@@ -1,0 +1,193 @@
+// The robot's low-level joint layers (sim/robot/src/joint_layers.cpp) on the planar arm of
+// planar_arm.h, every torque worked out by hand from its M(q) and g(q): the joint impedance of a
+// torque-controlled arm and the computed-torque servo of a velocity-controlled one.
+#include "ajar/robot/joint_layers.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "allocation_counter.h"
+#include "planar_arm.h"
+
+namespace ajar::robot {
+namespace {
+
+using controller::VectorJ;
+using test_support::PlanarArm;
+using test_support::PlanarGravity_W;
+using test_support::PlanarGravityTorques;
+using test_support::PlanarMassMatrix;
+using test_support::Q2;
+using test_support::kPlanarG;
+
+constexpr double kTol = 1e-12;
+
+// Link 1 straight up, link 2 horizontal: c2 = 0, so M = [1.7, 0.35; 0.35, 0.35], and
+// g = |g| (0.5, 0.5): link 1's COM stands above joint 1 (no lever), link 2's is 0.5 m out from
+// both joints.
+const VectorJ kQ = Q2(M_PI / 2, -M_PI / 2);
+
+TEST(PlanarArmTest, TheHandWrittenModelIsTheChainsModel) {
+  // The formulas of planar_arm.h against geometry's, once, so the tests below may use either.
+  const geometry::KinematicChain chain = PlanarArm();
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), kQ, &data);
+  controller::MatrixJ M(2, 2);
+  geometry::MassMatrix(chain, data, &M);
+  VectorJ g(2);
+  geometry::GravityTorques(chain, data, PlanarGravity_W(), &g);
+  EXPECT_LT((M - PlanarMassMatrix(kQ)).norm(), kTol) << M;
+  EXPECT_LT((g - PlanarGravityTorques(kQ)).norm(), kTol) << g.transpose();
+  EXPECT_NEAR(g[0], 0.5 * kPlanarG, kTol);
+  EXPECT_NEAR(g[1], 0.5 * kPlanarG, kTol);
+  EXPECT_NEAR(M(0, 0), 1.7, kTol);
+  EXPECT_NEAR(M(0, 1), 0.35, kTol);
+}
+
+// ---------------------------------------------------------------------------------------------
+// JointServo: q_ref += qdot_cmd dt within the tracking bound and the limits, then
+// tau = M (w^2 (q_ref - q) + 2 zeta w (qdot_ref - qdot)) + g, saturated at 30 N m.
+
+JointServoSpec Servo(double bandwidth_hz = 5, double zeta = 1, double bound_rad = 0.05) {
+  JointServoSpec spec;
+  spec.bandwidth_hz = bandwidth_hz;
+  spec.damping_ratio = zeta;
+  spec.max_tracking_error_rad = bound_rad;
+  return spec;
+}
+
+constexpr double kDt = 0.001;
+
+TEST(JointServoTest, HeldStillItHoldsGravity) {
+  const geometry::KinematicChain chain = PlanarArm();
+  JointServo servo(chain, Servo(), PlanarGravity_W(), kDt);
+  servo.Reset(kQ);
+  const VectorJ& tau = servo.Update(kQ, VectorJ::Zero(2), VectorJ::Zero(2), Eigen::Isometry3d::Identity());
+  EXPECT_LT((tau - Eigen::Vector2d(0.5 * kPlanarG, 0.5 * kPlanarG)).norm(), kTol) << tau.transpose();
+  EXPECT_EQ(servo.q_ref(), kQ);
+}
+
+// One step of a velocity command from rest: q_ref moves by qdot_cmd dt and the acceleration
+// asked for is w^2 qdot_cmd dt + 2 zeta w qdot_cmd, made a torque by M(q), plus g(q).
+TEST(JointServoTest, ComputedTorqueOfAVelocityCommandFromRest) {
+  const geometry::KinematicChain chain = PlanarArm();
+  const double w = 2 * M_PI * 5;
+  JointServo servo(chain, Servo(5, 1), PlanarGravity_W(), kDt);
+  servo.Reset(kQ);
+  const VectorJ qdot_cmd = Q2(0.05, -0.1);
+  const VectorJ& tau = servo.Update(kQ, VectorJ::Zero(2), qdot_cmd, Eigen::Isometry3d::Identity());
+  EXPECT_LT((servo.q_ref() - (kQ + kDt * qdot_cmd)).norm(), kTol);
+  const Eigen::Vector2d a = (w * w * kDt + 2 * w) * Eigen::Vector2d(0.05, -0.1);
+  const Eigen::Matrix2d M = (Eigen::Matrix2d() << 1.7, 0.35, 0.35, 0.35).finished();
+  const Eigen::Vector2d expected = M * a + Eigen::Vector2d(0.5 * kPlanarG, 0.5 * kPlanarG);
+  EXPECT_LT((tau - expected).norm(), 1e-11) << tau.transpose() << " vs " << expected.transpose();
+}
+
+// Moving already: the damper acts on the velocity error qdot_cmd - qdot (zeta 0.5 here), the
+// spring on the reference carried from the previous step.
+TEST(JointServoTest, TheDamperActsOnTheVelocityErrorAndTheSpringOnTheReference) {
+  const geometry::KinematicChain chain = PlanarArm();
+  const double w = 2 * M_PI * 8;
+  JointServo servo(chain, Servo(8, 0.5), PlanarGravity_W(), kDt);
+  servo.Reset(kQ);
+  const VectorJ q = kQ + Q2(-0.002, 0.001);  // the arm lags the reference by 2 and -1 mrad
+  const VectorJ qdot = Q2(0.03, 0.02), qdot_cmd = Q2(0.1, -0.05);
+  const VectorJ& tau = servo.Update(q, qdot, qdot_cmd, Eigen::Isometry3d::Identity());
+  const VectorJ q_ref = kQ + kDt * qdot_cmd;
+  EXPECT_LT((servo.q_ref() - q_ref).norm(), kTol);
+  const Eigen::Vector2d a = w * w * (q_ref - q) + 2 * 0.5 * w * (qdot_cmd - qdot);
+  const Eigen::Vector2d expected = PlanarMassMatrix(q) * a + PlanarGravityTorques(q);
+  EXPECT_LT((tau - expected).norm(), 1e-11) << tau.transpose() << " vs " << expected.transpose();
+}
+
+// Gravity is the world's, seen from the arm's base: with the base turned by 90 deg about z, W's
+// -y is the base's -x, and the holding torques are -|g| (1.5 s1 + 0.5 s12, 0.5 s12) = (-1.5 |g|, 0).
+TEST(JointServoTest, GravityIsTurnedIntoTheBaseFrame) {
+  const geometry::KinematicChain chain = PlanarArm();
+  JointServo servo(chain, Servo(), PlanarGravity_W(), kDt);
+  servo.Reset(kQ);
+  const Eigen::Isometry3d X_WB(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  const VectorJ& tau = servo.Update(kQ, VectorJ::Zero(2), VectorJ::Zero(2), X_WB);
+  EXPECT_LT((tau - Eigen::Vector2d(-1.5 * kPlanarG, 0)).norm(), kTol) << tau.transpose();
+}
+
+// A blocked arm: the reference runs ahead at the command but stops max_tracking_error from q
+// (a real servo's following-error bound), and the torque is what that error asks for, within the
+// effort limits.
+TEST(JointServoTest, TheReferenceStaysWithinTheTrackingErrorOfTheArm) {
+  const geometry::KinematicChain chain = PlanarArm();
+  const double w = 2 * M_PI * 1;
+  JointServo servo(chain, Servo(1, 1, 0.05), PlanarGravity_W(), kDt);
+  servo.Reset(kQ);
+  const VectorJ qdot_cmd = Q2(1, -1);
+  for (int k = 0; k < 100; ++k) servo.Update(kQ, VectorJ::Zero(2), qdot_cmd, Eigen::Isometry3d::Identity());
+  EXPECT_LT((servo.q_ref() - (kQ + Q2(0.05, -0.05))).norm(), kTol) << servo.q_ref().transpose();
+  // 1 Hz: w^2 0.05 + 2 w = 2.0 + 12.6 rad/s^2 per joint, opposite signs; the torque fits.
+  const VectorJ& tau = servo.Update(kQ, VectorJ::Zero(2), qdot_cmd, Eigen::Isometry3d::Identity());
+  const Eigen::Vector2d a = (w * w * 0.05 + 2 * w) * Eigen::Vector2d(1, -1);
+  const Eigen::Vector2d expected = PlanarMassMatrix(kQ) * a + PlanarGravityTorques(kQ);
+  ASSERT_LT(expected.cwiseAbs().maxCoeff(), 30);
+  EXPECT_LT((tau - expected).norm(), 1e-11) << tau.transpose();
+  // The arm moves on: the reference is held within the bound of where it went.
+  const VectorJ q_moved = kQ + Q2(0.2, 0);
+  servo.Update(q_moved, VectorJ::Zero(2), qdot_cmd, Eigen::Isometry3d::Identity());
+  // Joint 1's reference was 0.15 rad behind the arm: it is pulled up to 0.05 behind.
+  EXPECT_LT((servo.q_ref() - (q_moved + Q2(-0.05, -0.05))).norm(), kTol) << servo.q_ref().transpose();
+}
+
+TEST(JointServoTest, TheTorqueIsSaturatedAtTheEffortLimits) {
+  const geometry::KinematicChain chain = PlanarArm();
+  // 20 Hz and a 0.05 rad error: M w^2 0.05 is about 1.4e3 N m on joint 1, far beyond 30 N m.
+  JointServo servo(chain, Servo(20, 1, 0.05), PlanarGravity_W(), kDt);
+  servo.Reset(kQ + Q2(0.05, -0.05));
+  const VectorJ& tau = servo.Update(kQ, VectorJ::Zero(2), VectorJ::Zero(2), Eigen::Isometry3d::Identity());
+  // a = w^2 (0.05, -0.05): M a = w^2 0.05 (1.35, 0): joint 1 saturates up, joint 2 holds gravity.
+  EXPECT_EQ(tau[0], 30.0);
+  EXPECT_NEAR(tau[1], 0.5 * kPlanarG, 1e-9);
+}
+
+// At a joint limit the reference stops there and the damper's reference speed is zero: the servo
+// brakes the joint onto the limit instead of driving it into the stop. Commanded away from the
+// limit, it moves as usual.
+TEST(JointServoTest, ItBrakesOntoAJointLimit) {
+  const geometry::KinematicChain chain = PlanarArm();
+  const double w = 2 * M_PI * 2;
+  JointServo servo(chain, Servo(2, 1, 0.05), PlanarGravity_W(), kDt);
+  const VectorJ q = Q2(2.5 - 0.0004, -M_PI / 2);  // 0.4 mrad below joint 1's upper limit
+  const VectorJ qdot = Q2(0.05, 0);
+  servo.Reset(q);
+  const VectorJ& tau = servo.Update(q, qdot, Q2(1, 0), Eigen::Isometry3d::Identity());
+  EXPECT_EQ(servo.q_ref()[0], 2.5);  // q + 1 mrad would be beyond it
+  const Eigen::Vector2d a(w * w * 0.0004 + 2 * w * (0 - 0.05), 0);
+  const Eigen::Vector2d expected = PlanarMassMatrix(q) * a + PlanarGravityTorques(q);
+  ASSERT_LT(expected.cwiseAbs().maxCoeff(), 30);
+  EXPECT_LT((tau - expected).norm(), 1e-10) << tau.transpose() << " vs " << expected.transpose();
+  EXPECT_LT(a[0], 0);  // braking
+  // Away from the limit: the reference moves and the damper follows the command.
+  const VectorJ& away = servo.Update(q, qdot, Q2(-0.1, 0), Eigen::Isometry3d::Identity());
+  EXPECT_NEAR(servo.q_ref()[0], 2.5 - 0.0001, kTol);
+  const Eigen::Vector2d a_away(w * w * (2.5 - 0.0001 - q[0]) + 2 * w * (-0.1 - 0.05), 0);
+  const Eigen::Vector2d expected_away = PlanarMassMatrix(q) * a_away + PlanarGravityTorques(q);
+  ASSERT_LT(expected_away.cwiseAbs().maxCoeff(), 30);
+  EXPECT_LT((away - expected_away).norm(), 1e-10) << away.transpose() << " vs " << expected_away.transpose();
+}
+
+TEST(JointServoTest, UpdateDoesNotAllocate) {
+  const geometry::KinematicChain chain = PlanarArm();
+  JointServo servo(chain, Servo(), PlanarGravity_W(), kDt);
+  servo.Reset(kQ);
+  VectorJ q = kQ;
+  const VectorJ qdot = Q2(0.1, -0.1);
+  test_support::AllocationCounter counter;
+  double sum = 0;
+  for (int k = 0; k < 100; ++k) {
+    q += kDt * qdot;
+    sum += servo.Update(q, qdot, qdot, Eigen::Isometry3d::Identity())[0];
+  }
+  EXPECT_EQ(counter.Stop(), 0);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+}  // namespace
+}  // namespace ajar::robot
