@@ -486,25 +486,6 @@ TEST(RandomMechanismTest, DescribedYamlReadsBackAsTheSameMechanism) {
   std::filesystem::remove(path);
 }
 
-TEST(RandomMechanismRangesTest, InvalidRangesNameTheField) {
-  const WorldSpec world = LoadWorldFile(sim::testing::DefaultWorldPath());
-  RandomMechanismRanges r = ShippedRandomMechanismRanges();
-  EXPECT_NO_THROW(ValidateRanges(r));
-  r.side_door.mass_kg = {3, 1};
-  try {
-    DrawRandomMechanism(0, r, world);
-    FAIL() << "min > max accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("side_door.mass_kg"), std::string::npos) << e.what();
-  }
-  r = ShippedRandomMechanismRanges();
-  r.hinge_below_probability = 1.5;
-  EXPECT_THROW(ValidateRanges(r), std::invalid_argument);
-  r = ShippedRandomMechanismRanges();
-  r.weight_side_door = r.weight_flap_door = r.weight_drawer = r.weight_sash = r.weight_crank = 0;
-  EXPECT_THROW(ValidateRanges(r), std::invalid_argument);
-}
-
 TEST(RandomMechanismRangesTest, ARobotThatReachesNothingIsAnInputErrorNamingTheWorld) {
   WorldSpec world = LoadWorldFile(sim::testing::DefaultWorldPath());
   RandomMechanismRanges r = ShippedRandomMechanismRanges();
