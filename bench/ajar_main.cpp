@@ -1,5 +1,6 @@
 // ajar: run episodes of compliant robots opening unknown mechanisms, headless.
-//   ajar run [--world FILE] [--mechanism NAME | --random-mechanism SEED [--describe]]
+//   ajar run [--world FILE] [--mechanism NAME | --random-mechanism SEED [--random-ranges FILE]
+//            [--describe]]
 //            [--start home|grasped] [--controller joint|follow|cartesian] [--hold-base]
 //            [--params FILE] [--json]
 //   ajar list [--world FILE]
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -87,6 +89,7 @@ int main(int argc, char** argv) {
   std::string params_path;
   bool json = false;
   std::string random_seed;
+  std::string random_ranges_path;  // empty: the shipped ranges
   bool describe = false;
 
   CLI::App* run = app.add_subcommand("run", "Run one episode, starting grasped at the handle");
@@ -98,6 +101,11 @@ int main(int argc, char** argv) {
                       "Draw a mechanism from this seed (0 .. 2^64-1) and run it with the world's "
                       "robot alone (worlds/README.md, \"Random mechanisms\")")
           ->excludes(mechanism_option);
+  run->add_option("--random-ranges", random_ranges_path,
+                  "With --random-mechanism: draw from this ranges file (worlds/README.md, \"The ranges "
+                  "file\") instead of the shipped worlds/random_mechanisms.yaml")
+      ->check(CLI::ExistingFile)
+      ->needs(random_option);
   run->add_option("--controller", controller_name,
                   "Set-point law: joint (eqs. 6-7) or follow (the baseline) for a torque-controlled "
                   "arm, cartesian (eqs. 4-5 under admittance) for the mobile manipulator; default: "
@@ -212,7 +220,9 @@ int main(int argc, char** argv) {
                   << random_seed << "'\n";
         return kExitUsage;
       }
-      const ajar::scenario::RandomMechanismRanges ranges = ajar::scenario::ShippedRandomMechanismRanges();
+      const ajar::scenario::RandomMechanismRanges ranges =
+          random_ranges_path.empty() ? ajar::scenario::ShippedRandomMechanismRanges()
+                                     : ajar::scenario::LoadRandomMechanismRanges(random_ranges_path);
       const ajar::scenario::RandomMechanism drawn = ajar::scenario::DrawRandomMechanism(*seed, ranges, world);
       if (describe) {
         std::cout << ajar::scenario::DescribeRanges(ranges) << ajar::scenario::DescribeMechanism(drawn);
@@ -223,6 +233,10 @@ int main(int argc, char** argv) {
       if (trace) {
         trace->Describe(drawn_world, 0, options);
         trace->DescribeExtra("random_mechanism_seed", std::to_string(*seed));
+        // Absolute, as the trace's other paths: `ajar replay` draws the mechanism again from it.
+        if (!random_ranges_path.empty())
+          trace->DescribeExtra("random_ranges",
+                               std::filesystem::absolute(random_ranges_path).lexically_normal().string());
       }
       const ajar::sim::EpisodeResult result = ajar::sim::RunEpisode(drawn_world, 0, options);
       if (trace) trace->Finish(result);

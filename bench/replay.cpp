@@ -222,8 +222,13 @@ ReplayWorld LoadReplayWorld(const Trace& trace) {
     if (!seed)
       throw ReplayError("'# random_mechanism_seed': expected a seed of decimal digits, got '" +
                         seed_text->second + "'");
-    const scenario::RandomMechanism drawn =
-        scenario::DrawRandomMechanism(*seed, scenario::ShippedRandomMechanismRanges(), out.world);
+    // A trace of `ajar run --random-ranges FILE` names its ranges file; others drew from the shipped.
+    const auto ranges = trace.meta.find("random_ranges");
+    const scenario::RandomMechanism drawn = scenario::DrawRandomMechanism(
+        *seed,
+        ranges == trace.meta.end() ? scenario::ShippedRandomMechanismRanges()
+                                   : scenario::LoadRandomMechanismRanges(ranges->second),
+        out.world);
     out.world = scenario::RandomMechanismWorld(out.world, drawn);
   }
   const std::optional<int> index = out.world.FindMechanism(mechanism);

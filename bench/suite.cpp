@@ -270,10 +270,12 @@ std::vector<ParamSetting> ReadGrid(std::optional<Field> grid, const config::Worl
 }
 
 std::vector<SuiteMechanism> ReadMechanisms(Mapping& g, const std::shared_ptr<const config::WorldSpec>& world,
-                                           const std::string& world_path) {
+                                           const std::string& world_path, const std::string& suite_path,
+                                           std::vector<std::string>* files_read) {
   const bool named = g.Has("mechanisms"), random = g.Has("random_mechanisms");
   if (named == random)
     g.field().Fail("give exactly one of 'mechanisms' (names or 'all') and 'random_mechanisms'");
+  if (named && g.Has("random_ranges")) g.Get("random_ranges").Fail("is for a group of 'random_mechanisms'");
   std::vector<SuiteMechanism> out;
   if (named) {
     const Field f = g.Get("mechanisms");
@@ -304,7 +306,16 @@ std::vector<SuiteMechanism> ReadMechanisms(Mapping& g, const std::shared_ptr<con
   r.Finish();
   if (first > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(count - 1))
     first_field.Fail("first_seed + count - 1 is beyond 2^64 - 1");
-  const scenario::RandomMechanismRanges ranges = scenario::ShippedRandomMechanismRanges();
+  // The group's own ranges file, or the shipped one; its text is in the suite's hash.
+  const std::optional<Field> ranges_field = g.Find("random_ranges");
+  const std::string ranges_path = ranges_field ? ResolvePath(suite_path, ranges_field->String()) : "";
+  scenario::RandomMechanismRanges ranges;
+  try {
+    ranges = ranges_field ? scenario::LoadRandomMechanismRanges(ranges_path) : scenario::ShippedRandomMechanismRanges();
+    files_read->push_back(ranges_field ? ranges_path : scenario::ShippedRandomMechanismRangesPath());
+  } catch (const ConfigError& e) {
+    (ranges_field ? *ranges_field : r.field()).Fail(e.what());
+  }
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
     try {
@@ -388,7 +399,7 @@ SuiteGroup ReadGroup(Mapping g, const std::string& suite_path, std::vector<std::
   }
   files_read->push_back(world->path);
   files_read->push_back(world->params_path);
-  group.mechanisms = ReadMechanisms(g, world, group.world);
+  group.mechanisms = ReadMechanisms(g, world, group.world, suite_path, files_read);
   group.controllers = ReadControllers(g.Find("controllers"), *world);
   if (const std::optional<Field> start = g.Find("start")) {
     const std::string name = start->String();

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 #include "ajar/config/world_file.h"
@@ -257,6 +258,31 @@ TEST(ReplayTest, SaysWhenTheTraceDoesNotFitTheWorld) {
   const int q6 = six.Column("q6_rad");
   six.columns[q6] = "unused";
   EXPECT_THROW(BuildReplayData(six, LoadReplayWorld(six), ReplayOptions{}), ReplayError);
+  std::filesystem::remove_all(dir);
+}
+
+// A drawn mechanism is drawn again from the trace's seed, and from its ranges file when it names one
+// (`ajar run --random-ranges`): the shipped ranges make seed 12 a side door, drawers-only ranges a
+// drawer.
+TEST(ReplayTest, DrawsARandomMechanismAgainFromTheTracesRangesFile) {
+  const std::filesystem::path dir = ScratchDir("random_ranges");
+  std::ifstream in(SourcePath("worlds/random_mechanisms.yaml"));
+  std::string ranges((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* kind : {"side_door", "flap_door", "sash", "crank"}) {
+    const std::string field = std::string("weight_") + kind + ": ";
+    const std::size_t at = ranges.find(field) + field.size();
+    ranges.replace(at, ranges.find(' ', at) - at, "0");
+  }
+  std::ofstream(dir / "drawers.yaml") << ranges;
+  Trace trace;
+  trace.meta = {{"world", SourcePath("worlds/default.yaml")},
+                {"params", SourcePath("worlds/params/default.yaml")},
+                {"mechanism", "random_12"},
+                {"random_mechanism_seed", "12"},
+                {"has_base", "0"}};
+  EXPECT_EQ(LoadReplayWorld(trace).world.mechanisms.at(0).type, config::MechanismSpec::Type::kRevolute);
+  trace.meta["random_ranges"] = (dir / "drawers.yaml").string();
+  EXPECT_EQ(LoadReplayWorld(trace).world.mechanisms.at(0).type, config::MechanismSpec::Type::kPrismatic);
   std::filesystem::remove_all(dir);
 }
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -172,6 +173,58 @@ TEST(SuiteTest, RandomMechanismsAreDrawnOnceBySeedIntoWorldsOfTheirOwn) {
   EXPECT_EQ(suite.episodes.size(), 2u);
 }
 
+// A group's random_ranges file (relative to the suite) is what its mechanisms are drawn from, and its
+// text, like the shipped file's for a group without one, is in the hash.
+TEST(SuiteTest, RandomMechanismsAreDrawnFromTheGroupsRangesFileWhoseTextIsInTheHash) {
+  const std::string shipped = testing::ReadFile(SourcePath("worlds/random_mechanisms.yaml"));
+  std::string drawers = shipped;
+  for (const char* kind : {"side_door", "flap_door", "sash", "crank"}) {
+    const std::string field = std::string("weight_") + kind + ": ";
+    const std::size_t at = drawers.find(field) + field.size();
+    drawers.replace(at, drawers.find(' ', at) - at, "0");
+  }
+  const std::string text =
+      "name: random\ngroups:\n  - name: unknown\n    world: ../../../../WORLD\n"
+      "    random_mechanisms: {first_seed: 12, count: 2}\n    seeds: 1\n";
+  const std::string with_ranges =
+      ReplaceFirst(text, "    seeds: 1\n", "    random_ranges: ranges/mine.yaml\n    seeds: 1\n");
+  // Writes the suite, and `ranges` beside it, and reads them.
+  auto load = [](const std::string& suite, const std::string& ranges) {
+    const std::string path = Write(suite);
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path() / "ranges";
+    std::filesystem::create_directories(dir);
+    WriteFile(dir / "mine.yaml", ranges);
+    return LoadSuite(path);
+  };
+  const Suite plain = load(text, drawers);
+  EXPECT_EQ(plain.groups[0].mechanisms[0].world->mechanisms[0].type, config::MechanismSpec::Type::kRevolute);
+  const Suite mine = load(with_ranges, drawers);
+  for (const SuiteMechanism& m : mine.groups[0].mechanisms)
+    EXPECT_EQ(m.world->mechanisms[0].type, config::MechanismSpec::Type::kPrismatic) << m.name;
+  EXPECT_NE(mine.hash, plain.hash);
+  EXPECT_NE(load(with_ranges, "# mine\n" + drawers).hash, mine.hash);  // the file's text, comments too
+  EXPECT_EQ(load(with_ranges, shipped).hash, plain.hash);  // the same text as the shipped file's
+  // Errors: the suite's place, then the ranges file's.
+  const std::string path = Write(with_ranges);
+  WriteFile(std::filesystem::path(path).parent_path() / "mine.yaml", drawers);
+  try {
+    LoadSuite(path);
+    ADD_FAILURE() << "a missing ranges file was read";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(Contains(e.what(), "suite.yaml:6: field 'groups[0].random_ranges': "));
+    EXPECT_TRUE(Contains(e.what(), "ranges/mine.yaml: cannot open file"));
+  }
+  try {
+    load(with_ranges, ReplaceFirst(drawers, "max_attempts: 200", "max_attempts: 0"));
+    ADD_FAILURE() << "a bad ranges file was read";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(Contains(e.what(), "suite.yaml:6: field 'groups[0].random_ranges': "));
+    const long line = 1 + std::count(shipped.begin(), shipped.begin() + static_cast<long>(shipped.find("max_attempts")), '\n');
+    EXPECT_TRUE(Contains(e.what(), "mine.yaml:" + std::to_string(line) +
+                                       ": field 'checks.max_attempts': value 0 is out of range"));
+  }
+}
+
 TEST(SuiteTest, TheHashFollowsTheEpisodesNotTheLayout) {
   const std::string good = Write(GoodSuite());
   const std::string hash = LoadSuite(good).hash;
@@ -229,6 +282,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadSuite{"mechanisms and random ones", "    mechanisms: all\n",
                  "    mechanisms: all\n    random_mechanisms: {first_seed: 0, count: 1}\n",
                  "12: field 'groups[1]': give exactly one of"},
+        BadSuite{"random ranges for named mechanisms", "    mechanisms: all\n",
+                 "    mechanisms: all\n    random_ranges: ranges.yaml\n",
+                 "15: field 'groups[1].random_ranges': is for a group of 'random_mechanisms'"},
         BadSuite{"unknown controller", "[joint, follow]", "[joint, fast]",
                  "6: field 'groups[0].controllers[1]': expected joint, follow or cartesian, got 'fast'"},
         BadSuite{"a controller the robot cannot run", "[joint, follow]", "[joint, cartesian]",

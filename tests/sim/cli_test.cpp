@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -158,6 +159,41 @@ TEST(CliTest, DescribePrintsTheRangesAndAPastableMechanism) {
   EXPECT_EQ(list.exit_code, 0) << list.text;
   EXPECT_EQ(list.text.rfind("random_12 ", 0), 0u) << list.text;
   std::filesystem::remove(path);
+}
+
+// --random-ranges FILE draws from the user's ranges: a file with drawers only draws drawers, says so
+// in --describe, and names itself in the trace for `ajar replay`; a bad file is exit 1 naming it.
+TEST(CliTest, RandomRangesDrawFromTheUsersFile) {
+  const std::filesystem::path dir = ScratchDir("random_ranges");
+  std::ifstream in(ajar::sim::testing::SourcePath("worlds/random_mechanisms.yaml"));
+  std::string ranges((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const char* kind : {"side_door", "flap_door", "sash", "crank"}) {
+    const std::string field = std::string("weight_") + kind + ": ";
+    const std::size_t at = ranges.find(field) + field.size();
+    ranges.replace(at, ranges.find(' ', at) - at, "0");
+  }
+  const std::string file = (dir / "drawers.yaml").string();
+  std::ofstream(file) << ranges;
+  const std::string run = "run --world " + World() + " --start grasped --random-mechanism 12 ";
+  const Output shipped = Ajar(run + "--describe");
+  EXPECT_TRUE(ajar::test_support::Contains(shipped.text, "# Seed 12: side-door"));
+  const Output drawers = Ajar(run + "--random-ranges " + file + " --describe");
+  ASSERT_EQ(drawers.exit_code, 0) << drawers.text;
+  EXPECT_TRUE(ajar::test_support::Contains(drawers.text, "kind weights: side_door 0, flap_door 0, drawer 0.25, sash 0, crank 0;"));
+  EXPECT_TRUE(ajar::test_support::Contains(drawers.text, "# Seed 12: drawer, pulled horizontally"));
+  const std::string trace = (dir / "trace.csv").string();
+  const Output ran = Ajar(run + "--random-ranges " + file + " --trace " + trace);
+  ASSERT_EQ(ran.exit_code, 0) << ran.text;
+  std::ifstream trace_in(trace);
+  const std::string trace_text((std::istreambuf_iterator<char>(trace_in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(ajar::test_support::Contains(trace_text, "# random_mechanism_seed: 12\n# random_ranges: " + file + "\n"));
+  std::ofstream(file) << ajar::test_support::ReplaceFirst(ranges, "max_attempts: 200", "max_attempts: 0");
+  const Output bad = Ajar(run + "--random-ranges " + file);
+  EXPECT_EQ(bad.exit_code, 1) << bad.text;
+  EXPECT_TRUE(ajar::test_support::Contains(bad.text, file + ":"));
+  EXPECT_TRUE(ajar::test_support::Contains(bad.text, ": field 'checks.max_attempts': value 0 is out of range"));
+  EXPECT_EQ(Ajar("run --world " + World() + " --random-ranges " + file).exit_code, 2);  // needs a seed
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CliTest, BadRandomMechanismArgumentsExit2) {
