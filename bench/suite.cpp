@@ -311,7 +311,8 @@ std::vector<SuiteMechanism> ReadMechanisms(Mapping& g, const std::shared_ptr<con
   const std::string ranges_path = ranges_field ? ResolvePath(suite_path, ranges_field->String()) : "";
   scenario::RandomMechanismRanges ranges;
   try {
-    ranges = ranges_field ? scenario::LoadRandomMechanismRanges(ranges_path) : scenario::ShippedRandomMechanismRanges();
+    ranges = ranges_field ? scenario::LoadRandomMechanismRanges(ranges_path)
+                          : scenario::ShippedRandomMechanismRanges();
     files_read->push_back(ranges_field ? ranges_path : scenario::ShippedRandomMechanismRangesPath());
   } catch (const ConfigError& e) {
     (ranges_field ? *ranges_field : r.field()).Fail(e.what());

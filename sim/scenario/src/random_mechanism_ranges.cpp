@@ -142,7 +142,8 @@ std::optional<Problem> CrossFieldProblem(const RandomMechanismRanges& r) {
   if (!(r.weight_side_door > 0 || r.weight_flap_door > 0 || r.weight_drawer > 0 || r.weight_sash > 0 ||
         r.weight_crank > 0))
     return Problem{"", "kinds", "expected at least one kind with a weight > 0"};
-  for (const auto& [door, name] : {std::pair{&r.side_door, "side_door"}, std::pair{&r.flap_door, "flap_door"}})
+  for (const auto& [door, name] :
+       {std::pair{&r.side_door, "side_door"}, std::pair{&r.flap_door, "flap_door"}})
     if (!(door->handle_radius_m.min > r.handle_proud_m.max))
       return Problem{name, "handle_radius_m",
                      "expected a minimum above placement.handle_proud_m's maximum " +
@@ -211,7 +212,9 @@ class FieldList {
  public:
   void Section(const char* name) { section_ = name; }
   void Value(const char* key, double, double lo, double hi) { Add(key, RangesField::Kind::kNumber, lo, hi); }
-  void Interval(const char* key, const Range&, double lo, double hi) { Add(key, RangesField::Kind::kRange, lo, hi); }
+  void Interval(const char* key, const Range&, double lo, double hi) {
+    Add(key, RangesField::Kind::kRange, lo, hi);
+  }
   void Count(const char* key, int, int lo, int hi) { Add(key, RangesField::Kind::kInteger, lo, hi); }
 
   std::vector<RangesField> fields;
