@@ -1,7 +1,8 @@
 #pragma once
 // `ajar run` and `ajar list`: one episode, and a world's mechanisms.
 //
-//   ajar run  [--world FILE] [--mechanism NAME | --random-mechanism SEED [--describe]]
+//   ajar run  [--world FILE] [--mechanism NAME | --random-mechanism SEED [--random-ranges FILE]
+//             [--describe]]
 //             [--start home|grasped] [--controller joint|follow|cartesian | --controller-plugin LIB]
 //             [--hold-base] [--params FILE] [--faults FILE] [--seed N] [--trace FILE.csv] [--json]
 //   ajar list [--world FILE]
@@ -64,6 +65,7 @@ class RunCommand {
   std::string params_path_;
   bool json_ = false;
   std::string random_seed_;
+  std::string random_ranges_path_;  // empty: the shipped ranges
   bool describe_ = false;
 };
 
