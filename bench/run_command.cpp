@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -52,6 +53,11 @@ RunCommand::RunCommand(CLI::App* app) : world_path_(AJAR_DEFAULT_WORLD) {
                        "Draw a mechanism from this seed (0 .. 2^64-1) and run it with the world's "
                        "robot alone (worlds/README.md, \"Random mechanisms\")")
           ->excludes(mechanism_option);
+  run_->add_option("--random-ranges", random_ranges_path_,
+                   "With --random-mechanism: draw from this ranges file (worlds/README.md, \"The "
+                   "ranges file\") instead of the shipped worlds/random_mechanisms.yaml")
+      ->check(CLI::ExistingFile)
+      ->needs(random_option);
   run_->add_option("--controller", controller_name_,
                    "Set-point law: joint (eqs. 6-7) or follow (the baseline) for a torque-"
                    "controlled arm, cartesian (eqs. 4-5 under admittance) for the mobile "
@@ -146,7 +152,9 @@ int RunCommand::RunRandom(const config::WorldSpec& world, sim::EpisodeOptions op
               << random_seed_ << "'\n";
     return kExitUsage;
   }
-  const scenario::RandomMechanismRanges ranges = scenario::ShippedRandomMechanismRanges();
+  const scenario::RandomMechanismRanges ranges =
+      random_ranges_path_.empty() ? scenario::ShippedRandomMechanismRanges()
+                                  : scenario::LoadRandomMechanismRanges(random_ranges_path_);
   const scenario::RandomMechanism drawn = scenario::DrawRandomMechanism(*seed, ranges, world);
   if (describe_) {
     std::cout << scenario::DescribeRanges(ranges) << scenario::DescribeMechanism(drawn);
@@ -157,6 +165,10 @@ int RunCommand::RunRandom(const config::WorldSpec& world, sim::EpisodeOptions op
   if (trace != nullptr) {
     trace->Describe(drawn_world, 0, options);
     trace->DescribeExtra("random_mechanism_seed", std::to_string(*seed));
+    // Absolute, as the trace's other paths: `ajar replay` draws the mechanism again from it.
+    if (!random_ranges_path_.empty())
+      trace->DescribeExtra("random_ranges",
+                           std::filesystem::absolute(random_ranges_path_).lexically_normal().string());
   }
   RunAndPrint(drawn_world, 0, options, trace,
               "random mechanism " + drawn.spec.name + ": " + scenario::ToString(drawn.kind) +
