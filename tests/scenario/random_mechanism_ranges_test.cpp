@@ -66,7 +66,13 @@ class RangesFileTest : public ::testing::Test {
     EXPECT_TRUE(Contains(message, what));
   }
 
-  const std::string path_ = (std::filesystem::temp_directory_path() / "ajar_ranges_test.yaml").string();
+  // One file per test: CTest runs the cases as processes side by side (-j), and one case's
+  // TearDown must not remove or overwrite the file another is reading.
+  const std::string path_ =
+      (std::filesystem::temp_directory_path() /
+       ("ajar_ranges_test_" +
+        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml"))
+          .string();
 };
 
 // Every field a different value, each checked in its place: a field read into another's fails.
