@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
         std::cerr << "ajar run: --hold-base: the robot of " << world_path << " has no mobile base\n";
         return kExitUsage;
       }
-      world.params.mobile->base_enabled = false;
+      world.params.mobile->base.enabled = false;
     }
     if (list->parsed()) {
       for (const auto& m : world.mechanisms)
@@ -251,10 +251,7 @@ int main(int argc, char** argv) {
     if (json) std::cout << ajar::bench::ToJson(result).dump() << "\n";
     else PrintSummary(result);
     return 0;
-  } catch (const ajar::ConfigError& e) {
-    std::cerr << "ajar: " << e.what() << "\n";
-    return kExitInputError;
-  } catch (const ajar::geometry::ModelError& e) {
+  } catch (const ajar::ConfigError& e) {  // a URDF's too (geometry::ModelError)
     std::cerr << "ajar: " << e.what() << "\n";
     return kExitInputError;
   } catch (const std::runtime_error& e) {  // an output file that cannot be written

@@ -22,6 +22,7 @@
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/platform.h"
 #include "ajar/physics/bullet_world.h"
+#include "ajar/robot/law_params.h"
 #include "ajar/robot/mobile_robot_controller.h"
 #include "ajar/robot/robot_model.h"
 #include "ajar/robot/setpoint_robot_controller.h"
@@ -71,8 +72,9 @@ void BM_JointSetpointLaw(benchmark::State& state) {
   ajar::controller::Jacobian6 J(6, 7);
   ajar::geometry::EndEffectorJacobian(chain, data, &J);
   VectorJ K(7);
-  K.setConstant(World().params.stiffness_Nm_per_rad);
-  const ajar::controller::JointSetpointController law(World().params.joint, K, chain.limits());
+  K.setConstant(World().params.impedance.stiffness_Nm_per_rad);
+  const ajar::controller::JointSetpointController law(ajar::robot::JointLaw(World().params), K,
+                                                      chain.limits());
   VectorJ q_d = q;
   q_d[1] += 0.01;
   ajar::controller::SetpointCommand command;

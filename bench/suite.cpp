@@ -1,18 +1,17 @@
 #include "suite.h"
 
-#include <stdexcept>
-
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
-#include <set>
 #include <sstream>
 
 #include "ajar/config/world_file.h"
+#include "ajar/config/yaml_reader.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/robot/builtin_controllers.h"
 #include "ajar/scenario/random_mechanism.h"
@@ -20,6 +19,8 @@
 namespace ajar::bench {
 namespace {
 
+using config::YamlMap;
+using config::YamlValue;
 
 constexpr int kMaxSeedCount = 1000000;
 constexpr int kMaxRandomMechanisms = 100000;
@@ -28,127 +29,10 @@ constexpr double kMaxEpisodes = 1e8;
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open file");
+  if (!in) throw ConfigError(path, 0, ConfigProblem{"", "", "a readable file", "cannot open file"});
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-std::string Describe(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "nothing";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  return node.IsSequence() ? "a list" : "a mapping";
-}
-
-// A node of the suite file and the dotted field path it was reached by: every complaint names
-// the suite file, the node's line and that path, as the world files' reader does.
-class Field {
- public:
-  Field(YAML::Node node, const std::string& file, std::string path)
-      : node_(std::move(node)), file_(&file), path_(std::move(path)) {}
-
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw ConfigError(*file_ + ":" + std::to_string(node_.Mark().line + 1) + ": field '" + path_ +
-                      "': " + what);
-  }
-  const YAML::Node& node() const { return node_; }
-  Field Child(const YAML::Node& node, const std::string& key) const {
-    return Field(node, *file_, path_.empty() ? key : path_ + "." + key);
-  }
-  Field Item(std::size_t i) const {
-    return Field(node_[i], *file_, path_ + "[" + std::to_string(i) + "]");
-  }
-
-  std::string String() const {
-    if (!node_.IsScalar() || node_.Scalar().empty())
-      Fail("expected a non-empty string, got " + Describe(node_));
-    return node_.Scalar();
-  }
-  double Number(double min, double max) const {
-    double value = 0;  // yaml-cpp's decoding takes the whole scalar or nothing
-    if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, value) || !std::isfinite(value))
-      Fail("expected a finite number, got " + Describe(node_));
-    if (value < min || value > max)
-      Fail("value " + node_.Scalar() + " is out of range, expected in [" + Num(min) + ", " +
-           Num(max) + "]");
-    return value;
-  }
-  int Count(int min, int max) const {
-    const double value = Number(min, max);
-    if (value != std::floor(value)) Fail("expected a whole number, got " + Describe(node_));
-    return static_cast<int>(value);
-  }
-  std::uint64_t Seed() const {
-    const std::optional<std::uint64_t> seed =
-        node_.IsScalar() ? scenario::ParseSeed(node_.Scalar()) : std::nullopt;
-    if (!seed) Fail("expected a seed of decimal digits in [0, 18446744073709551615], got " + Describe(node_));
-    return *seed;
-  }
-  /// The items of a non-empty list.
-  std::vector<Field> Items() const {
-    if (!node_.IsSequence() || node_.size() == 0)
-      Fail("expected a non-empty list, got " + Describe(node_));
-    std::vector<Field> items;
-    for (std::size_t i = 0; i < node_.size(); ++i) items.push_back(Item(i));
-    return items;
-  }
-
- private:
-  static std::string Num(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", v);
-    return text;
-  }
-
-  YAML::Node node_;
-  const std::string* file_;
-  std::string path_;
-};
-
-// A mapping whose every field must be read: Finish() rejects the others (a misspelt field is an
-// error, not a silent default).
-class Mapping {
- public:
-  explicit Mapping(Field field) : field_(std::move(field)) {
-    if (!field_.node().IsMap()) field_.Fail("expected a mapping of fields, got " + Describe(field_.node()));
-  }
-  bool Has(const std::string& key) const { return field_.node()[key].IsDefined(); }
-  Field Get(const std::string& key) {
-    if (!Has(key)) field_.Child(field_.node(), key).Fail("missing (required)");
-    read_.insert(key);
-    return field_.Child(field_.node()[key], key);
-  }
-  std::optional<Field> Find(const std::string& key) {
-    if (!Has(key)) return std::nullopt;
-    return Get(key);
-  }
-  /// Every field, in the file's order (all count as read).
-  std::vector<std::pair<std::string, Field>> Entries() {
-    std::vector<std::pair<std::string, Field>> entries;
-    for (auto it = field_.node().begin(); it != field_.node().end(); ++it) {
-      const std::string key = it->first.Scalar();
-      read_.insert(key);
-      entries.emplace_back(key, field_.Child(it->second, key));
-    }
-    return entries;
-  }
-  void Finish() const {
-    for (auto it = field_.node().begin(); it != field_.node().end(); ++it) {
-      const std::string key = it->first.Scalar();
-      if (read_.count(key) == 0) field_.Child(it->first, key).Fail("unknown field");
-    }
-  }
-  const Field& field() const { return field_; }
-
- private:
-  Field field_;
-  std::set<std::string> read_;
-};
-
-std::string ResolvePath(const std::string& suite_path, const std::string& path) {
-  const std::filesystem::path p(path);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (std::filesystem::path(suite_path).parent_path() / p).lexically_normal().string();
 }
 
 // A name that can stand in a file name (the default output is bench-<suite name>.jsonl).
@@ -158,21 +42,12 @@ bool IsPlainName(const std::string& name) {
   return !name.empty() && name[0] != '.';
 }
 
-// The message of an error raised while reading `source`, without its "source:line: " prefix (the
-// line is of text the suite made, no use to its reader).
-std::string WithoutLocation(const std::string& message, const std::string& source) {
-  if (message.rfind(source + ":", 0) != 0) return message;
-  std::size_t i = source.size() + 1;
-  while (i < message.size() && std::isdigit(static_cast<unsigned char>(message[i]))) ++i;
-  return message.compare(i, 2, ": ") == 0 ? message.substr(i + 2) : message;
-}
-
 // Sets `path` (dotted) in the parameter tree to `value`, making the sections it names; the
 // parameter reader then rejects whatever the file format does not know.
 void SetParam(YAML::Node map, const std::vector<std::string>& parts, std::size_t i,
-              const YAML::Node& value, const Field& field) {
+              const YamlValue& value) {
   if (i + 1 == parts.size()) {
-    map[parts[i]] = YAML::Clone(value);
+    map[parts[i]] = YAML::Clone(value.node());
     return;
   }
   if (!map[parts[i]]) map[parts[i]] = YAML::Node(YAML::NodeType::Map);
@@ -180,77 +55,80 @@ void SetParam(YAML::Node map, const std::vector<std::string>& parts, std::size_t
   if (!child.IsMap()) {
     std::string prefix;
     for (std::size_t k = 0; k <= i; ++k) prefix += (k ? "." : "") + parts[k];
-    field.Fail("'" + prefix + "' is a value in the parameter file, not a section");
+    value.Fail(ConfigProblem{"", "", "a value of the parameter file",
+                             "'" + prefix + "' is a value in the parameter file, not a section"});
   }
-  SetParam(child, parts, i + 1, value, field);
+  SetParam(child, parts, i + 1, value);
 }
 
-std::vector<std::string> SplitPath(const std::string& path, const Field& field) {
+std::vector<std::string> SplitPath(const std::string& path, const YamlValue& field) {
+  const ConfigProblem not_a_path{"", path, "a dotted parameter path like 'joint.kappa_d_N_per_s'",
+                                 "expected a dotted parameter path like 'joint.kappa_d_N_per_s'"};
   std::vector<std::string> parts;
   std::string part;
   std::istringstream in(path);
   while (std::getline(in, part, '.')) {
-    if (part.empty()) field.Fail("expected a dotted parameter path like 'joint.kappa_d_N_per_s'");
+    if (part.empty()) field.Fail(not_a_path);
     parts.push_back(part);
   }
-  if (parts.empty() || path.back() == '.')
-    field.Fail("expected a dotted parameter path like 'joint.kappa_d_N_per_s'");
+  if (parts.empty() || path.back() == '.') field.Fail(not_a_path);
   return parts;
 }
 
 // One grid value: where it stands in the suite and what it sets.
 struct GridValue {
-  Field field;
+  YamlValue field;
   std::vector<std::string> parts;
   ParamOverride override_;
 };
 
 // Reads the parameter file with `values` applied, checked exactly as the file itself is
-// (config::LoadParamsFromYaml) and against the world; a rejection names `blame`.
+// (config::LoadParamsFromYaml, at the world's time step); a rejection names `blame`, with the
+// parameter reader's own words.
 config::ParameterFile ParamsWith(const YAML::Node& params_file, const config::WorldSpec& world,
-                                 const std::vector<const GridValue*>& values, const Field& blame) {
+                                 const std::vector<const GridValue*>& values, const YamlValue& blame) {
   YAML::Node tree = YAML::Clone(params_file);
   std::string with;
   for (const GridValue* v : values) {
-    SetParam(tree, v->parts, 0, v->field.node(), v->field);
+    SetParam(tree, v->parts, 0, v->field);
     with += (with.empty() ? "" : ", ") + v->override_.path + " = " + v->override_.value;
   }
   YAML::Emitter out;
   out << tree;
   const std::string source = world.params_path + " with " + with;
   try {
-    config::WorldSpec checked = world;
-    checked.params = config::LoadParamsFromYaml(out.c_str(), source);
-    config::CheckParamsFitWorld(checked);
-    return checked.params;
+    return config::LoadParamsFromYaml(out.c_str(), source, world.time_step_s);
   } catch (const ConfigError& e) {
-    blame.Fail("the parameter file " + world.params_path + " with " + with +
-               " is rejected: " + WithoutLocation(e.what(), source));
+    // The line of text the suite made is no use to its reader: where the value stands is.
+    const std::string why = e.file() == source ? e.message() : e.what();
+    blame.Fail(ConfigProblem{"", "", e.expected(),
+                             "the parameter file " + world.params_path + " with " + with +
+                                 " is rejected: " + why});
   }
 }
 
 // The grid's cross product (the last path varies fastest), each point checked.
-std::vector<ParamSetting> ReadGrid(std::optional<Field> grid, const config::WorldSpec& world) {
+std::vector<ParamSetting> ReadGrid(std::optional<YamlValue> grid, const config::WorldSpec& world) {
   if (!grid) return {ParamSetting{{}, world.params}};
   const YAML::Node params_file = YAML::Load(ReadText(world.params_path));
   std::vector<std::vector<GridValue>> axes;
-  Mapping map(*grid);
+  YamlMap map = grid->Map();
   for (auto& [path, field] : map.Entries()) {
     const std::vector<std::string> parts = SplitPath(path, field);
-    std::vector<Field> items = field.node().IsSequence() ? field.Items() : std::vector<Field>{field};
     std::vector<GridValue> axis;
-    for (const Field& item : items) {
-      if (!item.node().IsScalar()) item.Fail("expected a parameter value, got " + Describe(item.node()));
+    for (const YamlValue& item : field.IsList() ? field.Items() : std::vector<YamlValue>{field}) {
+      const std::string value = item.Scalar("a parameter value");
       for (const GridValue& earlier : axis)
-        if (earlier.override_.value == item.node().Scalar()) item.Fail("value given twice");
-      axis.push_back(GridValue{item, parts, ParamOverride{path, item.node().Scalar()}});
+        if (earlier.override_.value == value)
+          item.Fail(ConfigProblem{"", "", "a value not given before", "value given twice"});
+      axis.push_back(GridValue{item, parts, ParamOverride{path, value}});
       // Each value alone first, so that a bad one is named where it stands.
       ParamsWith(params_file, world, {&axis.back()}, item);
     }
     axes.push_back(std::move(axis));
   }
   map.Finish();
-  if (axes.empty()) grid->Fail("expected at least one parameter path");
+  if (axes.empty()) grid->Fail(ConfigProblem{"", "", "at least one parameter path", "expected at least one parameter path"});
 
   std::vector<ParamSetting> settings;
   std::vector<std::size_t> at(axes.size(), 0);
@@ -269,93 +147,110 @@ std::vector<ParamSetting> ReadGrid(std::optional<Field> grid, const config::Worl
   }
 }
 
-std::vector<SuiteMechanism> ReadMechanisms(Mapping& g, const std::shared_ptr<const config::WorldSpec>& world,
-                                           const std::string& world_path) {
-  const bool named = g.Has("mechanisms"), random = g.Has("random_mechanisms");
-  if (named == random)
-    g.field().Fail("give exactly one of 'mechanisms' (names or 'all') and 'random_mechanisms'");
+// `mechanisms`: 'all' or a list of the world's mechanism names.
+std::vector<SuiteMechanism> ReadNamedMechanisms(const YamlValue& f,
+                                                const std::shared_ptr<const config::WorldSpec>& world,
+                                                const std::string& world_path) {
   std::vector<SuiteMechanism> out;
-  if (named) {
-    const Field f = g.Get("mechanisms");
-    if (f.node().IsScalar() && f.node().Scalar() == "all") {
-      for (std::size_t i = 0; i < world->mechanisms.size(); ++i)
-        out.push_back({world->mechanisms[i].name, world, static_cast<int>(i)});
-      return out;
-    }
-    if (f.node().IsScalar()) f.Fail("expected 'all' or a list of mechanism names, got " + Describe(f.node()));
-    for (const Field& item : f.Items()) {
-      const std::string name = item.String();
-      const std::optional<int> index = world->FindMechanism(name);
-      if (!index) {
-        std::string names;
-        for (const auto& m : world->mechanisms) names += (names.empty() ? "" : ", ") + m.name;
-        item.Fail("world " + world_path + " has no mechanism '" + name + "' (it has: " + names + ")");
-      }
-      for (const SuiteMechanism& earlier : out)
-        if (earlier.name == name) item.Fail("mechanism '" + name + "' given twice");
-      out.push_back({name, world, *index});
-    }
+  if (f.IsScalar() && f.node().Scalar() == "all") {
+    for (std::size_t i = 0; i < world->mechanisms.size(); ++i)
+      out.push_back({world->mechanisms[i].name, world, static_cast<int>(i)});
     return out;
   }
-  Mapping r(g.Get("random_mechanisms"));
-  const Field first_field = r.Get("first_seed");
-  const std::uint64_t first = first_field.Seed();
-  const int count = r.Get("count").Count(1, kMaxRandomMechanisms);
+  const std::string expected = "'all' or a list of mechanism names";
+  if (f.IsScalar()) f.Fail(ConfigProblem{"", "", expected, "expected " + expected + ", got '" + f.node().Scalar() + "'"});
+  for (const YamlValue& item : f.Items()) {
+    const std::string name = item.String();
+    const std::optional<int> index = world->FindMechanism(name);
+    if (!index) {
+      std::string names;
+      for (const auto& m : world->mechanisms) names += (names.empty() ? "" : ", ") + m.name;
+      item.Fail(ConfigProblem{"", "", "one of " + names,
+                              "world " + world_path + " has no mechanism '" + name + "' (it has: " + names + ")"});
+    }
+    for (const SuiteMechanism& earlier : out)
+      if (earlier.name == name)
+        item.Fail(ConfigProblem{"", "", "a mechanism not given before", "mechanism '" + name + "' given twice"});
+    out.push_back({name, world, *index});
+  }
+  return out;
+}
+
+// `random_mechanisms: {first_seed, count}`: each drawn once, into a world of its own.
+std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldSpec& world) {
+  const std::uint64_t first = r.Seed("first_seed");
+  const int count = r.Integer("count", 1, kMaxRandomMechanisms);
   r.Finish();
   if (first > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(count - 1))
-    first_field.Fail("first_seed + count - 1 is beyond 2^64 - 1");
+    r.Fail(ConfigProblem{"first_seed", "", "first_seed + count - 1 at most 2^64 - 1",
+                         "first_seed + count - 1 is beyond 2^64 - 1"});
   const scenario::RandomMechanismRanges ranges = scenario::ShippedRandomMechanismRanges();
+  std::vector<SuiteMechanism> out;
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
     try {
-      const scenario::RandomMechanism drawn = scenario::DrawRandomMechanism(seed, ranges, *world);
+      const scenario::RandomMechanism drawn = scenario::DrawRandomMechanism(seed, ranges, world);
       out.push_back({drawn.spec.name,
-                     std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(*world, drawn)), 0});
-    } catch (const std::exception& e) {  // ConfigError: nothing drawn passes; ModelError
-      r.field().Fail("random mechanism of seed " + std::to_string(seed) + ": " + e.what());
+                     std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(world, drawn)), 0});
+    } catch (const std::exception& e) {  // ConfigError: nothing drawn passes (or the model's)
+      r.FailHere("random mechanism of seed " + std::to_string(seed) + ": " + e.what());
     }
   }
   return out;
 }
 
-std::vector<robot::ControllerKind> ReadControllers(std::optional<Field> f, const config::WorldSpec& world) {
+std::vector<SuiteMechanism> ReadMechanisms(YamlMap& g, const std::shared_ptr<const config::WorldSpec>& world,
+                                           const std::string& world_path) {
+  const bool named = g.Has("mechanisms"), random = g.Has("random_mechanisms");
+  if (named == random)
+    g.FailHere("give exactly one of 'mechanisms' (names or 'all') and 'random_mechanisms'");
+  if (named) return ReadNamedMechanisms(g.Value("mechanisms"), world, world_path);
+  return ReadRandomMechanisms(g.Map("random_mechanisms"), *world);
+}
+
+std::vector<robot::ControllerKind> ReadControllers(std::optional<YamlValue> f, const config::WorldSpec& world) {
   if (!f) return {robot::DefaultController(world.robot)};
   std::vector<robot::ControllerKind> out;
-  for (const Field& item : f->Items()) {
+  for (const YamlValue& item : f->Items()) {
     const std::string name = item.String();
     const std::optional<robot::ControllerKind> kind = robot::ControllerKindFromString(name);
-    if (!kind) item.Fail("expected joint, follow or cartesian, got '" + name + "'");
+    if (!kind)
+      item.Fail(ConfigProblem{"", "", "joint, follow or cartesian",
+                              "expected joint, follow or cartesian, got '" + name + "'"});
     const std::string mismatch = sim::ControllerMismatch(world, *kind);
-    if (!mismatch.empty()) item.Fail(mismatch);
+    if (!mismatch.empty()) item.Fail(ConfigProblem{"", "", "a controller the robot can run", mismatch});
     for (robot::ControllerKind earlier : out)
-      if (earlier == *kind) item.Fail("controller '" + name + "' given twice");
+      if (earlier == *kind)
+        item.Fail(ConfigProblem{"", "", "a controller not given before", "controller '" + name + "' given twice"});
     out.push_back(*kind);
   }
   return out;
 }
 
-std::vector<std::uint64_t> ReadSeeds(const Field& f) {
+// `seeds`: a count (seeds 0..count-1) or a list of seeds.
+std::vector<std::uint64_t> ReadSeeds(const YamlValue& f) {
   std::vector<std::uint64_t> seeds;
-  if (f.node().IsScalar()) {
-    const int count = f.Count(1, kMaxSeedCount);
+  if (f.IsScalar()) {
+    const int count = f.Integer(1, kMaxSeedCount);
     for (int k = 0; k < count; ++k) seeds.push_back(static_cast<std::uint64_t>(k));
     return seeds;
   }
-  for (const Field& item : f.Items()) {
+  for (const YamlValue& item : f.Items()) {
     const std::uint64_t seed = item.Seed();
     for (std::uint64_t earlier : seeds)
-      if (earlier == seed) item.Fail("seed " + item.node().Scalar() + " given twice");
+      if (earlier == seed)
+        item.Fail(ConfigProblem{"", "", "a seed not given before", "seed " + item.node().Scalar() + " given twice"});
     seeds.push_back(seed);
   }
   return seeds;
 }
 
-PerturbRanges ReadPerturb(std::optional<Field> f) {
+PerturbRanges ReadPerturb(std::optional<YamlValue> f) {
   PerturbRanges p;
   if (!f) return p;
-  Mapping m(*f);
+  YamlMap m = f->Map();
   const auto read = [&m](const char* key, double* value) {
-    if (const std::optional<Field> field = m.Find(key)) *value = field->Number(0, kMaxPerturb);
+    if (const std::optional<YamlValue> field = m.Find(key)) *value = field->Number(0, kMaxPerturb);
   };
   read("mass", &p.mass);
   read("damping", &p.damping);
@@ -370,44 +265,50 @@ MechanismValues Nominal(const config::MechanismSpec& m) {
   return {m.inertial.mass_kg, m.damping, m.friction, m.spring_stiffness, m.spring_preload};
 }
 
-SuiteGroup ReadGroup(Mapping g, const std::string& suite_path, std::vector<std::string>* files_read) {
+// `start`: grasped (the default) or home, which needs the world, its parameters and the group's
+// mechanisms to allow it.
+sim::EpisodeStart ReadStart(const YamlValue& start, const config::WorldSpec& world,
+                            const SuiteGroup& group) {
+  const std::string name = start.String();
+  const std::optional<sim::EpisodeStart> kind = sim::EpisodeStartFromString(name);
+  if (!kind)
+    start.Fail(ConfigProblem{"", "", "'grasped' or 'home'", "expected 'grasped' or 'home', got '" + name + "'"});
+  if (*kind != sim::EpisodeStart::kHome) return *kind;
+  const auto refuse = [&start](const std::string& why) {
+    start.Fail(ConfigProblem{"", "", "a world that can start from home", why});
+  };
+  if (!world.robot.home_rad) refuse("'home' needs the world's robot.home_deg (" + world.path + " has none)");
+  if (world.robot.mobile_base && !world.params.mobile)
+    refuse("'home' of a mobile robot needs the parameter file's 'mobile' section (its critical "
+           "zone; " + world.params_path + " has none)");
+  if (!world.params.approach)
+    refuse("'home' needs the parameter file's 'approach' section (" + world.params_path + " has none)");
+  if (group.mechanisms.front().world.get() != &world)
+    refuse("'home' is for a world's own mechanisms, not random ones (they stand alone)");
+  return *kind;
+}
+
+SuiteGroup ReadGroup(YamlMap g, const std::string& suite_path, std::vector<std::string>* files_read) {
   SuiteGroup group;
-  group.name = g.Get("name").String();
-  const Field world_field = g.Get("world");
+  group.name = g.String("name");
+  const YamlValue world_field = g.Value("world");
   group.world = world_field.String();
   std::string params_path;
-  if (const std::optional<Field> p = g.Find("params")) params_path = ResolvePath(suite_path, p->String());
+  if (const std::optional<YamlValue> p = g.Find("params")) params_path = config::ResolvePath(suite_path, p->String());
   std::shared_ptr<const config::WorldSpec> world;
   try {
     world = std::make_shared<const config::WorldSpec>(
-        config::LoadWorldFile(ResolvePath(suite_path, group.world), params_path));
-  } catch (const ConfigError& e) {
-    world_field.Fail(e.what());
-  } catch (const geometry::ModelError& e) {
-    world_field.Fail(e.what());
+        config::LoadWorldFile(config::ResolvePath(suite_path, group.world), params_path));
+  } catch (const ConfigError& e) {  // the world's own error (a URDF's too: a ModelError)
+    world_field.Fail(ConfigProblem{"", "", e.expected(), e.what()});
   }
   files_read->push_back(world->path);
   files_read->push_back(world->params_path);
   group.mechanisms = ReadMechanisms(g, world, group.world);
   group.controllers = ReadControllers(g.Find("controllers"), *world);
-  if (const std::optional<Field> start = g.Find("start")) {
-    const std::string name = start->String();
-    const std::optional<sim::EpisodeStart> kind = sim::EpisodeStartFromString(name);
-    if (!kind) start->Fail("expected 'grasped' or 'home', got '" + name + "'");
-    if (*kind == sim::EpisodeStart::kHome && !world->robot.home_rad)
-      start->Fail("'home' needs the world's robot.home_deg (" + world->path + " has none)");
-    if (*kind == sim::EpisodeStart::kHome && world->robot.mobile_base && !world->params.mobile)
-      start->Fail("'home' of a mobile robot needs the parameter file's 'mobile' section (its "
-                  "critical zone; " + world->params_path + " has none)");
-    if (*kind == sim::EpisodeStart::kHome && !world->params.approach)
-      start->Fail("'home' needs the parameter file's 'approach' section (" + world->params_path +
-                  " has none)");
-    if (*kind == sim::EpisodeStart::kHome && group.mechanisms.front().world.get() != world.get())
-      start->Fail("'home' is for a world's own mechanisms, not random ones (they stand alone)");
-    group.start = *kind;
-  }
+  if (const std::optional<YamlValue> start = g.Find("start")) group.start = ReadStart(*start, *world, group);
   group.settings = ReadGrid(g.Find("grid"), *world);
-  group.seeds = ReadSeeds(g.Get("seeds"));
+  group.seeds = ReadSeeds(g.Value("seeds"));
   group.perturb = ReadPerturb(g.Find("perturb"));
   g.Finish();
   return group;
@@ -487,32 +388,27 @@ MechanismValues Perturb(const MechanismValues& nominal, const PerturbRanges& r, 
 }
 
 Suite LoadSuite(const std::string& path) {
-  const std::string text = ReadText(path);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
+  YamlMap top(config::LoadYamlFile(path), path, "");
   Suite suite;
   suite.path = path;
-  Mapping top(Field(root, path, ""));
-  const Field name = top.Get("name");
-  suite.name = name.String();
+  suite.name = top.String("name");
   if (!IsPlainName(suite.name))
-    name.Fail("expected letters, digits, '-', '_' and '.' only (it names the output file), got '" +
-              suite.name + "'");
+    top.Fail(ConfigProblem{"name", "", "letters, digits, '-', '_' and '.' only",
+                           "expected letters, digits, '-', '_' and '.' only (it names the output "
+                           "file), got '" + suite.name + "'"});
   std::vector<std::string> files_read;
   double episodes = 0;  // a double: the product of four counts may overflow a long
-  for (const Field& item : top.Get("groups").Items()) {
-    suite.groups.push_back(ReadGroup(Mapping(item), path, &files_read));
+  for (const YamlValue& item : top.Value("groups").Items()) {
+    suite.groups.push_back(ReadGroup(item.Map(), path, &files_read));
     const SuiteGroup& group = suite.groups.back();
     for (std::size_t g = 0; g + 1 < suite.groups.size(); ++g)
       if (suite.groups[g].name == group.name)
-        Mapping(item).Get("name").Fail("group name '" + group.name + "' is used twice");
+        item.Map().Fail(ConfigProblem{"name", "", "a group name not used before",
+                                      "group name '" + group.name + "' is used twice"});
     episodes += static_cast<double>(group.mechanisms.size()) * static_cast<double>(group.controllers.size()) *
                 static_cast<double>(group.settings.size()) * static_cast<double>(group.seeds.size());
-    if (episodes > kMaxEpisodes) item.Fail("the suite has more than 10^8 episodes with this group");
+    if (episodes > kMaxEpisodes)
+      item.Fail(ConfigProblem{"", "", "at most 10^8 episodes", "the suite has more than 10^8 episodes with this group"});
   }
   top.Finish();
   std::string canonical = Expand(&suite);

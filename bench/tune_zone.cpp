@@ -304,7 +304,7 @@ int TuneZoneCommand::Run() const {
     return usage("the robot of " + world_path_ +
                  " has no mobile base: the critical zone is the "
                  "mobile manipulator's (try --world worlds/mobile.yaml)");
-  if (!world.params.mobile->base_enabled)
+  if (!world.params.mobile->base.enabled)
     return usage("the parameters of " + world_path_ + " (" + world.params_path +
                  ") hold the base " +
                  "still (mobile.base.enabled: false): the zone's field would never act");
@@ -328,7 +328,7 @@ int TuneZoneCommand::Run() const {
       settings.push_back({margin_m, gain_m_per_s});
       config::WorldSpec& copy = worlds.emplace_back(world);
       copy.params.mobile->zone.margin_m = margin_m;
-      copy.params.mobile->base.zone.gain_m_per_s = gain_m_per_s;
+      copy.params.mobile->base.repulsion.gain_m_per_s = gain_m_per_s;
     }
   }
   const int jobs =

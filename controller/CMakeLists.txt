@@ -1,5 +1,6 @@
 # ajar::controller: the paper's control laws as pure functions of plain state. Eigen only.
 add_library(ajar_controller
+  src/config_error.cpp
   src/constraint_estimator.cpp
   src/linear_algebra.cpp
   src/force_limit.cpp

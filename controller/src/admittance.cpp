@@ -2,23 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-
-#include "param_checks.h"
 
 namespace ajar::controller {
 
-std::string ValidateAdmittanceParams(const AdmittanceParams& params) {
-  for (const std::string& error : {
-           internal::CheckPositive("mass_kg", params.mass_kg),
-           internal::CheckPositive("damping_Ns_per_m", params.damping_Ns_per_m),
-           internal::CheckPositive("stiffness_N_per_m", params.stiffness_N_per_m),
-           internal::CheckPositive("rot_inertia_kgm2", params.rot_inertia_kgm2),
-           internal::CheckPositive("rot_damping_Nms_per_rad", params.rot_damping_Nms_per_rad),
-       }) {
-    if (!error.empty()) return error;
-  }
-  return "";
+ConfigCheck AdmittanceParams::Validate() const {
+  return FirstProblem({
+      CheckPositive("mass_kg", mass_kg),
+      CheckPositive("damping_Ns_per_m", damping_Ns_per_m),
+      CheckPositive("stiffness_N_per_m", stiffness_N_per_m),
+      CheckPositive("rot_inertia_kgm2", rot_inertia_kgm2),
+      CheckPositive("rot_damping_Nms_per_rad", rot_damping_Nms_per_rad),
+  });
 }
 
 double AdmittanceStableStepLimit(const AdmittanceParams& params) {
@@ -32,8 +26,7 @@ double AdmittanceStableStepLimit(const AdmittanceParams& params) {
 }
 
 CartesianAdmittance::CartesianAdmittance(const AdmittanceParams& params) : params_(params) {
-  const std::string error = ValidateAdmittanceParams(params);
-  if (!error.empty()) throw std::invalid_argument("CartesianAdmittance: " + error);
+  ThrowIfInvalid("CartesianAdmittance", params.Validate());
 }
 
 void CartesianAdmittance::Reset(const Eigen::Isometry3d& X_WC) {

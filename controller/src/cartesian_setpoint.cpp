@@ -1,7 +1,6 @@
 #include "ajar/controller/cartesian_setpoint.h"
 
 #include "ajar/controller/linear_algebra.h"
-#include "param_checks.h"
 
 namespace ajar::controller {
 
@@ -27,15 +26,12 @@ void CartesianSetpoint(const Jacobian6& J_WE_virtual, const Eigen::Vector3d& d_h
   terms->u_cor = DampedPseudoInverseTimes(J_WE_virtual, twist, params.pinv_damping);
 }
 
-std::string ValidateCartesianSetpointParams(const CartesianSetpointParams& params) {
-  for (const std::string& error : {
-           internal::CheckPositive("nu_d_m_per_s", params.nu_d_m_per_s),
-           internal::CheckNonNegative("k_cor_per_s", params.k_cor_per_s),
-           internal::CheckNonNegative("pinv_damping", params.pinv_damping),
-       }) {
-    if (!error.empty()) return error;
-  }
-  return "";
+ConfigCheck CartesianSetpointParams::Validate() const {
+  return FirstProblem({
+      CheckPositive("nu_d_m_per_s", nu_d_m_per_s),
+      CheckNonNegative("k_cor_per_s", k_cor_per_s),
+      CheckNonNegative("pinv_damping", pinv_damping),
+  });
 }
 
 }  // namespace ajar::controller

@@ -4,14 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "param_checks.h"
-
 namespace ajar::controller {
 
 ConstraintEstimator::ConstraintEstimator(const ConstraintEstimatorParams& params)
     : params_(params) {
-  const std::string error = Validate(params);
-  if (!error.empty()) throw std::invalid_argument("ConstraintEstimator: " + error);
+  ThrowIfInvalid("ConstraintEstimator", params.Validate());
   // The only allocation the estimator ever makes: Update() writes into these N slots.
   window_.assign(static_cast<std::size_t>(params_.window_size), Eigen::Vector3d::Zero());
   Reset(Eigen::Vector3d::UnitX());
@@ -71,18 +68,14 @@ const ConstraintEstimate& ConstraintEstimator::Update(const Eigen::Vector3d& v_W
   return estimate_;
 }
 
-std::string ConstraintEstimator::Validate(const ConstraintEstimatorParams& params) {
-  if (params.window_size < 1) {
-    return "window_size must be >= 1, got " + std::to_string(params.window_size);
-  }
-  std::string error = internal::CheckNonNegative("deadband_m_per_s", params.deadband_m_per_s);
-  if (!error.empty()) return error;
-  if (params.fallback != ConstraintEstimatorParams::Fallback::kLastValid &&
-      params.fallback != ConstraintEstimatorParams::Fallback::kInitialAxis) {
-    return "fallback must be kLastValid or kInitialAxis, got " +
-           std::to_string(static_cast<int>(params.fallback));
-  }
-  return "";
+ConfigCheck ConstraintEstimatorParams::Validate() const {
+  if (ConfigCheck problem = FirstProblem({CheckAtLeast("window_size", window_size, 1),
+                                          CheckNonNegative("deadband_m_per_s", deadband_m_per_s)}))
+    return problem;
+  if (fallback != Fallback::kLastValid && fallback != Fallback::kInitialAxis)
+    return ConfigProblem{"fallback", std::to_string(static_cast<int>(fallback)),
+                         "kLastValid or kInitialAxis", ""};
+  return std::nullopt;
 }
 
 }  // namespace ajar::controller

@@ -4,13 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "param_checks.h"
-
 namespace ajar::controller {
 
 DirectionSearch::DirectionSearch(const DirectionSearchParams& params) : params_(params) {
-  const std::string error = Validate(params);
-  if (!error.empty()) throw std::invalid_argument("DirectionSearch: " + error);
+  ThrowIfInvalid("DirectionSearch", params.Validate());
 }
 
 void DirectionSearch::Reset(const Eigen::Vector3d& initial_axis_W) {
@@ -63,21 +60,20 @@ const Eigen::Vector3d& DirectionSearch::Update(const ConstraintEstimate& estimat
   return direction_W_;
 }
 
-std::string DirectionSearch::Validate(const DirectionSearchParams& params) {
-  if (!params.enabled) return "";
-  for (const std::string& error : {
-           internal::CheckPositive("stall_time_s", params.stall_time_s),
-           internal::CheckPositive("cone_rate_rad_per_s", params.cone_rate_rad_per_s),
-           internal::CheckPositive("azimuth_rate_rad_per_s", params.azimuth_rate_rad_per_s),
-           internal::CheckPositive("handover_travel_m", params.handover_travel_m),
-       }) {
-    if (!error.empty()) return error;
-  }
-  if (!(params.stall_scale >= -1 && params.stall_scale < 1))
-    return "stall_scale must be in [-1, 1), got " + internal::FormatValue(params.stall_scale);
-  if (!(params.max_cone_rad > 0 && params.max_cone_rad <= M_PI))
-    return "max_cone_rad must be in (0, pi], got " + internal::FormatValue(params.max_cone_rad);
-  return "";
+ConfigCheck DirectionSearchParams::Validate() const {
+  if (!enabled) return std::nullopt;
+  if (ConfigCheck problem = FirstProblem({
+          CheckPositive("stall_time_s", stall_time_s),
+          CheckPositive("cone_rate_rad_per_s", cone_rate_rad_per_s),
+          CheckPositive("azimuth_rate_rad_per_s", azimuth_rate_rad_per_s),
+          CheckPositive("handover_travel_m", handover_travel_m),
+      }))
+    return problem;
+  if (!(stall_scale >= -1 && stall_scale < 1))
+    return ConfigProblem{"stall_scale", FormatValue(stall_scale), "a value in [-1, 1)", ""};
+  if (!(max_cone_rad > 0 && max_cone_rad <= M_PI))
+    return ConfigProblem{"max_cone_rad", FormatValue(max_cone_rad), "a value in (0, pi]", ""};
+  return std::nullopt;
 }
 
 }  // namespace ajar::controller

@@ -1,7 +1,5 @@
 #include "ajar/controller/follow_setpoint.h"
 
-#include <stdexcept>
-
 #include "ajar/controller/linear_algebra.h"
 #include "param_checks.h"
 
@@ -11,9 +9,8 @@ FollowSetpointController::FollowSetpointController(const FollowSetpointParams& p
                                                    const VectorJ& stiffness,
                                                    const JointLimits& limits)
     : params_(params), stiffness_(stiffness), limits_(limits) {
-  std::string error = Validate(params);
-  if (error.empty()) error = internal::CheckArm(stiffness, limits);
-  if (!error.empty()) throw std::invalid_argument("FollowSetpointController: " + error);
+  ThrowIfInvalid("FollowSetpointController",
+                 FirstProblem({params.Validate(), internal::CheckArm(stiffness, limits)}));
 }
 
 void FollowSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
@@ -40,10 +37,12 @@ void FollowSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, con
   command->u = command->u_exp + command->u_cor + command->u_null;
 }
 
-std::string FollowSetpointController::Validate(const FollowSetpointParams& params) {
-  const std::string cartesian = ValidateCartesianSetpointParams(params.cartesian);
-  if (!cartesian.empty()) return "cartesian." + cartesian;
-  return internal::ValidateLimitAndPosture(params.force_limit, params.null_space);
+ConfigCheck FollowSetpointParams::Validate() const {
+  return FirstProblem({
+      Within("cartesian", cartesian.Validate()),
+      Within("force_limit", force_limit.Validate()),
+      Within("null_space", null_space.Validate()),
+  });
 }
 
 }  // namespace ajar::controller

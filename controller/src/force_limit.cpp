@@ -1,7 +1,5 @@
 #include "ajar/controller/force_limit.h"
 
-#include "param_checks.h"
-
 #include <algorithm>
 #include <cmath>
 
@@ -15,10 +13,8 @@ double ExplorationScale(double force_N, const ForceLimitParams& params) {
   return std::clamp(scale, -1.0, 1.0);
 }
 
-std::string ValidateForceLimitParams(const ForceLimitParams& params) {
-  std::string error = internal::CheckPositive("limit_N", params.limit_N);
-  if (error.empty()) error = internal::CheckPositive("band_N", params.band_N);
-  return error;
+ConfigCheck ForceLimitParams::Validate() const {
+  return FirstProblem({CheckPositive("limit_N", limit_N), CheckPositive("band_N", band_N)});
 }
 
 }  // namespace ajar::controller

@@ -49,20 +49,16 @@ void JointImpedance(const VectorJ& q, const VectorJ& qdot, const VectorJ& q_d, c
   }
 }
 
-std::string ValidateJointImpedanceParams(const JointImpedanceParams& params, int num_joints) {
+ConfigCheck JointImpedanceParams::Validate(int num_joints) const {
   if (num_joints < 1 || num_joints > kMaxJoints) {
-    return "num_joints must be 1 to " + std::to_string(kMaxJoints) + ", got " +
-           std::to_string(num_joints);
+    return ConfigProblem{"num_joints", std::to_string(num_joints),
+                         "1 to " + std::to_string(kMaxJoints), ""};
   }
-  for (const std::string& error : {
-           internal::CheckPositiveVector("stiffness_Nm_per_rad", params.stiffness_Nm_per_rad,
-                                         num_joints),
-           internal::CheckPositive("damping_ratio", params.damping_ratio),
-           internal::CheckPositiveVector("torque_limit_Nm", params.torque_limit_Nm, num_joints),
-       }) {
-    if (!error.empty()) return error;
-  }
-  return "";
+  return FirstProblem({
+      internal::CheckPositiveVector("stiffness_Nm_per_rad", stiffness_Nm_per_rad, num_joints),
+      CheckPositive("damping_ratio", damping_ratio),
+      internal::CheckPositiveVector("torque_limit_Nm", torque_limit_Nm, num_joints),
+  });
 }
 
 }  // namespace ajar::controller

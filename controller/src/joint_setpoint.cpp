@@ -1,7 +1,6 @@
 #include "ajar/controller/joint_setpoint.h"
 
 #include <algorithm>
-#include <stdexcept>
 
 #include "ajar/controller/linear_algebra.h"
 #include "param_checks.h"
@@ -20,9 +19,8 @@ JointSetpointController::JointSetpointController(const JointSetpointParams& para
                                                  const VectorJ& stiffness,
                                                  const JointLimits& limits)
     : params_(params), stiffness_(stiffness), limits_(limits) {
-  std::string error = Validate(params);
-  if (error.empty()) error = internal::CheckArm(stiffness, limits);
-  if (!error.empty()) throw std::invalid_argument("JointSetpointController: " + error);
+  ThrowIfInvalid("JointSetpointController",
+                 FirstProblem({params.Validate(), internal::CheckArm(stiffness, limits)}));
 }
 
 void JointSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
@@ -58,15 +56,14 @@ void JointSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, cons
   command->u = command->u_exp + command->u_cor + command->u_null;
 }
 
-std::string JointSetpointController::Validate(const JointSetpointParams& params) {
-  for (const std::string& error : {
-           internal::CheckPositive("kappa_d_N_per_s", params.kappa_d_N_per_s),
-           internal::CheckNonNegative("k_cor_per_s", params.k_cor_per_s),
-           internal::CheckNonNegative("pinv_damping", params.pinv_damping),
-       }) {
-    if (!error.empty()) return error;
-  }
-  return internal::ValidateLimitAndPosture(params.force_limit, params.null_space);
+ConfigCheck JointSetpointParams::Validate() const {
+  return FirstProblem({
+      CheckPositive("kappa_d_N_per_s", kappa_d_N_per_s),
+      CheckNonNegative("k_cor_per_s", k_cor_per_s),
+      CheckNonNegative("pinv_damping", pinv_damping),
+      Within("force_limit", force_limit.Validate()),
+      Within("null_space", null_space.Validate()),
+  });
 }
 
 void IntegrateSetpoint(const VectorJ& u, double dt_s, const JointLimits& limits, double margin_rad,

@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 #include <limits>
 
 #include "ajar/controller/joint_limit_quality.h"
@@ -32,17 +31,6 @@ bool FloorDirection(const Eigen::Vector3d& gradient, Eigen::Vector2d* direction)
 Eigen::Vector3d QualityGradient(const BaseToJoint& dq_db, const VectorJ& q,
                                 const JointLimits& limits) {
   return dq_db.transpose() * JointLimitQualityGradient(q, limits);
-}
-
-std::string FirstError(std::initializer_list<std::string> errors) {
-  for (const std::string& error : errors) {
-    if (!error.empty()) return error;
-  }
-  return "";
-}
-
-std::string Prefixed(const std::string& prefix, const std::string& error) {
-  return error.empty() ? error : prefix + error;
 }
 
 }  // namespace
@@ -247,65 +235,56 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
   return command;
 }
 
-std::string ValidateBaseQualityParams(const BaseQualityParams& params) {
-  std::string error = FirstError({
-      internal::CheckNonNegative("gain_xy_m2_per_s", params.gain_xy_m2_per_s),
-      internal::CheckNonNegative("gain_yaw_rad2_per_s", params.gain_yaw_rad2_per_s),
-  });
-  if (!error.empty() || params.mode != QualityMode::kNearLimits) return error;
-  if (!(std::isfinite(params.threshold) && params.threshold <= 0)) {
-    return "threshold must be finite and <= 0, got " + internal::FormatValue(params.threshold);
-  }
-  return internal::CheckPositive("band", params.band);
+ConfigCheck BaseQualityParams::Validate() const {
+  if (ConfigCheck problem = FirstProblem({
+          CheckNonNegative("gain_xy_m2_per_s", gain_xy_m2_per_s),
+          CheckNonNegative("gain_yaw_rad2_per_s", gain_yaw_rad2_per_s),
+      }))
+    return problem;
+  if (mode != QualityMode::kNearLimits) return std::nullopt;
+  if (!(std::isfinite(threshold) && threshold <= 0))
+    return ConfigProblem{"threshold", FormatValue(threshold), "a finite value <= 0", ""};
+  return CheckPositive("band", band);
 }
 
-std::string ValidateZoneRepulsionParams(const ZoneRepulsionParams& params) {
-  return FirstError({
-      internal::CheckPositive("influence_m", params.influence_m),
-      internal::CheckNonNegative("gain_m_per_s", params.gain_m_per_s),
-  });
-}
-
-std::string ValidateObstacleRepulsionParams(const ObstacleRepulsionParams& params) {
-  if (!params.enabled) return "";
-  return FirstError({
-      internal::CheckPositive("influence_m", params.influence_m),
-      internal::CheckNonNegative("gain_m_per_s", params.gain_m_per_s),
+ConfigCheck ZoneRepulsionParams::Validate() const {
+  return FirstProblem({
+      CheckPositive("influence_m", influence_m),
+      CheckNonNegative("gain_m_per_s", gain_m_per_s),
   });
 }
 
-std::string ValidateBaseMotionLimits(const BaseMotionLimits& limits) {
-  return FirstError({
-      internal::CheckPositive("max_speed_m_per_s", limits.max_speed_m_per_s),
-      internal::CheckPositive("max_yaw_rate_rad_per_s", limits.max_yaw_rate_rad_per_s),
-      internal::CheckPositive("max_accel_m_per_s2", limits.max_accel_m_per_s2),
-      internal::CheckPositive("max_yaw_accel_rad_per_s2", limits.max_yaw_accel_rad_per_s2),
+ConfigCheck ObstacleRepulsionParams::Validate() const {
+  if (!enabled) return std::nullopt;
+  return FirstProblem({
+      CheckPositive("influence_m", influence_m),
+      CheckNonNegative("gain_m_per_s", gain_m_per_s),
   });
 }
 
-std::string ValidateBaseLawParams(const BaseLawParams& params) {
-  const Eigen::Index n = params.arm_limits.lower.size();
-  std::string arm_error;
-  if (n < 1 || n > kMaxJoints) {
-    arm_error = "arm_limits.lower has " + std::to_string(n) + " entries, expected 1 to " +
-                std::to_string(kMaxJoints);
-  } else {
-    // The set-point laws' arm check, with a unit stiffness that always passes: only its limit
-    // checks can speak. They name the fields "limits.lower", "limits.upper"; here they are
-    // arm_limits.
-    arm_error = internal::CheckArm(VectorJ::Ones(n), params.arm_limits);
-    for (std::size_t at = arm_error.find("limits."); at != std::string::npos;
-         at = arm_error.find("limits.", at + 11)) {
-      arm_error.insert(at, "arm_");
-    }
-  }
-  return FirstError({
-      Prefixed("quality.", ValidateBaseQualityParams(params.quality)),
-      Prefixed("zone.", ValidateZoneRepulsionParams(params.zone)),
-      Prefixed("obstacles.", ValidateObstacleRepulsionParams(params.obstacles)),
-      Prefixed("limits.", ValidateBaseMotionLimits(params.limits)),
-      arm_error,
-      internal::CheckNonNegative("pinv_damping", params.pinv_damping),
+ConfigCheck BaseMotionLimits::Validate() const {
+  return FirstProblem({
+      CheckPositive("max_speed_m_per_s", max_speed_m_per_s),
+      CheckPositive("max_yaw_rate_rad_per_s", max_yaw_rate_rad_per_s),
+      CheckPositive("max_accel_m_per_s2", max_accel_m_per_s2),
+      CheckPositive("max_yaw_accel_rad_per_s2", max_yaw_accel_rad_per_s2),
+  });
+}
+
+ConfigCheck BaseLawParams::Validate() const {
+  const Eigen::Index n = arm_limits.lower.size();
+  const ConfigCheck arm =
+      n < 1 || n > kMaxJoints
+          ? ConfigCheck(ConfigProblem{"arm_limits.lower", std::to_string(n) + " entries",
+                                      "1 to " + std::to_string(kMaxJoints) + " entries", ""})
+          : internal::CheckLimits("arm_limits", arm_limits, n);
+  return FirstProblem({
+      Within("quality", quality.Validate()),
+      Within("zone", zone.Validate()),
+      Within("obstacles", obstacles.Validate()),
+      Within("limits", limits.Validate()),
+      arm,
+      CheckNonNegative("pinv_damping", pinv_damping),
   });
 }
 

@@ -2,8 +2,6 @@
 
 #include <Eigen/Cholesky>
 
-#include "param_checks.h"
-
 namespace ajar::controller {
 
 VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const VectorJ& stiffness,
@@ -42,15 +40,12 @@ VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const V
   return u_null;
 }
 
-std::string ValidateNullSpacePostureParams(const NullSpacePostureParams& params) {
-  for (const std::string& error : {
-           internal::CheckNonNegative("gain_per_s", params.gain_per_s),
-           internal::CheckNonNegative("pinv_damping", params.pinv_damping),
-           internal::CheckPositive("max_speed_rad_per_s", params.max_speed_rad_per_s),
-       }) {
-    if (!error.empty()) return error;
-  }
-  return "";
+ConfigCheck NullSpacePostureParams::Validate() const {
+  return FirstProblem({
+      CheckNonNegative("gain_per_s", gain_per_s),
+      CheckNonNegative("pinv_damping", pinv_damping),
+      CheckPositive("max_speed_rad_per_s", max_speed_rad_per_s),
+  });
 }
 
 }  // namespace ajar::controller

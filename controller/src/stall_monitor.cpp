@@ -1,7 +1,5 @@
 #include "ajar/controller/stall_monitor.h"
 
-#include "param_checks.h"
-
 namespace ajar::controller {
 
 const char* ToString(StallVerdict verdict) {
@@ -11,6 +9,10 @@ const char* ToString(StallVerdict verdict) {
     case StallVerdict::kAtLimit: return "at-limit";
   }
   return "?";
+}
+
+StallMonitor::StallMonitor(const StallMonitorParams& params) : params_(params) {
+  ThrowIfInvalid("StallMonitor", params.Validate());
 }
 
 void StallMonitor::Reset(const Eigen::Vector3d& p_WE) {
@@ -38,11 +40,11 @@ StallVerdict StallMonitor::Update(double exploration_scale, const Eigen::Vector3
   return verdict_;
 }
 
-std::string StallMonitor::Validate(const StallMonitorParams& params) {
-  if (std::string why = internal::CheckPositive("time_s", params.time_s); !why.empty()) return why;
-  if (!(params.stall_scale >= -1 && params.stall_scale < 1))
-    return "stall_scale must be in [-1, 1), got " + internal::FormatValue(params.stall_scale);
-  return internal::CheckPositive("travel_m", params.travel_m);
+ConfigCheck StallMonitorParams::Validate() const {
+  if (ConfigCheck problem = CheckPositive("time_s", time_s)) return problem;
+  if (!(stall_scale >= -1 && stall_scale < 1))
+    return ConfigProblem{"stall_scale", FormatValue(stall_scale), "a value in [-1, 1)", ""};
+  return CheckPositive("travel_m", travel_m);
 }
 
 }  // namespace ajar::controller

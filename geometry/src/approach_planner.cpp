@@ -87,8 +87,7 @@ void CheckRequest(const KinematicChain& chain, const ApproachRequest& request) {
 }
 
 void CheckOptions(const ApproachOptions& options) {
-  const std::string error = ValidateApproachOptions(options);
-  if (!error.empty()) throw std::invalid_argument("ApproachOptions: " + error);
+  ThrowIfInvalid("ApproachOptions", options.Validate());
 }
 
 // The states of the segment q_a -> q_b that CheckSegment checks, each passed to visit(q); stops
@@ -171,41 +170,32 @@ std::optional<double> PathClearance(ArmCollisionChecker* checker,
 
 }  // namespace
 
-std::string ValidateApproachOptions(const ApproachOptions& o) {
-  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0; };
-  const auto need = [](const char* field, const char* what, double got) {
-    return std::string(field) + " must be " + what + ", got " + Format(got);
-  };
-  if (!positive(o.standoff_m)) return need("standoff_m", "> 0 and finite", o.standoff_m);
-  if (!positive(o.world_clearance_m))
-    return need("world_clearance_m", "> 0 and finite", o.world_clearance_m);
-  if (!non_negative(o.self_clearance_m))
-    return need("self_clearance_m", ">= 0 and finite", o.self_clearance_m);
-  if (!positive(o.grasp_clearance_m))
-    return need("grasp_clearance_m", "> 0 and finite", o.grasp_clearance_m);
-  if (!non_negative(o.limit_margin_rad))
-    return need("limit_margin_rad", ">= 0 and finite", o.limit_margin_rad);
-  if (!positive(o.motion_resolution_rad))
-    return need("motion_resolution_rad", "> 0 and finite", o.motion_resolution_rad);
-  if (!positive(o.planning_time_s))
-    return need("planning_time_s", "> 0 and finite", o.planning_time_s);
-  if (o.num_random_ik_seeds < 0)
-    return need("num_random_ik_seeds", ">= 0", o.num_random_ik_seeds);
-  if (!positive(o.line_step_m)) return need("line_step_m", "> 0 and finite", o.line_step_m);
-  if (!positive(o.line_tolerance_m))
-    return need("line_tolerance_m", "> 0 and finite", o.line_tolerance_m);
-  if (o.max_simplify_rounds <= 0)
-    return need("max_simplify_rounds", "> 0", o.max_simplify_rounds);
-  if (!(positive(o.speed_fraction) && o.speed_fraction <= 1))
-    return need("speed_fraction", "in (0, 1]", o.speed_fraction);
-  if (!positive(o.max_acceleration_rad_per_s2))
-    return need("max_acceleration_rad_per_s2", "> 0 and finite", o.max_acceleration_rad_per_s2);
-  if (!(o.ik.limit_margin_rad >= o.limit_margin_rad))
-    return "ik.limit_margin_rad (" + Format(o.ik.limit_margin_rad) +
-           ") must be at least limit_margin_rad (" + Format(o.limit_margin_rad) +
-           "), or a pre-grasp may lie outside the planning space";
-  return "";
+ConfigCheck ApproachOptions::Validate() const {
+  if (ConfigCheck problem = FirstProblem({
+          CheckPositive("standoff_m", standoff_m),
+          CheckPositive("world_clearance_m", world_clearance_m),
+          CheckNonNegative("self_clearance_m", self_clearance_m),
+          CheckPositive("grasp_clearance_m", grasp_clearance_m),
+          CheckNonNegative("limit_margin_rad", limit_margin_rad),
+          CheckPositive("motion_resolution_rad", motion_resolution_rad),
+          CheckPositive("planning_time_s", planning_time_s),
+          CheckAtLeast("num_random_ik_seeds", num_random_ik_seeds, 0),
+          CheckPositive("line_step_m", line_step_m),
+          CheckPositive("line_tolerance_m", line_tolerance_m),
+          CheckAtLeast("max_simplify_rounds", max_simplify_rounds, 1),
+      }))
+    return problem;
+  if (!(std::isfinite(speed_fraction) && speed_fraction > 0 && speed_fraction <= 1))
+    return ConfigProblem{"speed_fraction", FormatValue(speed_fraction), "a value in (0, 1]", ""};
+  if (ConfigCheck problem = CheckPositive("max_acceleration_rad_per_s2", max_acceleration_rad_per_s2))
+    return problem;
+  // The pre-grasp is solved with ik's margin and must lie inside the planning space.
+  if (!(ik.limit_margin_rad >= limit_margin_rad))
+    return ConfigProblem{"ik.limit_margin_rad", FormatValue(ik.limit_margin_rad),
+                         "at least limit_margin_rad (" + FormatValue(limit_margin_rad) +
+                             "), or a pre-grasp may lie outside the planning space",
+                         ""};
+  return std::nullopt;
 }
 
 const char* ApproachStatusName(ApproachStatus status) {

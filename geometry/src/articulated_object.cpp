@@ -16,7 +16,7 @@ class Reader {
  public:
   explicit Reader(std::string path) : path_(std::move(path)) {}
   [[noreturn]] void Fail(const std::string& what) const {
-    throw ModelError(path_ + ": " + what);
+    throw ModelError(path_, what);
   }
 
   std::vector<CollisionShape> Shapes(const urdf::Link& link) const {

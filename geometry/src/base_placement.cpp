@@ -107,23 +107,24 @@ double MovingBaseChecker::Clearance(const Eigen::Vector3d& pose_W) const {
   return clearance;
 }
 
-std::string ValidateBasePlacementOptions(const BasePlacementOptions& o) {
-  if (o.reach_m.empty()) return "reach_m needs at least one distance";
-  for (const double r : o.reach_m)
-    if (!(std::isfinite(r) && r > 0)) return "reach_m must hold distances > 0, got " + Format(r);
-  if (o.bearing_rad.empty()) return "bearing_rad needs at least one bearing";
-  for (const double b : o.bearing_rad)
-    if (!std::isfinite(b)) return "bearing_rad must hold finite bearings, got " + Format(b);
-  if (o.num_azimuths < 1) return "num_azimuths must be >= 1, got " + std::to_string(o.num_azimuths);
-  if (!(std::isfinite(o.clearance_m) && o.clearance_m > 0))
-    return "clearance_m must be > 0 and finite, got " + Format(o.clearance_m);
-  if (!(std::isfinite(o.travel_weight_per_m) && o.travel_weight_per_m >= 0))
-    return "travel_weight_per_m must be >= 0 and finite, got " + Format(o.travel_weight_per_m);
-  if (o.max_evaluations < 1)
-    return "max_evaluations must be >= 1, got " + std::to_string(o.max_evaluations);
-  if (o.enough_reachable < 1)
-    return "enough_reachable must be >= 1, got " + std::to_string(o.enough_reachable);
-  return "";
+ConfigCheck BasePlacementOptions::Validate() const {
+  if (reach_m.empty()) return ConfigProblem{"reach_m", "an empty list", "at least one distance", ""};
+  for (std::size_t i = 0; i < reach_m.size(); ++i)
+    if (ConfigCheck problem = CheckPositive("reach_m[" + std::to_string(i) + "]", reach_m[i]))
+      return problem;
+  if (bearing_rad.empty())
+    return ConfigProblem{"bearing_rad", "an empty list", "at least one bearing", ""};
+  for (std::size_t i = 0; i < bearing_rad.size(); ++i)
+    if (!std::isfinite(bearing_rad[i]))
+      return ConfigProblem{"bearing_rad[" + std::to_string(i) + "]", FormatValue(bearing_rad[i]),
+                           "a finite bearing", ""};
+  return FirstProblem({
+      CheckAtLeast("num_azimuths", num_azimuths, 1),
+      CheckPositive("clearance_m", clearance_m),
+      CheckNonNegative("travel_weight_per_m", travel_weight_per_m),
+      CheckAtLeast("max_evaluations", max_evaluations, 1),
+      CheckAtLeast("enough_reachable", enough_reachable, 1),
+  });
 }
 
 std::vector<BaseCandidate> BasePlacementCandidates(const MovingBaseChecker& checker,
@@ -131,8 +132,7 @@ std::vector<BaseCandidate> BasePlacementCandidates(const MovingBaseChecker& chec
                                                    const Eigen::Vector3d& p_WH,
                                                    const Eigen::Vector3d& start_pose_W,
                                                    const BasePlacementOptions& options) {
-  if (const std::string error = ValidateBasePlacementOptions(options); !error.empty())
-    throw std::invalid_argument("BasePlacementOptions: " + error);
+  ThrowIfInvalid("BasePlacementOptions", options.Validate());
   CheckPose(start_pose_W, "the start pose");
   if (!p_WH.allFinite()) throw std::invalid_argument("base placement: the handle is not finite");
   const Eigen::Vector2d p_PA = X_PA.translation().head<2>();
@@ -189,23 +189,19 @@ std::vector<BaseCandidate> PlaceBase(const MovingBaseChecker& checker,
   return reachable;
 }
 
-std::string ValidateBasePathOptions(const BasePathOptions& o) {
-  const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  if (!positive(o.clearance_m)) return "clearance_m must be > 0 and finite, got " + Format(o.clearance_m);
-  if (!positive(o.resolution_m))
-    return "resolution_m must be > 0 and finite, got " + Format(o.resolution_m);
-  if (!positive(o.margin_m)) return "margin_m must be > 0 and finite, got " + Format(o.margin_m);
-  if (!positive(o.planning_time_s))
-    return "planning_time_s must be > 0 and finite, got " + Format(o.planning_time_s);
-  if (o.max_simplify_rounds < 1)
-    return "max_simplify_rounds must be >= 1, got " + std::to_string(o.max_simplify_rounds);
-  return "";
+ConfigCheck BasePathOptions::Validate() const {
+  return FirstProblem({
+      CheckPositive("clearance_m", clearance_m),
+      CheckPositive("resolution_m", resolution_m),
+      CheckPositive("margin_m", margin_m),
+      CheckPositive("planning_time_s", planning_time_s),
+      CheckAtLeast("max_simplify_rounds", max_simplify_rounds, 1),
+  });
 }
 
 BasePath PlanBasePath(const MovingBaseChecker& checker, const Eigen::Vector3d& start_pose_W,
                       const Eigen::Vector3d& goal_pose_W, const BasePathOptions& options) {
-  if (const std::string error = ValidateBasePathOptions(options); !error.empty())
-    throw std::invalid_argument("BasePathOptions: " + error);
+  ThrowIfInvalid("BasePathOptions", options.Validate());
   CheckPose(start_pose_W, "the start pose");
   CheckPose(goal_pose_W, "the goal pose");
   BasePath path;

@@ -63,17 +63,14 @@ CollisionShape ZoneShape(const PlatformModel& platform, const BaseZoneParams& pa
 
 }  // namespace
 
-std::string ValidateBaseZoneParams(const BaseZoneParams& params) {
-  if (params.shape != BaseZoneParams::Shape::kBox &&
-      params.shape != BaseZoneParams::Shape::kCylinder)
-    return "shape must be kBox or kCylinder, got " + std::to_string(static_cast<int>(params.shape));
-  if (!(std::isfinite(params.margin_m) && params.margin_m >= 0))
-    return "margin_m must be finite and >= 0, got " + Format(params.margin_m);
-  if (!(std::isfinite(params.height_m) && params.height_m >= 0))
-    return "height_m must be finite and >= 0, got " + Format(params.height_m);
-  if (params.first_link < 0)
-    return "first_link must be >= 0, got " + std::to_string(params.first_link);
-  return "";
+ConfigCheck BaseZoneParams::Validate() const {
+  if (shape != Shape::kBox && shape != Shape::kCylinder)
+    return ConfigProblem{"shape", std::to_string(static_cast<int>(shape)), "kBox or kCylinder", ""};
+  return FirstProblem({
+      CheckNonNegative("margin_m", margin_m),
+      CheckNonNegative("height_m", height_m),
+      CheckAtLeast("first_link", first_link, 0),
+  });
 }
 
 LinkCapsule EnclosingCapsule(int link_index, const CollisionShape& shape) {
@@ -156,8 +153,7 @@ struct BaseZone::Impl {
 
 BaseZone::BaseZone(const KinematicChain& chain, const PlatformModel& platform,
                    const BaseZoneParams& params) {
-  const std::string error = ValidateBaseZoneParams(params);
-  if (!error.empty()) throw std::invalid_argument("BaseZone: " + error);
+  ThrowIfInvalid("BaseZone", params.Validate());
   if (params.first_link > chain.num_joints()) {
     throw std::invalid_argument("BaseZone: first_link must be at most the chain's last link " +
                                 std::to_string(chain.num_joints()) + ", got " +

@@ -8,6 +8,9 @@
 
 namespace ajar::geometry {
 
+ModelError::ModelError(const std::string& path, const std::string& what)
+    : ConfigError(path, 0, ConfigProblem{"", "", "a usable URDF", what}) {}
+
 JointLimits KinematicChain::limits() const {
   JointLimits out;
   out.lower.resize(num_joints());

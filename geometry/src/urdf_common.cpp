@@ -49,7 +49,7 @@ urdf::ModelInterfaceSharedPtr ParseUrdfCapturingErrors(const std::string& text, 
 
 std::string ReadUrdfFile(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw ModelError(path + ": cannot open file");
+  if (!in) throw ModelError(path, "cannot open file");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
@@ -59,7 +59,7 @@ urdf::ModelInterfaceSharedPtr ParseUrdfOrThrow(const std::string& text, const st
   std::string errors;
   urdf::ModelInterfaceSharedPtr model = ParseUrdfCapturingErrors(text, &errors);
   if (!model) {
-    throw ModelError(source + ": not a valid URDF" + (errors.empty() ? std::string() : ": " + errors));
+    throw ModelError(source, "not a valid URDF" + (errors.empty() ? std::string() : ": " + errors));
   }
   return model;
 }
@@ -76,7 +76,7 @@ Eigen::Isometry3d ToIsometry(const urdf::Pose& pose) {
 CollisionShape ToCollisionShape(const urdf::Collision& collision, const Eigen::Isometry3d& X_LF,
                                 const std::string& source, const std::string& link_name) {
   const auto fail = [&](const std::string& what) {
-    throw ModelError(source + ": link '" + link_name + "': collision " + what);
+    throw ModelError(source, "link '" + link_name + "': collision " + what);
   };
   CollisionShape shape;
   shape.X_LS = X_LF * ToIsometry(collision.origin);
@@ -151,7 +151,7 @@ Inertial CombineInertials(const Inertial& a, const Inertial& b) {
   return out;
 }
 
-void RigidBodyReader::Fail(const std::string& what) const { throw ModelError(source_ + ": " + what); }
+void RigidBodyReader::Fail(const std::string& what) const { throw ModelError(source_, what); }
 
 urdf::LinkConstSharedPtr RigidBodyReader::FindLink(const std::string& name, const char* role) const {
   urdf::LinkConstSharedPtr link = model_.getLink(name);

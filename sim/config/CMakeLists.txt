@@ -4,6 +4,9 @@
 add_library(ajar_config
   src/yaml_reader.cpp
   src/world_file.cpp
+  src/robot_reader.cpp
+  src/mechanism_reader.cpp
+  src/params_file.cpp
 )
 add_library(ajar::config ALIAS ajar_config)
 set_target_properties(ajar_config PROPERTIES EXPORT_NAME config)

@@ -8,6 +8,7 @@ add_library(ajar_robot
   src/mobile_robot_controller.cpp
   src/joint_layers.cpp
   src/builtin_controllers.cpp
+  src/law_params.cpp
   src/controller_plugin.cpp
   src/robot_model.cpp
   src/start_grasp.cpp

@@ -102,7 +102,7 @@ TEST(SuiteTest, OverridesReachTheParametersAndNothingElseChanges) {
     EXPECT_EQ(setting.params.joint.kappa_d_N_per_s, s == 0 ? 100.0 : 200.0);
     EXPECT_EQ(setting.params.estimator.window_size, 50);
     EXPECT_EQ(setting.params.joint.k_cor_per_s, file.joint.k_cor_per_s);
-    EXPECT_EQ(setting.params.stiffness_Nm_per_rad, file.stiffness_Nm_per_rad);
+    EXPECT_EQ(setting.params.impedance.stiffness_Nm_per_rad, file.impedance.stiffness_Nm_per_rad);
   }
   EXPECT_TRUE(suite.groups[1].settings[0].overrides.empty());
 }
@@ -274,6 +274,34 @@ TEST(SuiteErrorTest, AnOverrideIsCheckedByTheParameterReaderItself) {
   const std::string unknown =
       LoadError(ReplaceFirst(GoodSuite(), "joint.kappa_d_N_per_s:", "joint.kapa_d_N_per_s:"));
   EXPECT_TRUE(Contains(unknown, "field 'joint.kapa_d_N_per_s': unknown field"));
+}
+
+// The error's parts, for a caller that wants them: the suite file, the line, the field, the value
+// as written and what was expected.
+TEST(SuiteErrorTest, TheErrorCarriesItsParts) {
+  const std::string path = Write(ReplaceFirst(GoodSuite(), "mass: 0.2", "mass: 1.5"));
+  try {
+    LoadSuite(path);
+    ADD_FAILURE() << "accepted mass: 1.5";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 11);
+    EXPECT_EQ(e.field(), "groups[0].perturb.mass");
+    EXPECT_EQ(e.value(), "1.5");
+    EXPECT_EQ(e.expected(), "in [0, 0.9]");
+  }
+  // An override the parameter reader rejects: the value where the suite gives it, and what the
+  // parameter reader expected.
+  const std::string grid = Write(ReplaceFirst(GoodSuite(), "[100, 200]", "[100, 1e9]"));
+  try {
+    LoadSuite(grid);
+    ADD_FAILURE() << "accepted kappa_d 1e9";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.line(), 8);
+    EXPECT_EQ(e.field(), "groups[0].grid.joint.kappa_d_N_per_s[1]");
+    EXPECT_EQ(e.value(), "1e9");
+    EXPECT_EQ(e.expected(), "in [1e-06, 100000]");
+  }
 }
 
 TEST(SuiteErrorTest, AMissingWorldSaysWhichFileIsMissing) {

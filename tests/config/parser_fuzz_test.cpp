@@ -84,12 +84,12 @@ void Fuzz(const std::string& relative, std::uint64_t seed,
     const auto start = std::chrono::steady_clock::now();
     try {
       load(target.string());
+    } catch (const geometry::ModelError& e) {  // a ConfigError too: caught first
+      ++rejected;
+      EXPECT_NE(std::string(e.what()).find(".urdf"), std::string::npos) << e.what();
     } catch (const ConfigError& e) {
       ++rejected;
       EXPECT_NE(std::string(e.what()).find(".yaml"), std::string::npos) << e.what();
-    } catch (const geometry::ModelError& e) {
-      ++rejected;
-      EXPECT_NE(std::string(e.what()).find(".urdf"), std::string::npos) << e.what();
     } catch (const std::exception& e) {
       ADD_FAILURE() << relative << " mutant " << k << " escaped as " << typeid(e).name() << ": "
                     << e.what() << "\n--- mutant ---\n" << text;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <type_traits>
 
 #include "test_worlds.h"
 
@@ -39,9 +40,11 @@ TEST(WorldFileTest, ReadsTheDefaultWorld) {
   EXPECT_EQ(world.params.estimator.window_size, 100);
   EXPECT_DOUBLE_EQ(world.params.estimator.deadband_m_per_s, 0.003);
   EXPECT_DOUBLE_EQ(world.params.joint.kappa_d_N_per_s, 200);
-  EXPECT_DOUBLE_EQ(world.params.joint.force_limit.limit_N, 60);
-  EXPECT_DOUBLE_EQ(world.params.follow.force_limit.limit_N, 60);  // one limit for both laws
-  EXPECT_DOUBLE_EQ(world.params.stiffness_Nm_per_rad, 500);
+  EXPECT_DOUBLE_EQ(world.params.force_limit.limit_N, 60);
+  EXPECT_DOUBLE_EQ(world.params.pinv_damping, 0.01);
+  EXPECT_NEAR(world.params.null_space.max_speed_rad_per_s, 10 * M_PI / 180, 1e-12);  // max_speed_deg_per_s
+  EXPECT_DOUBLE_EQ(world.params.impedance.stiffness_Nm_per_rad, 500);
+  EXPECT_DOUBLE_EQ(world.params.impedance.damping_ratio, 0.7);
   EXPECT_TRUE(world.params.startup_search.enabled);
   EXPECT_NEAR(world.params.startup_search.max_cone_rad, 150 * M_PI / 180, 1e-12);
   EXPECT_NEAR(world.params.startup_search.cone_rate_rad_per_s, 30 * M_PI / 180, 1e-12);
@@ -98,9 +101,9 @@ TEST(WorldFileTest, ReadsTheMobileWorld) {
   EXPECT_LT((robot.X_WB.translation() - Eigen::Vector3d(0.05, -0.35, 0.38)).norm(), 1e-12);
   ASSERT_TRUE(world.params.mobile);
   EXPECT_DOUBLE_EQ(world.params.mobile->admittance.stiffness_N_per_m, 400);
-  EXPECT_EQ(world.params.mobile->base.quality.mode, controller::QualityMode::kAlways);
+  EXPECT_EQ(world.params.mobile->base.workspace.mode, controller::QualityMode::kAlways);
   EXPECT_EQ(world.params.mobile->zone.first_link, 3);
-  EXPECT_TRUE(world.params.mobile->base_enabled);
+  EXPECT_TRUE(world.params.mobile->base.enabled);
   // The microwave's task starts the platform elsewhere; the others where the robot stands.
   const RobotSpec at_microwave = world.RobotForTask(*world.FindMechanism("microwave"));
   EXPECT_LT((at_microwave.mobile_base->X_WP.translation() - Eigen::Vector3d(-0.10, 1.10, 0)).norm(), 1e-12);
@@ -503,6 +506,73 @@ TEST(ParamsFileTest, RejectsAnUnknownFallback) {
     EXPECT_NE(std::string(e.what()).find("'last_valid' or 'initial_axis'"), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
+}
+
+// The reader's errors carry their parts, not only the sentence.
+TEST_F(BadWorldTest, TheErrorNamesFileLineFieldValueAndExpectation) {
+  const std::string from = "    mass_kg: 3.0\n    damping_Nms", to = "    mass_kg: -3.0\n    damping_Nms";
+  LoadWith(from, to);
+  try {
+    LoadWorldFile(path_);
+    ADD_FAILURE() << "accepted mass_kg: -3.0";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), path_);
+    EXPECT_EQ(e.line(), LineOf("-3.0"));
+    EXPECT_EQ(e.field(), "mechanisms[0].mass_kg");
+    EXPECT_EQ(e.value(), "-3.0");
+    EXPECT_EQ(e.expected(), "in [0.001, 1000]");
+    EXPECT_EQ(e.message(), "field 'mechanisms[0].mass_kg': value -3.0 is out of range, expected in [0.001, 1000]");
+  }
+}
+
+// A URDF the reader cannot use is a ConfigError too (one type to catch), naming the world file's
+// line and field and the URDF's own complaint.
+TEST_F(BadWorldTest, AModelErrorIsAConfigError) {
+  const std::string msg = LoadWith("model: lwr4", "urdf: robots/lwr4.urdf\n  base_link: lwr_base\n"
+                                   "  ee_link: no_such_link\n  actuation: torque", sim::testing::KitchenWorldPath());
+  EXPECT_NE(msg.find("field 'robot.urdf'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("no_such_link"), std::string::npos) << msg;
+  static_assert(std::is_base_of_v<ConfigError, geometry::ModelError>);
+}
+
+// Each field of the mobile admittance is in its range; together, at the world's time step, they
+// are not: the explicit integration of eq. (3) is stable only for h D_r < 2 M_r (admittance.h),
+// and M_r = 0.0005, D_r = 2 need h < 0.0005 s, at 0.001 s. Only the struct's validator
+// (ValidateMobileParams, at the control period) sees it, and the load fails at the parameter
+// file's line of `admittance`, never first in an episode.
+TEST(ParamsFileTest, ACombinationOnlyTheValidatorRejectsFailsAtLoadNamingFileAndLine) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "ajar_unstable_admittance_test";
+  std::filesystem::create_directories(dir);
+  const std::string params = (dir / "params.yaml").string();
+  std::string text;
+  {
+    std::ifstream in(SourcePath("worlds/params/default.yaml"));
+    text.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    text.replace(text.find("rot_inertia_kgm2: 0.05"), 22, "rot_inertia_kgm2: 0.0005");
+    std::ofstream(params) << text;
+  }
+  const int admittance_line =
+      1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find("  admittance:")), '\n'));
+  // Alone the file is fine: no time step to integrate at.
+  EXPECT_DOUBLE_EQ(LoadParamsFile(params).mobile->admittance.rot_inertia_kgm2, 0.0005);
+  EXPECT_NO_THROW(LoadParamsFile(params, 0.0004));
+  try {
+    LoadWorldFile(sim::testing::MobileWorldPath(), params);
+    ADD_FAILURE() << "the mobile world accepted an admittance unstable at its time step";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), params);
+    EXPECT_EQ(e.line(), admittance_line);
+    EXPECT_EQ(e.field(), "mobile.admittance");
+    EXPECT_EQ(e.value(), "a control period of 0.001 s");
+    EXPECT_EQ(e.expected(), "a period below 0.0005 s");
+    EXPECT_NE(std::string(e.what()).find(params + ":" + std::to_string(admittance_line) +
+                                         ": field 'mobile.admittance': "),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("unstable"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST_F(BadWorldTest, MobilePlatformOffTheFloor) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +12,9 @@
 
 namespace ajar::controller {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test::NearEach;
 
@@ -199,22 +204,29 @@ TEST(AdmittanceTest, ResetOrthonormalisesAndStopsTheTwist) {
 }
 
 TEST(AdmittanceTest, ValidateNamesFieldValueAndExpectation) {
-  EXPECT_EQ(ValidateAdmittanceParams(kParams), "");
-  EXPECT_EQ(ValidateAdmittanceParams({}), "mass_kg must be finite and > 0, got 0");
+  EXPECT_EQ(kParams.Validate(), kValid);
+  EXPECT_EQ(AdmittanceParams{}.Validate(), Problem("mass_kg", "0", "a finite value > 0"));
   AdmittanceParams params = kParams;
   params.damping_Ns_per_m = -1;
-  EXPECT_EQ(ValidateAdmittanceParams(params), "damping_Ns_per_m must be finite and > 0, got -1");
+  EXPECT_EQ(params.Validate(), Problem("damping_Ns_per_m", "-1", "a finite value > 0"));
   params = kParams;
   params.stiffness_N_per_m = std::nan("");
-  EXPECT_EQ(ValidateAdmittanceParams(params), "stiffness_N_per_m must be finite and > 0, got nan");
+  EXPECT_EQ(params.Validate(), Problem("stiffness_N_per_m", "nan", "a finite value > 0"));
   params = kParams;
   params.rot_inertia_kgm2 = INFINITY;
-  EXPECT_EQ(ValidateAdmittanceParams(params), "rot_inertia_kgm2 must be finite and > 0, got inf");
+  EXPECT_EQ(params.Validate(), Problem("rot_inertia_kgm2", "inf", "a finite value > 0"));
   params = kParams;
   params.rot_damping_Nms_per_rad = 0;
-  EXPECT_EQ(ValidateAdmittanceParams(params),
-            "rot_damping_Nms_per_rad must be finite and > 0, got 0");
-  EXPECT_THROW(CartesianAdmittance{params}, std::invalid_argument);
+  EXPECT_EQ(params.Validate(), Problem("rot_damping_Nms_per_rad", "0", "a finite value > 0"));
+  try {
+    CartesianAdmittance admittance{params};
+    ADD_FAILURE() << "no ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "CartesianAdmittance");
+    EXPECT_EQ(e.problem(), *params.Validate());
+    EXPECT_STREQ(e.what(), "CartesianAdmittance: field 'rot_damping_Nms_per_rad': expected a "
+                           "finite value > 0, got 0");
+  }
 }
 
 TEST(AdmittanceTest, UpdateAllocatesNothing) {

@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include "test_util.h"
 
 namespace ajar::controller {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test::NearEach;
 using test::Vec;
@@ -96,16 +101,13 @@ TEST(CartesianSetpointTest, SetpointVelocityByHand) {
 }
 
 TEST(CartesianSetpointTest, ValidateNamesFieldValueAndExpectation) {
-  EXPECT_EQ(
-      ValidateCartesianSetpointParams({.nu_d_m_per_s = 0.1, .k_cor_per_s = 0, .pinv_damping = 0}),
-      "");
-  EXPECT_EQ(ValidateCartesianSetpointParams({}), "nu_d_m_per_s must be finite and > 0, got 0");
-  EXPECT_EQ(
-      ValidateCartesianSetpointParams({.nu_d_m_per_s = 0.1, .k_cor_per_s = -2, .pinv_damping = 0}),
-      "k_cor_per_s must be finite and >= 0, got -2");
-  EXPECT_EQ(ValidateCartesianSetpointParams(
-                {.nu_d_m_per_s = 0.1, .k_cor_per_s = 1, .pinv_damping = -0.01}),
-            "pinv_damping must be finite and >= 0, got -0.01");
+  using P = CartesianSetpointParams;
+  EXPECT_EQ((P{.nu_d_m_per_s = 0.1, .k_cor_per_s = 0, .pinv_damping = 0}).Validate(), kValid);
+  EXPECT_EQ(P{}.Validate(), Problem("nu_d_m_per_s", "0", "a finite value > 0"));
+  EXPECT_EQ((P{.nu_d_m_per_s = 0.1, .k_cor_per_s = -2, .pinv_damping = 0}).Validate(),
+            Problem("k_cor_per_s", "-2", "a finite value >= 0"));
+  EXPECT_EQ((P{.nu_d_m_per_s = 0.1, .k_cor_per_s = 1, .pinv_damping = -0.01}).Validate(),
+            Problem("pinv_damping", "-0.01", "a finite value >= 0"));
 }
 
 }  // namespace

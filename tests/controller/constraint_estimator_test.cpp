@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -10,6 +12,9 @@
 
 namespace ajar::controller {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test::NearEach;
 using Fallback = ConstraintEstimatorParams::Fallback;
@@ -215,28 +220,29 @@ TEST(ConstraintEstimatorTest, ResetRejectsAZeroOrNonFiniteAxis) {
 }
 
 TEST(ConstraintEstimatorTest, ValidateNamesFieldValueAndExpectation) {
-  EXPECT_EQ(ConstraintEstimator::Validate(Params(1, 0.0, Fallback::kLastValid)), "");
-  EXPECT_EQ(ConstraintEstimator::Validate(Params(0, 0.1, Fallback::kLastValid)),
-            "window_size must be >= 1, got 0");
-  EXPECT_EQ(ConstraintEstimator::Validate(Params(-3, 0.1, Fallback::kLastValid)),
-            "window_size must be >= 1, got -3");
-  EXPECT_EQ(ConstraintEstimator::Validate(Params(5, -0.25, Fallback::kLastValid)),
-            "deadband_m_per_s must be finite and >= 0, got -0.25");
-  EXPECT_EQ(ConstraintEstimator::Validate(
-                Params(5, std::numeric_limits<double>::infinity(), Fallback::kLastValid)),
-            "deadband_m_per_s must be finite and >= 0, got inf");
-  EXPECT_EQ(ConstraintEstimator::Validate(
-                Params(5, std::numeric_limits<double>::quiet_NaN(), Fallback::kLastValid)),
-            "deadband_m_per_s must be finite and >= 0, got nan");
+  EXPECT_EQ(Params(1, 0.0, Fallback::kLastValid).Validate(), kValid);
+  EXPECT_EQ(Params(0, 0.1, Fallback::kLastValid).Validate(),
+            Problem("window_size", "0", "an integer >= 1"));
+  EXPECT_EQ(Params(-3, 0.1, Fallback::kLastValid).Validate(),
+            Problem("window_size", "-3", "an integer >= 1"));
+  EXPECT_EQ(Params(5, -0.25, Fallback::kLastValid).Validate(),
+            Problem("deadband_m_per_s", "-0.25", "a finite value >= 0"));
+  EXPECT_EQ(Params(5, std::numeric_limits<double>::infinity(), Fallback::kLastValid).Validate(),
+            Problem("deadband_m_per_s", "inf", "a finite value >= 0"));
+  EXPECT_EQ(Params(5, std::numeric_limits<double>::quiet_NaN(), Fallback::kLastValid).Validate(),
+            Problem("deadband_m_per_s", "nan", "a finite value >= 0"));
+  EXPECT_EQ(Params(5, 0.1, static_cast<Fallback>(7)).Validate(),
+            Problem("fallback", "7", "kLastValid or kInitialAxis"));
 }
 
-TEST(ConstraintEstimatorTest, ConstructorThrowsWithTheValidateMessage) {
+TEST(ConstraintEstimatorTest, ConstructorThrowsTheValidateProblem) {
   try {
     ConstraintEstimator estimator(Params(0, 0.1, Fallback::kLastValid));
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("window_size must be >= 1, got 0"), std::string::npos)
-        << error.what();
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.problem(), *Params(0, 0.1, Fallback::kLastValid).Validate());
+    EXPECT_STREQ(error.what(),
+                 "ConstraintEstimator: field 'window_size': expected an integer >= 1, got 0");
   }
 }
 

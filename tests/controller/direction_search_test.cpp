@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <cmath>
 
 namespace ajar::controller {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 DirectionSearchParams Params() {
   return {.enabled = true,
@@ -132,14 +137,16 @@ TEST(DirectionSearchTest, DisabledPassesTheEstimateThrough) {
 TEST(DirectionSearchTest, ValidateNamesTheField) {
   DirectionSearchParams params = Params();
   params.max_cone_rad = 4.0;
-  EXPECT_EQ(DirectionSearch::Validate(params), "max_cone_rad must be in (0, pi], got 4");
+  EXPECT_EQ(params.Validate(), Problem("max_cone_rad", "4", "a value in (0, pi]"));
   params = Params();
   params.stall_time_s = 0;
-  EXPECT_EQ(DirectionSearch::Validate(params), "stall_time_s must be finite and > 0, got 0");
+  EXPECT_EQ(params.Validate(), Problem("stall_time_s", "0", "a finite value > 0"));
+  params.enabled = false;  // a search that never runs has nothing to check
+  EXPECT_EQ(params.Validate(), kValid);
   params = Params();
   params.stall_scale = 1.0;
-  EXPECT_EQ(DirectionSearch::Validate(params), "stall_scale must be in [-1, 1), got 1");
-  EXPECT_THROW(DirectionSearch{params}, std::invalid_argument);
+  EXPECT_EQ(params.Validate(), Problem("stall_scale", "1", "a value in [-1, 1)"));
+  EXPECT_THROW(DirectionSearch{params}, ConfigError);
   DirectionSearch search(Params());
   EXPECT_THROW(search.Reset(Eigen::Vector3d::Zero()), std::invalid_argument);
 }

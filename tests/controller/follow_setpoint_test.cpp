@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -9,6 +11,9 @@
 
 namespace ajar::controller {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test::NearEach;
 using test::Vec;
@@ -105,32 +110,31 @@ TEST(FollowSetpointTest, NullSpaceUsesTheMeasuredJacobian) {
 }
 
 TEST(FollowSetpointTest, ValidateNamesFieldValueAndExpectation) {
-  EXPECT_EQ(FollowSetpointController::Validate(BaseParams()), "");
-  EXPECT_EQ(FollowSetpointController::Validate(FollowSetpointParams{}),
-            "cartesian.nu_d_m_per_s must be finite and > 0, got 0");
+  EXPECT_EQ(BaseParams().Validate(), kValid);
+  EXPECT_EQ(FollowSetpointParams{}.Validate(),
+            Problem("cartesian.nu_d_m_per_s", "0", "a finite value > 0"));
   FollowSetpointParams params = BaseParams();
   params.cartesian.k_cor_per_s = -1;
-  EXPECT_EQ(FollowSetpointController::Validate(params),
-            "cartesian.k_cor_per_s must be finite and >= 0, got -1");
+  EXPECT_EQ(params.Validate(), Problem("cartesian.k_cor_per_s", "-1", "a finite value >= 0"));
   params = BaseParams();
   params.force_limit.limit_N = 0;
-  EXPECT_EQ(FollowSetpointController::Validate(params),
-            "force_limit.limit_N must be finite and > 0, got 0");
+  EXPECT_EQ(params.Validate(), Problem("force_limit.limit_N", "0", "a finite value > 0"));
   params = BaseParams();
   params.null_space.gain_per_s = -3;
-  EXPECT_EQ(FollowSetpointController::Validate(params),
-            "null_space.gain_per_s must be finite and >= 0, got -3");
+  EXPECT_EQ(params.Validate(), Problem("null_space.gain_per_s", "-3", "a finite value >= 0"));
 }
 
 TEST(FollowSetpointTest, ConstructorRejectsBadParamsAndArm) {
   EXPECT_THROW(FollowSetpointController(FollowSetpointParams{}, Vec({1, 1}), WideLimits(2)),
-               std::invalid_argument);
+               ConfigError);
   try {
     const FollowSetpointController controller(BaseParams(), Vec({-1, 1}), WideLimits(2));
-    FAIL() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& error) {
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.field(), "stiffness[0]");
+    EXPECT_EQ(error.value(), "-1");
     EXPECT_STREQ(error.what(),
-                 "FollowSetpointController: stiffness[0] must be finite and > 0, got -1");
+                 "FollowSetpointController: field 'stiffness[0]': expected a finite value > 0, got -1");
   }
 }
 

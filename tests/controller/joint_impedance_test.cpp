@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <cmath>
 
 #include "test_util.h"
 
 namespace ajar::controller {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test::NearEach;
 using test::Vec;
@@ -82,19 +87,16 @@ TEST(JointImpedanceTest, MassMatrixThatIsNotPositiveDefiniteFallsBackToItsDiagon
 }
 
 TEST(JointImpedanceTest, ValidateNamesFieldValueAndExpectation) {
-  EXPECT_EQ(ValidateJointImpedanceParams(Params(1, 1), 2), "");
-  EXPECT_EQ(ValidateJointImpedanceParams(Params(1, 1), 3),
-            "stiffness_Nm_per_rad has 2 entries, expected 3");
-  EXPECT_EQ(ValidateJointImpedanceParams(Params(1, 1), 8), "num_joints must be 1 to 7, got 8");
-  EXPECT_EQ(ValidateJointImpedanceParams(Params(1, -1), 2),
-            "torque_limit_Nm[1] must be finite and > 0, got -1");
+  EXPECT_EQ(Params(1, 1).Validate(2), kValid);
+  EXPECT_EQ(Params(1, 1).Validate(3), Problem("stiffness_Nm_per_rad", "2 entries", "3 entries"));
+  EXPECT_EQ(Params(1, 1).Validate(8), Problem("num_joints", "8", "1 to 7"));
+  EXPECT_EQ(Params(1, -1).Validate(2), Problem("torque_limit_Nm[1]", "-1", "a finite value > 0"));
   JointImpedanceParams params = Params(1, 1);
   params.damping_ratio = 0;
-  EXPECT_EQ(ValidateJointImpedanceParams(params, 2), "damping_ratio must be finite and > 0, got 0");
+  EXPECT_EQ(params.Validate(2), Problem("damping_ratio", "0", "a finite value > 0"));
   params = Params(1, 1);
   params.stiffness_Nm_per_rad(0) = std::nan("");
-  EXPECT_EQ(ValidateJointImpedanceParams(params, 2),
-            "stiffness_Nm_per_rad[0] must be finite and > 0, got nan");
+  EXPECT_EQ(params.Validate(2), Problem("stiffness_Nm_per_rad[0]", "nan", "a finite value > 0"));
 }
 
 }  // namespace

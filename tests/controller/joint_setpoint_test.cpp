@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <limits>
 #include <stdexcept>
 
@@ -10,6 +12,9 @@
 
 namespace ajar::controller {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test::NearEach;
 using test::Vec;
@@ -148,40 +153,36 @@ TEST(JointSetpointTest, NullSpaceTermIsAdded) {
 }
 
 TEST(JointSetpointTest, ValidateNamesFieldValueAndExpectation) {
-  EXPECT_EQ(JointSetpointController::Validate(BaseParams()), "");
-  EXPECT_EQ(JointSetpointController::Validate(JointSetpointParams{}),
-            "kappa_d_N_per_s must be finite and > 0, got 0");
+  EXPECT_EQ(BaseParams().Validate(), kValid);
+  EXPECT_EQ(JointSetpointParams{}.Validate(), Problem("kappa_d_N_per_s", "0", "a finite value > 0"));
   JointSetpointParams params = BaseParams();
   params.k_cor_per_s = -1;
-  EXPECT_EQ(JointSetpointController::Validate(params),
-            "k_cor_per_s must be finite and >= 0, got -1");
+  EXPECT_EQ(params.Validate(), Problem("k_cor_per_s", "-1", "a finite value >= 0"));
   params = BaseParams();
   params.pinv_damping = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(JointSetpointController::Validate(params),
-            "pinv_damping must be finite and >= 0, got inf");
+  EXPECT_EQ(params.Validate(), Problem("pinv_damping", "inf", "a finite value >= 0"));
   params = BaseParams();
   params.force_limit.band_N = 0;
-  EXPECT_EQ(JointSetpointController::Validate(params),
-            "force_limit.band_N must be finite and > 0, got 0");
+  EXPECT_EQ(params.Validate(), Problem("force_limit.band_N", "0", "a finite value > 0"));
   params = BaseParams();
   params.force_limit.limit_N = -5;
-  EXPECT_EQ(JointSetpointController::Validate(params),
-            "force_limit.limit_N must be finite and > 0, got -5");
+  EXPECT_EQ(params.Validate(), Problem("force_limit.limit_N", "-5", "a finite value > 0"));
   params = BaseParams();
   params.null_space.gain_per_s = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(JointSetpointController::Validate(params),
-            "null_space.gain_per_s must be finite and >= 0, got nan");
+  EXPECT_EQ(params.Validate(), Problem("null_space.gain_per_s", "nan", "a finite value >= 0"));
   params = BaseParams();
   params.null_space.pinv_damping = -0.5;
-  EXPECT_EQ(JointSetpointController::Validate(params),
-            "null_space.pinv_damping must be finite and >= 0, got -0.5");
+  EXPECT_EQ(params.Validate(), Problem("null_space.pinv_damping", "-0.5", "a finite value >= 0"));
 }
 
+// The constructor's ConfigError ("" when it accepted), checked against the problem it names.
 std::string ConstructorError(const JointSetpointParams& params, const VectorJ& stiffness,
                              const JointLimits& limits) {
   try {
     const JointSetpointController controller(params, stiffness, limits);
-  } catch (const std::invalid_argument& error) {
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.file(), "JointSetpointController");
+    EXPECT_EQ(error.what(), "JointSetpointController: " + error.message());
     return error.what();
   }
   return "";
@@ -190,17 +191,16 @@ std::string ConstructorError(const JointSetpointParams& params, const VectorJ& s
 TEST(JointSetpointTest, ConstructorRejectsBadParamsAndArm) {
   EXPECT_EQ(ConstructorError(BaseParams(), Vec({1, 2, 3}), WideLimits(3)), "");
   EXPECT_EQ(ConstructorError(JointSetpointParams{}, Vec({1, 2, 3}), WideLimits(3)),
-            "JointSetpointController: kappa_d_N_per_s must be finite and > 0, got 0");
+            "JointSetpointController: field 'kappa_d_N_per_s': expected a finite value > 0, got 0");
   EXPECT_EQ(ConstructorError(BaseParams(), Vec({1, 0, 3}), WideLimits(3)),
-            "JointSetpointController: stiffness[1] must be finite and > 0, got 0");
+            "JointSetpointController: field 'stiffness[1]': expected a finite value > 0, got 0");
   EXPECT_EQ(ConstructorError(BaseParams(), VectorJ(0), JointLimits{}),
-            "JointSetpointController: stiffness has 0 entries, expected 1 to 7");
+            "JointSetpointController: field 'stiffness': expected 1 to 7 entries, got 0 entries");
   EXPECT_EQ(ConstructorError(BaseParams(), Vec({1, 2, 3}), WideLimits(2)),
-            "JointSetpointController: limits.lower has 2 entries, expected 3");
+            "JointSetpointController: field 'limits.lower': expected 3 entries, got 2 entries");
   EXPECT_EQ(
       ConstructorError(BaseParams(), Vec({1, 2, 3}), JointLimits{Vec({-1, -1, 1}), Vec({1, 1, 1})}),
-      "JointSetpointController: limits.upper[2] must be > limits.lower[2], got upper 1 "
-      "and lower 1");
+      "JointSetpointController: field 'limits.upper[2]': expected > limits.lower[2] (1), got 1");
 }
 
 TEST(IntegrateSetpointTest, EulerStepInsideTheLimits) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
@@ -13,6 +15,9 @@
 
 namespace ajar::controller {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test::NearEach;
 using test::Vec;
@@ -489,18 +494,15 @@ TEST(MobileBaseTest, TheObstacleFieldRepelsAndOverridesZoneAndQuality) {
 }
 
 TEST(MobileBaseTest, ObstacleFieldParametersAreCheckedWhenOn) {
-  EXPECT_EQ(ValidateObstacleRepulsionParams({.enabled = false, .influence_m = 0, .gain_m_per_s = 0}),
-            "");
-  EXPECT_EQ(ValidateObstacleRepulsionParams({.enabled = true, .influence_m = 0.1, .gain_m_per_s = 0}),
-            "");
-  EXPECT_NE(ValidateObstacleRepulsionParams({.enabled = true, .influence_m = 0, .gain_m_per_s = 0.3})
-                .find("influence_m"),
-            std::string::npos);
+  using P = ObstacleRepulsionParams;
+  EXPECT_EQ((P{.enabled = false, .influence_m = 0, .gain_m_per_s = 0}).Validate(), kValid);
+  EXPECT_EQ((P{.enabled = true, .influence_m = 0.1, .gain_m_per_s = 0}).Validate(), kValid);
+  EXPECT_EQ((P{.enabled = true, .influence_m = 0, .gain_m_per_s = 0.3}).Validate(),
+            Problem("influence_m", "0", "a finite value > 0"));
   BaseLawParams params = GantryParams();
   params.zone.gain_m_per_s = 0.1;
   params.obstacles = {.enabled = true, .influence_m = 0.2, .gain_m_per_s = -1};
-  EXPECT_EQ(ValidateBaseLawParams(params).rfind("obstacles.gain_m_per_s", 0), 0u)
-      << ValidateBaseLawParams(params);
+  EXPECT_EQ(params.Validate(), Problem("obstacles.gain_m_per_s", "-1", "a finite value >= 0"));
 }
 
 TEST(MobileBaseTest, TwoActiveLinksShareTheProjection) {
@@ -589,50 +591,49 @@ TEST(MobileBaseTest, NonFiniteInputBrakesWithinTheLimits) {
 }
 
 TEST(MobileBaseTest, ValidateNamesFieldValueAndExpectation) {
-  EXPECT_EQ(ValidateBaseLawParams(GantryParams()), "");
+  EXPECT_EQ(GantryParams().Validate(), kValid);
   // kAlways needs no threshold or band.
-  EXPECT_EQ(ValidateBaseQualityParams({}), "");
+  EXPECT_EQ(BaseQualityParams{}.Validate(), kValid);
   BaseQualityParams quality{};
   quality.gain_xy_m2_per_s = -1;
-  EXPECT_EQ(ValidateBaseQualityParams(quality), "gain_xy_m2_per_s must be finite and >= 0, got -1");
+  EXPECT_EQ(quality.Validate(), Problem("gain_xy_m2_per_s", "-1", "a finite value >= 0"));
   quality = {.mode = QualityMode::kNearLimits, .threshold = 0.1, .band = 0.02};
-  EXPECT_EQ(ValidateBaseQualityParams(quality), "threshold must be finite and <= 0, got 0.1");
+  EXPECT_EQ(quality.Validate(), Problem("threshold", "0.1", "a finite value <= 0"));
   quality.threshold = -0.01;
   quality.band = 0;
-  EXPECT_EQ(ValidateBaseQualityParams(quality), "band must be finite and > 0, got 0");
-  EXPECT_EQ(ValidateZoneRepulsionParams({}), "influence_m must be finite and > 0, got 0");
-  EXPECT_EQ(ValidateZoneRepulsionParams({.influence_m = 0.1, .gain_m_per_s = -2}),
-            "gain_m_per_s must be finite and >= 0, got -2");
-  EXPECT_EQ(ValidateBaseMotionLimits({}), "max_speed_m_per_s must be finite and > 0, got 0");
-  EXPECT_EQ(ValidateBaseMotionLimits({.max_speed_m_per_s = 1,
-                                      .max_yaw_rate_rad_per_s = 1,
-                                      .max_accel_m_per_s2 = 1,
-                                      .max_yaw_accel_rad_per_s2 = INFINITY}),
-            "max_yaw_accel_rad_per_s2 must be finite and > 0, got inf");
+  EXPECT_EQ(quality.Validate(), Problem("band", "0", "a finite value > 0"));
+  EXPECT_EQ(ZoneRepulsionParams{}.Validate(), Problem("influence_m", "0", "a finite value > 0"));
+  EXPECT_EQ((ZoneRepulsionParams{.influence_m = 0.1, .gain_m_per_s = -2}).Validate(),
+            Problem("gain_m_per_s", "-2", "a finite value >= 0"));
+  EXPECT_EQ(BaseMotionLimits{}.Validate(), Problem("max_speed_m_per_s", "0", "a finite value > 0"));
+  EXPECT_EQ((BaseMotionLimits{.max_speed_m_per_s = 1,
+                              .max_yaw_rate_rad_per_s = 1,
+                              .max_accel_m_per_s2 = 1,
+                              .max_yaw_accel_rad_per_s2 = INFINITY})
+                .Validate(),
+            Problem("max_yaw_accel_rad_per_s2", "inf", "a finite value > 0"));
 
   BaseLawParams params = GantryParams();
   params.quality = quality;
-  EXPECT_EQ(ValidateBaseLawParams(params), "quality.band must be finite and > 0, got 0");
+  EXPECT_EQ(params.Validate(), Problem("quality.band", "0", "a finite value > 0"));
   params = GantryParams();
   params.zone.influence_m = -1;
-  EXPECT_EQ(ValidateBaseLawParams(params), "zone.influence_m must be finite and > 0, got -1");
+  EXPECT_EQ(params.Validate(), Problem("zone.influence_m", "-1", "a finite value > 0"));
   params = GantryParams();
   params.limits.max_accel_m_per_s2 = 0;
-  EXPECT_EQ(ValidateBaseLawParams(params),
-            "limits.max_accel_m_per_s2 must be finite and > 0, got 0");
+  EXPECT_EQ(params.Validate(), Problem("limits.max_accel_m_per_s2", "0", "a finite value > 0"));
   params = GantryParams();
   params.arm_limits = JointLimits{};
-  EXPECT_EQ(ValidateBaseLawParams(params), "arm_limits.lower has 0 entries, expected 1 to 7");
+  EXPECT_EQ(params.Validate(), Problem("arm_limits.lower", "0 entries", "1 to 7 entries"));
   params = GantryParams();
   params.arm_limits.upper(1) = -2;
-  EXPECT_EQ(ValidateBaseLawParams(params),
-            "arm_limits.upper[1] must be > arm_limits.lower[1], got upper -2 and lower -1");
+  EXPECT_EQ(params.Validate(), Problem("arm_limits.upper[1]", "-2", "> arm_limits.lower[1] (-1)"));
   params = GantryParams();
   params.arm_limits.upper = Vec({1, 1});
-  EXPECT_EQ(ValidateBaseLawParams(params), "arm_limits.upper has 2 entries, expected 3");
+  EXPECT_EQ(params.Validate(), Problem("arm_limits.upper", "2 entries", "3 entries"));
   params = GantryParams();
   params.pinv_damping = -0.1;
-  EXPECT_EQ(ValidateBaseLawParams(params), "pinv_damping must be finite and >= 0, got -0.1");
+  EXPECT_EQ(params.Validate(), Problem("pinv_damping", "-0.1", "a finite value >= 0"));
 }
 
 TEST(MobileBaseTest, ComputeBaseCommandAllocatesNothing) {

@@ -2,8 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 namespace ajar::controller {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 StallMonitorParams Params() {
   StallMonitorParams p;
@@ -58,15 +63,17 @@ TEST(StallMonitorTest, AForceLimitReachedOnceDuringTheStillTimeCounts) {
 
 TEST(StallMonitorTest, ValidateNamesTheField) {
   StallMonitorParams p = Params();
-  EXPECT_EQ(StallMonitor::Validate(p), "");
+  EXPECT_EQ(p.Validate(), kValid);
   p.time_s = 0;
-  EXPECT_EQ(StallMonitor::Validate(p), "time_s must be finite and > 0, got 0");
+  EXPECT_EQ(p.Validate(), Problem("time_s", "0", "a finite value > 0"));
   p = Params();
   p.stall_scale = 1;
-  EXPECT_EQ(StallMonitor::Validate(p), "stall_scale must be in [-1, 1), got 1");
+  EXPECT_EQ(p.Validate(), Problem("stall_scale", "1", "a value in [-1, 1)"));
   p = Params();
   p.travel_m = -1;
-  EXPECT_EQ(StallMonitor::Validate(p), "travel_m must be finite and > 0, got -1");
+  EXPECT_EQ(p.Validate(), Problem("travel_m", "-1", "a finite value > 0"));
+  // The constructor checks them too: a monitor is never built on what Validate() rejects.
+  EXPECT_THROW(StallMonitor{p}, ConfigError);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -16,6 +18,9 @@
 
 namespace ajar::geometry {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test_support::At;
 using test_support::Box;
@@ -332,16 +337,21 @@ TEST(ApproachPlannerTest, SameSeedSamePathAlsoFromTwoThreads) {
 
 TEST(ApproachPlannerTest, RejectsBadOptionsAndRequests) {
   ApproachOptions o = Options();
-  EXPECT_EQ(ValidateApproachOptions(o), "");
+  EXPECT_EQ(o.Validate(), kValid);
   o.standoff_m = -1;
-  EXPECT_EQ(ValidateApproachOptions(o), "standoff_m must be > 0 and finite, got -1");
+  EXPECT_EQ(o.Validate(), Problem("standoff_m", "-1", "a finite value > 0"));
+  // A combination only the whole can judge: the pre-grasp's IK margin against the planning space's.
   o = Options();
   o.ik.limit_margin_rad = 0;
-  EXPECT_NE(ValidateApproachOptions(o).find("ik.limit_margin_rad"), std::string::npos);
+  ASSERT_TRUE(o.Validate());
+  EXPECT_EQ(o.Validate()->field, "ik.limit_margin_rad");
+  EXPECT_EQ(o.Validate()->value, "0");
+  EXPECT_NE(o.Validate()->expected.find("at least limit_margin_rad"), std::string::npos);
   const KinematicChain chain = Lwr();
   CollisionWorld world;
   AddDoor(&world);
   ApproachRequest request = Request(world, {kHandleX, 0, kHandleZ});
+  EXPECT_THROW(PlanApproach(chain, kBase, world, request, o), ConfigError);
   request.grasp.direction_W.reset();
   EXPECT_THROW(PlanApproach(chain, kBase, world, request, Options()), std::invalid_argument);
   request = Request(world, {kHandleX, 0, kHandleZ});

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <array>
 #include <cmath>
 #include <random>
@@ -19,6 +21,9 @@
 
 namespace ajar::geometry {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test_support::At;
 using test_support::Box;
@@ -166,22 +171,22 @@ TEST(BasePlacementTest, TheBestScoreWinsAndTheSearchStopsWhenNothingCanBeatIt) {
 
 TEST(BasePlacementTest, BadOptionsAreNamed) {
   BasePlacementOptions o = Options();
-  EXPECT_EQ(ValidateBasePlacementOptions(o), "");
+  EXPECT_EQ(o.Validate(), kValid);
   o.num_azimuths = 0;
-  EXPECT_EQ(ValidateBasePlacementOptions(o), "num_azimuths must be >= 1, got 0");
+  EXPECT_EQ(o.Validate(), Problem("num_azimuths", "0", "an integer >= 1"));
   o = Options();
   o.reach_m = {0.6, -1};
-  EXPECT_EQ(ValidateBasePlacementOptions(o), "reach_m must hold distances > 0, got -1");
+  EXPECT_EQ(o.Validate(), Problem("reach_m[1]", "-1", "a finite value > 0"));
   o = Options();
   o.enough_reachable = 0;
-  EXPECT_EQ(ValidateBasePlacementOptions(o), "enough_reachable must be >= 1, got 0");
+  EXPECT_EQ(o.Validate(), Problem("enough_reachable", "0", "an integer >= 1"));
   const KinematicChain chain = Ur5();
   const PlatformModel platform = Platform();
   CollisionWorld world;
   const MovingBaseChecker checker(chain, platform, Home(), world);
   EXPECT_THROW(BasePlacementCandidates(checker, platform.X_PA, Eigen::Vector3d::Zero(),
                                        Eigen::Vector3d::Zero(), o),
-               std::invalid_argument);
+               ConfigError);
 }
 
 TEST(ArmReachBoundTest, NoConfigurationReachesFartherAndStretchedOutComesClose) {
@@ -291,8 +296,9 @@ TEST(BasePathTest, AStartOrGoalWithinTheClearanceHasNoPath) {
   EXPECT_EQ(from.detail, "the platform's start is within 0.05 m of the world");
   BasePathOptions bad = PathOptions();
   bad.resolution_m = 0;
+  EXPECT_EQ(bad.Validate(), Problem("resolution_m", "0", "a finite value > 0"));
   EXPECT_THROW(PlanBasePath(checker, Eigen::Vector3d::Zero(), Eigen::Vector3d(-1, 0, 0), bad),
-               std::invalid_argument);
+               ConfigError);
 }
 
 TEST(CollisionWorldCloneTest, TheCopyHasTheSameObjectsAndAnswersAndCanGrow) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config_problem.h"
+
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -16,6 +18,9 @@
 
 namespace ajar::geometry {
 namespace {
+
+using test_support::kValid;
+using test_support::Problem;
 
 using test_support::At;
 using test_support::Box;
@@ -455,28 +460,33 @@ TEST(BaseZoneUr5Test, FoldedBackOverThePlatformIsInside) {
 // --- parameters and allocation ---------------------------------------------------------------
 
 TEST(BaseZoneTest, ValidatesItsParameters) {
-  EXPECT_EQ(ValidateBaseZoneParams(BoxZone()), "");
+  EXPECT_EQ(BoxZone().Validate(), kValid);
   BaseZoneParams p = BoxZone();
   p.margin_m = -1;
-  EXPECT_EQ(ValidateBaseZoneParams(p), "margin_m must be finite and >= 0, got -1");
+  EXPECT_EQ(p.Validate(), Problem("margin_m", "-1", "a finite value >= 0"));
   p = BoxZone();
   p.height_m = std::nan("");
-  EXPECT_EQ(ValidateBaseZoneParams(p), "height_m must be finite and >= 0, got nan");
+  EXPECT_EQ(p.Validate(), Problem("height_m", "nan", "a finite value >= 0"));
   p = BoxZone();
   p.first_link = -1;
-  EXPECT_EQ(ValidateBaseZoneParams(p), "first_link must be >= 0, got -1");
+  EXPECT_EQ(p.Validate(), Problem("first_link", "-1", "an integer >= 0"));
   p = BoxZone();
   p.shape = static_cast<BaseZoneParams::Shape>(7);
-  EXPECT_EQ(ValidateBaseZoneParams(p), "shape must be kBox or kCylinder, got 7");
+  EXPECT_EQ(p.Validate(), Problem("shape", "7", "kBox or kCylinder"));
 }
 
-// Expects the constructor to throw std::invalid_argument with `part` in its message.
+// Expects the constructor to throw (ConfigError for what Validate() rejects, std::invalid_argument
+// for parameters that do not fit the robot) with `part` in its message.
 void ExpectRejected(const KinematicChain& chain, const PlatformModel& platform,
                     const BaseZoneParams& params, const std::string& part) {
   try {
     BaseZone zone(chain, platform, params);
-    ADD_FAILURE() << "no std::invalid_argument";
+    ADD_FAILURE() << "no exception";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.problem(), *params.Validate());
+    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
   } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(params.Validate(), kValid);
     EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
   }
 }
@@ -485,7 +495,8 @@ TEST(BaseZoneTest, RejectsWhatCannotMakeAZone) {
   const KinematicChain rod = TestChain({kRod});
   BaseZoneParams p = BoxZone();
   p.margin_m = -1;
-  ExpectRejected(rod, BoxPlatform(), p, "BaseZone: margin_m must be finite and >= 0, got -1");
+  ExpectRejected(rod, BoxPlatform(), p,
+                 "BaseZone: field 'margin_m': expected a finite value >= 0, got -1");
   p = BoxZone();
   p.first_link = 2;
   ExpectRejected(rod, BoxPlatform(), p,

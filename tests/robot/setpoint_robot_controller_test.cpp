@@ -53,7 +53,7 @@ TEST_P(SetpointRobotControllerTest, StartsAtTheMeasuredPosture) {
   geometry::ForwardKinematics(chain_, world_.robot.X_WB, state.q, &data);
   VectorJ g(7);
   geometry::GravityTorques(chain_, data, world_.gravity_W, &g);
-  const VectorJ expected = g + world_.params.stiffness_Nm_per_rad * step;
+  const VectorJ expected = g + world_.params.impedance.stiffness_Nm_per_rad * step;
   EXPECT_LT((tau - expected).cwiseAbs().maxCoeff(), 1e-9) << (tau - expected).transpose();
   EXPECT_FALSE(controller.telemetry().estimate_valid);
   EXPECT_EQ(controller.telemetry().d_hat_W, Eigen::Vector3d(-1, 0, 0));

@@ -353,7 +353,7 @@ TEST(GravityOpeningForceTest, HandWorkedCases) {
 // The bound is an upper bound: the static force needed at every opening, worked out with the body's
 // true rotated centre of mass, never exceeds it; and every draw stays under the share of the limit.
 void WeightFrictionAndSpringStayWellUnderTheForceLimit(const std::vector<RandomMechanism>& draws) {
-  const double limit_N = World().params.joint.force_limit.limit_N;
+  const double limit_N = World().params.force_limit.limit_N;
   ASSERT_EQ(limit_N, 60);
   ASSERT_EQ(Ranges().max_force_share, 0.6);
   double largest = 0;
@@ -413,7 +413,7 @@ TEST(RandomMechanismTest, TheWorldKeepsOnlyTheRobot) {
   EXPECT_EQ(w.mechanisms[0].name, "random_5");
   EXPECT_EQ(w.robot.urdf_path, kitchen.robot.urdf_path);
   EXPECT_TRUE(w.robot.X_WB.matrix() == kitchen.robot.X_WB.matrix());
-  EXPECT_EQ(w.params.joint.force_limit.limit_N, kitchen.params.joint.force_limit.limit_N);
+  EXPECT_EQ(w.params.force_limit.limit_N, kitchen.params.force_limit.limit_N);
   EXPECT_EQ(w.time_step_s, kitchen.time_step_s);
 }
 

@@ -98,7 +98,7 @@ TEST(ApproachParamsTest, TheShippedParametersHaveTheSectionAndItsValuesAreChecke
   EXPECT_EQ(p.planning_time_s, 1.0);
   EXPECT_EQ(StartApproachOptions(p, 7).planning_time_s, 1.0);
   EXPECT_EQ(StartApproachOptions(p, 7).seed, 7u);
-  EXPECT_EQ(geometry::ValidateApproachOptions(StartApproachOptions(p, 7)), "");
+  EXPECT_EQ(StartApproachOptions(p, 7).Validate(), std::nullopt);
   std::ifstream file(Kitchen().params_path);
   const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   const auto error = [&](const std::string& from, const std::string& to) {

@@ -32,7 +32,7 @@ class EpisodeTest : public ::testing::Test {
     options.observer = std::move(observer);
     return RunEpisode(*world_, Index(mechanism), options);
   }
-  static double ForceLimit() { return world_->params.joint.force_limit.limit_N; }
+  static double ForceLimit() { return world_->params.force_limit.limit_N; }
   static WorldSpec* world_;
 };
 WorldSpec* EpisodeTest::world_ = nullptr;
@@ -155,7 +155,7 @@ TEST_F(EpisodeTest, UnreachableHandleEndsWithNoIk) {
 TEST(KitchenTest, JointLawOpensEveryMechanismWithOneParameterSet) {
   const WorldSpec kitchen = LoadWorldFile(testing::KitchenWorldPath());
   ASSERT_GE(kitchen.mechanisms.size(), 8u);
-  const double force_limit_N = kitchen.params.joint.force_limit.limit_N;
+  const double force_limit_N = kitchen.params.force_limit.limit_N;
   bool crank = false;
   for (std::size_t i = 0; i < kitchen.mechanisms.size(); ++i) {
     const MechanismSpec& m = kitchen.mechanisms[i];

@@ -52,7 +52,7 @@ TEST_F(MobileEpisodeTest, OpensTheDoorTheDrawerAndTheMicrowave) {
 // about 60 deg, and the drawer comes out only with the arm folded into the critical zone.
 TEST_F(MobileEpisodeTest, WithTheBaseHeldStillTheArmAloneFails) {
   WorldSpec held = world_;
-  held.params.mobile->base_enabled = false;
+  held.params.mobile->base.enabled = false;
   const EpisodeResult door = Run("cupboard_door", held);
   EXPECT_FALSE(door.success);
   EXPECT_LT(door.opening, 80 * M_PI / 180);
@@ -65,7 +65,7 @@ TEST_F(MobileEpisodeTest, WithTheBaseHeldStillTheArmAloneFails) {
 // a threshold). It still opens the door, with the base travelling less than under "always".
 TEST_F(MobileEpisodeTest, NearLimitsModeMovesTheBaseOnlyWhenNeeded) {
   WorldSpec lazy = world_;
-  controller::BaseQualityParams& quality = lazy.params.mobile->base.quality;
+  controller::BaseQualityParams& quality = lazy.params.mobile->base.workspace;
   quality.mode = controller::QualityMode::kNearLimits;
   quality.threshold = -0.01;
   quality.band = 0.01;

@@ -83,7 +83,7 @@ TEST(RobustnessTest, UncooperativeMechanismsEndBlockedWithinFiveSecondsAndTheFor
         m.target = 0.01;  // beyond what the robot's force presses the compliant stop in
       }
       const double limit_N = world.robot.mobile_base ? world.params.mobile->force_limit.limit_N
-                                                     : world.params.joint.force_limit.limit_N;
+                                                     : world.params.force_limit.limit_N;
       double peak_N = 0;
       EpisodeOptions options;
       options.observer = [&peak_N](const StepSample& s) { peak_N = std::max(peak_N, s.f_WH.norm()); };

@@ -36,7 +36,7 @@ SearchRun RunWithGuess(const std::string& name, const Eigen::Vector3d& guess_W, 
   return run;
 }
 
-double ForceLimit() { return LoadWorldFile(testing::DefaultWorldPath()).params.joint.force_limit.limit_N; }
+double ForceLimit() { return LoadWorldFile(testing::DefaultWorldPath()).params.force_limit.limit_N; }
 
 // The sash moves along +z; a horizontal guess towards the robot is 90 degrees off. Without the
 // search the force reaches its limit pointing sideways, nothing moves, and the dead-band keeps the

@@ -31,10 +31,8 @@ ControllerFactory BuiltinController(ControllerKind kind, const ControllerParams&
   factory.name = ToString(kind);
   switch (kind) {
     case ControllerKind::kJoint:
-      factory.force_limit_N = params.joint.force_limit.limit_N;
-      break;
     case ControllerKind::kFollow:
-      factory.force_limit_N = params.follow.force_limit.limit_N;
+      factory.force_limit_N = params.force_limit.limit_N;
       break;
     case ControllerKind::kCartesian:
       if (params.mobile) factory.force_limit_N = params.mobile->force_limit.limit_N;

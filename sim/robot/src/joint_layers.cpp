@@ -3,16 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ajar/robot/law_params.h"
+
 namespace ajar::robot {
 
 JointImpedanceLayer::JointImpedanceLayer(const geometry::KinematicChain& chain,
                                          const ControllerParams& params,
                                          const Eigen::Vector3d& gravity_W)
-    : chain_(chain), gravity_W_(gravity_W), data_(chain) {
+    : chain_(chain), gravity_W_(gravity_W), impedance_(ImpedanceLaw(params, chain)), data_(chain) {
   const int n = chain.num_joints();
-  impedance_.stiffness_Nm_per_rad = controller::VectorJ::Constant(n, params.stiffness_Nm_per_rad);
-  impedance_.damping_ratio = params.damping_ratio;
-  impedance_.torque_limit_Nm = chain.effort_limits();
+  ThrowIfInvalid("JointImpedanceLayer", impedance_.Validate(n));
   g_.resize(n);
   M_.resize(n, n);
 }
@@ -38,6 +38,7 @@ JointServo::JointServo(const geometry::KinematicChain& chain, const JointServoSp
       limits_(chain.limits()),
       effort_limit_(chain.effort_limits()),
       data_(chain) {
+  ThrowIfInvalid("JointServo", spec.Validate());
   const int n = chain.num_joints();
   q_ref_ = controller::VectorJ::Zero(n);
   g_.resize(n);

@@ -8,6 +8,7 @@
 #include "ajar/controller/joint_limit_quality.h"
 #include "ajar/controller/linear_algebra.h"
 #include "ajar/controller/null_space_posture.h"
+#include "ajar/robot/law_params.h"
 
 namespace ajar::robot {
 namespace {
@@ -16,17 +17,6 @@ const MobileControllerParams& MobileSection(const ControllerParams& params) {
   if (!params.mobile)
     throw ConfigError("the mobile manipulator's controller needs the parameter file's 'mobile' section");
   return *params.mobile;
-}
-
-// The base law's limits come from the platform's drives (the robot), its gains from the parameters.
-controller::BaseLawParams WithLimits(controller::BaseLawParams law, const MobileBaseSpec& base,
-                                     const controller::JointLimits& arm_limits) {
-  law.arm_limits = arm_limits;
-  law.limits.max_speed_m_per_s = base.max_speed_m_per_s;
-  law.limits.max_yaw_rate_rad_per_s = base.max_yaw_rate_rad_per_s;
-  law.limits.max_accel_m_per_s2 = base.max_accel_m_per_s2;
-  law.limits.max_yaw_accel_rad_per_s2 = base.max_yaw_accel_rad_per_s2;
-  return law;
 }
 
 }  // namespace
@@ -40,8 +30,9 @@ MobileRobotController::MobileRobotController(const ControllerParams& params,
                                              double control_period_s,
                                              const geometry::CollisionWorld* world_model)
     : mobile_(MobileSection(params)),
-      pinv_damping_(params.joint.pinv_damping),
-      null_space_(params.joint.null_space),
+      cartesian_(MobileCartesianLaw(mobile_, params.pinv_damping)),
+      pinv_damping_(params.pinv_damping),
+      null_space_(NullSpaceLaw(params)),
       chain_(chain),
       platform_(platform),
       sensor_(sensor),
@@ -50,13 +41,17 @@ MobileRobotController::MobileRobotController(const ControllerParams& params,
       limits_(chain.limits()),
       qdot_limit_(chain.velocity_limits()),
       estimator_(params.estimator),
-      search_(params.startup_search),
-      give_up_(params.give_up),
+      search_(StartupSearchLaw(params, ControllerKind::kCartesian)),
+      give_up_(GiveUpLaw(params)),
       limit_margin_rad_(params.setpoint_limit_margin_rad),
       admittance_(mobile_.admittance),
-      base_law_(WithLimits(mobile_.base, base, chain.limits())),
+      base_law_(BaseLaw(mobile_, params.pinv_damping, base, chain.limits())),
       zone_(chain, platform, mobile_.zone),
       data_(chain) {
+  ThrowIfInvalid("MobileRobotController",
+                 FirstProblem({ValidateMobileParams(mobile_, control_period_s),
+                               cartesian_.Validate(), null_space_.Validate(),
+                               Within("base", base_law_.Validate())}));
   const int n = chain.num_joints();
   J_.resize(6, n);
   J_point_.resize(6, n);
@@ -92,7 +87,7 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
   geometry::ForwardKinematics(chain_, X_WP * platform_.X_PA, state.q, &data_);
   geometry::EndEffectorJacobian(chain_, data_, &J_);
   const Eigen::Vector3d p_WE = data_.X_WE.translation();
-  const Eigen::Matrix<double, 6, 3> J_bE = controller::BaseMotionJacobian(p_WE, X_WP.translation());
+  const controller::BaseJacobian J_bE = controller::BaseMotionJacobian(p_WE, X_WP.translation());
 
   // Sec. 2.1 on the hand's velocity in W: the arm's share and the platform's.
   const Eigen::Vector3d v_WE =
@@ -101,105 +96,10 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
   const Eigen::Vector3d& explore_W =
       search_.Update(estimate, exploration_scale_, (p_WE - p_WE_start_).norm(), dt_);
 
-  // The hand force from the wrist sensor, the hand's weight removed (tool-load compensation from
-  // the model; the hand's inertia is left in, as a real robot's compensation leaves it).
-  const Eigen::Isometry3d X_WS = data_.X_WL[sensor_.link_index] * sensor_.X_LS;
-  const Eigen::Vector3d p_WS = X_WS.translation();
-  const Eigen::Vector3d load_W = -sensor_.inertial_S.mass_kg * gravity_W_;
-  const Eigen::Vector3d p_W_load = X_WS * sensor_.inertial_S.p_LC;
-  const Eigen::Vector3d f_WH = X_WS.linear() * state.f_S - load_W;
-  const Eigen::Vector3d m_WH = X_WS.linear() * state.m_S - (p_W_load - p_WS).cross(load_W) -
-                               (p_WE - p_WS).cross(f_WH);  // about the grasp point E
-
-  // Eqs. (4)-(5) on p_d, the force limit on the commanded static force K_p (p_d - p).
   const Eigen::Vector3d dp_W = p_d_W_ - p_WE;
-  exploration_scale_ = controller::ExplorationScale(
-      mobile_.admittance.stiffness_N_per_m * dp_W.norm(), mobile_.force_limit);
-  p_d_W_ += dt_ * controller::CartesianSetpointVelocity(explore_W, dp_W, exploration_scale_,
-                                                         mobile_.cartesian);
-  // Eq. (3).
-  admittance_.Update(f_WH, m_WH, p_d_W_, dt_);
-  // A hand that cannot follow C (a joint at its limit, an obstacle) must not let C run away: C is
-  // pulled back to within max_error of the hand, and comes to rest there.
-  const Eigen::Vector3d lag_W = admittance_.X_WC().translation() - p_WE;
-  const bool lagging = lag_W.norm() > mobile_.max_tracking_error_m;
-  if (lagging) {
-    Eigen::Isometry3d X_WC = admittance_.X_WC();
-    X_WC.translation() = p_WE + mobile_.max_tracking_error_m * lag_W.normalized();
-    admittance_.Reset(X_WC);
-  }
-
-  // Sec. 2.3: the base.
-  double min_zone_m = 0;
-  int active = 0;
-  double quality = controller::JointLimitQuality(state.q, limits_);
-  if (mobile_.base_enabled) {
-    const int count = zone_.Distances(data_, X_WP, zone_distances_.data());
-    base_input_.num_links = count;
-    for (int i = 0; i < count; ++i) {
-      const geometry::ZoneDistance& d = zone_distances_[i];
-      controller::ZoneLinkInput& link = base_input_.links[i];
-      link.distance_m = d.distance_m;
-      link.p_link_W = d.p_W_on_link;
-      link.p_zone_W = d.p_W_on_zone;
-      link.n_W = d.n_W;
-      geometry::PointJacobian(chain_, data_, d.link_index, d.p_W_on_link, &J_point_);
-      link.Jp_link = J_point_.topRows<3>();
-    }
-    base_input_.num_obstacles = 0;
-    if (obstacles_) {
-      const int near = obstacles_->Nearest(X_WP, base_law_.obstacles.influence_m,
-                                           obstacle_distances_.data(), controller::kMaxObstacles);
-      for (int k = 0; k < near; ++k) {
-        const geometry::PlatformObstacle& o = obstacle_distances_[static_cast<std::size_t>(k)];
-        controller::ObstacleInput& input = base_input_.obstacles[static_cast<std::size_t>(k)];
-        input.distance_m = o.distance_m;
-        input.n_W = o.n_W;
-        input.p_platform_W = o.p_W_on_platform;
-      }
-      base_input_.num_obstacles = near;
-    }
-    base_input_.J_arm_WE = J_;
-    base_input_.p_WE = p_WE;
-    base_input_.p_WP = X_WP.translation();
-    base_input_.q = state.q;
-    const controller::BaseCommand base =
-        controller::ComputeBaseCommand(base_input_, base_law_, b_dot_W_, dt_);
-    b_dot_W_ = base.b_dot_W;
-    quality = base.quality;
-    min_zone_m = base.min_distance_m;
-    telemetry_.min_obstacle_distance_m = base.min_obstacle_distance_m;
-    telemetry_.active_obstacles = base.active_obstacles;
-    active = base.active_links;
-    telemetry_.quality_gradient = base.quality_gradient;
-  } else {
-    b_dot_W_.setZero();
-  }
-
-  // Eq. (8): the arm tracks C's twist (plus a position-error correction: the servo's
-  // integration drifts) minus what the platform's motion already does to the hand. The hand's
-  // orientation has no target (zero rotational stiffness at a caging grasp): it follows C's
-  // damped rotation and, in the arm's null space of hand translation, the ascent of eq. (9)
-  // (the posture term the joint laws use, here with unit stiffness: no hand motion).
-  controller::Twist6 twist_W;
-  twist_W.head<3>() = admittance_.v_WC() +
-                      mobile_.tracking_gain_per_s * (admittance_.X_WC().translation() - p_WE);
-  twist_W.tail<3>() = admittance_.w_WC();
-  // A real arm's Cartesian speed limits: a force spike must not fling the hand.
-  const double speed = twist_W.head<3>().norm();
-  if (speed > mobile_.max_speed_m_per_s) twist_W.head<3>() *= mobile_.max_speed_m_per_s / speed;
-  const double rate = twist_W.tail<3>().norm();
-  if (rate > mobile_.max_rate_rad_per_s) twist_W.tail<3>() *= mobile_.max_rate_rad_per_s / rate;
-  const controller::Twist6 arm_twist_W = controller::CompensatedArmTwist(twist_W, J_bE, b_dot_W_);
-  controller::VectorJ qdot = controller::DampedPseudoInverseTimes(J_, arm_twist_W, pinv_damping_);
-  qdot += controller::NullSpacePostureVelocity(state.q, J_.topRows<3>(), unit_stiffness_, limits_,
-                                               null_space_);
-  // Within the joints' speed limits, direction kept.
-  double over = 1;
-  for (int i = 0; i < qdot.size(); ++i) over = std::max(over, std::abs(qdot[i]) / qdot_limit_[i]);
-  command->mode = CommandMode::kJointVelocity;
-  command->qdot_rad_per_s = qdot / over;
-  command->base_velocity_W = b_dot_W_;
+  const bool lagging = MoveCompliantFrame(state, p_WE, dp_W, explore_W);
+  StepBase(state, X_WP, p_WE);
+  CommandArm(state, p_WE, J_bE, command);
 
   // Pinned: a joint at its limit margin, or the hand unable to follow C.
   const bool pinned = lagging || (state.q - limits_.lower).minCoeff() <= limit_margin_rad_ ||
@@ -213,10 +113,123 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
   telemetry_.searching = search_.phase() == controller::SearchPhase::kSearching;
   telemetry_.f_hat_WE = mobile_.admittance.stiffness_N_per_m * dp_W;
   telemetry_.exploration_scale = exploration_scale_;
-  telemetry_.quality = quality;
-  telemetry_.min_zone_distance_m = min_zone_m;
-  telemetry_.zone_active_links = active;
   telemetry_.base_command_W = b_dot_W_;
+}
+
+void MobileRobotController::HandWrench(const RobotState& state, const Eigen::Vector3d& p_WE,
+                                       Eigen::Vector3d* f_WH, Eigen::Vector3d* m_WH) const {
+  // The hand's weight removed (tool-load compensation from the model; the hand's inertia is left
+  // in, as a real robot's compensation leaves it).
+  const Eigen::Isometry3d X_WS = data_.X_WL[sensor_.link_index] * sensor_.X_LS;
+  const Eigen::Vector3d p_WS = X_WS.translation();
+  const Eigen::Vector3d load_W = -sensor_.inertial_S.mass_kg * gravity_W_;
+  const Eigen::Vector3d p_W_load = X_WS * sensor_.inertial_S.p_LC;
+  *f_WH = X_WS.linear() * state.f_S - load_W;
+  *m_WH = X_WS.linear() * state.m_S - (p_W_load - p_WS).cross(load_W) -
+          (p_WE - p_WS).cross(*f_WH);  // about the grasp point E
+}
+
+bool MobileRobotController::MoveCompliantFrame(const RobotState& state, const Eigen::Vector3d& p_WE,
+                                               const Eigen::Vector3d& dp_W,
+                                               const Eigen::Vector3d& explore_W) noexcept {
+  Eigen::Vector3d f_WH, m_WH;
+  HandWrench(state, p_WE, &f_WH, &m_WH);
+  // Eqs. (4)-(5) on p_d, the force limit on the commanded static force K_p (p_d - p).
+  exploration_scale_ = controller::ExplorationScale(
+      mobile_.admittance.stiffness_N_per_m * dp_W.norm(), mobile_.force_limit);
+  p_d_W_ += dt_ * controller::CartesianSetpointVelocity(explore_W, dp_W, exploration_scale_,
+                                                         cartesian_);
+  // Eq. (3).
+  admittance_.Update(f_WH, m_WH, p_d_W_, dt_);
+  // A hand that cannot follow C (a joint at its limit, an obstacle) must not let C run away: C is
+  // pulled back to within max_error of the hand, and comes to rest there.
+  const Eigen::Vector3d lag_W = admittance_.X_WC().translation() - p_WE;
+  const bool lagging = lag_W.norm() > mobile_.tracking.max_error_m;
+  if (lagging) {
+    Eigen::Isometry3d X_WC = admittance_.X_WC();
+    X_WC.translation() = p_WE + mobile_.tracking.max_error_m * lag_W.normalized();
+    admittance_.Reset(X_WC);
+  }
+  return lagging;
+}
+
+void MobileRobotController::StepBase(const RobotState& state, const Eigen::Isometry3d& X_WP,
+                                     const Eigen::Vector3d& p_WE) noexcept {
+  telemetry_.quality = controller::JointLimitQuality(state.q, limits_);
+  telemetry_.min_zone_distance_m = 0;
+  telemetry_.zone_active_links = 0;
+  if (!mobile_.base.enabled) {
+    b_dot_W_.setZero();
+    return;
+  }
+  const int count = zone_.Distances(data_, X_WP, zone_distances_.data());
+  base_input_.num_links = count;
+  for (int i = 0; i < count; ++i) {
+    const geometry::ZoneDistance& d = zone_distances_[i];
+    controller::ZoneLinkInput& link = base_input_.links[i];
+    link.distance_m = d.distance_m;
+    link.p_link_W = d.p_W_on_link;
+    link.p_zone_W = d.p_W_on_zone;
+    link.n_W = d.n_W;
+    geometry::PointJacobian(chain_, data_, d.link_index, d.p_W_on_link, &J_point_);
+    link.Jp_link = J_point_.topRows<3>();
+  }
+  base_input_.num_obstacles = 0;
+  if (obstacles_) {
+    const int near = obstacles_->Nearest(X_WP, base_law_.obstacles.influence_m,
+                                         obstacle_distances_.data(), controller::kMaxObstacles);
+    for (int k = 0; k < near; ++k) {
+      const geometry::PlatformObstacle& o = obstacle_distances_[static_cast<std::size_t>(k)];
+      controller::ObstacleInput& input = base_input_.obstacles[static_cast<std::size_t>(k)];
+      input.distance_m = o.distance_m;
+      input.n_W = o.n_W;
+      input.p_platform_W = o.p_W_on_platform;
+    }
+    base_input_.num_obstacles = near;
+  }
+  base_input_.J_arm_WE = J_;
+  base_input_.p_WE = p_WE;
+  base_input_.p_WP = X_WP.translation();
+  base_input_.q = state.q;
+  const controller::BaseCommand base =
+      controller::ComputeBaseCommand(base_input_, base_law_, b_dot_W_, dt_);
+  b_dot_W_ = base.b_dot_W;
+  telemetry_.quality = base.quality;
+  telemetry_.min_zone_distance_m = base.min_distance_m;
+  telemetry_.min_obstacle_distance_m = base.min_obstacle_distance_m;
+  telemetry_.active_obstacles = base.active_obstacles;
+  telemetry_.zone_active_links = base.active_links;
+  telemetry_.quality_gradient = base.quality_gradient;
+}
+
+void MobileRobotController::CommandArm(const RobotState& state, const Eigen::Vector3d& p_WE,
+                                       const controller::BaseJacobian& J_bE,
+                                       RobotCommand* command) const noexcept {
+  // Eq. (8): the arm tracks C's twist (plus a position-error correction: the servo's
+  // integration drifts) minus what the platform's motion already does to the hand. The hand's
+  // orientation has no target (zero rotational stiffness at a caging grasp): it follows C's
+  // damped rotation and, in the arm's null space of hand translation, the ascent of eq. (9)
+  // (the posture term the joint laws use, here with unit stiffness: no hand motion).
+  const TrackingParams& tracking = mobile_.tracking;
+  controller::Twist6 twist_W;
+  twist_W.head<3>() =
+      admittance_.v_WC() + tracking.gain_per_s * (admittance_.X_WC().translation() - p_WE);
+  twist_W.tail<3>() = admittance_.w_WC();
+  // A real arm's Cartesian speed limits: a force spike must not fling the hand.
+  const double speed = twist_W.head<3>().norm();
+  if (speed > tracking.max_speed_m_per_s) twist_W.head<3>() *= tracking.max_speed_m_per_s / speed;
+  const double rate = twist_W.tail<3>().norm();
+  if (rate > tracking.max_rate_rad_per_s) twist_W.tail<3>() *= tracking.max_rate_rad_per_s / rate;
+  const controller::Twist6 arm_twist_W = controller::CompensatedArmTwist(twist_W, J_bE, b_dot_W_);
+  controller::VectorJ qdot = controller::DampedPseudoInverseTimes(J_, arm_twist_W, pinv_damping_);
+  qdot += controller::NullSpacePostureVelocity(state.q, J_.topRows<3>(), unit_stiffness_, limits_,
+                                               null_space_);
+  // Within the joints' speed limits, direction kept.
+  double over = 1;
+  for (int i = 0; i < qdot.size(); ++i) over = std::max(over, std::abs(qdot[i]) / qdot_limit_[i]);
+  command->mode = CommandMode::kJointVelocity;
+  command->qdot_rad_per_s = qdot / over;
+  command->base_velocity_W = b_dot_W_;
 }
 
 }  // namespace ajar::robot

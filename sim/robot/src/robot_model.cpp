@@ -8,38 +8,51 @@
 
 namespace ajar::robot {
 
-std::optional<RobotMismatch> RobotChainMismatch(const RobotSpec& robot,
-                                                const geometry::KinematicChain& chain) {
+ConfigCheck ValidateRobotForChain(const RobotSpec& robot, const geometry::KinematicChain& chain) {
   const int n = chain.num_joints();
-  const auto angles = [&](std::size_t count) {
-    return "expected " + std::to_string(n) + " angles for " + robot.urdf_path + ", got " +
-           std::to_string(count);
+  const auto angles = [&](const char* field, std::size_t count) {
+    const std::string expected = std::to_string(n) + " angles for " + robot.urdf_path;
+    return ConfigProblem{field, std::to_string(count) + " angles", expected,
+                         "expected " + expected + ", got " + std::to_string(count)};
   };
   if (static_cast<int>(robot.seed_posture_rad.size()) != n)
-    return RobotMismatch{"seed_posture", angles(robot.seed_posture_rad.size())};
+    return angles("seed_posture_rad", robot.seed_posture_rad.size());
   if (!robot.home_rad) return std::nullopt;
   const std::vector<double>& home = *robot.home_rad;
-  if (static_cast<int>(home.size()) != n) return RobotMismatch{"home", angles(home.size())};
+  if (static_cast<int>(home.size()) != n) return angles("home_rad", home.size());
   const double margin = kStartGraspLimitMargin_rad;
   const auto deg = [](double rad) { return std::to_string(rad * 180.0 / M_PI); };
   for (int i = 0; i < n; ++i) {
     const geometry::ChainJoint& joint = chain.joints()[static_cast<std::size_t>(i)];
     const double q = home[static_cast<std::size_t>(i)];
-    if (q < joint.lower + margin || q > joint.upper - margin)
-      return RobotMismatch{"home", "joint " + std::to_string(i + 1) + " ('" + joint.name +
-                                       "') at " + deg(q) + " deg is not inside its limits [" +
-                                       deg(joint.lower) + ", " + deg(joint.upper) +
-                                       "] deg by the planner's margin of " + deg(margin) + " deg"};
+    if (q < joint.lower + margin || q > joint.upper - margin) {
+      const std::string inside = "inside its limits [" + deg(joint.lower) + ", " +
+                                 deg(joint.upper) + "] deg by the planner's margin of " +
+                                 deg(margin) + " deg";
+      return ConfigProblem{"home_rad[" + std::to_string(i) + "]", deg(q) + " deg", inside,
+                           "joint " + std::to_string(i + 1) + " ('" + joint.name + "') at " +
+                               deg(q) + " deg is not " + inside};
+    }
   }
   return std::nullopt;
+}
+
+ConfigCheck JointServoSpec::Validate() const {
+  return FirstProblem({
+      CheckPositive("bandwidth_hz", bandwidth_hz),
+      CheckPositive("damping_ratio", damping_ratio),
+      CheckPositive("max_tracking_error_rad", max_tracking_error_rad),
+  });
 }
 
 geometry::KinematicChain LoadRobotChain(const RobotSpec& robot) {
   geometry::KinematicChain chain =
       geometry::KinematicChain::FromUrdfFile(robot.urdf_path, robot.base_link, robot.ee_link);
   // The world file writes angles with their unit; a description made in code names it _deg.
-  if (const std::optional<RobotMismatch> mismatch = RobotChainMismatch(robot, chain))
-    throw ConfigError("field 'robot." + mismatch->field + "_deg': " + mismatch->what);
+  if (ConfigCheck problem = ValidateRobotForChain(robot, chain)) {
+    problem->field = "robot." + problem->field.replace(problem->field.find("_rad"), 4, "_deg");
+    throw ConfigError("", 0, *problem);
+  }
   return chain;
 }
 

@@ -1,5 +1,7 @@
 #include "ajar/robot/setpoint_robot_controller.h"
 
+#include "ajar/robot/law_params.h"
+
 namespace ajar::robot {
 namespace {
 
@@ -9,12 +11,6 @@ controller::VectorJ Uniform(int n, double value) {
   return v;
 }
 
-// The search is ajar's addition to eqs. (6)-(7); the baseline stays as the paper describes it.
-controller::DirectionSearchParams SearchFor(ControllerKind kind, controller::DirectionSearchParams p) {
-  if (kind != ControllerKind::kJoint) p.enabled = false;
-  return p;
-}
-
 }  // namespace
 
 SetpointRobotController::SetpointRobotController(ControllerKind kind, const ControllerParams& params,
@@ -22,16 +18,18 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind, const Cont
                                                  const Eigen::Isometry3d& X_WB,
                                                  double control_period_s)
     : kind_(kind),
-      params_(params),
       chain_(chain),
       X_WB_(X_WB),
       dt_(control_period_s),
+      limit_margin_rad_(params.setpoint_limit_margin_rad),
       limits_(chain.limits()),
       estimator_(params.estimator),
-      search_(SearchFor(kind, params.startup_search)),
-      give_up_(params.give_up),
-      joint_law_(params.joint, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
-      follow_law_(params.follow, Uniform(chain.num_joints(), params.stiffness_Nm_per_rad), limits_),
+      search_(StartupSearchLaw(params, kind)),
+      give_up_(GiveUpLaw(params)),
+      joint_law_(JointLaw(params), Uniform(chain.num_joints(), params.impedance.stiffness_Nm_per_rad),
+                 limits_),
+      follow_law_(FollowLaw(params), Uniform(chain.num_joints(), params.impedance.stiffness_Nm_per_rad),
+                  limits_),
       data_(chain),
       data_d_(chain) {
   const int n = chain.num_joints();
@@ -72,11 +70,11 @@ void SetpointRobotController::Update(const RobotState& state, RobotCommand* comm
     follow_law_.Compute(state.q, q_d_, J_, J_d_, data_.X_WE.translation(),
                         data_d_.X_WE.translation(), explore_W, &command_);
   }
-  controller::IntegrateSetpoint(command_.u, dt_, limits_, params_.setpoint_limit_margin_rad, &q_d_);
+  controller::IntegrateSetpoint(command_.u, dt_, limits_, limit_margin_rad_, &q_d_);
   command->mode = CommandMode::kJointSetpoint;
   command->q_d_rad = q_d_;
   // Pinned: some joint's set-point on its bound (IntegrateSetpoint keeps it there).
-  const double margin = params_.setpoint_limit_margin_rad + 1e-9;
+  const double margin = limit_margin_rad_ + 1e-9;
   const bool pinned = ((q_d_ - limits_.lower).minCoeff() <= margin) ||
                       ((limits_.upper - q_d_).minCoeff() <= margin);
   telemetry_.verdict = give_up_.Update(command_.exploration_scale, data_.X_WE.translation(), pinned, dt_);

@@ -645,7 +645,7 @@ RandomMechanism DrawRandomMechanism(std::uint64_t seed, const RandomMechanismRan
   ValidateRanges(ranges);
   const Placement robot = RobotPlacement(world);
   const geometry::KinematicChain chain = LoadRobotChain(world.robot);
-  const double force_limit_N = world.params.joint.force_limit.limit_N;
+  const double force_limit_N = world.params.force_limit.limit_N;
 
   PortableRandom rng(seed);
   const KindDraw kind = DrawKind(rng, ranges);
@@ -774,18 +774,6 @@ std::string DescribeMechanism(const RandomMechanism& m) {
   t += ", time_limit_s: " + Num(s.time_limit_s) + ", initial_direction: " + Vec(s.initial_direction_W) +
        "}\n";
   return t;
-}
-
-std::optional<std::uint64_t> ParseSeed(const std::string& text) {
-  if (text.empty() || text.size() > 20) return std::nullopt;
-  std::uint64_t value = 0;
-  for (char c : text) {
-    if (c < '0' || c > '9') return std::nullopt;
-    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
-    if (value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) return std::nullopt;
-    value = value * 10 + digit;
-  }
-  return value;
 }
 
 }  // namespace ajar::scenario

@@ -28,7 +28,8 @@
 // Real-time contract: Update() neither allocates, blocks nor throws.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <string>
+
+#include "ajar/controller/config_error.h"
 
 namespace ajar::controller {
 
@@ -39,10 +40,8 @@ struct AdmittanceParams {
   double stiffness_N_per_m = 0;        ///< K_p: the static force per metre of p_d - p_WC
   double rot_inertia_kgm2 = 0;         ///< M_r, rotational virtual inertia about the grasp point
   double rot_damping_Nms_per_rad = 0;  ///< D_r
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
-
-/// "" when valid, else what is wrong ("mass_kg must be finite and > 0, got 0").
-std::string ValidateAdmittanceParams(const AdmittanceParams& params);
 
 /// The largest step h (s) for which the discretisation above is stable: the smaller of
 /// (sqrt(D_p^2 + 4 M_p K_p) - D_p) / K_p and 2 M_r / D_r. Stable only strictly below it.
@@ -50,7 +49,7 @@ double AdmittanceStableStepLimit(const AdmittanceParams& params);
 
 class CartesianAdmittance {
  public:
-  /// Throws std::invalid_argument on params ValidateAdmittanceParams() rejects. Starts at X_WC =
+  /// Throws ConfigError on params Validate() rejects. Starts at X_WC =
   /// identity, at rest.
   explicit CartesianAdmittance(const AdmittanceParams& params);
 

@@ -15,8 +15,7 @@
 //
 // J is the Jacobian of the *virtual* manipulator (at q_d): u moves the virtual configuration.
 // Real-time contract: neither function allocates, blocks nor throws.
-#include <string>
-
+#include "ajar/controller/config_error.h"
 #include "ajar/controller/types.h"
 
 namespace ajar::controller {
@@ -25,6 +24,7 @@ struct CartesianSetpointParams {
   double nu_d_m_per_s = 0;  ///< nu_d: exploration speed of the virtual end-effector (> 0)
   double k_cor_per_s = 0;   ///< k_cor (>= 0)
   double pinv_damping = 0;  ///< lambda of J^# (>= 0)
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
 /// Terms of eqs. (4) and (5), rad/s (n x 1).
@@ -47,7 +47,5 @@ Eigen::Vector3d CartesianSetpointVelocity(const Eigen::Vector3d& d_hat_W,
 void CartesianSetpoint(const Jacobian6& J_WE_virtual, const Eigen::Vector3d& d_hat_W,
                        const Eigen::Vector3d& dp_W, double exploration_scale,
                        const CartesianSetpointParams& params, CartesianSetpointTerms* terms);
-
-std::string ValidateCartesianSetpointParams(const CartesianSetpointParams& params);
 
 }  // namespace ajar::controller

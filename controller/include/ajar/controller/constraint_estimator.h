@@ -9,8 +9,9 @@
 // Real-time contract: Update() neither allocates, blocks nor throws. The window is allocated once,
 // in the constructor.
 #include <Eigen/Core>
-#include <string>
 #include <vector>
+
+#include "ajar/controller/config_error.h"
 
 namespace ajar::controller {
 
@@ -23,6 +24,7 @@ struct ConstraintEstimatorParams {
   int window_size = 0;          ///< N, samples (>= 1)
   double deadband_m_per_s = 0;  ///< filtered speed below which the direction is dropped (>= 0)
   Fallback fallback = Fallback::kLastValid;
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
 /// Where the current estimate came from.
@@ -38,7 +40,7 @@ struct ConstraintEstimate {
 
 class ConstraintEstimator {
  public:
-  /// Throws std::invalid_argument on params that Validate() rejects.
+  /// Throws ConfigError on params that Validate() rejects.
   explicit ConstraintEstimator(const ConstraintEstimatorParams& params);
 
   /// Empties the window and sets the axis used until the first valid estimate.
@@ -54,9 +56,6 @@ class ConstraintEstimator {
 
   const ConstraintEstimate& estimate() const { return estimate_; }
   const ConstraintEstimatorParams& params() const { return params_; }
-
-  /// Empty string when valid, else what is wrong ("window_size must be >= 1, got 0").
-  static std::string Validate(const ConstraintEstimatorParams& params);
 
  private:
   ConstraintEstimatorParams params_;

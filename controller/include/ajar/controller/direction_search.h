@@ -17,8 +17,8 @@
 // Real-time contract: Update() neither allocates, blocks nor throws.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <string>
 
+#include "ajar/controller/config_error.h"
 #include "ajar/controller/constraint_estimator.h"
 
 namespace ajar::controller {
@@ -31,6 +31,8 @@ struct DirectionSearchParams {
   double max_cone_rad = 0;           ///< largest half-angle ((0, pi])
   double azimuth_rate_rad_per_s = 0; ///< rotation rate of the direction around d0 (> 0)
   double handover_travel_m = 0;      ///< hand displacement after which the estimator leads for good (> 0)
+  /// Nothing when usable (disabled, or every field in its range), else the first problem.
+  ConfigCheck Validate() const;
 };
 
 enum class SearchPhase {
@@ -42,7 +44,7 @@ enum class SearchPhase {
 
 class DirectionSearch {
  public:
-  /// Throws std::invalid_argument on params Validate() rejects.
+  /// Throws ConfigError on params Validate() rejects.
   explicit DirectionSearch(const DirectionSearchParams& params);
 
   /// Starts over with the guess d0 (non-zero; normalised here).
@@ -57,8 +59,6 @@ class DirectionSearch {
   SearchPhase phase() const { return phase_; }
   /// Current cone half-angle, rad (0 unless searching).
   double cone_rad() const { return cone_rad_; }
-
-  static std::string Validate(const DirectionSearchParams& params);
 
  private:
   DirectionSearchParams params_;

@@ -11,7 +11,6 @@
 #include "ajar/controller/force_limit.h"
 #include "ajar/controller/joint_setpoint.h"
 #include "ajar/controller/null_space_posture.h"
-#include <string>
 
 namespace ajar::controller {
 
@@ -19,11 +18,14 @@ struct FollowSetpointParams {
   CartesianSetpointParams cartesian;
   ForceLimitParams force_limit;
   NullSpacePostureParams null_space;
+  /// Nothing when usable, else the first problem, its field prefixed with the part's name.
+  ConfigCheck Validate() const;
 };
 
 class FollowSetpointController {
  public:
-  /// stiffness: diag(K_q) (n x 1, N m/rad, > 0). Throws std::invalid_argument on bad params.
+  /// stiffness: diag(K_q) (n x 1, N m/rad, > 0). Throws ConfigError on params Validate()
+  /// rejects, or a stiffness or limits that do not describe an arm of 1 to kMaxJoints joints.
   /// The force estimate f_hat uses cartesian.pinv_damping as its lambda.
   FollowSetpointController(const FollowSetpointParams& params, const VectorJ& stiffness,
                            const JointLimits& limits);
@@ -34,8 +36,6 @@ class FollowSetpointController {
                const Jacobian6& J_WE_d, const Eigen::Vector3d& p_WE,
                const Eigen::Vector3d& p_WE_d, const Eigen::Vector3d& d_hat_W,
                SetpointCommand* command) const;
-
-  static std::string Validate(const FollowSetpointParams& params);
 
  private:
   FollowSetpointParams params_;

@@ -9,19 +9,18 @@
 // so exploration runs at full rate below f_limit - f_band, stops at f_limit, and backs the
 // set-point off above it.
 
-#include <string>
+#include "ajar/controller/config_error.h"
 
 namespace ajar::controller {
 
 struct ForceLimitParams {
   double limit_N = 0;  ///< f_limit: the commanded force never grows beyond this (> 0)
   double band_N = 0;   ///< f_band: width of the slow-down band below the limit (> 0)
+  /// Nothing when usable, else the first problem (field "limit_N": a finite value > 0, ...).
+  ConfigCheck Validate() const;
 };
 
 /// The exploration scale s in [-1, 1] for a commanded force of magnitude `force_N`.
 double ExplorationScale(double force_N, const ForceLimitParams& params);
-
-/// "" when valid, else what is wrong ("limit_N must be finite and > 0, got 0").
-std::string ValidateForceLimitParams(const ForceLimitParams& params);
 
 }  // namespace ajar::controller

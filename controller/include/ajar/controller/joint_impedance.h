@@ -7,8 +7,7 @@
 // like a spring-damper about q_d with damping ratio ~zeta, gravity compensated by the model.
 //
 // Real-time contract: Compute() neither allocates, blocks nor throws.
-#include <string>
-
+#include "ajar/controller/config_error.h"
 #include "ajar/controller/types.h"
 
 namespace ajar::controller {
@@ -17,6 +16,9 @@ struct JointImpedanceParams {
   VectorJ stiffness_Nm_per_rad;  ///< diag(K_q) (n x 1, > 0)
   double damping_ratio = 0;      ///< zeta (> 0)
   VectorJ torque_limit_Nm;       ///< tau_max (n x 1, > 0)
+  /// Nothing when usable for an arm of `num_joints` (1 to kMaxJoints) joints, else the first
+  /// problem.
+  ConfigCheck Validate(int num_joints) const;
 };
 
 struct JointImpedanceCommand {
@@ -29,7 +31,5 @@ struct JointImpedanceCommand {
 void JointImpedance(const VectorJ& q, const VectorJ& qdot, const VectorJ& q_d, const VectorJ& g,
                     const MatrixJ& M, const JointImpedanceParams& params,
                     JointImpedanceCommand* command);
-
-std::string ValidateJointImpedanceParams(const JointImpedanceParams& params, int num_joints);
 
 }  // namespace ajar::controller

@@ -14,7 +14,6 @@
 // Real-time contract: Compute() neither allocates, blocks nor throws.
 #include "ajar/controller/force_limit.h"
 #include "ajar/controller/null_space_posture.h"
-#include <string>
 
 #include "ajar/controller/types.h"
 
@@ -26,6 +25,9 @@ struct JointSetpointParams {
   double pinv_damping = 0;     ///< lambda of the force estimate's damped inverse (>= 0)
   ForceLimitParams force_limit;
   NullSpacePostureParams null_space;
+  /// Nothing when usable, else the first problem; a part's field is prefixed with the part's
+  /// name ("force_limit.band_N").
+  ConfigCheck Validate() const;
 };
 
 /// One cycle's output, with its parts for traces and tests. All (n x 1), rad/s unless noted.
@@ -40,15 +42,14 @@ struct SetpointCommand {
 
 class JointSetpointController {
  public:
-  /// stiffness: diag(K_q) (n x 1, N m/rad, > 0). Throws std::invalid_argument on bad params.
+  /// stiffness: diag(K_q) (n x 1, N m/rad, > 0). Throws ConfigError on params Validate()
+  /// rejects, or a stiffness or limits that do not describe an arm of 1 to kMaxJoints joints.
   JointSetpointController(const JointSetpointParams& params, const VectorJ& stiffness,
                           const JointLimits& limits);
 
   /// q, q_d: measured and virtual joint positions; J_WE: Jacobian at q; d_hat_W: unit estimate.
   void Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
                const Eigen::Vector3d& d_hat_W, SetpointCommand* command) const;
-
-  static std::string Validate(const JointSetpointParams& params);
 
  private:
   JointSetpointParams params_;

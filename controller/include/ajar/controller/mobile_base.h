@@ -27,12 +27,12 @@
 // Jacobian rotated into W). The arm's own null-space motion is not used here: the minimum-norm
 // J_arm^# decides how the arm follows the base.
 //
-// Real-time contract: every function here but the Validate*() ones is noexcept, and none
+// Real-time contract: every function here but the Validate() ones is noexcept, and none
 // allocates. Preconditions (not checked per cycle): sizes agree (q, limits: n; J_arm: 6 x n;
 // every Jp_link: 3 x n), 1 <= n <= kMaxJoints.
 #include <array>
-#include <string>
 
+#include "ajar/controller/config_error.h"
 #include "ajar/controller/types.h"
 
 namespace ajar::controller {
@@ -127,6 +127,7 @@ struct ObstacleRepulsionParams {
   bool enabled = false;     ///< false: the platform avoids nothing (the paper's open room)
   double influence_m = 0;   ///< obstacles nearer than this are active (> 0 when enabled)
   double gain_m_per_s = 0;  ///< repelling speed at contact (>= 0)
+  ConfigCheck Validate() const;  ///< nothing when usable (or disabled), else the first problem
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -145,11 +146,15 @@ struct BaseQualityParams {
   /// at a limit) and the F-width over which w ramps to 1 (> 0). w = 1 at F = threshold - band.
   double threshold = 0;
   double band = 0;
+  /// Nothing when usable, else the first problem; threshold and band are checked for kNearLimits
+  /// only.
+  ConfigCheck Validate() const;
 };
 
 struct ZoneRepulsionParams {
   double influence_m = 0;   ///< links with d_i < influence_m are active (> 0)
   double gain_m_per_s = 0;  ///< repelling speed of a link at or inside the zone (>= 0)
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
 /// The platform's limits, each finite and > 0. The repelling field reacts no faster than
@@ -159,6 +164,7 @@ struct BaseMotionLimits {
   double max_yaw_rate_rad_per_s = 0;    ///< |wz|
   double max_accel_m_per_s2 = 0;        ///< |(vx, vy) - previous| / dt
   double max_yaw_accel_rad_per_s2 = 0;  ///< |wz - previous| / dt
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
 struct BaseLawParams {
@@ -168,6 +174,9 @@ struct BaseLawParams {
   BaseMotionLimits limits;
   JointLimits arm_limits;   ///< the limits eq. (9) is taken over, (n x 1) each
   double pinv_damping = 0;  ///< lambda of J_arm^# in the compensation (>= 0)
+  /// Nothing when usable, else the first problem, a part's field prefixed with the part's name
+  /// ("quality.band"); arm_limits: 1..kMaxJoints entries, finite, lower < upper.
+  ConfigCheck Validate() const;
 };
 
 /// One cycle's robot state, from the robot's own model.
@@ -244,14 +253,5 @@ Eigen::Vector3d LimitBaseVelocity(const Eigen::Vector3d& quality_part,
 ///     repelling part.
 BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& params,
                                const Eigen::Vector3d& previous_b_dot_W, double dt_s) noexcept;
-
-/// "" when valid, else what is wrong ("band must be finite and > 0, got 0"); the band and threshold
-/// are checked for kNearLimits only. ValidateBaseLawParams() prefixes a part's message with its
-/// field ("quality.band ...") and checks arm_limits (1..kMaxJoints entries, finite, lower < upper).
-std::string ValidateBaseQualityParams(const BaseQualityParams& params);
-std::string ValidateZoneRepulsionParams(const ZoneRepulsionParams& params);
-std::string ValidateObstacleRepulsionParams(const ObstacleRepulsionParams& params);
-std::string ValidateBaseMotionLimits(const BaseMotionLimits& limits);
-std::string ValidateBaseLawParams(const BaseLawParams& params);
 
 }  // namespace ajar::controller

@@ -16,8 +16,7 @@
 // projector, so w^T P w >= 0: the term never lowers F, whatever the stiffness. (The oblique
 // K^-1 N K with N = I - J_p^T (J_p J_p^T)^-1 J_p is force-free too but can lower F when K_q is not
 // uniform.) With lambda > 0 in (A A^T + lambda^2 I) the force-freedom holds up to O(lambda^2).
-#include <string>
-
+#include "ajar/controller/config_error.h"
 #include "ajar/controller/types.h"
 
 namespace ajar::controller {
@@ -28,12 +27,10 @@ struct NullSpacePostureParams {
   /// Largest joint speed of the term, rad/s (> 0): u_null is scaled down, direction kept, so a start
   /// far from mid-range does not whip the arm (self-motion is force-free only statically).
   double max_speed_rad_per_s = 0;
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
 /// u_null (rad/s, n x 1) at configuration q. stiffness: diag(K_q) (n x 1, > 0).
-/// "" when valid, else what is wrong ("max_speed_rad_per_s must be finite and > 0, got 0").
-std::string ValidateNullSpacePostureParams(const NullSpacePostureParams& params);
-
 VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const VectorJ& stiffness,
                                  const JointLimits& limits, const NullSpacePostureParams& params);
 

@@ -13,7 +13,8 @@
 //
 // Real-time contract: Update() neither allocates, blocks nor throws.
 #include <Eigen/Core>
-#include <string>
+
+#include "ajar/controller/config_error.h"
 
 namespace ajar::controller {
 
@@ -21,6 +22,7 @@ struct StallMonitorParams {
   double time_s = 0;       ///< how long nothing may move before giving up (> 0)
   double stall_scale = 0;  ///< s at or below this counts as "at the force limit" ([-1, 1))
   double travel_m = 0;     ///< a hand displacement beyond this is motion (> 0)
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
 enum class StallVerdict {
@@ -33,7 +35,8 @@ const char* ToString(StallVerdict verdict);  ///< "working", "blocked", "at-limi
 
 class StallMonitor {
  public:
-  explicit StallMonitor(const StallMonitorParams& params) : params_(params) {}
+  /// Throws ConfigError on params Validate() rejects.
+  explicit StallMonitor(const StallMonitorParams& params);
   /// Starts the clock with the hand at p_WE.
   void Reset(const Eigen::Vector3d& p_WE);
   /// One cycle with the hand at p_WE (m, in W); once the verdict is not kWorking it stays until
@@ -43,8 +46,6 @@ class StallMonitor {
   StallVerdict verdict() const { return verdict_; }
   /// Time since the hand last moved, s.
   double still_s() const { return still_s_; }
-
-  static std::string Validate(const StallMonitorParams& params);
 
  private:
   StallMonitorParams params_;

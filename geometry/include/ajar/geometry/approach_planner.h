@@ -67,7 +67,7 @@
 
 namespace ajar::geometry {
 
-/// Every setting of an approach plan; none has a default (ValidateApproachOptions).
+/// Every setting of an approach plan; none has a default (ApproachOptions::Validate()).
 struct ApproachOptions {
   double standoff_m = 0;          ///< pre-grasp: E this far back from the grasp along d, > 0
   double world_clearance_m = 0;   ///< transit: arm vs every world object, > 0
@@ -86,10 +86,8 @@ struct ApproachOptions {
   /// that the pre-grasp lies inside the planning space.
   IkOptions ik;
   std::uint32_t seed = 0;  ///< seeds the random IK seeds, OMPL's sampler, planner and simplifier
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
-
-/// "" if `options` are usable, else what is wrong ("standoff_m must be > 0 and finite, got -1").
-std::string ValidateApproachOptions(const ApproachOptions& options);
 
 /// A world object that moves with the robot, and the first link checked against it.
 struct CarriedObject {
@@ -156,7 +154,7 @@ struct ApproachPlan {
 };
 
 /// Plans the approach (steps 1-5 above). Throws std::invalid_argument for options that
-/// ValidateApproachOptions rejects or a request of the wrong size, non-finite, or without a
+/// ApproachOptions::Validate() rejects or a request of the wrong size, non-finite, or without a
 /// direction; every planning outcome is a status.
 ApproachPlan PlanApproach(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
                           const CollisionWorld& world, const ApproachRequest& request,

@@ -86,7 +86,7 @@ class MovingBaseChecker {
   double sweep_radius_m_ = 0;
 };
 
-/// The settings of the placement search; none has a default (ValidateBasePlacementOptions).
+/// The settings of the placement search; none has a default (BasePlacementOptions::Validate()).
 struct BasePlacementOptions {
   std::vector<double> reach_m;      ///< horizontal distances from A to the handle, each > 0
   std::vector<double> bearing_rad;  ///< the handle's bearings in P, each finite
@@ -95,10 +95,8 @@ struct BasePlacementOptions {
   double travel_weight_per_m = 0;   ///< the score's price of travel, >= 0, finite
   int max_evaluations = 0;          ///< arm checks at most, >= 1
   int enough_reachable = 0;         ///< the search stops once this many passed the arm check, >= 1
+  ConfigCheck Validate() const;     ///< nothing when usable, else the first problem
 };
-
-/// "" if `options` are usable, else what is wrong ("num_azimuths must be >= 1, got 0").
-std::string ValidateBasePlacementOptions(const BasePlacementOptions& options);
 
 /// A base pose considered for the grasp.
 struct BaseCandidate {
@@ -114,7 +112,7 @@ using ReachCheck = std::function<std::optional<double>(const Eigen::Vector3d& po
 
 /// The candidates around the handle p_WH that keep their clearance, by travel from start_pose_W
 /// (see the header comment). X_PA: the arm's base on the platform. Throws std::invalid_argument
-/// for options ValidateBasePlacementOptions rejects or non-finite poses.
+/// for options BasePlacementOptions::Validate() rejects or non-finite poses.
 std::vector<BaseCandidate> BasePlacementCandidates(const MovingBaseChecker& checker,
                                                    const Eigen::Isometry3d& X_PA,
                                                    const Eigen::Vector3d& p_WH,
@@ -128,7 +126,7 @@ std::vector<BaseCandidate> PlaceBase(const MovingBaseChecker& checker,
                                      const Eigen::Vector3d& start_pose_W,
                                      const BasePlacementOptions& options, const ReachCheck& reach);
 
-/// The settings of the base's path; none has a default (ValidateBasePathOptions).
+/// The settings of the base's path; none has a default (BasePathOptions::Validate()).
 struct BasePathOptions {
   double clearance_m = 0;      ///< the moving body vs the world along the path, > 0
   double resolution_m = 0;     ///< between checked states, in the metric above, > 0
@@ -136,10 +134,8 @@ struct BasePathOptions {
   double planning_time_s = 0;  ///< RRTConnect's limit, > 0
   int max_simplify_rounds = 0; ///< > 0
   std::uint32_t seed = 0;
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
-
-/// "" if `options` are usable, else what is wrong.
-std::string ValidateBasePathOptions(const BasePathOptions& options);
 
 struct BasePath {
   bool found = false;

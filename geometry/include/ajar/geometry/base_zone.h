@@ -67,11 +67,8 @@ struct BaseZoneParams {
   /// capsule reaches down to 0.41 m above the floor in every posture, into any zone higher than
   /// that, and its lift limits keep it above the platform anyway.
   int first_link = 3;
+  ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
-
-/// "" when the parameters are usable, else one sentence naming the field:
-/// "margin_m must be finite and >= 0, got -1".
-std::string ValidateBaseZoneParams(const BaseZoneParams& params);
 
 /// One checked link's distance to the zone: the nearest of its capsules.
 struct ZoneDistance {
@@ -102,7 +99,7 @@ struct LinkCapsule {
 class BaseZone {
  public:
   /// Builds the zone and the capsules (allocates). Throws std::invalid_argument for parameters
-  /// ValidateBaseZoneParams rejects, a first_link beyond the chain's last link, no collision
+  /// BaseZoneParams::Validate() rejects, a first_link beyond the chain's last link, no collision
   /// shape on the checked links or on the platform, or a height_m below the platform's top.
   BaseZone(const KinematicChain& chain, const PlatformModel& platform,
            const BaseZoneParams& params);

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "ajar/controller/config_error.h"
 #include "ajar/controller/types.h"
 
 namespace ajar::geometry {
@@ -125,10 +126,13 @@ class KinematicChain {
   std::vector<int> joint_parent_;  // per movable joint: its URDF parent link's index in merged_
 };
 
-/// Thrown when a robot model cannot be read.
-class ModelError : public std::runtime_error {
+/// Thrown when a robot or mechanism model (a URDF) cannot be read: unusable input like any
+/// other, so a ConfigError (one type to catch); its file() is the model's.
+class ModelError : public ConfigError {
  public:
-  using std::runtime_error::runtime_error;
+  using ConfigError::ConfigError;
+  /// `what` is wrong with the model file `path`: "<path>: <what>".
+  ModelError(const std::string& path, const std::string& what);
 };
 
 /// Workspace of one evaluation. Construct once per chain (allocates); the functions below then

@@ -1,19 +1,18 @@
 #pragma once
-// The parameters of the robot's controllers, as plain structs: the built-in set-point laws of the
-// paper and the robot's joint impedance (a parameter file's sections but `approach:` and `faults:`,
-// worlds/README.md). They are read from files by ajar::config (world_file.h); the robot side takes
-// them as they are and reads no file. Units SI, frames as in ajar/controller/types.h.
+// The parameters of the robot's controllers, as plain structs shaped like the parameter file
+// (worlds/README.md; every section but `approach:` and `faults:`): each section once, as the file
+// has it. They are read from files by ajar::config (world_file.h); the robot side takes them as
+// they are and reads no file. The control laws' own structs (controller/) are made from them in
+// one place, law_params.h, which also checks them. Units SI, frames as in
+// ajar/controller/types.h.
 #include <optional>
 #include <string>
 
 #include "ajar/controller/admittance.h"
-#include "ajar/controller/cartesian_setpoint.h"
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/controller/direction_search.h"
-#include "ajar/controller/follow_setpoint.h"
-#include "ajar/controller/joint_setpoint.h"
+#include "ajar/controller/force_limit.h"
 #include "ajar/controller/mobile_base.h"
-#include "ajar/controller/stall_monitor.h"
 #include "ajar/geometry/base_zone.h"
 
 namespace ajar::robot {
@@ -27,37 +26,82 @@ enum class ControllerKind {
 const char* ToString(ControllerKind kind);
 std::optional<ControllerKind> ControllerKindFromString(const std::string& name);
 
-/// The mobile manipulator's controller (Sec. 2.3 and 3.1): admittance from the wrist force/torque
-/// sensor around a Cartesian set-point moved by eqs. (4)-(5), and the base law of Sec. 2.3.
-struct MobileControllerParams {
-  controller::AdmittanceParams admittance;             ///< eq. (3)
-  controller::CartesianSetpointParams cartesian;       ///< eqs. (4)-(5) on p_d
-  controller::ForceLimitParams force_limit;            ///< on f_hat = K_p (p_d - p)
-  /// The arm tracks the admittance frame C: its translational command is C's velocity plus this
-  /// gain times the hand's position error to C (1/s).
-  double tracking_gain_per_s = 0;
-  double max_tracking_error_m = 0;  ///< C is kept this close to the hand (> 0)
-  double max_speed_m_per_s = 0;     ///< the hand's commanded speed, at most (> 0)
-  double max_rate_rad_per_s = 0;    ///< the hand's commanded angular rate, at most (> 0)
-  bool base_enabled = false;  ///< false: the base holds still (the arm alone)
-  controller::BaseLawParams base;                      ///< Sec. 2.3: eq. (9) gradient + zone field
-  geometry::BaseZoneParams zone;                       ///< the critical zone around the platform
+/// `impedance:`, the torque-controlled arm's joint impedance (joint_layers.h).
+struct ImpedanceParams {
+  double stiffness_Nm_per_rad = 0;  ///< K_q, the same on every joint (> 0)
+  double damping_ratio = 0;         ///< zeta of the impedance law (> 0)
 };
 
-/// The controller parameter set (worlds/params/*.yaml). One set serves every world.
+/// `null_space:`, the posture term of the set-point laws (controller/null_space_posture.h).
+struct NullSpaceParams {
+  double gain_per_s = 0;           ///< k_null (>= 0)
+  double max_speed_rad_per_s = 0;  ///< the term's largest joint speed (> 0)
+};
+
+/// `give_up:`, when the robot gives up (ajar's addition, controller/stall_monitor.h): the hand not
+/// moving for time_s with the force at its limit (`blocked`) or the set-point at a joint limit
+/// (`at-limit`).
+struct GiveUpParams {
+  double time_s = 0;    ///< (> 0)
+  double travel_m = 0;  ///< a hand displacement beyond this is motion (> 0)
+};
+
+/// `joint:`, the gains of eqs. (6)-(7).
+struct JointLawParams {
+  double kappa_d_N_per_s = 0;  ///< kappa_d (> 0)
+  double k_cor_per_s = 0;      ///< k_cor (>= 0)
+};
+
+/// `follow:` and `mobile.cartesian:`, the gains of eqs. (4)-(5).
+struct CartesianLawParams {
+  double nu_d_m_per_s = 0;  ///< nu_d (> 0)
+  double k_cor_per_s = 0;   ///< k_cor (>= 0)
+};
+
+/// `mobile.tracking:`: the arm tracks the admittance frame C with C's velocity plus gain_per_s
+/// times the hand's position error to C, within a Cartesian speed and rate.
+struct TrackingParams {
+  double gain_per_s = 0;           ///< (>= 0)
+  double max_error_m = 0;          ///< C is kept this close to the hand (> 0)
+  double max_speed_m_per_s = 0;    ///< the hand's commanded speed, at most (> 0)
+  double max_rate_rad_per_s = 0;   ///< the hand's commanded angular rate, at most (> 0)
+  ConfigCheck Validate() const;    ///< nothing when usable, else the first problem
+};
+
+/// `mobile.base:`, the base law of Sec. 2.3 (controller/mobile_base.h) without what the robot
+/// brings (its drives' limits, its arm's joint limits).
+struct BaseParams {
+  bool enabled = false;  ///< false: the base holds still (the arm alone)
+  controller::BaseQualityParams workspace;      ///< eq. (9)'s ascent
+  controller::ZoneRepulsionParams repulsion;    ///< the critical zone's field
+  controller::ObstacleRepulsionParams obstacles;  ///< absent from the file: disabled
+};
+
+/// `mobile:`, the mobile manipulator's controller (Sec. 2.3 and 3.1): admittance from the wrist
+/// force/torque sensor around a Cartesian set-point moved by eqs. (4)-(5), and the base law.
+struct MobileControllerParams {
+  controller::AdmittanceParams admittance;  ///< eq. (3)
+  CartesianLawParams cartesian;             ///< eqs. (4)-(5) on p_d
+  controller::ForceLimitParams force_limit;  ///< on f_hat = K_p (p_d - p)
+  TrackingParams tracking;
+  BaseParams base;
+  geometry::BaseZoneParams zone;  ///< the critical zone around the platform
+};
+
+/// A controller parameter file (worlds/params/*.yaml), its sections as the file has them. One set
+/// serves every world.
 struct ControllerParams {
-  controller::ConstraintEstimatorParams estimator;
-  controller::JointSetpointParams joint;    ///< eqs. (6)-(7)
-  controller::FollowSetpointParams follow;  ///< baseline
-  double stiffness_Nm_per_rad = 0;          ///< K_q, the same on every joint
-  double damping_ratio = 0;                 ///< zeta of the impedance law
-  double setpoint_limit_margin_rad = 0;     ///< q_d stays this far inside the joint limits
+  double pinv_damping = 0;               ///< lambda of every damped pseudo-inverse (>= 0)
+  double setpoint_limit_margin_rad = 0;  ///< q_d stays this far inside the joint limits
+  controller::ConstraintEstimatorParams estimator;  ///< Sec. 2.1
+  ImpedanceParams impedance;
+  controller::ForceLimitParams force_limit;  ///< both set-point laws'
+  NullSpaceParams null_space;                ///< both set-point laws'
   /// Start-up search of the joint law (ajar's addition; the baseline follows the paper without it).
   controller::DirectionSearchParams startup_search;
-  /// When the robot gives up (ajar's addition): the hand not moving for give_up.time_s with the
-  /// force at its limit (`blocked`) or the set-point at a joint limit (`at-limit`). Its
-  /// stall_scale is startup_search's.
-  controller::StallMonitorParams give_up;
+  GiveUpParams give_up;
+  JointLawParams joint;        ///< eqs. (6)-(7)
+  CartesianLawParams follow;   ///< the baseline
   /// The mobile manipulator's section (`mobile:`); required by a world whose robot has a base.
   std::optional<MobileControllerParams> mobile;
 };

@@ -11,7 +11,7 @@
 // JointServo: the joint servo of a velocity-controlled arm: the robot's own stiff low-level control under
 // whatever commands its joint velocities (an industrial arm's "speedj"). Not the user's controller:
 // the simulated robot runs it between the command and the motors, as the real one does in its
-// cabinet. Law (JointServoSpec in config.h):
+// cabinet. Law (JointServoSpec in robot_spec.h):
 //   q_ref += qdot_cmd dt, kept within max_tracking_error of q and inside the joint limits (where
 //   it stops, so does the velocity reference);
 //   tau = M(q) (w^2 (q_ref - q) + 2 zeta w (qdot_cmd - qdot)) + g(q), saturated at the effort limits.
@@ -32,7 +32,8 @@ namespace ajar::robot {
 
 class JointImpedanceLayer {
  public:
-  /// `chain` must outlive the layer; stiffness and damping ratio from `params`.
+  /// `chain` must outlive the layer; stiffness and damping ratio from `params` (`impedance:`,
+  /// law_params.h's ImpedanceLaw). Throws ConfigError on a law JointImpedanceParams rejects.
   JointImpedanceLayer(const geometry::KinematicChain& chain, const ControllerParams& params,
                       const Eigen::Vector3d& gravity_W);
   /// Torques (n x 1, N m) for measured q, qdot, the set-point q_d (n x 1) and the arm base's pose.
@@ -53,7 +54,8 @@ class JointImpedanceLayer {
 
 class JointServo {
  public:
-  /// `chain` must outlive the servo.
+  /// `chain` must outlive the servo. Throws ConfigError on a spec JointServoSpec::Validate()
+  /// rejects.
   JointServo(const geometry::KinematicChain& chain, const JointServoSpec& spec,
              const Eigen::Vector3d& gravity_W, double time_step_s);
 

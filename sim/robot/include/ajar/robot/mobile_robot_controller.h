@@ -18,10 +18,12 @@
 #include <optional>
 
 #include "ajar/controller/admittance.h"
+#include "ajar/controller/cartesian_setpoint.h"
 #include "ajar/controller/constraint_estimator.h"
 #include "ajar/controller/direction_search.h"
 #include "ajar/controller/mobile_base.h"
 #include "ajar/controller/null_space_posture.h"
+#include "ajar/controller/stall_monitor.h"
 #include "ajar/geometry/base_zone.h"
 #include "ajar/geometry/collision_world.h"
 #include "ajar/geometry/kinematic_chain.h"
@@ -38,8 +40,10 @@ class MobileRobotController final : public RobotController {
   /// `chain`, `platform` must outlive the controller. `sensor`: the wrist sensor's frame and the
   /// hand beyond it (the tool load the controller removes). `world_model`: the robot's map of the
   /// static world, which the base's obstacle field (mobile.base.obstacles) keeps the platform
-  /// from; nullptr, or the field off: the base avoids nothing. Throws ConfigError when `params`
-  /// has no mobile section, or the obstacle field is on and there is no map.
+  /// from; nullptr, or the field off: the base avoids nothing. The laws' parameters are made
+  /// from `params` and the robot's by law_params.h. Throws ConfigError when `params` has no
+  /// mobile section or one the laws reject (ValidateMobileParams at the control period, the base
+  /// law with the robot's limits), or the obstacle field is on and there is no map.
   MobileRobotController(const ControllerParams& params, const geometry::KinematicChain& chain,
                         const geometry::PlatformModel& platform, const MobileBaseSpec& base,
                         const geometry::Payload& sensor, const Eigen::Vector3d& gravity_W,
@@ -51,7 +55,23 @@ class MobileRobotController final : public RobotController {
   const ControllerTelemetry& telemetry() const override { return telemetry_; }
 
  private:
+  // The steps of Update(), in its order (each the cycle's, with the model at the measured state).
+  /// The hand force f_WH and moment m_WH (about E) in W from the wrist sensor.
+  void HandWrench(const RobotState& state, const Eigen::Vector3d& p_WE, Eigen::Vector3d* f_WH,
+                  Eigen::Vector3d* m_WH) const;
+  /// Eqs. (4)-(5) move p_d along explore_W (dp_W = p_d - p before the move), eq. (3) moves C;
+  /// C is held within tracking.max_error_m of the hand. Returns whether it had to be (lagging).
+  bool MoveCompliantFrame(const RobotState& state, const Eigen::Vector3d& p_WE,
+                          const Eigen::Vector3d& dp_W, const Eigen::Vector3d& explore_W) noexcept;
+  /// Sec. 2.3: the base command b_dot_W_ (zero with the base off), and its telemetry.
+  void StepBase(const RobotState& state, const Eigen::Isometry3d& X_WP,
+                const Eigen::Vector3d& p_WE) noexcept;
+  /// Eq. (8) and the posture term: the arm's joint velocities and the base's command.
+  void CommandArm(const RobotState& state, const Eigen::Vector3d& p_WE,
+                  const controller::BaseJacobian& J_bE, RobotCommand* command) const noexcept;
+
   MobileControllerParams mobile_;
+  controller::CartesianSetpointParams cartesian_;  // mobile.cartesian's law
   double pinv_damping_;
   controller::NullSpacePostureParams null_space_;
   controller::VectorJ unit_stiffness_;

@@ -12,21 +12,13 @@
 
 namespace ajar::robot {
 
-/// Where a robot description does not fit its chain: the field of the world file's `robot:`
-/// section ("seed_posture", "home") and what is wrong with it.
-struct RobotMismatch {
-  std::string field;
-  std::string what;  ///< "expected 7 angles for <urdf>, got 3"
-};
-
-/// Why `robot` does not fit its chain, or nullopt: robot.seed_posture needs one angle per joint,
-/// and robot.home (if any) too, each inside its joint's limits by kStartGraspLimitMargin_rad (the
-/// approach plans there).
-std::optional<RobotMismatch> RobotChainMismatch(const RobotSpec& robot,
-                                                const geometry::KinematicChain& chain);
+/// Whether `robot` fits its chain: nothing, or the problem at RobotSpec's field
+/// ("seed_posture_rad", "home_rad"): seed_posture needs one angle per joint, and home (if any)
+/// too, each inside its joint's limits by kStartGraspLimitMargin_rad (the approach plans there).
+ConfigCheck ValidateRobotForChain(const RobotSpec& robot, const geometry::KinematicChain& chain);
 
 /// The robot's chain from base_link to ee_link of its URDF. Throws geometry::ModelError for a URDF
-/// it cannot use, ConfigError with RobotChainMismatch's reason ("field 'robot.home_deg': ...").
+/// it cannot use, ConfigError with ValidateRobotForChain's problem ("field 'robot.home_deg': ...").
 geometry::KinematicChain LoadRobotChain(const RobotSpec& robot);
 
 /// The platform of a mobile robot (robot.mobile_base set), from its URDF. Throws

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "ajar/controller/config_error.h"
+
 namespace ajar::robot {
 
 /// How the robot's joints take commands.
@@ -27,6 +29,9 @@ struct MobileBaseSpec {
   double max_yaw_accel_rad_per_s2 = 0;
   double max_force_N = 0;      ///< drive force of each planar axis (the simulated servo's bound)
   double max_torque_Nm = 0;    ///< drive torque about z
+  /// Nothing when usable (every limit finite and > 0), else the first problem. (The base law
+  /// takes the four motion limits: law_params.h's BaseLaw.)
+  ConfigCheck Validate() const;
 };
 
 /// The stiff joint servo of a velocity-controlled arm (the robot's own low-level control): it
@@ -38,6 +43,7 @@ struct JointServoSpec {
   double bandwidth_hz = 0;
   double damping_ratio = 0;
   double max_tracking_error_rad = 0;
+  ConfigCheck Validate() const;  ///< nothing when usable (every field finite and > 0)
 };
 
 /// A robot: its model file and where it stands.

@@ -22,7 +22,9 @@ namespace ajar::robot {
 
 class SetpointRobotController final : public RobotController {
  public:
-  /// `chain` must outlive the controller. X_WB: where the robot believes its base is.
+  /// `chain` must outlive the controller. X_WB: where the robot believes its base is. The laws'
+  /// parameters are made from `params` by law_params.h; throws ConfigError on parameters their
+  /// constructors reject.
   SetpointRobotController(ControllerKind kind, const ControllerParams& params,
                           const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB, double control_period_s);
 
@@ -32,10 +34,10 @@ class SetpointRobotController final : public RobotController {
 
  private:
   ControllerKind kind_;
-  ControllerParams params_;
   const geometry::KinematicChain& chain_;
   Eigen::Isometry3d X_WB_;
   double dt_;
+  double limit_margin_rad_;  // setpoint_limit_margin_rad
   controller::JointLimits limits_;
   controller::ConstraintEstimator estimator_;
   controller::DirectionSearch search_;

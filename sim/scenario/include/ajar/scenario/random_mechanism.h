@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "ajar/config/seed.h"
 #include "ajar/config/world_spec.h"
 #include "ajar/scenario/portable_random.h"
 
@@ -188,7 +189,7 @@ std::string DescribeRanges(const RandomMechanismRanges& ranges);
 /// a user can paste into a world file.
 std::string DescribeMechanism(const RandomMechanism& drawn);
 
-/// A seed from the command line: decimal digits only, at most 2^64 - 1. nullopt otherwise.
-std::optional<std::uint64_t> ParseSeed(const std::string& text);
+/// A seed from the command line: decimal digits only, at most 2^64 - 1 (config::ParseSeed).
+using config::ParseSeed;
 
 }  // namespace ajar::scenario

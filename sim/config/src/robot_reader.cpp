@@ -1,0 +1,148 @@
+// Reading a world file's robot (`robot:`, worlds/README.md): a shipped model or a URDF, its
+// platform and servo, where it stands, checked against its own joints.
+#include <cmath>
+#include <filesystem>
+
+#include "ajar/config/data_dir.h"
+#include "ajar/geometry/platform.h"
+#include "ajar/robot/robot_model.h"
+#include "readers.h"
+
+namespace ajar::config::internal {
+
+using robot::Actuation;
+using robot::MobileBaseSpec;
+using robot::RobotSpec;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Robots shipped in worlds/robots, by name.
+struct ShippedRobot {
+  const char* name;
+  const char* urdf;
+  const char* base_link;
+  const char* ee_link;
+  Actuation actuation;
+  const char* ft_sensor_link;  // "" for none
+  const char* platform_link;   // "" for a stationary arm
+};
+constexpr ShippedRobot kShippedRobots[] = {
+    {"lwr4", "lwr4.urdf", "lwr_base", "lwr_ee", Actuation::kTorque, "", ""},
+    {"ur5_mobile", "ur5_mobile.urdf", "base_link", "grasp_point", Actuation::kVelocity, "ft_sensor",
+     "mobile_base"},
+};
+
+// The platform's drives and their limits (`mobile_base:`); X_WP from the robot's base_pose.
+MobileBaseSpec ReadMobileBase(YamlMap b, const std::string& platform_link, const Eigen::Isometry3d& X_WP) {
+  MobileBaseSpec base;
+  base.platform_link = platform_link;
+  base.X_WP = X_WP;
+  base.max_speed_m_per_s = b.Number("max_speed_m_per_s", 1e-3, 10);
+  constexpr double kDegToRad = M_PI / 180.0;
+  base.max_yaw_rate_rad_per_s = b.Number("max_yaw_rate_deg_per_s", 0.1, 600) * kDegToRad;
+  base.max_accel_m_per_s2 = b.Number("max_accel_m_per_s2", 1e-3, 100);
+  base.max_yaw_accel_rad_per_s2 = b.Number("max_yaw_accel_deg_per_s2", 0.1, 6000) * kDegToRad;
+  base.max_force_N = b.Number("max_force_N", 1, 1e5);
+  base.max_torque_Nm = b.Number("max_torque_Nm", 1, 1e5);
+  b.Finish();
+  b.Check(base.Validate());
+  return base;
+}
+
+constexpr double kServoMaxTimeStep_s = 0.001;  // the servo's bandwidth bound assumes 1 kHz at most
+
+// The seed posture and home against the robot's own joints, here where the file can be named.
+void CheckAgainstChain(YamlMap& r, const RobotSpec& robot) {
+  ConfigCheck problem;
+  try {
+    const geometry::KinematicChain chain =
+        geometry::KinematicChain::FromUrdfFile(robot.urdf_path, robot.base_link, robot.ee_link);
+    problem = robot::ValidateRobotForChain(robot, chain);
+  } catch (const geometry::ModelError& e) {
+    r.Fail(robot.model.empty() ? "urdf" : "model", e.what());
+  }
+  r.Check(problem);
+}
+
+}  // namespace
+
+bool OnTheFloor(const Eigen::Isometry3d& X_WP) {
+  return std::abs(X_WP.translation().z()) <= 1e-9 &&
+         (X_WP.linear().col(2) - Eigen::Vector3d::UnitZ()).norm() <= 1e-9;
+}
+
+const char* const kNotOnTheFloor =
+    "a mobile robot's platform stands on the floor: expected z 0 and a rotation about z only "
+    "(rpy_deg [0, 0, yaw])";
+
+RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
+  RobotSpec robot;
+  std::string platform_link;
+  if (r.Has("model")) {
+    robot.model = r.String("model");
+    for (const char* key : {"urdf", "base_link", "ee_link", "actuation", "ft_sensor_link", "platform_link"})
+      if (r.Has(key))
+        r.Fail(key, "give 'model' (a shipped robot) or 'urdf' with 'base_link' and 'ee_link', not both");
+    std::string known;
+    for (const ShippedRobot& shipped : kShippedRobots) {
+      known += (known.empty() ? "'" : ", '") + std::string(shipped.name) + "'";
+      if (robot.model != shipped.name) continue;
+      robot.urdf_path = (fs::path(DataDir()) / "robots" / shipped.urdf).lexically_normal().string();
+      robot.base_link = shipped.base_link;
+      robot.ee_link = shipped.ee_link;
+      robot.actuation = shipped.actuation;
+      robot.ft_sensor_link = shipped.ft_sensor_link;
+      platform_link = shipped.platform_link;
+    }
+    if (robot.urdf_path.empty())
+      r.Fail("model", "unknown robot model '" + robot.model + "', expected one of " + known +
+                          " (or give 'urdf', 'base_link' and 'ee_link')");
+  } else {
+    robot.urdf_path = ResolvePath(world_path, r.String("urdf"));
+    robot.base_link = r.String("base_link");
+    robot.ee_link = r.String("ee_link");
+    const std::string actuation = r.String("actuation");
+    if (actuation == "torque") robot.actuation = Actuation::kTorque;
+    else if (actuation == "velocity") robot.actuation = Actuation::kVelocity;
+    else r.Fail("actuation", "expected 'torque' or 'velocity', got '" + actuation + "'");
+    if (r.Has("ft_sensor_link")) robot.ft_sensor_link = r.String("ft_sensor_link");
+    if (r.Has("platform_link")) platform_link = r.String("platform_link");
+  }
+  const Eigen::Isometry3d X_W_root = r.Pose("base_pose");
+  robot.X_WB = X_W_root;
+  if (!platform_link.empty()) {
+    if (!OnTheFloor(X_W_root)) r.Fail("base_pose", kNotOnTheFloor);
+    geometry::PlatformModel platform;
+    try {
+      platform = geometry::ReadPlatform(robot.urdf_path, platform_link, robot.base_link);
+    } catch (const geometry::ModelError& e) {
+      r.Fail(robot.model.empty() ? "urdf" : "model", e.what());
+    }
+    robot.mobile_base = ReadMobileBase(r.Map("mobile_base"), platform_link, X_W_root);
+    robot.mobile_base->X_PA = platform.X_PA;
+    robot.X_WB = X_W_root * platform.X_PA;
+  } else if (r.Has("mobile_base")) {
+    r.Fail("mobile_base", "this robot has no platform (give 'platform_link' with a URDF robot)");
+  }
+  if (robot.actuation == Actuation::kVelocity) {
+    YamlMap s = r.Map("servo");
+    // Explicit integration of the servo is stable for w dt well under 1.
+    robot.servo.bandwidth_hz = s.Number("bandwidth_hz", 0.1, 0.1 / (2 * M_PI * kServoMaxTimeStep_s));
+    robot.servo.damping_ratio = s.Number("damping_ratio", 1e-3, 10);
+    robot.servo.max_tracking_error_rad = s.Angle("max_tracking_error", 1e-6, 1);
+    s.Finish();
+    s.Check(robot.servo.Validate());
+  } else if (r.Has("servo")) {
+    r.Fail("servo", "a torque-controlled robot has no joint servo: remove it");
+  }
+  robot.seed_posture_rad = r.Angles("seed_posture");
+  if (r.Has("home_deg") || r.Has("home_rad") || r.Has("home")) robot.home_rad = r.Angles("home");
+  if (r.Has("grasp_max_force_N")) robot.grasp_max_force_N = r.Number("grasp_max_force_N", 1e-3, 1e6);
+  CheckAgainstChain(r, robot);
+  r.Finish();
+  return robot;
+}
+
+}  // namespace ajar::config::internal

@@ -1,0 +1,67 @@
+#pragma once
+// Where the parameter file's sections (controller_params.h) become the control laws' structs
+// (controller/): the one place a section's value reaches a law. A value the file gives once
+// reaches every law that needs it:
+//   pinv_damping   -> the joint law's force estimate, the null-space projector, the follow
+//                     baseline's and the mobile manipulator's J^#, the base law's compensation;
+//   force_limit, null_space -> both set-point laws (the mobile manipulator has its own
+//                     mobile.force_limit; it shares null_space, with unit stiffness);
+//   startup_search.stall_scale -> the stall monitor too (give_up): the force "at its limit"
+//                     means the same to both;
+//   impedance      -> the joint impedance layer, K_q on every joint; the set-point laws' K_q.
+// ValidateControllerParams() checks the structs the laws are made of, as their constructors will,
+// and names a problem by the file's field: the file reader calls it once, so that nothing it
+// accepts fails first in an episode.
+#include <optional>
+
+#include "ajar/controller/follow_setpoint.h"
+#include "ajar/controller/joint_impedance.h"
+#include "ajar/controller/joint_setpoint.h"
+#include "ajar/controller/stall_monitor.h"
+#include "ajar/geometry/kinematic_chain.h"
+#include "ajar/robot/controller_params.h"
+#include "ajar/robot/robot_spec.h"
+
+namespace ajar::robot {
+
+/// Eqs. (6)-(7): `joint`, with pinv_damping, force_limit and null_space.
+controller::JointSetpointParams JointLaw(const ControllerParams& params);
+/// The baseline: `follow`, with pinv_damping, force_limit and null_space.
+controller::FollowSetpointParams FollowLaw(const ControllerParams& params);
+/// The posture term: `null_space` with pinv_damping.
+controller::NullSpacePostureParams NullSpaceLaw(const ControllerParams& params);
+/// The start-up search `startup_search` of `kind`'s law: the joint law's (and the mobile
+/// manipulator's) as the file has it; the baseline follows the paper without one (disabled).
+controller::DirectionSearchParams StartupSearchLaw(const ControllerParams& params,
+                                                   ControllerKind kind);
+/// The stall monitor: `give_up`, with startup_search.stall_scale.
+controller::StallMonitorParams GiveUpLaw(const ControllerParams& params);
+/// The joint impedance layer of `chain`: `impedance` on every joint, the model's effort limits.
+controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
+                                              const geometry::KinematicChain& chain);
+/// The mobile manipulator's eqs. (4)-(5): `mobile.cartesian` with pinv_damping.
+controller::CartesianSetpointParams MobileCartesianLaw(const MobileControllerParams& mobile,
+                                                       double pinv_damping);
+/// The platform's motion limits (the base law's) from its drives (the world file's
+/// robot.mobile_base).
+controller::BaseMotionLimits BaseMotionLimitsOf(const MobileBaseSpec& base);
+/// The base law: `mobile.base` with pinv_damping, the platform's drive limits (the robot's) and
+/// the arm's joint limits (its model's).
+controller::BaseLawParams BaseLaw(const MobileControllerParams& mobile, double pinv_damping,
+                                  const MobileBaseSpec& base,
+                                  const controller::JointLimits& arm_limits);
+
+/// The mobile section's own checks, and eq. (3)'s explicit integration at `control_period_s`
+/// (when given): it is stable only below AdmittanceStableStepLimit(). Fields are paths within
+/// `mobile` ("admittance", "tracking.max_error_m").
+ConfigCheck ValidateMobileParams(const MobileControllerParams& mobile,
+                                 std::optional<double> control_period_s);
+
+/// Every law `params` make (for any robot: the robot's own limits are checked where they are
+/// read), checked as their constructors check them, and the mobile section (ValidateMobileParams,
+/// at `control_period_s` when given). A problem's field is the file's ("joint.kappa_d_N_per_s",
+/// "pinv_damping", "mobile.admittance"), in the struct's units (rad where the file may say deg).
+ConfigCheck ValidateControllerParams(const ControllerParams& params,
+                                     std::optional<double> control_period_s = std::nullopt);
+
+}  // namespace ajar::robot

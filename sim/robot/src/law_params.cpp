@@ -1,0 +1,181 @@
+#include "ajar/robot/law_params.h"
+
+#include <initializer_list>
+#include <string_view>
+#include <utility>
+
+namespace ajar::robot {
+namespace {
+
+// A law's problem named by the parameter file's field: `renames` maps a law's field to the
+// file's; any other field is the file's `prefix`.<field>.
+ConfigCheck InFile(ConfigCheck check, const std::string& prefix,
+                   std::initializer_list<std::pair<std::string_view, std::string_view>> renames) {
+  if (!check) return check;
+  for (const auto& [law, file] : renames) {
+    if (check->field == law) {
+      check->field = file;
+      return check;
+    }
+  }
+  if (!prefix.empty()) return check->Within(prefix);
+  return check;
+}
+
+}  // namespace
+
+ConfigCheck TrackingParams::Validate() const {
+  return FirstProblem({
+      CheckNonNegative("gain_per_s", gain_per_s),
+      CheckPositive("max_error_m", max_error_m),
+      CheckPositive("max_speed_m_per_s", max_speed_m_per_s),
+      CheckPositive("max_rate_rad_per_s", max_rate_rad_per_s),
+  });
+}
+
+controller::BaseMotionLimits BaseMotionLimitsOf(const MobileBaseSpec& base) {
+  controller::BaseMotionLimits limits;
+  limits.max_speed_m_per_s = base.max_speed_m_per_s;
+  limits.max_yaw_rate_rad_per_s = base.max_yaw_rate_rad_per_s;
+  limits.max_accel_m_per_s2 = base.max_accel_m_per_s2;
+  limits.max_yaw_accel_rad_per_s2 = base.max_yaw_accel_rad_per_s2;
+  return limits;
+}
+
+ConfigCheck MobileBaseSpec::Validate() const {
+  return FirstProblem({
+      BaseMotionLimitsOf(*this).Validate(),
+      CheckPositive("max_force_N", max_force_N),
+      CheckPositive("max_torque_Nm", max_torque_Nm),
+  });
+}
+
+controller::NullSpacePostureParams NullSpaceLaw(const ControllerParams& params) {
+  controller::NullSpacePostureParams law;
+  law.gain_per_s = params.null_space.gain_per_s;
+  law.pinv_damping = params.pinv_damping;
+  law.max_speed_rad_per_s = params.null_space.max_speed_rad_per_s;
+  return law;
+}
+
+controller::JointSetpointParams JointLaw(const ControllerParams& params) {
+  controller::JointSetpointParams law;
+  law.kappa_d_N_per_s = params.joint.kappa_d_N_per_s;
+  law.k_cor_per_s = params.joint.k_cor_per_s;
+  law.pinv_damping = params.pinv_damping;
+  law.force_limit = params.force_limit;
+  law.null_space = NullSpaceLaw(params);
+  return law;
+}
+
+controller::FollowSetpointParams FollowLaw(const ControllerParams& params) {
+  controller::FollowSetpointParams law;
+  law.cartesian.nu_d_m_per_s = params.follow.nu_d_m_per_s;
+  law.cartesian.k_cor_per_s = params.follow.k_cor_per_s;
+  law.cartesian.pinv_damping = params.pinv_damping;
+  law.force_limit = params.force_limit;
+  law.null_space = NullSpaceLaw(params);
+  return law;
+}
+
+controller::DirectionSearchParams StartupSearchLaw(const ControllerParams& params,
+                                                   ControllerKind kind) {
+  controller::DirectionSearchParams law = params.startup_search;
+  if (kind == ControllerKind::kFollow) law.enabled = false;
+  return law;
+}
+
+controller::StallMonitorParams GiveUpLaw(const ControllerParams& params) {
+  controller::StallMonitorParams law;
+  law.time_s = params.give_up.time_s;
+  law.stall_scale = params.startup_search.stall_scale;
+  law.travel_m = params.give_up.travel_m;
+  return law;
+}
+
+controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
+                                              const geometry::KinematicChain& chain) {
+  controller::JointImpedanceParams law;
+  law.stiffness_Nm_per_rad =
+      controller::VectorJ::Constant(chain.num_joints(), params.impedance.stiffness_Nm_per_rad);
+  law.damping_ratio = params.impedance.damping_ratio;
+  law.torque_limit_Nm = chain.effort_limits();
+  return law;
+}
+
+controller::CartesianSetpointParams MobileCartesianLaw(const MobileControllerParams& mobile,
+                                                       double pinv_damping) {
+  controller::CartesianSetpointParams law;
+  law.nu_d_m_per_s = mobile.cartesian.nu_d_m_per_s;
+  law.k_cor_per_s = mobile.cartesian.k_cor_per_s;
+  law.pinv_damping = pinv_damping;
+  return law;
+}
+
+controller::BaseLawParams BaseLaw(const MobileControllerParams& mobile, double pinv_damping,
+                                  const MobileBaseSpec& base,
+                                  const controller::JointLimits& arm_limits) {
+  controller::BaseLawParams law;
+  law.quality = mobile.base.workspace;
+  law.zone = mobile.base.repulsion;
+  law.obstacles = mobile.base.obstacles;
+  law.limits = BaseMotionLimitsOf(base);
+  law.arm_limits = arm_limits;
+  law.pinv_damping = pinv_damping;
+  return law;
+}
+
+ConfigCheck ValidateMobileParams(const MobileControllerParams& mobile,
+                                 std::optional<double> control_period_s) {
+  if (ConfigCheck problem = FirstProblem({
+          Within("admittance", mobile.admittance.Validate()),
+          // pinv_damping is the whole file's, checked with the set-point laws.
+          InFile(MobileCartesianLaw(mobile, 0).Validate(), "cartesian", {}),
+          Within("force_limit", mobile.force_limit.Validate()),
+          Within("tracking", mobile.tracking.Validate()),
+          Within("base.workspace", mobile.base.workspace.Validate()),
+          Within("base.repulsion", mobile.base.repulsion.Validate()),
+          Within("base.obstacles", mobile.base.obstacles.Validate()),
+          Within("zone", mobile.zone.Validate()),
+      }))
+    return problem;
+  if (!control_period_s) return std::nullopt;
+  // Eq. (3)'s explicit integration is stable only below a step size set by M, D and K.
+  const double limit_s = controller::AdmittanceStableStepLimit(mobile.admittance);
+  if (*control_period_s < limit_s) return std::nullopt;
+  return ConfigProblem{
+      "admittance", "a control period of " + FormatValue(*control_period_s) + " s",
+      "a period below " + FormatValue(limit_s) + " s",
+      "at a control period (the world's time_step_s) of " + FormatValue(*control_period_s) +
+          " s the admittance's integration is unstable (it needs a step below " +
+          FormatValue(limit_s) + " s: more mass or less stiffness)"};
+}
+
+ConfigCheck ValidateControllerParams(const ControllerParams& params,
+                                     std::optional<double> control_period_s) {
+  // The impedance law as the layer makes it, here of one joint with a unit effort limit: what
+  // the section sets.
+  const controller::JointImpedanceParams impedance{
+      controller::VectorJ::Constant(1, params.impedance.stiffness_Nm_per_rad),
+      params.impedance.damping_ratio, controller::VectorJ::Ones(1)};
+  return FirstProblem({
+      InFile(JointLaw(params).Validate(), "",
+             {{"kappa_d_N_per_s", "joint.kappa_d_N_per_s"},
+              {"k_cor_per_s", "joint.k_cor_per_s"},
+              {"null_space.pinv_damping", "pinv_damping"}}),
+      InFile(FollowLaw(params).Validate(), "",
+             {{"cartesian.nu_d_m_per_s", "follow.nu_d_m_per_s"},
+              {"cartesian.k_cor_per_s", "follow.k_cor_per_s"},
+              {"cartesian.pinv_damping", "pinv_damping"}}),
+      Within("estimator", params.estimator.Validate()),
+      Within("startup_search", params.startup_search.Validate()),
+      InFile(GiveUpLaw(params).Validate(), "give_up",
+             {{"stall_scale", "startup_search.stall_scale"}}),
+      InFile(impedance.Validate(1), "impedance",
+             {{"stiffness_Nm_per_rad[0]", "impedance.stiffness_Nm_per_rad"}}),
+      params.mobile ? Within("mobile", ValidateMobileParams(*params.mobile, control_period_s))
+                    : std::nullopt,
+  });
+}
+
+}  // namespace ajar::robot
