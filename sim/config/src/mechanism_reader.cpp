@@ -15,7 +15,8 @@ geometry::CollisionShape ReadShapeFields(YamlMap& s, double max_size_m, bool wit
   geometry::CollisionShape shape;
   const bool box = s.Has("size_m"), cylinder = s.Has("radius_m") || s.Has("length_m");
   if (box && cylinder)
-    s.Fail("size_m", "give 'size_m' (a box) or 'radius_m' and 'length_m' (a cylinder), not both");
+    s.Fail(ConfigProblem{"size_m", "", "a box or a cylinder",
+                         "give 'size_m' (a box) or 'radius_m' and 'length_m' (a cylinder), not both"});
   if (box) {
     shape.kind = geometry::CollisionShape::Kind::kBox;
     shape.box_size_m = s.Vector3("size_m", 1e-3, max_size_m);
@@ -24,7 +25,9 @@ geometry::CollisionShape ReadShapeFields(YamlMap& s, double max_size_m, bool wit
     shape.radius_m = s.Number("radius_m", 1e-3, max_size_m);
     shape.length_m = s.Number("length_m", 1e-3, max_size_m);
   } else {
-    s.Fail("size_m", "missing (required: 'size_m' for a box, or 'radius_m' and 'length_m' for a cylinder)");
+    s.Fail(ConfigProblem{"size_m", "", "a box or a cylinder",
+                         "missing (required: 'size_m' for a box, or 'radius_m' and 'length_m' for a "
+                         "cylinder)"});
   }
   if (with_pose) shape.X_LS = s.Pose("pose");
   return shape;
@@ -94,22 +97,28 @@ void ReadHandle(YamlMap h, const Eigen::Isometry3d& X_WG, MechanismSpec* s) {
     geometry::CollisionShape shape = ReadShape(h.Map("shape"), 1.0);
     shape.X_LS = X_MW * X_WG * shape.X_LS;
     const double gap = DistanceToShape(shape, p_MH);
-    if (gap > kMaxHandleToShape_m)
-      h.Fail("point_m", "the handle point is " + metres(gap) + " from the handle's shape, expected within " +
-                            metres(kMaxHandleToShape_m) + " (the hand holds the handle)");
+    if (gap > kMaxHandleToShape_m) {
+      h.Fail(ConfigProblem{"point_m", "", "within " + metres(kMaxHandleToShape_m) + " of the handle's shape",
+                           "the handle point is " + metres(gap) + " from the handle's shape, expected within " +
+                               metres(kMaxHandleToShape_m) + " (the hand holds the handle)"});
+    }
     s->handle_shape = shape;
   }
   double gap = std::numeric_limits<double>::infinity();
   for (const auto& shape : s->shapes) gap = std::min(gap, DistanceToShape(shape, p_MH));
-  if (gap > kMaxHandleGap_m)
-    h.Fail("point_m", "the handle point is " + metres(gap) + " from the moving body, expected within " +
-                          metres(kMaxHandleGap_m) + " (a handle belongs to the body it moves)");
+  if (gap > kMaxHandleGap_m) {
+    h.Fail(ConfigProblem{"point_m", "", "within " + metres(kMaxHandleGap_m) + " of the moving body",
+                         "the handle point is " + metres(gap) + " from the moving body, expected within " +
+                             metres(kMaxHandleGap_m) + " (a handle belongs to the body it moves)"});
+  }
   if (s->rotates()) {
     const Eigen::Vector3d r = s->p_WH - s->p_WA;
     const double lever = (r - r.dot(s->axis_W) * s->axis_W).norm();
-    if (lever < kMinLeverArm_m)
-      h.Fail("point_m", "the handle point is " + metres(lever) + " from the joint axis, expected at least " +
-                            metres(kMinLeverArm_m) + " (on the axis it has no direction to move)");
+    if (lever < kMinLeverArm_m) {
+      h.Fail(ConfigProblem{"point_m", "", "at least " + metres(kMinLeverArm_m) + " from the joint axis",
+                           "the handle point is " + metres(lever) + " from the joint axis, expected at least " +
+                               metres(kMinLeverArm_m) + " (on the axis it has no direction to move)"});
+    }
   }
   h.Finish();
 }
@@ -140,7 +149,9 @@ void ReadTask(YamlMap task, const Eigen::Matrix3d& R_WG, MechanismSpec* s) {
       break;
     case MechanismSpec::Type::kContinuous:
       for (const char* key : {"target_deg", "target_rad"})
-        if (task.Has(key)) task.Fail(key, "a crank's target is given in turns: write 'target_turns'");
+        if (task.Has(key))
+          task.Fail(ConfigProblem{key, "", "'target_turns'",
+                                  "a crank's target is given in turns: write 'target_turns'"});
       s->target = task.Number("target_turns", 1e-3, 1000) * 2 * M_PI;
       break;
   }
@@ -155,7 +166,8 @@ MechanismSpec ReadYamlMechanism(YamlMap& m, MechanismSpec s) {
   if (type == "revolute") s.type = MechanismSpec::Type::kRevolute;
   else if (type == "prismatic") s.type = MechanismSpec::Type::kPrismatic;
   else if (type == "continuous") s.type = MechanismSpec::Type::kContinuous;
-  else m.Fail("type", "expected 'revolute', 'prismatic' or 'continuous', got '" + type + "'");
+  else m.Fail(ConfigProblem{"type", "", "'revolute', 'prismatic' or 'continuous'",
+                            "expected 'revolute', 'prismatic' or 'continuous', got '" + type + "'"});
 
   s.axis_W = m.UnitVector3("axis");
   if (s.rotates()) s.p_WA = m.Vector3("axis_point_m");
@@ -182,7 +194,9 @@ MechanismSpec ReadYamlMechanism(YamlMap& m, MechanismSpec s) {
     case MechanismSpec::Type::kContinuous:
       for (const char* key : {"lower", "upper", "lower_deg", "upper_deg", "lower_rad", "upper_rad"})
         if (m.Has(key))
-          m.Fail(key, "a continuous joint (a crank) has no limits: remove it, or make it 'type: revolute'");
+          m.Fail(ConfigProblem{key, "", "no limits on a continuous joint",
+                               "a continuous joint (a crank) has no limits: remove it, or make it "
+                               "'type: revolute'"});
       s.lower = -std::numeric_limits<double>::infinity();
       s.upper = std::numeric_limits<double>::infinity();
       break;
@@ -199,7 +213,7 @@ MechanismSpec ReadUrdfMechanism(YamlMap& m, MechanismSpec s, std::vector<Furnitu
   try {
     urdf = geometry::ReadArticulatedObjectUrdf(s.urdf_path);
   } catch (const geometry::ModelError& e) {
-    m.Fail("urdf", e.what());
+    m.Fail(ConfigProblem{"urdf", "", e.expected(), e.what()});
   }
   const Eigen::Isometry3d X_WF = m.Pose("pose");
   switch (urdf.joint_type) {

@@ -25,7 +25,8 @@ robot::RobotSpec ReadRobot(YamlMap r, const std::string& world_path);
 
 /// A platform frame stands on the floor and turns about z only.
 bool OnTheFloor(const Eigen::Isometry3d& X_WP);
-/// Why a platform pose is refused (OnTheFloor).
+/// What a platform pose must be (OnTheFloor), and why one is refused.
+extern const char* const kOnTheFloor;
 extern const char* const kNotOnTheFloor;
 
 /// A whole parameter file, checked (robot::ValidateControllerParams) at `control_period_s` when

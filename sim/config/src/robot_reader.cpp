@@ -61,7 +61,7 @@ void CheckAgainstChain(YamlMap& r, const RobotSpec& robot) {
         geometry::KinematicChain::FromUrdfFile(robot.urdf_path, robot.base_link, robot.ee_link);
     problem = robot::ValidateRobotForChain(robot, chain);
   } catch (const geometry::ModelError& e) {
-    r.Fail(robot.model.empty() ? "urdf" : "model", e.what());
+    r.Fail(ConfigProblem{robot.model.empty() ? "urdf" : "model", "", e.expected(), e.what()});
   }
   r.Check(problem);
 }
@@ -72,6 +72,8 @@ bool OnTheFloor(const Eigen::Isometry3d& X_WP) {
   return std::abs(X_WP.translation().z()) <= 1e-9 &&
          (X_WP.linear().col(2) - Eigen::Vector3d::UnitZ()).norm() <= 1e-9;
 }
+
+const char* const kOnTheFloor = "z 0 and a rotation about z only";
 
 const char* const kNotOnTheFloor =
     "a mobile robot's platform stands on the floor: expected z 0 and a rotation about z only "
@@ -84,7 +86,9 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
     robot.model = r.String("model");
     for (const char* key : {"urdf", "base_link", "ee_link", "actuation", "ft_sensor_link", "platform_link"})
       if (r.Has(key))
-        r.Fail(key, "give 'model' (a shipped robot) or 'urdf' with 'base_link' and 'ee_link', not both");
+        r.Fail(ConfigProblem{key, "", "'model' or 'urdf', not both",
+                             "give 'model' (a shipped robot) or 'urdf' with 'base_link' and "
+                             "'ee_link', not both"});
     std::string known;
     for (const ShippedRobot& shipped : kShippedRobots) {
       known += (known.empty() ? "'" : ", '") + std::string(shipped.name) + "'";
@@ -97,8 +101,9 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
       platform_link = shipped.platform_link;
     }
     if (robot.urdf_path.empty())
-      r.Fail("model", "unknown robot model '" + robot.model + "', expected one of " + known +
-                          " (or give 'urdf', 'base_link' and 'ee_link')");
+      r.Fail(ConfigProblem{"model", "", "one of " + known,
+                           "unknown robot model '" + robot.model + "', expected one of " + known +
+                               " (or give 'urdf', 'base_link' and 'ee_link')"});
   } else {
     robot.urdf_path = ResolvePath(world_path, r.String("urdf"));
     robot.base_link = r.String("base_link");
@@ -106,25 +111,27 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
     const std::string actuation = r.String("actuation");
     if (actuation == "torque") robot.actuation = Actuation::kTorque;
     else if (actuation == "velocity") robot.actuation = Actuation::kVelocity;
-    else r.Fail("actuation", "expected 'torque' or 'velocity', got '" + actuation + "'");
+    else r.Fail(ConfigProblem{"actuation", "", "'torque' or 'velocity'",
+                              "expected 'torque' or 'velocity', got '" + actuation + "'"});
     if (r.Has("ft_sensor_link")) robot.ft_sensor_link = r.String("ft_sensor_link");
     if (r.Has("platform_link")) platform_link = r.String("platform_link");
   }
   const Eigen::Isometry3d X_W_root = r.Pose("base_pose");
   robot.X_WB = X_W_root;
   if (!platform_link.empty()) {
-    if (!OnTheFloor(X_W_root)) r.Fail("base_pose", kNotOnTheFloor);
+    if (!OnTheFloor(X_W_root)) r.Fail(ConfigProblem{"base_pose", "", kOnTheFloor, kNotOnTheFloor});
     geometry::PlatformModel platform;
     try {
       platform = geometry::ReadPlatform(robot.urdf_path, platform_link, robot.base_link);
     } catch (const geometry::ModelError& e) {
-      r.Fail(robot.model.empty() ? "urdf" : "model", e.what());
+      r.Fail(ConfigProblem{robot.model.empty() ? "urdf" : "model", "", e.expected(), e.what()});
     }
     robot.mobile_base = ReadMobileBase(r.Map("mobile_base"), platform_link, X_W_root);
     robot.mobile_base->X_PA = platform.X_PA;
     robot.X_WB = X_W_root * platform.X_PA;
   } else if (r.Has("mobile_base")) {
-    r.Fail("mobile_base", "this robot has no platform (give 'platform_link' with a URDF robot)");
+    r.Fail(ConfigProblem{"mobile_base", "", "no mobile_base for a robot without a platform",
+                         "this robot has no platform (give 'platform_link' with a URDF robot)"});
   }
   if (robot.actuation == Actuation::kVelocity) {
     YamlMap s = r.Map("servo");
@@ -135,7 +142,8 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
     s.Finish();
     s.Check(robot.servo.Validate());
   } else if (r.Has("servo")) {
-    r.Fail("servo", "a torque-controlled robot has no joint servo: remove it");
+    r.Fail(ConfigProblem{"servo", "", "no servo for a torque-controlled robot",
+                         "a torque-controlled robot has no joint servo: remove it"});
   }
   robot.seed_posture_rad = r.Angles("seed_posture");
   if (r.Has("home_deg") || r.Has("home_rad") || r.Has("home")) robot.home_rad = r.Angles("home");

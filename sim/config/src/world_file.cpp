@@ -50,11 +50,15 @@ void ReadScene(YamlMap& top, WorldSpec* world) {
   for (YamlMap m : top.List("mechanisms")) {
     MechanismSpec s = internal::ReadMechanism(m, &w.furniture);
     if (s.robot_base_pose && w.robot.mobile_base && !internal::OnTheFloor(*s.robot_base_pose))
-      m.Fail("task", std::string("robot_base_pose: ") + internal::kNotOnTheFloor);
-    if (w.FindMechanism(s.name)) m.Fail("name", "mechanism name '" + s.name + "' is used twice");
+      m.Fail(ConfigProblem{"task", "", internal::kOnTheFloor,
+                           std::string("robot_base_pose: ") + internal::kNotOnTheFloor});
+    if (w.FindMechanism(s.name))
+      m.Fail(ConfigProblem{"name", "", "a name not used before",
+                           "mechanism name '" + s.name + "' is used twice"});
     w.mechanisms.push_back(std::move(s));
   }
-  if (w.mechanisms.empty()) top.Fail("mechanisms", "expected at least one mechanism");
+  if (w.mechanisms.empty())
+    top.Fail(ConfigProblem{"mechanisms", "", "at least one mechanism", "expected at least one mechanism"});
 }
 
 }  // namespace
@@ -73,14 +77,16 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
     // Another world file's furniture and mechanisms (its robot, parameters and the rest are not
     // read): one scene for several robots.
     if (top.Has("furniture") || top.Has("mechanisms"))
-      top.Fail("scene", "a world with a scene takes its furniture and mechanisms from it; give "
-                        "either 'scene' or 'furniture'/'mechanisms'");
+      top.Fail(ConfigProblem{"scene", "", "'scene' or 'furniture'/'mechanisms', not both",
+                             "a world with a scene takes its furniture and mechanisms from it; "
+                             "give either 'scene' or 'furniture'/'mechanisms'"});
     const std::string scene_path = ResolvePath(path, top.String("scene"));
     if (fs::weakly_canonical(scene_path) == fs::weakly_canonical(path))
-      top.Fail("scene", "the world cannot be its own scene");
+      top.Fail(ConfigProblem{"scene", "", "another world file", "the world cannot be its own scene"});
     YamlMap scene(LoadYamlFile(scene_path), scene_path, "");
     if (scene.Has("scene"))
-      top.Fail("scene", "'" + scene_path + "' has a scene of its own; name that one instead");
+      top.Fail(ConfigProblem{"scene", "", "a world without a scene of its own",
+                             "'" + scene_path + "' has a scene of its own; name that one instead"});
     ReadScene(scene, &w);
   } else {
     ReadScene(top, &w);
