@@ -67,10 +67,7 @@ int main(int argc, char** argv) {
     if (summary.parsed()) return summary.Run();
     if (list.parsed()) return list.Run();
     return run.Run();
-  } catch (const ajar::ConfigError& e) {
-    std::cerr << "ajar: " << e.what() << "\n";
-    return kExitInputError;
-  } catch (const ajar::geometry::ModelError& e) {
+  } catch (const ajar::ConfigError& e) {  // a URDF's too (geometry::ModelError)
     std::cerr << "ajar: " << e.what() << "\n";
     return kExitInputError;
   } catch (const std::runtime_error& e) {  // an output file that cannot be written

@@ -117,7 +117,7 @@ bool RunCommand::HoldBase(config::WorldSpec* world) const {
     std::cerr << "ajar run: --hold-base: the robot of " << world_path_ << " has no mobile base\n";
     return false;
   }
-  world->params.mobile->base_enabled = false;
+  world->params.mobile->base.enabled = false;
   return true;
 }
 

@@ -277,7 +277,8 @@ TEST_F(RangesFileTest, AMissingFieldOrSectionNamesIt) {
                                     ": field 'checks.base_clearance_m': missing (required)"));
   message = ErrorOf(ReplaceFirst(text, "\nsash:", "\nsashes:"));
   EXPECT_TRUE(Contains(message, "field 'sash': missing (required)"));
-  EXPECT_TRUE(Contains(ErrorOf(""), path_ + ":0: field '<top>': expected a mapping of fields, got nothing"));  // line 0: no line
+  // An empty file has no line to name.
+  EXPECT_TRUE(Contains(ErrorOf(""), path_ + ": field '<top>': expected a mapping of fields, got nothing"));
   EXPECT_TRUE(Contains(ErrorOf("kinds: [1, 2]\n"), "field 'kinds': expected a mapping of fields, got a list"));
   std::filesystem::remove(path_);
   EXPECT_THROW(LoadRandomMechanismRanges(path_), ConfigError);
@@ -291,7 +292,7 @@ TEST_F(RangesFileTest, TheChecksAcrossFieldsNameTheirField) {
     const std::size_t at = text.find(field) + field.size();
     text.replace(at, text.find(' ', at) - at, "0");
   }
-  EXPECT_TRUE(Contains(ErrorOf(text), path_ + ":" + std::to_string(LineOf(text, "weight_side_door")) +
+  EXPECT_TRUE(Contains(ErrorOf(text), path_ + ":" + std::to_string(LineOf(text, "\nkinds:") + 1) +
                                           ": field 'kinds': expected at least one kind with a weight > 0"));
   // One kind is enough.
   text = ReplaceFirst(text, "weight_sash: 0", "weight_sash: 0.15");
