@@ -149,6 +149,29 @@ void Repel(double distance_m, const Eigen::Vector3d& distance_gradient,
   if (FloorDirection(distance_gradient, &direction)) directions[(*count)++] = direction;
 }
 
+// Neither the zone's field (*zone_xy) may push towards the obstacles' protected directions
+// (directions[first_obstacle..count)) nor the quality term (*quality_xy) towards any of them: the
+// parts along them are removed.
+void Protect(const Eigen::Vector2d* directions, int count, int first_obstacle,
+             Eigen::Vector2d* zone_xy, Eigen::Vector2d* quality_xy) noexcept {
+  for (int j = first_obstacle; j < count; ++j) {
+    const double along = zone_xy->dot(directions[j]);
+    if (along < 0) *zone_xy -= along * directions[j];
+  }
+  for (int j = 0; j < count; ++j) {
+    const double along = quality_xy->dot(directions[j]);
+    if (along < 0) *quality_xy -= along * directions[j];
+  }
+  // A later projection can undo an earlier one when two active links pull apart; then the
+  // quality term has no room left to move in.
+  for (int j = 0; j < count; ++j) {
+    if (quality_xy->dot(directions[j]) < -kProjectionSlack_m_per_s) {
+      quality_xy->setZero();
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& params,
@@ -197,25 +220,10 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
     Repel(obstacle.distance_m, ObstacleDistanceGradient(obstacle, input.p_WP), obstacle_field,
           &command.obstacle_repel_W, &quality_wz, protected_directions.data(), &num_protected);
   }
-  for (int j = first_obstacle_direction; j < num_protected; ++j) {
-    const Eigen::Vector2d& g = protected_directions[static_cast<std::size_t>(j)];
-    const double along = command.repel_W.head<2>().dot(g);
-    if (along < 0) command.repel_W.head<2>() -= along * g;
-  }
-  for (int j = 0; j < num_protected; ++j) {
-    const Eigen::Vector2d& g = protected_directions[static_cast<std::size_t>(j)];
-    const double along = quality_xy.dot(g);
-    if (along < 0) quality_xy -= along * g;
-  }
-  // A later projection can undo an earlier one when two active links pull apart; then the
-  // quality term has no room left to move in.
-  for (int j = 0; j < num_protected; ++j) {
-    if (quality_xy.dot(protected_directions[static_cast<std::size_t>(j)]) <
-        -kProjectionSlack_m_per_s) {
-      quality_xy.setZero();
-      break;
-    }
-  }
+  Eigen::Vector2d zone_xy = command.repel_W.head<2>();
+  Protect(protected_directions.data(), num_protected, first_obstacle_direction, &zone_xy,
+          &quality_xy);
+  command.repel_W.head<2>() = zone_xy;
   command.quality_velocity = Eigen::Vector3d(quality_xy.x(), quality_xy.y(), quality_wz);
 
   // A non-finite value anywhere: brake towards rest within the limits rather than pass it on.
