@@ -244,7 +244,7 @@ TEST_F(RangesFileTest, TheShippedRangesAreTheShippedFileReadOnce) {
   EXPECT_EQ(shipped.sash.depth_m.min, 0.02);
   EXPECT_EQ(shipped.crank.target_turns.min, 0.5);
   EXPECT_EQ(shipped.max_attempts, 200);
-  EXPECT_NO_THROW(ValidateRanges(shipped));
+  EXPECT_EQ(shipped.Validate(), std::nullopt);
 }
 
 TEST_F(RangesFileTest, EveryBadValueNamesFileLineAndField) {
@@ -340,14 +340,14 @@ TEST(RandomMechanismRangesTest, RangesMadeInCodeAreCheckedAsAFileIs) {
   r.weight_side_door = r.weight_flap_door = r.weight_drawer = r.weight_sash = r.weight_crank = 0;
   EXPECT_EQ(error_of(r), "random mechanism ranges: field 'kinds': expected at least one kind with a weight > 0");
   r.weight_crank = 1;
-  EXPECT_NO_THROW(ValidateRanges(r));
+  EXPECT_EQ(r.Validate(), std::nullopt);
   r.side_door.handle_radius_m.min = r.handle_proud_m.max;
   EXPECT_TRUE(Contains(error_of(r), "field 'side_door.handle_radius_m': expected a minimum above"));
   r = ShippedRandomMechanismRanges();
   r.time_limit_base_s = r.time_limit_per_m_s = 0;
   EXPECT_TRUE(Contains(error_of(r), "field 'task.time_limit_base_s': expected a positive time limit"));
   r.time_limit_per_m_s = 1;
-  EXPECT_NO_THROW(ValidateRanges(r));
+  EXPECT_EQ(r.Validate(), std::nullopt);
 }
 
 }  // namespace

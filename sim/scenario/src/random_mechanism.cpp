@@ -25,7 +25,7 @@ const char* ToString(RandomMechanismKind kind) {
 
 RandomMechanism DrawRandomMechanism(std::uint64_t seed, const RandomMechanismRanges& ranges,
                                     const config::WorldSpec& world) {
-  ValidateRanges(ranges);
+  ThrowIfInvalid("random mechanism ranges", ranges.Validate());
   const internal::Placement robot = internal::RobotPlacement(world);
   const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
   const double force_limit_N = world.params.force_limit.limit_N;

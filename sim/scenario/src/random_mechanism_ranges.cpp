@@ -1,6 +1,6 @@
 // The ranges file (random_mechanism_ranges.h): one list of the fields with their valid intervals
-// (VisitFields), read through by the file reader and checked through by FirstProblem, the one check
-// of a RandomMechanismRanges, which both a file and ranges made in code go through.
+// (VisitFields), read through by the file reader and checked through by
+// RandomMechanismRanges::Validate, the one check both a file and ranges made in code go through.
 #include "ajar/scenario/random_mechanism_ranges.h"
 
 #include <climits>
@@ -99,14 +99,6 @@ void VisitFields(Ranges& r, Visitor& v) {
   v.Count("max_attempts", r.max_attempts, 1, 100000);
 }
 
-// A bad value: the field `key` of `section` (a top-level field when section is empty), and what
-// was expected.
-struct Problem {
-  std::string section;
-  std::string key;
-  std::string what;
-};
-
 std::string Bounds(double lo, double hi) { return "[" + Num(lo) + ", " + Num(hi) + "]"; }
 
 // The first field outside its interval, in file order.
@@ -115,54 +107,55 @@ class BoundsCheck {
   void Section(const char* name) { section_ = name; }
   void Value(const char* key, double value, double lo, double hi) {
     if (!problem && !(lo <= value && value <= hi))
-      problem = Problem{section_, key,
-                        "value " + Num(value) + " is out of range, expected in " + Bounds(lo, hi)};
+      Set(key, Num(value), "in " + Bounds(lo, hi),
+          "value " + Num(value) + " is out of range, expected in " + Bounds(lo, hi));
   }
   void Interval(const char* key, const Range& range, double lo, double hi) {
-    if (!problem && !(lo <= range.min && range.min <= range.max && range.max <= hi))
-      problem = Problem{section_, key,
-                        "expected a range [min, max] with " + Num(lo) + " <= min <= max <= " +
-                            Num(hi) + ", got " + RangeText(range)};
+    if (!problem && !(lo <= range.min && range.min <= range.max && range.max <= hi)) {
+      const std::string expected =
+          "a range [min, max] with " + Num(lo) + " <= min <= max <= " + Num(hi);
+      Set(key, RangeText(range), expected, "expected " + expected + ", got " + RangeText(range));
+    }
   }
   void Count(const char* key, int value, int lo, int hi) {
     if (!problem && !(lo <= value && value <= hi))
-      problem = Problem{section_, key,
-                        "value " + std::to_string(value) + " is out of range, expected an integer in " +
-                            Bounds(lo, hi)};
+      Set(key, std::to_string(value), "an integer in " + Bounds(lo, hi),
+          "value " + std::to_string(value) + " is out of range, expected an integer in " +
+              Bounds(lo, hi));
   }
 
-  std::optional<Problem> problem;
+  ConfigCheck problem;
 
  private:
+  void Set(const char* key, std::string value, std::string expected, std::string what) {
+    problem = ConfigProblem{section_ + "." + key, std::move(value), std::move(expected), std::move(what)};
+  }
   std::string section_;
 };
 
 // The checks across fields.
-std::optional<Problem> CrossFieldProblem(const RandomMechanismRanges& r) {
+ConfigCheck CrossFieldProblem(const RandomMechanismRanges& r) {
   if (!(r.weight_side_door > 0 || r.weight_flap_door > 0 || r.weight_drawer > 0 || r.weight_sash > 0 ||
         r.weight_crank > 0))
-    return Problem{"", "kinds", "expected at least one kind with a weight > 0"};
+    return ConfigProblem{"kinds", "", "at least one kind with a weight > 0",
+                         "expected at least one kind with a weight > 0"};
   for (const auto& [door, name] :
-       {std::pair{&r.side_door, "side_door"}, std::pair{&r.flap_door, "flap_door"}})
-    if (!(door->handle_radius_m.min > r.handle_proud_m.max))
-      return Problem{name, "handle_radius_m",
-                     "expected a minimum above placement.handle_proud_m's maximum " +
-                         Num(r.handle_proud_m.max) +
-                         " (the handle stands proud of a hinge on the panel's front face), got " +
-                         RangeText(door->handle_radius_m)};
+       {std::pair{&r.side_door, "side_door"}, std::pair{&r.flap_door, "flap_door"}}) {
+    if (!(door->handle_radius_m.min > r.handle_proud_m.max)) {
+      const std::string expected =
+          "a minimum above placement.handle_proud_m's maximum " + Num(r.handle_proud_m.max);
+      return ConfigProblem{std::string(name) + ".handle_radius_m", RangeText(door->handle_radius_m),
+                           expected,
+                           "expected " + expected +
+                               " (the handle stands proud of a hinge on the panel's front face), "
+                               "got " + RangeText(door->handle_radius_m)};
+    }
+  }
   if (!(r.time_limit_base_s > 0 || r.time_limit_per_m_s > 0))
-    return Problem{"task", "time_limit_base_s",
-                   "expected a positive time limit: time_limit_base_s or time_limit_per_m_s above 0"};
+    return ConfigProblem{"task.time_limit_base_s", "", "time_limit_base_s or time_limit_per_m_s above 0",
+                         "expected a positive time limit: time_limit_base_s or time_limit_per_m_s "
+                         "above 0"};
   return std::nullopt;
-}
-
-// The one check of a RandomMechanismRanges: every field in its interval, then the checks across
-// fields.
-std::optional<Problem> FirstProblem(const RandomMechanismRanges& r) {
-  BoundsCheck bounds;
-  VisitFields(r, bounds);
-  if (bounds.problem) return bounds.problem;
-  return CrossFieldProblem(r);
 }
 
 // A range in a file: [min, max], two finite numbers (checked against its interval with the rest).
@@ -175,7 +168,7 @@ Range ReadRange(config::YamlMap& map, const std::string& key) {
 }
 
 // Reads the fields of a file into the struct: types, missing and unknown fields here; the values'
-// check afterwards (FirstProblem), reported at their line by Fail.
+// check afterwards (RandomMechanismRanges::Validate), placed at their line by YamlMap::Check.
 class FileReader {
  public:
   explicit FileReader(config::YamlMap* top) : top_(top) {}
@@ -191,9 +184,6 @@ class FileReader {
   void Finish() {
     FinishSection();
     top_->Finish();
-  }
-  [[noreturn]] void Fail(const Problem& p) const {
-    (p.section.empty() ? *top_ : sections_.at(p.section)).Fail(p.key, p.what);
   }
 
  private:
@@ -241,7 +231,7 @@ RandomMechanismRanges LoadRandomMechanismRanges(const std::string& path) {
   FileReader reader(&top);
   VisitFields(ranges, reader);
   reader.Finish();
-  if (const std::optional<Problem> problem = FirstProblem(ranges)) reader.Fail(*problem);
+  top.Check(ranges.Validate());
   return ranges;
 }
 
@@ -252,10 +242,11 @@ const RandomMechanismRanges& ShippedRandomMechanismRanges() {
   return shipped;
 }
 
-void ValidateRanges(const RandomMechanismRanges& ranges) {
-  if (const std::optional<Problem> p = FirstProblem(ranges))
-    throw ConfigError("random mechanism ranges: field '" + (p->section.empty() ? "" : p->section + ".") +
-                      p->key + "': " + p->what);
+ConfigCheck RandomMechanismRanges::Validate() const {
+  BoundsCheck bounds;
+  VisitFields(*this, bounds);
+  if (bounds.problem) return bounds.problem;
+  return CrossFieldProblem(*this);
 }
 
 }  // namespace ajar::scenario

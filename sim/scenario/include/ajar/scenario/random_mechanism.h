@@ -50,9 +50,9 @@ struct RandomMechanism {
 };
 
 /// Draws the mechanism of `seed` for `world`'s robot, gravity and force limit. Throws ConfigError
-/// for invalid ranges (ValidateRanges: ranges made in code are checked here, a file's when it is
-/// read) and if no draw in ranges.max_attempts passes the checks, geometry::ModelError for an
-/// unusable robot model.
+/// for invalid ranges (RandomMechanismRanges::Validate: ranges made in code are checked here, a
+/// file's when it is read) and if no draw in ranges.max_attempts passes the checks,
+/// geometry::ModelError for an unusable robot model.
 RandomMechanism DrawRandomMechanism(std::uint64_t seed, const RandomMechanismRanges& ranges,
                                     const config::WorldSpec& world);
 

@@ -3,10 +3,12 @@
 // They are read from a YAML file shaped like these structs: the shipped one is
 // worlds/random_mechanisms.yaml (<data dir>/random_mechanisms.yaml once installed), and
 // worlds/README.md, "Random mechanisms", documents every field. A file is checked once, when it is
-// read (ConfigError naming file, line and field); ranges made in code are checked by
-// ValidateRanges, which DrawRandomMechanism calls. Both run the same checks.
+// read (ConfigError naming file, line and field); ranges made in code where they enter
+// DrawRandomMechanism. Both are RandomMechanismRanges::Validate().
 #include <string>
 #include <vector>
+
+#include "ajar/controller/config_error.h"
 
 namespace ajar::scenario {
 
@@ -66,6 +68,11 @@ struct CrankRanges {
 /// `placement`, then `side_door`, `flap_door`, `drawer`, `sash`, `crank`, then `task`
 /// (initial_direction_max_error_deg, the time limit) and `checks` (the rest).
 struct RandomMechanismRanges {
+  /// Every field inside its valid interval (RandomMechanismRangesFields; a range with min <= max),
+  /// then the checks across fields (a kind with a weight, door handles proud of their hinge, a
+  /// time limit). The problem's field is named as in a file ("side_door.mass_kg").
+  ConfigCheck Validate() const;
+
   // Relative weights of the kinds (need not sum to 1; at least one > 0).
   double weight_side_door = 0;        ///< vertical hinge, on the left or right
   double weight_flap_door = 0;        ///< horizontal hinge: below (drop-down) or above (lift-up flap)
@@ -128,10 +135,6 @@ std::string ShippedRandomMechanismRangesPath();
 /// The shipped ranges, read from ShippedRandomMechanismRangesPath() at the first call and kept.
 /// Throws ConfigError if that file cannot be read (and again at the next call).
 const RandomMechanismRanges& ShippedRandomMechanismRanges();
-
-/// The check of a ranges file, for ranges made in code: throws ConfigError ("random mechanism
-/// ranges: field '<section>.<field>': ...", named as in the file) for the first bad value.
-void ValidateRanges(const RandomMechanismRanges& ranges);
 
 /// One field of a ranges file as the check sees it (for its documentation and the test that keeps
 /// worlds/README.md true to it).
