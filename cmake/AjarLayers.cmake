@@ -15,6 +15,24 @@ set(AJAR_ONLY_LAYER_OF_ajar_dep::ompl geometry)
 set(AJAR_ONLY_LAYER_OF_ajar_dep::urdfdom geometry)
 set(AJAR_ONLY_LAYER_OF_yaml-cpp config)
 
+# ajar_add_layer(<layer> SOURCES <files...> [PUBLIC <targets...>] [PRIVATE <targets...>])
+# The static library ajar_<layer> of one of AJAR_LAYERS, its alias ajar::<layer> (the installed
+# package's name too), its own include folder (<folder>/include, installed as include/), warnings on.
+function(ajar_add_layer layer)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  if(NOT layer IN_LIST AJAR_LAYERS)
+    message(FATAL_ERROR "ajar_add_layer(${layer}): not one of the layers (${AJAR_LAYERS})")
+  endif()
+  add_library(ajar_${layer} ${ARG_SOURCES})
+  add_library(ajar::${layer} ALIAS ajar_${layer})
+  set_target_properties(ajar_${layer} PROPERTIES EXPORT_NAME ${layer})
+  target_include_directories(ajar_${layer} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(ajar_${layer} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  ajar_set_warnings(ajar_${layer})
+endfunction()
+
 # The layer index of an ajar target or alias (ajar_robot, ajar::robot), or -1.
 function(_ajar_layer_index name out)
   set(index -1)

@@ -1,24 +1,19 @@
 # ajar::geometry: the robot's model of itself and the world (URDF chains, FCL checks, OMPL planning).
-add_library(ajar_geometry
-  src/kinematic_chain.cpp
-  src/urdf_common.cpp
-  src/urdf_loader.cpp
-  src/articulated_object.cpp
-  src/inverse_kinematics.cpp
-  src/collision_world.cpp
-  src/platform.cpp
-  src/base_zone.cpp
-  src/arm_collision_checker.cpp
-  src/joint_trajectory.cpp
-  src/approach_planner.cpp
-  src/ompl_paths.cpp
-  src/base_placement.cpp
-  src/platform_clearance.cpp
-)
-add_library(ajar::geometry ALIAS ajar_geometry)
-set_target_properties(ajar_geometry PROPERTIES EXPORT_NAME geometry)
-target_include_directories(ajar_geometry PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(ajar_geometry PUBLIC ajar::controller Eigen3::Eigen PRIVATE ajar_dep::urdfdom fcl ajar_dep::ompl)
-ajar_set_warnings(ajar_geometry)
+ajar_add_layer(geometry
+  SOURCES
+    src/kinematic_chain.cpp
+    src/urdf_common.cpp
+    src/urdf_loader.cpp
+    src/articulated_object.cpp
+    src/inverse_kinematics.cpp
+    src/collision_world.cpp
+    src/platform.cpp
+    src/base_zone.cpp
+    src/arm_collision_checker.cpp
+    src/joint_trajectory.cpp
+    src/approach_planner.cpp
+    src/ompl_paths.cpp
+    src/base_placement.cpp
+    src/platform_clearance.cpp
+  PUBLIC ajar::controller Eigen3::Eigen
+  PRIVATE ajar_dep::urdfdom fcl ajar_dep::ompl)

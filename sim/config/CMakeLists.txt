@@ -1,21 +1,15 @@
 # ajar::config: the files a user writes (world, parameter and suite files; worlds/README.md) as
 # plain structs, read by one checked YAML reader (yaml_reader.h) and validated once, where they
-# are read.
-add_library(ajar_config
-  src/yaml_reader.cpp
-  src/world_file.cpp
-  src/robot_reader.cpp
-  src/mechanism_reader.cpp
-  src/params_file.cpp
-)
-add_library(ajar::config ALIAS ajar_config)
-set_target_properties(ajar_config PROPERTIES EXPORT_NAME config)
-target_include_directories(ajar_config PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# yaml-cpp is in yaml_reader.h's interface: the scenario's and the suite's readers build on it.
-target_link_libraries(ajar_config PUBLIC ajar::robot ajar::geometry ajar::controller yaml-cpp ajar::data)
-ajar_set_warnings(ajar_config)
+# are read. yaml-cpp is in yaml_reader.h's interface: the scenario's and the suite's readers build
+# on it.
+ajar_add_layer(config
+  SOURCES
+    src/yaml_reader.cpp
+    src/world_file.cpp
+    src/robot_reader.cpp
+    src/mechanism_reader.cpp
+    src/params_file.cpp
+  PUBLIC ajar::robot ajar::geometry ajar::controller yaml-cpp ajar::data)
 
 # ajar::data: where the shipped data is (data_dir.h). A shared library, the only one: it finds the
 # installation it belongs to from its own path (<libdir>/../share/ajar), which a static library

@@ -3,22 +3,15 @@
 # side and the physics, and measures the outcome from ground truth the robot never sees; traces of
 # it. src/*.h are its internal headers (the metrics, the simulated robot's step, the approach's
 # motions, the controller contract).
-add_library(ajar_sim
-  src/episode.cpp
-  src/episode_controller.cpp
-  src/episode_metrics.cpp
-  src/simulated_robot.cpp
-  src/approach_motion.cpp
-  src/approach.cpp
-  src/world_model.cpp
-  src/trace_writer.cpp
-)
-add_library(ajar::sim ALIAS ajar_sim)
-set_target_properties(ajar_sim PROPERTIES EXPORT_NAME sim)
-target_include_directories(ajar_sim PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ajar_sim
+ajar_add_layer(sim
+  SOURCES
+    src/episode.cpp
+    src/episode_controller.cpp
+    src/episode_metrics.cpp
+    src/simulated_robot.cpp
+    src/approach_motion.cpp
+    src/approach.cpp
+    src/world_model.cpp
+    src/trace_writer.cpp
   PUBLIC ajar::robot ajar::config ajar::scenario ajar::geometry ajar::controller
   PRIVATE ajar::physics)
-ajar_set_warnings(ajar_sim)

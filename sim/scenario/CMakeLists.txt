@@ -1,22 +1,16 @@
 # ajar::scenario: tasks drawn at random (random_mechanism.h) from portable random numbers
 # (portable_random.h) and ranges read from a file (random_mechanism_ranges.h,
 # worlds/random_mechanisms.yaml): the same seed gives the same mechanism on every machine.
-add_library(ajar_scenario
-  src/portable_random.cpp
-  src/random_mechanism.cpp
-  src/random_mechanism_ranges.cpp
-  src/draw.cpp
-  src/checks.cpp
-  src/describe.cpp
-  src/text.cpp
-)
-add_library(ajar::scenario ALIAS ajar_scenario)
-set_target_properties(ajar_scenario PROPERTIES EXPORT_NAME scenario)
-target_include_directories(ajar_scenario PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ajar_scenario PUBLIC ajar::config ajar::robot ajar::geometry ajar::controller)
-ajar_set_warnings(ajar_scenario)
+ajar_add_layer(scenario
+  SOURCES
+    src/portable_random.cpp
+    src/random_mechanism.cpp
+    src/random_mechanism_ranges.cpp
+    src/draw.cpp
+    src/checks.cpp
+    src/describe.cpp
+    src/text.cpp
+  PUBLIC ajar::config ajar::robot ajar::geometry ajar::controller)
 # A random mechanism's draw must come out the same on every machine: no fused multiply-add in any
 # file of the target (the draw, its checks, and the inline arithmetic of src/portable_math.h that
 # they share), so a file added here cannot miss it.
