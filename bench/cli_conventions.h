@@ -4,7 +4,11 @@
 // line; a message names the flag or the file and the value.
 #include <array>
 #include <cstdio>
+#include <iostream>
+#include <optional>
 #include <string>
+
+#include "ajar/config/world_spec.h"
 
 namespace ajar::bench {
 
@@ -16,6 +20,18 @@ inline constexpr int kExitUsage = 2;
 inline std::string NoSuchMechanism(const std::string& world_path, const std::string& name) {
   return "world " + world_path + " has no mechanism '" + name + "' (see: ajar list --world " +
          world_path + ")";
+}
+
+/// The index of the mechanism a `--mechanism NAME` option names in `world` (read from
+/// `world_path`): the world's first for an empty name; nullopt, having said so on stderr after
+/// `command` ("ajar run"), when the world has none of that name (a usage error, kExitUsage).
+inline std::optional<int> MechanismIndex(const config::WorldSpec& world,
+                                         const std::string& world_path, const std::string& name,
+                                         const char* command) {
+  if (name.empty()) return 0;
+  const std::optional<int> found = world.FindMechanism(name);
+  if (!found) std::cerr << command << ": " << NoSuchMechanism(world_path, name) << "\n";
+  return found;
 }
 
 /// `value` printed with a printf `format` for one double ("%g", "%.3f"), for messages and tables.

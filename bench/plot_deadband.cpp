@@ -301,15 +301,10 @@ PlotDeadbandCommand::PlotDeadbandCommand(CLI::App* app)
 int PlotDeadbandCommand::Run() const {
   config::WorldSpec world = config::LoadWorldFile(world_path_, params_path_);
   world.params.faults = config::LoadFaultsFile(faults_path_);
-  int index = 0;
-  if (!mechanism_name_.empty()) {
-    const std::optional<int> found = world.FindMechanism(mechanism_name_);
-    if (!found) {
-      std::cerr << "ajar plot deadband: " << NoSuchMechanism(world_path_, mechanism_name_) << "\n";
-      return kExitUsage;
-    }
-    index = *found;
-  }
+  const std::optional<int> found =
+      MechanismIndex(world, world_path_, mechanism_name_, "ajar plot deadband");
+  if (!found) return kExitUsage;
+  const int index = *found;
   const double deadband_m_per_s = world.params.estimator.deadband_m_per_s;
   if (deadband_m_per_s == 0)
     std::printf("plot deadband: note: the parameter file's dead-band is already 0: both runs are "

@@ -189,18 +189,11 @@ int RunCommand::Run() const {
   }
   if (!HoldBase(&world)) return kExitUsage;
   if (!random_seed_.empty()) return RunRandom(world, options, trace.get());
-  int index = 0;
-  if (!mechanism_name_.empty()) {
-    const std::optional<int> found = world.FindMechanism(mechanism_name_);
-    if (!found) {
-      std::cerr << "ajar run: " << NoSuchMechanism(world_path_, mechanism_name_) << "\n";
-      return kExitUsage;
-    }
-    index = *found;
-  }
+  const std::optional<int> index = MechanismIndex(world, world_path_, mechanism_name_, "ajar run");
+  if (!index) return kExitUsage;
   if (!StartUsable(world, options)) return kExitUsage;
-  if (trace) trace->Describe(world, index, options);
-  RunAndPrint(world, index, options, trace.get(), "");
+  if (trace) trace->Describe(world, *index, options);
+  RunAndPrint(world, *index, options, trace.get(), "");
   return 0;
 }
 
