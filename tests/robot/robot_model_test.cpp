@@ -85,49 +85,44 @@ RobotSpec Robot(const std::string& urdf_path) {
 
 double Deg(double deg) { return deg * M_PI / 180.0; }
 
-TEST(RobotChainMismatchTest, ASeedPostureAndAHomeOfOneAngleAJointFit) {
+TEST(ValidateRobotForChainTest, ASeedPostureAndAHomeOfOneAngleAJointFit) {
   const geometry::KinematicChain chain = Chain();
   RobotSpec robot = Robot("mounted.urdf");
-  EXPECT_FALSE(RobotChainMismatch(robot, chain));  // no home: only the seed is checked
-  robot.home_rad = std::vector<double>{Deg(84), Deg(-84)};  // 6 deg inside the limits
-  EXPECT_FALSE(RobotChainMismatch(robot, chain));
+  EXPECT_EQ(ValidateRobotForChain(robot, chain), std::nullopt);  // no home: only the seed counts
+  robot.home_rad = std::vector<double>{Deg(84), Deg(-84)};      // 6 deg inside the limits
+  EXPECT_EQ(ValidateRobotForChain(robot, chain), std::nullopt);
 }
 
-TEST(RobotChainMismatchTest, NamesTheFieldAndSaysHowManyAnglesCame) {
+// The problem names RobotSpec's field, what came and what was expected, and says it in a sentence.
+TEST(ValidateRobotForChainTest, NamesTheFieldAndSaysHowManyAnglesCame) {
   const geometry::KinematicChain chain = Chain();
   RobotSpec robot = Robot("mounted.urdf");
   robot.seed_posture_rad = {0, 0, 0};
-  std::optional<RobotMismatch> mismatch = RobotChainMismatch(robot, chain);
-  ASSERT_TRUE(mismatch);
-  EXPECT_EQ(mismatch->field, "seed_posture");
-  EXPECT_EQ(mismatch->what, "expected 2 angles for mounted.urdf, got 3");
-
+  EXPECT_EQ(ValidateRobotForChain(robot, chain),
+            (ConfigProblem{"seed_posture_rad", "3 angles", "2 angles for mounted.urdf",
+                           "expected 2 angles for mounted.urdf, got 3"}));
   robot = Robot("mounted.urdf");
   robot.home_rad = std::vector<double>{0};
-  mismatch = RobotChainMismatch(robot, chain);
-  ASSERT_TRUE(mismatch);
-  EXPECT_EQ(mismatch->field, "home");
-  EXPECT_EQ(mismatch->what, "expected 2 angles for mounted.urdf, got 1");
+  EXPECT_EQ(ValidateRobotForChain(robot, chain),
+            (ConfigProblem{"home_rad", "1 angles", "2 angles for mounted.urdf",
+                           "expected 2 angles for mounted.urdf, got 1"}));
 }
 
 // The approach plans inside the limits by kStartGraspLimitMargin_rad (5 deg): a home 4 deg from a
 // limit is inside the limit but not inside the planning space, on either side.
-TEST(RobotChainMismatchTest, AHomeWithinTheMarginOfALimitNamesTheJointItsAngleAndTheLimits) {
+TEST(ValidateRobotForChainTest, AHomeWithinTheMarginOfALimitNamesTheJointItsAngleAndTheLimits) {
   const geometry::KinematicChain chain = Chain();
   RobotSpec robot = Robot("mounted.urdf");
+  const std::string inside =
+      "inside its limits [-90.000000, 90.000000] deg by the planner's margin of 5.000000 deg";
   robot.home_rad = std::vector<double>{0, Deg(86)};
-  std::optional<RobotMismatch> mismatch = RobotChainMismatch(robot, chain);
-  ASSERT_TRUE(mismatch);
-  EXPECT_EQ(mismatch->field, "home");
-  EXPECT_EQ(mismatch->what,
-            "joint 2 ('j2') at 86.000000 deg is not inside its limits [-90.000000, 90.000000] deg "
-            "by the planner's margin of 5.000000 deg");
+  EXPECT_EQ(ValidateRobotForChain(robot, chain),
+            (ConfigProblem{"home_rad[1]", "86.000000 deg", inside,
+                           "joint 2 ('j2') at 86.000000 deg is not " + inside}));
   robot.home_rad = std::vector<double>{Deg(-86), Deg(100)};  // the first joint found is named
-  mismatch = RobotChainMismatch(robot, chain);
-  ASSERT_TRUE(mismatch);
-  EXPECT_EQ(mismatch->what,
-            "joint 1 ('j1') at -86.000000 deg is not inside its limits [-90.000000, 90.000000] deg "
-            "by the planner's margin of 5.000000 deg");
+  EXPECT_EQ(ValidateRobotForChain(robot, chain),
+            (ConfigProblem{"home_rad[0]", "-86.000000 deg", inside,
+                           "joint 1 ('j1') at -86.000000 deg is not " + inside}));
 }
 
 TEST(LoadRobotChainTest, ReadsTheChainFromBaseToTip) {
@@ -140,7 +135,8 @@ TEST(LoadRobotChainTest, ReadsTheChainFromBaseToTip) {
   EXPECT_LT((chain.X_LE().translation() - Eigen::Vector3d(1.2, 0, 0)).norm(), 1e-15);
 }
 
-// The world file writes angles in degrees: the message names the file's field (`_deg`).
+// The world file writes angles in degrees: the error names the file's field (`_deg`), in its
+// message and in its parts.
 TEST(LoadRobotChainTest, AMismatchIsAConfigErrorNamingTheWorldFilesField) {
   const std::string urdf = WriteUrdf();
   RobotSpec robot = Robot(urdf);
@@ -151,6 +147,9 @@ TEST(LoadRobotChainTest, AMismatchIsAConfigErrorNamingTheWorldFilesField) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
               "field 'robot.seed_posture_deg': expected 2 angles for " + urdf + ", got 1");
+    EXPECT_EQ(e.field(), "robot.seed_posture_deg");
+    EXPECT_EQ(e.value(), "1 angles");
+    EXPECT_EQ(e.expected(), "2 angles for " + urdf);
   }
   robot = Robot(urdf);
   robot.home_rad = std::vector<double>{0, Deg(-88)};
@@ -159,8 +158,10 @@ TEST(LoadRobotChainTest, AMismatchIsAConfigErrorNamingTheWorldFilesField) {
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "field 'robot.home_deg': joint 2 ('j2') at -88.000000 deg is not inside its limits "
-              "[-90.000000, 90.000000] deg by the planner's margin of 5.000000 deg");
+              "field 'robot.home_deg[1]': joint 2 ('j2') at -88.000000 deg is not inside its "
+              "limits [-90.000000, 90.000000] deg by the planner's margin of 5.000000 deg");
+    EXPECT_EQ(e.field(), "robot.home_deg[1]");
+    EXPECT_EQ(e.value(), "-88.000000 deg");
   }
 }
 

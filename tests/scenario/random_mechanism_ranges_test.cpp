@@ -250,7 +250,7 @@ TEST_F(RangesFileTest, TheShippedRangesAreTheShippedFileReadOnce) {
   EXPECT_EQ(shipped.sash.depth_m.min, 0.02);
   EXPECT_EQ(shipped.crank.target_turns.min, 0.5);
   EXPECT_EQ(shipped.max_attempts, 200);
-  EXPECT_NO_THROW(ValidateRanges(shipped));
+  EXPECT_EQ(shipped.Validate(), std::nullopt);
 }
 
 TEST_F(RangesFileTest, EveryBadValueNamesFileLineAndField) {
@@ -283,7 +283,8 @@ TEST_F(RangesFileTest, AMissingFieldOrSectionNamesIt) {
                                     ": field 'checks.base_clearance_m': missing (required)"));
   message = ErrorOf(ReplaceFirst(text, "\nsash:", "\nsashes:"));
   EXPECT_TRUE(Contains(message, "field 'sash': missing (required)"));
-  EXPECT_TRUE(Contains(ErrorOf(""), path_ + ":0: field '<top>': expected a mapping of fields, got nothing"));  // line 0: no line
+  // An empty file has no line to name.
+  EXPECT_TRUE(Contains(ErrorOf(""), path_ + ": field '<top>': expected a mapping of fields, got nothing"));
   EXPECT_TRUE(Contains(ErrorOf("kinds: [1, 2]\n"), "field 'kinds': expected a mapping of fields, got a list"));
   std::filesystem::remove(path_);
   EXPECT_THROW(LoadRandomMechanismRanges(path_), ConfigError);
@@ -297,7 +298,7 @@ TEST_F(RangesFileTest, TheChecksAcrossFieldsNameTheirField) {
     const std::size_t at = text.find(field) + field.size();
     text.replace(at, text.find(' ', at) - at, "0");
   }
-  EXPECT_TRUE(Contains(ErrorOf(text), path_ + ":" + std::to_string(LineOf(text, "weight_side_door")) +
+  EXPECT_TRUE(Contains(ErrorOf(text), path_ + ":" + std::to_string(LineOf(text, "\nkinds:") + 1) +
                                           ": field 'kinds': expected at least one kind with a weight > 0"));
   // One kind is enough.
   text = ReplaceFirst(text, "weight_sash: 0", "weight_sash: 0.15");
@@ -345,14 +346,14 @@ TEST(RandomMechanismRangesTest, RangesMadeInCodeAreCheckedAsAFileIs) {
   r.weight_side_door = r.weight_flap_door = r.weight_drawer = r.weight_sash = r.weight_crank = 0;
   EXPECT_EQ(error_of(r), "random mechanism ranges: field 'kinds': expected at least one kind with a weight > 0");
   r.weight_crank = 1;
-  EXPECT_NO_THROW(ValidateRanges(r));
+  EXPECT_EQ(r.Validate(), std::nullopt);
   r.side_door.handle_radius_m.min = r.handle_proud_m.max;
   EXPECT_TRUE(Contains(error_of(r), "field 'side_door.handle_radius_m': expected a minimum above"));
   r = ShippedRandomMechanismRanges();
   r.time_limit_base_s = r.time_limit_per_m_s = 0;
   EXPECT_TRUE(Contains(error_of(r), "field 'task.time_limit_base_s': expected a positive time limit"));
   r.time_limit_per_m_s = 1;
-  EXPECT_NO_THROW(ValidateRanges(r));
+  EXPECT_EQ(r.Validate(), std::nullopt);
 }
 
 }  // namespace

@@ -25,10 +25,10 @@ const char* ToString(RandomMechanismKind kind) {
 
 RandomMechanism DrawRandomMechanism(std::uint64_t seed, const RandomMechanismRanges& ranges,
                                     const config::WorldSpec& world) {
-  ValidateRanges(ranges);
+  ThrowIfInvalid("random mechanism ranges", ranges.Validate());
   const internal::Placement robot = internal::RobotPlacement(world);
   const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
-  const double force_limit_N = world.params.joint.force_limit.limit_N;
+  const double force_limit_N = world.params.force_limit.limit_N;
 
   PortableRandom rng(seed);
   const internal::KindDraw kind = internal::DrawKind(rng, ranges);
@@ -55,18 +55,6 @@ config::WorldSpec RandomMechanismWorld(const config::WorldSpec& world, const Ran
   out.furniture.clear();
   out.mechanisms = {drawn.spec};
   return out;
-}
-
-std::optional<std::uint64_t> ParseSeed(const std::string& text) {
-  if (text.empty() || text.size() > 20) return std::nullopt;
-  std::uint64_t value = 0;
-  for (char c : text) {
-    if (c < '0' || c > '9') return std::nullopt;
-    const std::uint64_t digit = static_cast<std::uint64_t>(c - '0');
-    if (value > (std::numeric_limits<std::uint64_t>::max() - digit) / 10) return std::nullopt;
-    value = value * 10 + digit;
-  }
-  return value;
 }
 
 }  // namespace ajar::scenario

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "ajar/config/seed.h"
 #include "ajar/config/world_spec.h"
 #include "ajar/scenario/portable_random.h"
 #include "ajar/scenario/random_mechanism_ranges.h"
@@ -49,9 +50,9 @@ struct RandomMechanism {
 };
 
 /// Draws the mechanism of `seed` for `world`'s robot, gravity and force limit. Throws ConfigError
-/// for invalid ranges (ValidateRanges: ranges made in code are checked here, a file's when it is
-/// read) and if no draw in ranges.max_attempts passes the checks, geometry::ModelError for an
-/// unusable robot model.
+/// for invalid ranges (RandomMechanismRanges::Validate: ranges made in code are checked here, a
+/// file's when it is read) and if no draw in ranges.max_attempts passes the checks,
+/// geometry::ModelError for an unusable robot model.
 RandomMechanism DrawRandomMechanism(std::uint64_t seed, const RandomMechanismRanges& ranges,
                                     const config::WorldSpec& world);
 
@@ -81,7 +82,7 @@ std::string DescribeRanges(const RandomMechanismRanges& ranges);
 /// a user can paste into a world file.
 std::string DescribeMechanism(const RandomMechanism& drawn);
 
-/// A seed from the command line: decimal digits only, at most 2^64 - 1. nullopt otherwise.
-std::optional<std::uint64_t> ParseSeed(const std::string& text);
+/// A seed from the command line: decimal digits only, at most 2^64 - 1 (config::ParseSeed).
+using config::ParseSeed;
 
 }  // namespace ajar::scenario
