@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
+#include "ajar/controller/config_error.h"
 #include "allocation_counter.h"
 #include "planar_arm.h"
 
@@ -22,6 +24,7 @@ using test_support::Q2;
 using test_support::kPlanarG;
 
 constexpr double kTol = 1e-12;
+constexpr double kDt = 0.001;  // s
 
 // Link 1 straight up, link 2 horizontal: c2 = 0, so M = [1.7, 0.35; 0.35, 0.35], and
 // g = |g| (0.5, 0.5): link 1's COM stands above joint 1 (no lever), link 2's is 0.5 m out from
@@ -46,6 +49,86 @@ TEST(PlanarArmTest, TheHandWrittenModelIsTheChainsModel) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// JointImpedanceLayer: tau = K (q_d - q) - D qdot + g(q), D_ii = 2 zeta sqrt(K m_ii) with
+// m_ii = 1 / (M^-1)_ii, saturated at 30 N m. At kQ, det M = 1.7 0.35 - 0.35^2 = 0.4725, so
+// m_11 = det / M_22 = 1.35 and m_22 = det / M_11 = 0.4725 / 1.7 (not M's diagonal, 1.7 and 0.35).
+
+ControllerParams Impedance(double stiffness_Nm_per_rad, double damping_ratio) {
+  ControllerParams params;
+  params.impedance.stiffness_Nm_per_rad = stiffness_Nm_per_rad;
+  params.impedance.damping_ratio = damping_ratio;
+  return params;
+}
+
+TEST(JointImpedanceLayerTest, SpringDamperAndGravityWorkedOutByHand) {
+  const geometry::KinematicChain chain = PlanarArm();
+  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W());
+  const VectorJ q_d = kQ + Q2(0.01, -0.02), qdot = Q2(0.1, -0.2);
+  const VectorJ& tau = layer.Update(kQ, qdot, q_d, Eigen::Isometry3d::Identity());
+  const double D1 = 2 * 0.7 * std::sqrt(100 * 1.35), D2 = 2 * 0.7 * std::sqrt(100 * 0.4725 / 1.7);
+  const Eigen::Vector2d expected(100 * 0.01 - D1 * 0.1 + 0.5 * kPlanarG,
+                                 100 * -0.02 - D2 * -0.2 + 0.5 * kPlanarG);
+  EXPECT_LT((tau - expected).norm(), 1e-12) << tau.transpose() << " vs " << expected.transpose();
+  EXPECT_EQ(layer.saturated_joints(), 0);
+}
+
+// Holding the set-point where the arm is: gravity alone, from the base's pose (turned by 90 deg,
+// W's -y is the base's -x: -|g| (1.5 s1 + 0.5 s12, 0.5 s12) = (-1.5 |g|, 0)).
+TEST(JointImpedanceLayerTest, AtTheSetPointItHoldsGravitySeenFromTheBase) {
+  const geometry::KinematicChain chain = PlanarArm();
+  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W());
+  const VectorJ& tau = layer.Update(kQ, VectorJ::Zero(2), kQ, Eigen::Isometry3d::Identity());
+  EXPECT_LT((tau - Eigen::Vector2d(0.5 * kPlanarG, 0.5 * kPlanarG)).norm(), 1e-12);
+  const Eigen::Isometry3d X_WB(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  const VectorJ& turned = layer.Update(kQ, VectorJ::Zero(2), kQ, X_WB);
+  EXPECT_LT((turned - Eigen::Vector2d(-1.5 * kPlanarG, 0)).norm(), 1e-12) << turned.transpose();
+}
+
+// 0.3 rad of deflection on joint 1 asks 30 + 4.9 N m: held at the 30 N m effort limit; joint 2
+// (gravity alone) is not. Both over: both held, each at its own sign.
+TEST(JointImpedanceLayerTest, TheTorqueIsSaturatedAtTheEffortLimits) {
+  const geometry::KinematicChain chain = PlanarArm();
+  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W());
+  const VectorJ& tau = layer.Update(kQ, VectorJ::Zero(2), kQ + Q2(0.3, 0), Eigen::Isometry3d::Identity());
+  EXPECT_EQ(tau[0], 30.0);
+  EXPECT_NEAR(tau[1], 0.5 * kPlanarG, 1e-12);
+  EXPECT_EQ(layer.saturated_joints(), 1);
+  const VectorJ& both = layer.Update(kQ, VectorJ::Zero(2), kQ + Q2(0.5, -0.5), Eigen::Isometry3d::Identity());
+  EXPECT_EQ(both[0], 30.0);
+  EXPECT_EQ(both[1], -30.0);
+  EXPECT_EQ(layer.saturated_joints(), 2);
+}
+
+// The layer checks what it is handed, once, and says which field: a damping ratio of 0 would
+// leave the arm undamped.
+TEST(JointImpedanceLayerTest, ParametersItCannotUseAreAConfigErrorNamingTheField) {
+  const geometry::KinematicChain chain = PlanarArm();
+  try {
+    JointImpedanceLayer layer(chain, Impedance(100, 0), PlanarGravity_W());
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "damping_ratio");
+    EXPECT_EQ(e.value(), "0");
+    EXPECT_EQ(e.file(), "JointImpedanceLayer");
+  }
+}
+
+TEST(JointImpedanceLayerTest, UpdateDoesNotAllocate) {
+  const geometry::KinematicChain chain = PlanarArm();
+  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W());
+  VectorJ q = kQ;
+  const VectorJ qdot = Q2(0.1, -0.1);
+  test_support::AllocationCounter counter;
+  double sum = 0;
+  for (int k = 0; k < 100; ++k) {
+    q += kDt * qdot;
+    sum += layer.Update(q, qdot, kQ, Eigen::Isometry3d::Identity())[0];
+  }
+  EXPECT_EQ(counter.Stop(), 0);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+// ---------------------------------------------------------------------------------------------
 // JointServo: q_ref += qdot_cmd dt within the tracking bound and the limits, then
 // tau = M (w^2 (q_ref - q) + 2 zeta w (qdot_ref - qdot)) + g, saturated at 30 N m.
 
@@ -56,8 +139,6 @@ JointServoSpec Servo(double bandwidth_hz = 5, double zeta = 1, double bound_rad 
   spec.max_tracking_error_rad = bound_rad;
   return spec;
 }
-
-constexpr double kDt = 0.001;
 
 TEST(JointServoTest, HeldStillItHoldsGravity) {
   const geometry::KinematicChain chain = PlanarArm();
@@ -171,6 +252,22 @@ TEST(JointServoTest, ItBrakesOntoAJointLimit) {
   const Eigen::Vector2d expected_away = PlanarMassMatrix(q) * a_away + PlanarGravityTorques(q);
   ASSERT_LT(expected_away.cwiseAbs().maxCoeff(), 30);
   EXPECT_LT((away - expected_away).norm(), 1e-10) << away.transpose() << " vs " << expected_away.transpose();
+}
+
+TEST(JointServoTest, ASpecItCannotUseIsAConfigErrorNamingTheField) {
+  const geometry::KinematicChain chain = PlanarArm();
+  for (const auto& [spec, field] : {std::pair{Servo(0, 1, 0.05), "bandwidth_hz"},
+                                    std::pair{Servo(5, -1, 0.05), "damping_ratio"},
+                                    std::pair{Servo(5, 1, 0), "max_tracking_error_rad"}}) {
+    try {
+      JointServo servo(chain, spec, PlanarGravity_W(), kDt);
+      ADD_FAILURE() << field << ": expected a ConfigError";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.field(), field);
+      EXPECT_EQ(e.expected(), "a finite value > 0");
+      EXPECT_EQ(e.file(), "JointServo");
+    }
+  }
 }
 
 TEST(JointServoTest, UpdateDoesNotAllocate) {
