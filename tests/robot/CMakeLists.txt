@@ -3,10 +3,11 @@
 # robot's controller would build with. Tiny robots written inline, values worked out by hand.
 ajar_add_test(robot_tests
   SOURCES robot_model_test.cpp start_grasp_test.cpp joint_layers_test.cpp law_params_test.cpp
+          setpoint_robot_controller_test.cpp
   LIBS ajar::robot ajar::controller ajar::geometry ajar_test_support
   LABELS unit)
-# The control stacks on the shipped robots' models.
+# The mobile manipulator's control stack on the shipped robot's world.
 ajar_add_test(robot_sim_tests
-  SOURCES setpoint_robot_controller_test.cpp mobile_robot_controller_test.cpp
+  SOURCES mobile_robot_controller_test.cpp
   LIBS ajar::robot ajar::config ajar::sim ajar::physics ajar_test_support
   LABELS unit)
