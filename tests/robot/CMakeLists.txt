@@ -5,5 +5,6 @@
 ajar_add_test(robot_tests
   SOURCES robot_model_test.cpp start_grasp_test.cpp joint_layers_test.cpp law_params_test.cpp
           setpoint_robot_controller_test.cpp mobile_robot_controller_test.cpp
+          builtin_controllers_test.cpp
   LIBS ajar::robot ajar::controller ajar::geometry ajar_test_support
   LABELS unit)
