@@ -27,7 +27,9 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 
 int DefaultJobs() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
-std::string ShardText(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
+std::string ShardText(const Shard& s) {
+  return std::to_string(s.index) + "/" + std::to_string(s.count);
+}
 
 }  // namespace
 
@@ -61,10 +63,12 @@ BenchCommand::BenchCommand(CLI::App* app) : suite_path_(AJAR_DEFAULT_SUITE), job
       })
       ->excludes(speedup);
   command_->add_flag("--quiet", quiet_, "No progress on stderr");
-  command_->add_option("--controller-plugin", plugin_path_,
-                       "Run every episode with the controller of this shared library "
-                       "(ajar/robot/controller_plugin.h) instead of its group's law; the suite's groups "
-                       "must list one controller each")
+  command_
+      ->add_option(
+          "--controller-plugin", plugin_path_,
+          "Run every episode with the controller of this shared library "
+          "(ajar/robot/controller_plugin.h) instead of its group's law; the suite's groups "
+          "must list one controller each")
       ->check(CLI::ExistingFile);
 }
 
@@ -97,13 +101,16 @@ int BenchCommand::Run() const {
     const File out(std::fopen(out_path.c_str(), resume_ ? "ab" : "wb"));
     if (!out) throw std::runtime_error(out_path + ": cannot open for writing");
     if (!quiet_) {
-      const int threads = std::min<int>(jobs_, static_cast<int>(std::max<std::size_t>(1, ids.size())));
-      std::fprintf(stderr, "ajar bench: suite %s (%s): %ld episodes%s, %zu to run on %d job%s, to %s\n",
-                   suite.name.c_str(), suite.path.c_str(), in_shard,
-                   shard.count > 1 ? (" in shard " + ShardText(shard) + " of " +
-                                      std::to_string(suite.episodes.size())).c_str()
-                                   : "",
-                   ids.size(), threads, threads == 1 ? "" : "s", out_path.c_str());
+      const int threads =
+          std::min<int>(jobs_, static_cast<int>(std::max<std::size_t>(1, ids.size())));
+      std::fprintf(
+          stderr, "ajar bench: suite %s (%s): %ld episodes%s, %zu to run on %d job%s, to %s\n",
+          suite.name.c_str(), suite.path.c_str(), in_shard,
+          shard.count > 1
+              ? (" in shard " + ShardText(shard) + " of " + std::to_string(suite.episodes.size()))
+                    .c_str()
+              : "",
+          ids.size(), threads, threads == 1 ? "" : "s", out_path.c_str());
       if (resume_)
         std::fprintf(stderr, "ajar bench: resuming: %zu episodes already there%s\n", done.size(),
                      cut_torn_line ? "; a torn last line cut off (its episode runs again)" : "");
@@ -115,8 +122,8 @@ int BenchCommand::Run() const {
       std::fprintf(stderr,
                    "ajar bench: %ld episodes in %.1f s (%.2f/s); JSON lines %.2f ms, %.3f%% of the "
                    "episodes' time\n",
-                   stats.episodes, stats.wall_s, stats.episodes / stats.wall_s, 1e3 * stats.writing_s,
-                   100 * stats.writing_s / stats.episodes_s);
+                   stats.episodes, stats.wall_s, stats.episodes / stats.wall_s,
+                   1e3 * stats.writing_s, 100 * stats.writing_s / stats.episodes_s);
     std::vector<nlohmann::ordered_json> records = ReadJsonLines(out_path).records;
     if (records.empty()) std::cerr << "ajar bench: no episodes in " << out_path << ": no table\n";
     else std::cout << FormatSummary(Summarize(std::move(records)));
@@ -142,10 +149,11 @@ int BenchCommand::RunSpeedup(const Suite& suite) const {
     getloadavg(load, 1);
     const SweepStats stats = RunSweep(suite, ids, jobs, sink.get(), nullptr);
     rate[k] = stats.episodes / stats.wall_s;
-    std::printf("%d job%s: %ld episodes of suite %s in %.2f s, %.3f episodes/s (CPU %.1f ms an "
-                "episode; load average %.2f before)\n",
-                jobs, jobs == 1 ? "" : "s", stats.episodes, suite.name.c_str(), stats.wall_s, rate[k],
-                1e3 * stats.episodes_cpu_s / stats.episodes, load[0]);
+    std::printf(
+        "%d job%s: %ld episodes of suite %s in %.2f s, %.3f episodes/s (CPU %.1f ms an "
+        "episode; load average %.2f before)\n",
+        jobs, jobs == 1 ? "" : "s", stats.episodes, suite.name.c_str(), stats.wall_s, rate[k],
+        1e3 * stats.episodes_cpu_s / stats.episodes, load[0]);
   }
   std::printf("speed-up from 1 to %d jobs: %.2fx\n", many, rate[1] / rate[0]);
   return 0;
@@ -153,7 +161,8 @@ int BenchCommand::RunSpeedup(const Suite& suite) const {
 
 SummaryCommand::SummaryCommand(CLI::App* app) {
   command_ = app->add_subcommand(
-      "summary", "Print the summary table of `ajar bench` JSON lines: one run's, or its shards' together");
+      "summary",
+      "Print the summary table of `ajar bench` JSON lines: one run's, or its shards' together");
   command_->add_option("files", paths_, "JSON-lines files of one suite")
       ->required()
       ->check(CLI::ExistingFile);

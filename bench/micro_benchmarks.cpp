@@ -280,8 +280,9 @@ void BM_BaseZoneDistances(benchmark::State& state) {
   state.SetLabel(state.range(0) == 0 ? "box zone" : "cylinder zone");
   state.counters["nearest_m"] = nearest_m;
   state.counters["capsules"] = static_cast<double>(zone.capsules().size());
-  state.counters["capsule_queries_per_s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * zone.capsules().size()), benchmark::Counter::kIsRate);
+  state.counters["capsule_queries_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * zone.capsules().size()),
+                         benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BaseZoneDistances)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 

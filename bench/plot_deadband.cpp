@@ -24,7 +24,8 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kEstimateTravel_m = 0.02;  // as EpisodeResult::max_estimate_error_deg counts
 constexpr double kSameDirection_rad = 1e-6;  // the replay and the controller agree to rounding
 
-controller::ConstraintEstimatorParams WithoutDeadband(controller::ConstraintEstimatorParams params) {
+controller::ConstraintEstimatorParams WithoutDeadband(
+    controller::ConstraintEstimatorParams params) {
   params.deadband_m_per_s = 0;
   return params;
 }
@@ -138,7 +139,8 @@ void WriteCsv(const std::string& path, const std::vector<DeadbandRun>& runs,
                   "(Lutscher & Cheng, Sec. 2.1)\n");
   std::fprintf(f, "# world: %s\n# mechanism: %s\n# faults: %s\n# seed: %llu\n", world.path.c_str(),
                mechanism.name.c_str(), faults_path.c_str(), static_cast<unsigned long long>(seed));
-  std::fprintf(f, "# window_size: %d\n# deadband_m_per_s: %.9g\n# opening_unit: %s\n# target: %.9g\n",
+  std::fprintf(f,
+               "# window_size: %d\n# deadband_m_per_s: %.9g\n# opening_unit: %s\n# target: %.9g\n",
                world.params.estimator.window_size, world.params.estimator.deadband_m_per_s,
                mechanism.rotates() ? "rad" : "m", mechanism.target);
   for (const DeadbandRun& run : runs) {
@@ -181,11 +183,11 @@ void PrintSummary(const std::vector<DeadbandRun>& runs, const std::string& mecha
             : Formatted("2 cm of handle travel at %.3f s; ", travel_s) +
                   Formatted("error at most %.2f deg after it, ", run.max_error_deg(true)) +
                   Formatted("%.2f deg before", run.max_error_deg(false));
-    std::printf("  dead-band %.1f mm/s: %s (%s) in %.3f s; estimate valid on %.1f%% of %zu steps; %s\n",
-                1000 * run.deadband_m_per_s, r.success ? "opened" : "did not open",
-                r.reason.c_str(), r.time_s,
-                100.0 * static_cast<double>(run.valid_steps()) / steps, run.steps.size(),
-                error.c_str());
+    std::printf(
+        "  dead-band %.1f mm/s: %s (%s) in %.3f s; estimate valid on %.1f%% of %zu steps; %s\n",
+        1000 * run.deadband_m_per_s, r.success ? "opened" : "did not open", r.reason.c_str(),
+        r.time_s, 100.0 * static_cast<double>(run.valid_steps()) / steps, run.steps.size(),
+        error.c_str());
   }
   const std::vector<double> noise = NoiseOf(runs.front());
   std::printf(
@@ -288,9 +290,11 @@ PlotDeadbandCommand::PlotDeadbandCommand(CLI::App* app)
       "and one without it (bench/plot_deadband.h)");
   deadband_->add_option("--world", world_path_, "World file (YAML)")->check(CLI::ExistingFile);
   deadband_->add_option("--mechanism", mechanism_name_, "The mechanism (default: the first)");
-  deadband_->add_option("--params", params_path_, "Controller parameter file (default: the world's)")
+  deadband_
+      ->add_option("--params", params_path_, "Controller parameter file (default: the world's)")
       ->check(CLI::ExistingFile);
-  deadband_->add_option("--faults", faults_path_, "Sensor and actuator faults (a 'faults:' section)")
+  deadband_
+      ->add_option("--faults", faults_path_, "Sensor and actuator faults (a 'faults:' section)")
       ->check(CLI::ExistingFile)
       ->capture_default_str();
   deadband_->add_option("--seed", seed_, "Seed of the sensor noise")->capture_default_str();

@@ -100,8 +100,9 @@ Eigen::Vector3d BaseGradient(const robot::ControllerParams& params, const robot:
   geometry::EndEffectorJacobian(chain, data, &J);
   const Eigen::Vector3d p_WP =
       robot.mobile_base ? robot.mobile_base->X_WP.translation() : robot.X_WB.translation();
-  return controller::BaseQualityGradient(J, controller::BaseMotionJacobian(data.X_WE.translation(), p_WP),
-                                         q, chain.limits(), params.pinv_damping);
+  return controller::BaseQualityGradient(
+      J, controller::BaseMotionJacobian(data.X_WE.translation(), p_WP), q, chain.limits(),
+      params.pinv_damping);
 }
 
 // The map of the start grasp on mechanism `index`; nullopt if that grasp is out of reach.

@@ -45,7 +45,8 @@ std::string Label(const std::string& mechanism, const std::string& controller,
   if (group.several_controllers) label += " / " + controller;
   for (std::size_t i = kDrawnAxes; i < group.axes.size(); ++i) {
     const auto value = overrides.find(group.axes[i]);
-    label += ", " + group.axes[i] + "=" + (value == overrides.end() ? "" : OverrideValueText(*value));
+    label +=
+        ", " + group.axes[i] + "=" + (value == overrides.end() ? "" : OverrideValueText(*value));
   }
   return label;
 }
@@ -96,7 +97,8 @@ std::vector<SweepGroup> SweepGroups(const Summary& summary) {
     controllers[g].insert(row.controller);
     for (const auto& [path, value] : row.overrides.items()) {
       auto& known = paths[g];
-      auto p = std::find_if(known.begin(), known.end(), [&](const auto& k) { return k.first == path; });
+      auto p =
+          std::find_if(known.begin(), known.end(), [&](const auto& k) { return k.first == path; });
       if (p == known.end()) p = known.insert(known.end(), {path, {}});
       p->second.insert(OverrideValueText(value));
     }
@@ -131,8 +133,8 @@ void WriteSweepCells(const Summary& summary, const std::vector<SweepGroup>& grou
          "median_time_to_open_s\n";
   for (const SummaryRow& row : summary.rows) {
     const SweepGroup& g = GroupNamed(groups, row.group);
-    out << Field(row.group) << "," << Field(SweepLabel(row, g)) << "," << Field(row.mechanism) << ","
-        << Field(row.controller);
+    out << Field(row.group) << "," << Field(SweepLabel(row, g)) << "," << Field(row.mechanism)
+        << "," << Field(row.controller);
     for (std::size_t i = 0; i < kDrawnAxes; ++i) {
       if (i < g.axes.size()) {
         const auto value = row.overrides.find(g.axes[i]);
@@ -164,7 +166,8 @@ void WriteSweepEpisodes(const std::vector<ordered_json>& records,
     const std::string group = StringField(*r, "group");
     const auto overrides = r->find("overrides");
     const auto perturbed = r->find("perturbed");
-    const ordered_json& values = perturbed != r->end() && perturbed->is_object() ? *perturbed : kNone;
+    const ordered_json& values =
+        perturbed != r->end() && perturbed->is_object() ? *perturbed : kNone;
     const std::string mechanism = StringField(*r, "mechanism");
     const std::string controller = StringField(*r, "controller");
     out << r->at("id").get<long>() << "," << Field(group) << ","
@@ -189,7 +192,8 @@ PlotSweepCommand::PlotSweepCommand(CLI::App* app) {
   sweep_->add_option("files", paths_, "The JSON-lines files of one suite (its shards' outputs)")
       ->required()
       ->check(CLI::ExistingFile);
-  sweep_->add_option("--out-dir", out_dir_, "Folder of the CSVs and PNGs (default: the first file's)");
+  sweep_->add_option("--out-dir", out_dir_,
+                     "Folder of the CSVs and PNGs (default: the first file's)");
   sweep_->add_option("--prefix", prefix_,
                      "File names NAME_cells.csv, NAME_<group>.png ... (default: the first file's "
                      "name without its extension)");
@@ -208,7 +212,8 @@ int PlotSweepCommand::Run() const {
   const Summary summary = Summarize(records);
   const std::vector<SweepGroup> groups = SweepGroups(summary);
   for (const std::string& name : only_groups_) {
-    if (std::none_of(groups.begin(), groups.end(), [&](const SweepGroup& g) { return g.name == name; })) {
+    if (std::none_of(groups.begin(), groups.end(),
+                     [&](const SweepGroup& g) { return g.name == name; })) {
       std::string known;
       for (const SweepGroup& g : groups) known += (known.empty() ? "" : ", ") + g.name;
       std::cerr << "ajar plot sweep: --group: no group '" << name << "' in the sweep (it has "
@@ -216,7 +221,8 @@ int PlotSweepCommand::Run() const {
       return kExitInputError;
     }
   }
-  const std::optional<std::filesystem::path> made_dir = MakeOutputDir("ajar plot sweep", out_dir_, first);
+  const std::optional<std::filesystem::path> made_dir =
+      MakeOutputDir("ajar plot sweep", out_dir_, first);
   if (!made_dir) return kExitInputError;
   const std::filesystem::path& dir = *made_dir;
   const std::string cells_path = (dir / (prefix + "_cells.csv")).lexically_normal().string();
@@ -237,7 +243,8 @@ int PlotSweepCommand::Run() const {
     if (!only_groups_.empty() &&
         std::find(only_groups_.begin(), only_groups_.end(), g.name) == only_groups_.end())
       continue;
-    pngs.push_back((dir / (prefix + "_" + FileNamePart(g.name) + ".png")).lexically_normal().string());
+    pngs.push_back(
+        (dir / (prefix + "_" + FileNamePart(g.name) + ".png")).lexically_normal().string());
     args.insert(args.end(), {g.name, pngs.back()});
   }
   const std::string failure = RunPlotScript("sweep.py", args);

@@ -92,7 +92,8 @@ int PlotTraceCommand::Run() const {
   std::string row;
   if (!NextDataLine(in, &row)) return input_error("has no rows (the episode took no step)");
 
-  const std::optional<std::filesystem::path> made_dir = MakeOutputDir("ajar plot trace", out_dir_, trace);
+  const std::optional<std::filesystem::path> made_dir =
+      MakeOutputDir("ajar plot trace", out_dir_, trace);
   if (!made_dir) return kExitInputError;
   const std::filesystem::path& dir = *made_dir;
   const std::string failure = RunPlotScript("trace.py", {trace_path_, dir.string(), prefix});

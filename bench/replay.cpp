@@ -90,8 +90,9 @@ int ReplayCommand::Run() const {
     options.rate_hz = rate_hz_;
     html = ReplayHtml(BuildReplayData(trace, world, options), viewer_js);
     if (trace.dropped_torn_last_row)
-      std::cerr << "ajar replay: " << trace_path_
-                << ": its last line is cut short (a run killed while writing it?): replayed without it\n";
+      std::cerr
+          << "ajar replay: " << trace_path_
+          << ": its last line is cut short (a run killed while writing it?): replayed without it\n";
   } catch (const ReplayError& e) {
     const std::string what = e.what();
     // ReadTrace names the file itself; the checks after it do not.

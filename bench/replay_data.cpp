@@ -129,7 +129,8 @@ struct TraceColumns {
         base_x(trace.Column("base_x_m")),
         base_y(trace.Column("base_y_m")),
         base_yaw(trace.Column("base_yaw_rad")) {
-    for (int i = 0; i < num_joints; ++i) q.push_back(trace.Column("q" + std::to_string(i) + "_rad"));
+    for (int i = 0; i < num_joints; ++i)
+      q.push_back(trace.Column("q" + std::to_string(i) + "_rad"));
     const std::string one_more = "q" + std::to_string(num_joints) + "_rad";
     if (std::find(trace.columns.begin(), trace.columns.end(), one_more) != trace.columns.end())
       throw ReplayError("the trace has more joint columns than the " + std::to_string(num_joints) +

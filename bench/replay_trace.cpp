@@ -44,16 +44,17 @@ std::string Trimmed(const std::string& s) {
 int Trace::Column(const std::string& name) const {
   const auto it = std::find(columns.begin(), columns.end(), name);
   if (it == columns.end())
-    throw ReplayError("not a trace of `ajar run --trace` (ajar/sim/trace_writer.h): it lacks the column " +
-                      name);
+    throw ReplayError(
+        "not a trace of `ajar run --trace` (ajar/sim/trace_writer.h): it lacks the column " + name);
   return static_cast<int>(it - columns.begin());
 }
 
 const std::string& Trace::Meta(const std::string& key) const {
   const auto it = meta.find(key);
   if (it == meta.end())
-    throw ReplayError("it lacks the '# " + key +
-                      ": ...' line (a trace of `ajar run --trace`, ajar/sim/trace_writer.h, has one)");
+    throw ReplayError(
+        "it lacks the '# " + key +
+        ": ...' line (a trace of `ajar run --trace`, ajar/sim/trace_writer.h, has one)");
   return it->second;
 }
 
@@ -115,7 +116,8 @@ ReplayWorld LoadReplayWorld(const Trace& trace) {
   // A trace written before the '# params' line: the world's own parameter file.
   out.world = config::LoadWorldFile(world_path, params == trace.meta.end() ? "" : params->second);
   const std::string& mechanism = trace.Meta("mechanism");
-  if (const auto seed_text = trace.meta.find("random_mechanism_seed"); seed_text != trace.meta.end()) {
+  if (const auto seed_text = trace.meta.find("random_mechanism_seed");
+      seed_text != trace.meta.end()) {
     const std::optional<std::uint64_t> seed = scenario::ParseSeed(seed_text->second);
     if (!seed)
       throw ReplayError("'# random_mechanism_seed': expected a seed of decimal digits, got '" +
@@ -130,7 +132,8 @@ ReplayWorld LoadReplayWorld(const Trace& trace) {
     out.world = scenario::RandomMechanismWorld(out.world, drawn);
   }
   const std::optional<int> index = out.world.FindMechanism(mechanism);
-  if (!index) throw ReplayError(NoSuchMechanism(world_path, mechanism) + ", but the trace is of it");
+  if (!index)
+    throw ReplayError(NoSuchMechanism(world_path, mechanism) + ", but the trace is of it");
   out.mechanism_index = *index;
   const bool world_has_base = out.world.robot.mobile_base.has_value();
   if (trace.Meta("has_base") != (world_has_base ? "1" : "0"))

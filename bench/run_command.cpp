@@ -44,7 +44,8 @@ void PrintSummary(const sim::EpisodeResult& r) {
 }  // namespace
 
 RunCommand::RunCommand(CLI::App* app) : world_path_(AJAR_DEFAULT_WORLD) {
-  run_ = app->add_subcommand("run", "Run one episode (from the robot's home unless --start grasped)");
+  run_ =
+      app->add_subcommand("run", "Run one episode (from the robot's home unless --start grasped)");
   run_->add_option("--world", world_path_, "World file (YAML)")->check(CLI::ExistingFile);
   CLI::Option* mechanism_option = run_->add_option(
       "--mechanism", mechanism_name_, "Mechanism of the world (default: the first)");
@@ -103,7 +104,8 @@ bool RunCommand::MakeOptions(const config::WorldSpec& world, sim::EpisodeOptions
   }
   if (!controller_plugin_.empty()) {  // one that cannot be used: the episode says why
     std::string load_error;
-    options->custom_controller = robot::LoadControllerPluginOrFailing(controller_plugin_, &load_error);
+    options->custom_controller =
+        robot::LoadControllerPluginOrFailing(controller_plugin_, &load_error);
     if (!load_error.empty()) std::cerr << "ajar run: " << load_error << "\n";
   }
   options->seed = noise_seed_;
@@ -167,8 +169,9 @@ int RunCommand::RunRandom(const config::WorldSpec& world, sim::EpisodeOptions op
     trace->DescribeExtra("random_mechanism_seed", std::to_string(*seed));
     // Absolute, as the trace's other paths: `ajar replay` draws the mechanism again from it.
     if (!random_ranges_path_.empty())
-      trace->DescribeExtra("random_ranges",
-                           std::filesystem::absolute(random_ranges_path_).lexically_normal().string());
+      trace->DescribeExtra(
+          "random_ranges",
+          std::filesystem::absolute(random_ranges_path_).lexically_normal().string());
   }
   RunAndPrint(drawn_world, 0, options, trace,
               "random mechanism " + drawn.spec.name + ": " + scenario::ToString(drawn.kind) +

@@ -38,7 +38,8 @@ std::string ReadText(const std::string& path) {
 // A name that can stand in a file name (the default output is bench-<suite name>.jsonl).
 bool IsPlainName(const std::string& name) {
   for (char c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') return false;
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.')
+      return false;
   return !name.empty() && name[0] != '.';
 }
 
@@ -86,7 +87,8 @@ struct GridValue {
 // (config::LoadParamsFromYaml, at the world's time step); a rejection names `blame`, with the
 // parameter reader's own words.
 config::ParameterFile ParamsWith(const YAML::Node& params_file, const config::WorldSpec& world,
-                                 const std::vector<const GridValue*>& values, const YamlValue& blame) {
+                                 const std::vector<const GridValue*>& values,
+                                 const YamlValue& blame) {
   YAML::Node tree = YAML::Clone(params_file);
   std::string with;
   for (const GridValue* v : values) {
@@ -128,7 +130,9 @@ std::vector<ParamSetting> ReadGrid(std::optional<YamlValue> grid, const config::
     axes.push_back(std::move(axis));
   }
   map.Finish();
-  if (axes.empty()) grid->Fail(ConfigProblem{"", "", "at least one parameter path", "expected at least one parameter path"});
+  if (axes.empty())
+    grid->Fail(ConfigProblem{"", "", "at least one parameter path",
+                             "expected at least one parameter path"});
 
   std::vector<ParamSetting> settings;
   std::vector<std::size_t> at(axes.size(), 0);
@@ -148,9 +152,9 @@ std::vector<ParamSetting> ReadGrid(std::optional<YamlValue> grid, const config::
 }
 
 // `mechanisms`: 'all' or a list of the world's mechanism names.
-std::vector<SuiteMechanism> ReadNamedMechanisms(const YamlValue& f,
-                                                const std::shared_ptr<const config::WorldSpec>& world,
-                                                const std::string& world_path) {
+std::vector<SuiteMechanism> ReadNamedMechanisms(
+    const YamlValue& f, const std::shared_ptr<const config::WorldSpec>& world,
+    const std::string& world_path) {
   std::vector<SuiteMechanism> out;
   if (f.IsScalar() && f.node().Scalar() == "all") {
     for (std::size_t i = 0; i < world->mechanisms.size(); ++i)
@@ -158,19 +162,23 @@ std::vector<SuiteMechanism> ReadNamedMechanisms(const YamlValue& f,
     return out;
   }
   const std::string expected = "'all' or a list of mechanism names";
-  if (f.IsScalar()) f.Fail(ConfigProblem{"", "", expected, "expected " + expected + ", got '" + f.node().Scalar() + "'"});
+  if (f.IsScalar())
+    f.Fail(ConfigProblem{"", "", expected,
+                         "expected " + expected + ", got '" + f.node().Scalar() + "'"});
   for (const YamlValue& item : f.Items()) {
     const std::string name = item.String();
     const std::optional<int> index = world->FindMechanism(name);
     if (!index) {
       std::string names;
       for (const auto& m : world->mechanisms) names += (names.empty() ? "" : ", ") + m.name;
-      item.Fail(ConfigProblem{"", "", "one of " + names,
-                              "world " + world_path + " has no mechanism '" + name + "' (it has: " + names + ")"});
+      item.Fail(ConfigProblem{
+          "", "", "one of " + names,
+          "world " + world_path + " has no mechanism '" + name + "' (it has: " + names + ")"});
     }
     for (const SuiteMechanism& earlier : out)
       if (earlier.name == name)
-        item.Fail(ConfigProblem{"", "", "a mechanism not given before", "mechanism '" + name + "' given twice"});
+        item.Fail(ConfigProblem{"", "", "a mechanism not given before",
+                                "mechanism '" + name + "' given twice"});
     out.push_back({name, world, *index});
   }
   return out;
@@ -190,8 +198,10 @@ std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldS
     const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
     try {
       const scenario::RandomMechanism drawn = scenario::DrawRandomMechanism(seed, ranges, world);
-      out.push_back({drawn.spec.name,
-                     std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(world, drawn)), 0});
+      out.push_back(
+          {drawn.spec.name,
+           std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(world, drawn)),
+           0});
     } catch (const std::exception& e) {  // ConfigError: nothing drawn passes (or the model's)
       r.FailHere("random mechanism of seed " + std::to_string(seed) + ": " + e.what());
     }
@@ -218,19 +228,23 @@ scenario::RandomMechanismRanges ReadRanges(YamlMap& g, const std::string& suite_
   }
 }
 
-std::vector<SuiteMechanism> ReadMechanisms(YamlMap& g, const std::shared_ptr<const config::WorldSpec>& world,
-                                           const std::string& world_path, const std::string& suite_path,
+std::vector<SuiteMechanism> ReadMechanisms(YamlMap& g,
+                                           const std::shared_ptr<const config::WorldSpec>& world,
+                                           const std::string& world_path,
+                                           const std::string& suite_path,
                                            std::vector<std::string>* files_read) {
   const bool named = g.Has("mechanisms"), random = g.Has("random_mechanisms");
   if (named == random)
     g.FailHere("give exactly one of 'mechanisms' (names or 'all') and 'random_mechanisms'");
-  if (named && g.Has("random_ranges")) g.Fail("random_ranges", "is for a group of 'random_mechanisms'");
+  if (named && g.Has("random_ranges"))
+    g.Fail("random_ranges", "is for a group of 'random_mechanisms'");
   if (named) return ReadNamedMechanisms(g.Value("mechanisms"), world, world_path);
   const scenario::RandomMechanismRanges ranges = ReadRanges(g, suite_path, files_read);
   return ReadRandomMechanisms(g.Map("random_mechanisms"), *world, ranges);
 }
 
-std::vector<robot::ControllerKind> ReadControllers(std::optional<YamlValue> f, const config::WorldSpec& world) {
+std::vector<robot::ControllerKind> ReadControllers(std::optional<YamlValue> f,
+                                                   const config::WorldSpec& world) {
   if (!f) return {robot::DefaultController(world.robot)};
   std::vector<robot::ControllerKind> out;
   for (const YamlValue& item : f->Items()) {
@@ -240,10 +254,12 @@ std::vector<robot::ControllerKind> ReadControllers(std::optional<YamlValue> f, c
       item.Fail(ConfigProblem{"", "", "joint, follow or cartesian",
                               "expected joint, follow or cartesian, got '" + name + "'"});
     const std::string mismatch = sim::ControllerMismatch(world, *kind);
-    if (!mismatch.empty()) item.Fail(ConfigProblem{"", "", "a controller the robot can run", mismatch});
+    if (!mismatch.empty())
+      item.Fail(ConfigProblem{"", "", "a controller the robot can run", mismatch});
     for (robot::ControllerKind earlier : out)
       if (earlier == *kind)
-        item.Fail(ConfigProblem{"", "", "a controller not given before", "controller '" + name + "' given twice"});
+        item.Fail(ConfigProblem{"", "", "a controller not given before",
+                                "controller '" + name + "' given twice"});
     out.push_back(*kind);
   }
   return out;
@@ -261,7 +277,8 @@ std::vector<std::uint64_t> ReadSeeds(const YamlValue& f) {
     const std::uint64_t seed = item.Seed();
     for (std::uint64_t earlier : seeds)
       if (earlier == seed)
-        item.Fail(ConfigProblem{"", "", "a seed not given before", "seed " + item.node().Scalar() + " given twice"});
+        item.Fail(ConfigProblem{"", "", "a seed not given before",
+                                "seed " + item.node().Scalar() + " given twice"});
     seeds.push_back(seed);
   }
   return seeds;
@@ -294,29 +311,34 @@ sim::EpisodeStart ReadStart(const YamlValue& start, const config::WorldSpec& wor
   const std::string name = start.String();
   const std::optional<sim::EpisodeStart> kind = sim::EpisodeStartFromString(name);
   if (!kind)
-    start.Fail(ConfigProblem{"", "", "'grasped' or 'home'", "expected 'grasped' or 'home', got '" + name + "'"});
+    start.Fail(ConfigProblem{"", "", "'grasped' or 'home'",
+                             "expected 'grasped' or 'home', got '" + name + "'"});
   if (*kind != sim::EpisodeStart::kHome) return *kind;
   const auto refuse = [&start](const std::string& why) {
     start.Fail(ConfigProblem{"", "", "a world that can start from home", why});
   };
-  if (!world.robot.home_rad) refuse("'home' needs the world's robot.home_deg (" + world.path + " has none)");
+  if (!world.robot.home_rad)
+    refuse("'home' needs the world's robot.home_deg (" + world.path + " has none)");
   if (world.robot.mobile_base && !world.params.mobile)
     refuse("'home' of a mobile robot needs the parameter file's 'mobile' section (its critical "
            "zone; " + world.params_path + " has none)");
   if (!world.params.approach)
-    refuse("'home' needs the parameter file's 'approach' section (" + world.params_path + " has none)");
+    refuse("'home' needs the parameter file's 'approach' section (" + world.params_path +
+           " has none)");
   if (group.mechanisms.front().world.get() != &world)
     refuse("'home' is for a world's own mechanisms, not random ones (they stand alone)");
   return *kind;
 }
 
-SuiteGroup ReadGroup(YamlMap g, const std::string& suite_path, std::vector<std::string>* files_read) {
+SuiteGroup ReadGroup(YamlMap g, const std::string& suite_path,
+                     std::vector<std::string>* files_read) {
   SuiteGroup group;
   group.name = g.String("name");
   const YamlValue world_field = g.Value("world");
   group.world = world_field.String();
   std::string params_path;
-  if (const std::optional<YamlValue> p = g.Find("params")) params_path = config::ResolvePath(suite_path, p->String());
+  if (const std::optional<YamlValue> p = g.Find("params"))
+    params_path = config::ResolvePath(suite_path, p->String());
   std::shared_ptr<const config::WorldSpec> world;
   try {
     world = std::make_shared<const config::WorldSpec>(
@@ -328,7 +350,8 @@ SuiteGroup ReadGroup(YamlMap g, const std::string& suite_path, std::vector<std::
   files_read->push_back(world->params_path);
   group.mechanisms = ReadMechanisms(g, world, group.world, suite_path, files_read);
   group.controllers = ReadControllers(g.Find("controllers"), *world);
-  if (const std::optional<YamlValue> start = g.Find("start")) group.start = ReadStart(*start, *world, group);
+  if (const std::optional<YamlValue> start = g.Find("start"))
+    group.start = ReadStart(*start, *world, group);
   group.settings = ReadGrid(g.Find("grid"), *world);
   group.seeds = ReadSeeds(g.Value("seeds"));
   group.perturb = ReadPerturb(g.Find("perturb"));
@@ -344,7 +367,8 @@ std::string Expand(Suite* suite) {
     const SuiteGroup& group = suite->groups[static_cast<std::size_t>(g)];
     for (int m = 0; m < static_cast<int>(group.mechanisms.size()); ++m) {
       const SuiteMechanism& mech = group.mechanisms[static_cast<std::size_t>(m)];
-      const MechanismValues nominal = Nominal(mech.world->mechanisms[static_cast<std::size_t>(mech.index)]);
+      const MechanismValues nominal =
+          Nominal(mech.world->mechanisms[static_cast<std::size_t>(mech.index)]);
       for (robot::ControllerKind controller : group.controllers) {
         for (int s = 0; s < static_cast<int>(group.settings.size()); ++s) {
           for (std::uint64_t seed : group.seeds) {
@@ -397,9 +421,12 @@ std::uint64_t StableHash(const std::string& bytes) {
   return h;
 }
 
-MechanismValues Perturb(const MechanismValues& nominal, const PerturbRanges& r, std::uint64_t stream) {
+MechanismValues Perturb(const MechanismValues& nominal, const PerturbRanges& r,
+                        std::uint64_t stream) {
   scenario::PortableRandom random(stream);
-  const auto factor = [&random](double range) { return 1.0 + range * (2.0 * random.Uniform01() - 1.0); };
+  const auto factor = [&random](double range) {
+    return 1.0 + range * (2.0 * random.Uniform01() - 1.0);
+  };
   MechanismValues v;
   v.mass_kg = nominal.mass_kg * factor(r.mass);
   v.damping = nominal.damping * factor(r.damping);
@@ -427,10 +454,13 @@ Suite LoadSuite(const std::string& path) {
       if (suite.groups[g].name == group.name)
         item.Map().Fail(ConfigProblem{"name", "", "a group name not used before",
                                       "group name '" + group.name + "' is used twice"});
-    episodes += static_cast<double>(group.mechanisms.size()) * static_cast<double>(group.controllers.size()) *
-                static_cast<double>(group.settings.size()) * static_cast<double>(group.seeds.size());
+    episodes += static_cast<double>(group.mechanisms.size()) *
+                static_cast<double>(group.controllers.size()) *
+                static_cast<double>(group.settings.size()) *
+                static_cast<double>(group.seeds.size());
     if (episodes > kMaxEpisodes)
-      item.Fail(ConfigProblem{"", "", "at most 10^8 episodes", "the suite has more than 10^8 episodes with this group"});
+      item.Fail(ConfigProblem{"", "", "at most 10^8 episodes",
+                              "the suite has more than 10^8 episodes with this group"});
   }
   top.Finish();
   std::string canonical = Expand(&suite);

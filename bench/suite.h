@@ -19,7 +19,8 @@ namespace ajar::bench {
 /// Relative half-widths of the uniform perturbation of a mechanism's physical parameters: each is
 /// multiplied by 1 + r (2u - 1), u uniform in [0, 1), so 0.2 is +-20 %. 0 leaves it as it is.
 struct PerturbRanges {
-  double mass = 0;      ///< the moving body's mass and inertia tensor alike (same shape, density scaled)
+  double mass =
+      0;  ///< the moving body's mass and inertia tensor alike (same shape, density scaled)
   double damping = 0;
   double friction = 0;
   double spring = 0;    ///< spring stiffness
@@ -63,7 +64,8 @@ struct SuiteGroup {
   /// Where its episodes start (`start:`, default grasped: the figures of the shipped suites are
   /// for the hand on the handle).
   sim::EpisodeStart start = sim::EpisodeStart::kGrasped;
-  std::vector<ParamSetting> settings;  ///< the grid's cross product; one empty setting without a grid
+  std::vector<ParamSetting>
+      settings;  ///< the grid's cross product; one empty setting without a grid
   std::vector<std::uint64_t> seeds;
   PerturbRanges perturb;
 };

@@ -92,10 +92,12 @@ std::string DefaultOutputPath(const Suite& suite, const Shard& shard) {
          std::to_string(shard.count) + ".jsonl";
 }
 
-ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e, const sim::EpisodeResult& result) {
+ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e,
+                           const sim::EpisodeResult& result) {
   const SuiteGroup& group = suite.groups.at(static_cast<std::size_t>(e.group));
   const SuiteMechanism& mechanism = group.mechanisms.at(static_cast<std::size_t>(e.mechanism));
-  const config::MechanismSpec& spec = mechanism.world->mechanisms.at(static_cast<std::size_t>(mechanism.index));
+  const config::MechanismSpec& spec =
+      mechanism.world->mechanisms.at(static_cast<std::size_t>(mechanism.index));
   ordered_json overrides = ordered_json::object();
   for (const ParamOverride& o : group.settings.at(static_cast<std::size_t>(e.setting)).overrides)
     overrides[o.path] = OverrideValue(o.value);
@@ -142,8 +144,9 @@ std::set<long> PrepareResume(const std::string& path, const Suite& suite, const 
     const auto hash = r.find("suite_hash");
     if (hash == r.end() || !hash->is_string() || *hash != suite.hash)
       throw UsageError(where + "this file holds episodes of another suite (suite_hash " +
-                       (hash == r.end() ? std::string("missing") : hash->dump()) + ", " + suite.path +
-                       " has \"" + suite.hash + "\"): resume it with its own suite, or give another --out");
+                       (hash == r.end() ? std::string("missing") : hash->dump()) + ", " +
+                       suite.path + " has \"" + suite.hash +
+                       "\"): resume it with its own suite, or give another --out");
     const auto id = r.find("id");
     if (id == r.end() || !id->is_number_integer() || id->get<long>() < 0 ||
         id->get<long>() >= static_cast<long>(suite.episodes.size()))

@@ -20,8 +20,9 @@ const ordered_json& Need(const ordered_json& record, const char* key, ordered_js
   const bool number = type == ordered_json::value_t::number_float;
   if (it == record.end() || (number ? !it->is_number() : it->type() != type)) {
     const auto id = record.find("id");
-    throw ConfigError("the record of episode " + (id == record.end() ? std::string("?") : id->dump()) +
-                      ": field '" + key + "' is missing or of the wrong type (not a line of ajar bench?)");
+    throw ConfigError("the record of episode " +
+                      (id == record.end() ? std::string("?") : id->dump()) + ": field '" + key +
+                      "' is missing or of the wrong type (not a line of ajar bench?)");
   }
   return *it;
 }
@@ -72,7 +73,8 @@ JsonLines ReadJsonLines(const std::string& path) {
     }
     ordered_json record = ordered_json::parse(line, nullptr, /*allow_exceptions=*/false);
     if (!record.is_object())
-      throw ConfigError(path + ":" + std::to_string(number) + ": not a JSON object (a line of ajar bench)");
+      throw ConfigError(path + ":" + std::to_string(number) +
+                        ": not a JSON object (a line of ajar bench)");
     out.records.push_back(std::move(record));
     out.complete_bytes += line.size() + 1;
   }
@@ -127,7 +129,8 @@ Summary Summarize(std::vector<ordered_json> records) {
     const auto& [id, record] = by_id[i];
     const ordered_json& r = *record;
     if (i > 0 && by_id[i - 1].first == id)
-      throw ConfigError("episode " + std::to_string(id) + " is given twice (overlapping shards, or a "
+      throw ConfigError("episode " + std::to_string(id) +
+                        " is given twice (overlapping shards, or a "
                         "file given twice?)");
     const std::string hash = NeedString(r, "suite_hash");
     if (i == 0) {
@@ -182,13 +185,13 @@ std::string FormatSummary(const Summary& s) {
       {"group", "mechanism", "controller", "params", "n", "success", "95% interval", "time to open",
        "peak force", "perp. ratio", "est. error"}};
   for (const SummaryRow& r : s.rows) {
-    cells.push_back({r.group, r.mechanism, r.controller, SettingText(r.overrides), std::to_string(r.n),
-                     std::to_string(r.successes) + " (" +
-                         Format("%.0f%%", 100.0 * r.successes / r.n) + ")",
-                     Format("%.0f", 100 * r.ci95.low) + "-" + Format("%.0f%%", 100 * r.ci95.high),
-                     FormatOr("%.2f s", r.median_time_to_open_s), FormatOr("%.1f N", r.median_peak_force_N),
-                     FormatOr("%.2f", r.median_perp_force_ratio),
-                     FormatOr("%.2f deg", r.median_max_estimate_error_deg)});
+    cells.push_back(
+        {r.group, r.mechanism, r.controller, SettingText(r.overrides), std::to_string(r.n),
+         std::to_string(r.successes) + " (" + Format("%.0f%%", 100.0 * r.successes / r.n) + ")",
+         Format("%.0f", 100 * r.ci95.low) + "-" + Format("%.0f%%", 100 * r.ci95.high),
+         FormatOr("%.2f s", r.median_time_to_open_s), FormatOr("%.1f N", r.median_peak_force_N),
+         FormatOr("%.2f", r.median_perp_force_ratio),
+         FormatOr("%.2f deg", r.median_max_estimate_error_deg)});
   }
   constexpr std::size_t kFirstNumberColumn = 4;  // text columns left-aligned, numbers right
   std::vector<std::size_t> width(cells[0].size(), 0);

@@ -339,7 +339,8 @@ int TuneZoneCommand::Run() const {
                  ") hold the base " +
                  "still (mobile.base.enabled: false): the zone's field would never act");
   std::vector<int> mechanisms;
-  if (const std::string error = TaskIndices(world, &mechanisms); !error.empty()) return usage(error);
+  if (const std::string error = TaskIndices(world, &mechanisms); !error.empty())
+    return usage(error);
 
   std::vector<ZoneSetting> settings;
   std::vector<config::WorldSpec> worlds;
@@ -364,7 +365,8 @@ int TuneZoneCommand::Run() const {
   const std::vector<sim::EpisodeResult> results = RunEpisodes(worlds, mechanisms, jobs);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const std::vector<SettingSummary> summaries = SummarizeSettings(settings, results, mechanisms.size());
+  const std::vector<SettingSummary> summaries =
+      SummarizeSettings(settings, results, mechanisms.size());
   const SafetyBounds bounds{min_clearance_m_, min_joint_margin_deg_};
   const std::optional<std::size_t> recommended = Recommend(summaries, bounds);
 

@@ -13,7 +13,8 @@ DirectionSearch::DirectionSearch(const DirectionSearchParams& params) : params_(
 void DirectionSearch::Reset(const Eigen::Vector3d& initial_axis_W) {
   const double norm = initial_axis_W.norm();
   if (!(norm > 0) || !std::isfinite(norm))
-    throw std::invalid_argument("DirectionSearch::Reset: the initial axis must be finite and non-zero");
+    throw std::invalid_argument(
+        "DirectionSearch::Reset: the initial axis must be finite and non-zero");
   d0_W_ = initial_axis_W / norm;
   // Any fixed orthonormal pair perpendicular to d0: start from the world axis least aligned with it.
   Eigen::Index least = 0;

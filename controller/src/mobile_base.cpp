@@ -214,7 +214,8 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& p
   for (int k = 0; k < num_obstacles; ++k) {
     const ObstacleInput& obstacle = input.obstacles[static_cast<std::size_t>(k)];
     if (std::isnan(obstacle.distance_m)) command.finite = false;
-    command.min_obstacle_distance_m = std::min(command.min_obstacle_distance_m, obstacle.distance_m);
+    command.min_obstacle_distance_m =
+        std::min(command.min_obstacle_distance_m, obstacle.distance_m);
     if (!(obstacle.distance_m < obstacle_field.influence_m)) continue;
     ++command.active_obstacles;
     Repel(obstacle.distance_m, ObstacleDistanceGradient(obstacle, input.p_WP), obstacle_field,

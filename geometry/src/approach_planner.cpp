@@ -42,7 +42,8 @@ constexpr double kMarginTie = 1e-3;
 
 // Every joint's normalised limit margin, (distance to the nearer limit) / (half the joint's
 // range) in [0, 1], its minimum over the configurations of `line`; sorted ascending.
-std::vector<double> SortedLimitMargins(const JointLimits& limits, const std::vector<VectorJ>& line) {
+std::vector<double> SortedLimitMargins(const JointLimits& limits,
+                                       const std::vector<VectorJ>& line) {
   const int n = static_cast<int>(limits.lower.size());
   std::vector<double> margins(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
   for (const VectorJ& q : line) {
@@ -78,7 +79,8 @@ void CheckRequest(const KinematicChain& chain, const ApproachRequest& request) {
   for (std::size_t k = 0; k < request.ik_seeds.size(); ++k)
     check_q(request.ik_seeds[k], "ik_seeds[" + std::to_string(k) + "]");
   if (!request.grasp.direction_W)
-    throw std::invalid_argument("ApproachRequest: the grasp needs a direction_W (the approach axis)");
+    throw std::invalid_argument(
+        "ApproachRequest: the grasp needs a direction_W (the approach axis)");
   if (!request.grasp.p_WE.allFinite() || !request.grasp.direction_W->allFinite() ||
       std::abs(request.grasp.direction_W->norm() - 1) > 1e-9 ||
       std::abs(request.grasp.axis_E.norm() - 1) > 1e-9)
@@ -111,9 +113,10 @@ struct GraspLine {
   double clearance_m = 0;
 };
 std::optional<GraspLine> BuildGraspLine(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
-                                        ArmCollisionChecker* checker, const ApproachRequest& request,
-                                        const ApproachOptions& options,
-                                        const VectorJ& q_pregrasp, KinematicsData* data) {
+                                        ArmCollisionChecker* checker,
+                                        const ApproachRequest& request,
+                                        const ApproachOptions& options, const VectorJ& q_pregrasp,
+                                        KinematicsData* data) {
   const Eigen::Vector3d& d_W = *request.grasp.direction_W;
   const Eigen::Vector3d p_WP = request.grasp.p_WE - options.standoff_m * d_W;  // pre-grasp point
   const ClearanceQuery query{options.grasp_clearance_m, options.self_clearance_m,
@@ -187,7 +190,8 @@ ConfigCheck ApproachOptions::Validate() const {
     return problem;
   if (!(std::isfinite(speed_fraction) && speed_fraction > 0 && speed_fraction <= 1))
     return ConfigProblem{"speed_fraction", FormatValue(speed_fraction), "a value in (0, 1]", ""};
-  if (ConfigCheck problem = CheckPositive("max_acceleration_rad_per_s2", max_acceleration_rad_per_s2))
+  if (ConfigCheck problem =
+          CheckPositive("max_acceleration_rad_per_s2", max_acceleration_rad_per_s2))
     return problem;
   // The pre-grasp is solved with ik's margin and must lie inside the planning space.
   if (!(ik.limit_margin_rad >= limit_margin_rad))
@@ -223,7 +227,8 @@ std::optional<PreGrasp> PreGraspIk(const KinematicChain& chain, const Eigen::Iso
   std::mt19937_64 rng(StreamSeed(options.seed, kIkSeeds));
   for (int k = 0; k < options.num_random_ik_seeds; ++k) {
     VectorJ q(n);
-    for (int i = 0; i < n; ++i) q[i] = limits.lower[i] + Uniform(&rng) * (limits.upper[i] - limits.lower[i]);
+    for (int i = 0; i < n; ++i)
+      q[i] = limits.lower[i] + Uniform(&rng) * (limits.upper[i] - limits.lower[i]);
     seeds.push_back(q);
   }
 

@@ -41,7 +41,8 @@ class Reader {
     Eigen::Matrix3d I_I;  // about the COM, in the <inertial> frame's axes
     I_I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
     if (!I_I.allFinite()) Fail(where + "inertia must be finite");
-    const Eigen::Vector3d principal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I_I).eigenvalues();
+    const Eigen::Vector3d principal =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I_I).eigenvalues();
     if (!(principal.minCoeff() > 1e-12)) {
       std::ostringstream what;
       what << where << "inertia must be positive definite, got principal moments "
@@ -51,7 +52,8 @@ class Reader {
     // A physical body also obeys the triangle inequality I1 + I2 >= I3.
     if (principal[0] + principal[1] < principal[2] * (1 - 1e-9)) {
       std::ostringstream what;
-      what << where << "inertia violates the triangle inequality (no rigid body has principal moments "
+      what << where
+           << "inertia violates the triangle inequality (no rigid body has principal moments "
            << principal.transpose() << " kg m^2)";
       Fail(what.str());
     }
@@ -84,10 +86,12 @@ ArticulatedObject ReadArticulatedObjectUrdf(const std::string& path) {
       case urdf::Joint::FIXED:
         break;
       default:
-        reader.Fail("joint '" + name + "': expected a revolute, prismatic, continuous or fixed joint");
+        reader.Fail("joint '" + name +
+                    "': expected a revolute, prismatic, continuous or fixed joint");
     }
   }
-  if (movable.empty()) reader.Fail("has no movable joint, expected exactly one (revolute, prismatic or continuous)");
+  if (movable.empty())
+    reader.Fail("has no movable joint, expected exactly one (revolute, prismatic or continuous)");
   if (movable.size() > 1)
     reader.Fail("has " + std::to_string(movable.size()) + " movable joints (" + names +
                 "), expected exactly one");
@@ -122,8 +126,8 @@ ArticulatedObject ReadArticulatedObjectUrdf(const std::string& path) {
     if (!(out.lower <= 0 && out.lower >= -bound && out.upper > 0 && out.upper <= bound)) {
       std::ostringstream what;
       what << "joint '" << joint.name << "': <limit> lower=" << out.lower << " upper=" << out.upper
-           << " must hold the closed position 0: expected " << -bound << " <= lower <= 0 < upper <= "
-           << bound;
+           << " must hold the closed position 0: expected " << -bound
+           << " <= lower <= 0 < upper <= " << bound;
       reader.Fail(what.str());
     }
   } else {
@@ -133,7 +137,8 @@ ArticulatedObject ReadArticulatedObjectUrdf(const std::string& path) {
   out.inertial = reader.MovingInertial(*moving);
   out.moving_shapes = reader.Shapes(*moving);
   if (out.moving_shapes.empty())
-    reader.Fail("moving link '" + moving->name + "': needs at least one <collision> (the robot must touch it)");
+    reader.Fail("moving link '" + moving->name +
+                "': needs at least one <collision> (the robot must touch it)");
   out.base_shapes = reader.Shapes(*root);
   return out;
 }

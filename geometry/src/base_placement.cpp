@@ -108,7 +108,8 @@ double MovingBaseChecker::Clearance(const Eigen::Vector3d& pose_W) const {
 }
 
 ConfigCheck BasePlacementOptions::Validate() const {
-  if (reach_m.empty()) return ConfigProblem{"reach_m", "an empty list", "at least one distance", ""};
+  if (reach_m.empty())
+    return ConfigProblem{"reach_m", "an empty list", "at least one distance", ""};
   for (std::size_t i = 0; i < reach_m.size(); ++i)
     if (ConfigCheck problem = CheckPositive("reach_m[" + std::to_string(i) + "]", reach_m[i]))
       return problem;
@@ -184,8 +185,9 @@ std::vector<BaseCandidate> PlaceBase(const MovingBaseChecker& checker,
     reachable.push_back(c);
     if (static_cast<int>(reachable.size()) == options.enough_reachable) break;
   }
-  std::stable_sort(reachable.begin(), reachable.end(),
-                   [](const BaseCandidate& a, const BaseCandidate& b) { return a.score > b.score; });
+  std::stable_sort(
+      reachable.begin(), reachable.end(),
+      [](const BaseCandidate& a, const BaseCandidate& b) { return a.score > b.score; });
   return reachable;
 }
 
@@ -263,7 +265,8 @@ BasePath PlanBasePath(const MovingBaseChecker& checker, const Eigen::Vector3d& s
     if (k + 1 == waypoints.size()) break;
     const VectorJ& p = waypoints[k];
     const VectorJ& q = waypoints[k + 1];
-    const int steps = std::max(1, static_cast<int>(std::ceil((q - p).norm() / options.resolution_m)));
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil((q - p).norm() / options.resolution_m)));
     for (int s = 0; s <= steps; ++s)
       path.clearance_m = std::min(
           path.clearance_m,

@@ -33,7 +33,8 @@ std::string Format(double value) {
 // The zone in P (see the header for the rule).
 CollisionShape ZoneShape(const PlatformModel& platform, const BaseZoneParams& params) {
   Eigen::AlignedBox3d box;  // empty
-  for (const CollisionShape& shape : platform.shapes) box.extend(internal::BoundingBox(shape, shape.X_LS));
+  for (const CollisionShape& shape : platform.shapes)
+    box.extend(internal::BoundingBox(shape, shape.X_LS));
   const double top = params.height_m > 0 ? params.height_m : box.max().z() + params.margin_m;
   if (top < box.max().z()) {
     throw std::invalid_argument("BaseZone: height_m " + Format(params.height_m) +

@@ -94,9 +94,10 @@ double DirectionError(const Eigen::Vector3d& axis_W, const Eigen::Vector3d& dire
 // bound that the step would push further out is locked for this iteration (its column removed)
 // and the step solved again; otherwise clamping would undo the same part of every step and the
 // solver would stall against the limit. *locked is the workspace of the locks (n entries).
-Eigen::VectorXd StepWithinLimits(const Eigen::MatrixXd& A, const Eigen::VectorXd& e, const VectorJ& q,
-                                 const VectorJ& q_rest, const VectorJ& lower, const VectorJ& upper,
-                                 double lambda2, double posture_gain, std::vector<bool>* locked) {
+Eigen::VectorXd StepWithinLimits(const Eigen::MatrixXd& A, const Eigen::VectorXd& e,
+                                 const VectorJ& q, const VectorJ& q_rest, const VectorJ& lower,
+                                 const VectorJ& upper, double lambda2, double posture_gain,
+                                 std::vector<bool>* locked) {
   const int n = static_cast<int>(q.size());
   Eigen::VectorXd dq(n);
   std::fill(locked->begin(), locked->end(), false);

@@ -144,7 +144,8 @@ void MassMatrix(const KinematicChain& chain, const KinematicsData& data, MatrixJ
       Jw.col(i) = AngularColumn(chain, data, i);
     }
     IJw.leftCols(k).noalias() = I_C_W * Jw.leftCols(k);
-    M->topLeftCorner(k, k).noalias() += inertial.mass_kg * Jv.leftCols(k).transpose() * Jv.leftCols(k);
+    M->topLeftCorner(k, k).noalias() +=
+        inertial.mass_kg * Jv.leftCols(k).transpose() * Jv.leftCols(k);
     M->topLeftCorner(k, k).noalias() += Jw.leftCols(k).transpose() * IJw.leftCols(k);
   }
   // Rounding in the products is not symmetric; mirror the lower triangle so M is exactly so.

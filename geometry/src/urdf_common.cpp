@@ -27,7 +27,8 @@ class CapturingLogHandler : public console_bridge::OutputHandler {
 
 }  // namespace
 
-urdf::ModelInterfaceSharedPtr ParseUrdfCapturingErrors(const std::string& text, std::string* errors) {
+urdf::ModelInterfaceSharedPtr ParseUrdfCapturingErrors(const std::string& text,
+                                                       std::string* errors) {
   // console_bridge's handler is process-global: serialise the readers that swap it.
   static std::mutex mutex;
   const std::lock_guard<std::mutex> lock(mutex);
@@ -153,7 +154,8 @@ Inertial CombineInertials(const Inertial& a, const Inertial& b) {
 
 void RigidBodyReader::Fail(const std::string& what) const { throw ModelError(source_, what); }
 
-urdf::LinkConstSharedPtr RigidBodyReader::FindLink(const std::string& name, const char* role) const {
+urdf::LinkConstSharedPtr RigidBodyReader::FindLink(const std::string& name,
+                                                   const char* role) const {
   urdf::LinkConstSharedPtr link = model_.getLink(name);
   if (!link) Fail(std::string(role) + " link '" + name + "' is not in the model");
   return link;

@@ -47,8 +47,8 @@ std::string DefaultTracePath(const std::string& mechanism) {
     failed += Format("  - the arm reached %.1f mm into its platform\n",
                      -1000.0 * r.min_arm_base_distance_m, 0, 0);
   const std::string summary =
-      "task '" + r.mechanism + "' with controller '" + r.controller + "': ended '" + r.reason + "'" +
-      Format(" at %.3f s, opening %.4g", r.time_s, r.opening, 0) + " " + unit +
+      "task '" + r.mechanism + "' with controller '" + r.controller + "': ended '" + r.reason +
+      "'" + Format(" at %.3f s, opening %.4g", r.time_s, r.opening, 0) + " " + unit +
       Format(" of %.4g, peak force %.2f N", r.target, r.peak_force_N, 0) + "\n" +
       (trace_path.empty() ? std::string() : "  trace: " + trace_path + "\n");
   if (failed.empty()) return ::testing::AssertionSuccess() << summary;
@@ -62,7 +62,8 @@ std::string DefaultTracePath(const std::string& mechanism) {
   const std::optional<int> index = world.FindMechanism(mechanism);
   if (!index) {
     std::string known;
-    for (const config::MechanismSpec& m : world.mechanisms) known += (known.empty() ? "" : ", ") + m.name;
+    for (const config::MechanismSpec& m : world.mechanisms)
+      known += (known.empty() ? "" : ", ") + m.name;
     return ::testing::AssertionFailure()
            << world.path << " has no mechanism '" << mechanism << "' (it has " << known << ")";
   }

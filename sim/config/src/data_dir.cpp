@@ -29,7 +29,8 @@ std::string Normal(const fs::path& dir) {
 // The folder of the file this function was loaded from (libajar_data.so), or empty.
 fs::path OwnLibraryDir() {
   Dl_info info{};
-  if (dladdr(reinterpret_cast<const void*>(&OwnLibraryDir), &info) == 0 || info.dli_fname == nullptr)
+  if (dladdr(reinterpret_cast<const void*>(&OwnLibraryDir), &info) == 0 ||
+      info.dli_fname == nullptr)
     return {};
   return fs::path(info.dli_fname).parent_path();
 }
@@ -39,9 +40,10 @@ fs::path OwnLibraryDir() {
 std::string DataDir() {
   if (const char* env = std::getenv(kDataDirEnvVar); env != nullptr) {
     if (!HoldsData(env))
-      throw ConfigError(std::string(kDataDirEnvVar) + "='" + env +
-                        "' holds no robots/ folder: expected ajar's data folder (<prefix>/share/ajar "
-                        "or the source tree's worlds/)");
+      throw ConfigError(
+          std::string(kDataDirEnvVar) + "='" + env +
+          "' holds no robots/ folder: expected ajar's data folder (<prefix>/share/ajar "
+          "or the source tree's worlds/)");
     return Normal(env);
   }
   std::string tried;

@@ -15,8 +15,9 @@ geometry::CollisionShape ReadShapeFields(YamlMap& s, double max_size_m, bool wit
   geometry::CollisionShape shape;
   const bool box = s.Has("size_m"), cylinder = s.Has("radius_m") || s.Has("length_m");
   if (box && cylinder)
-    s.Fail(ConfigProblem{"size_m", "", "a box or a cylinder",
-                         "give 'size_m' (a box) or 'radius_m' and 'length_m' (a cylinder), not both"});
+    s.Fail(
+        ConfigProblem{"size_m", "", "a box or a cylinder",
+                      "give 'size_m' (a box) or 'radius_m' and 'length_m' (a cylinder), not both"});
   if (box) {
     shape.kind = geometry::CollisionShape::Kind::kBox;
     shape.box_size_m = s.Vector3("size_m", 1e-3, max_size_m);
@@ -25,9 +26,10 @@ geometry::CollisionShape ReadShapeFields(YamlMap& s, double max_size_m, bool wit
     shape.radius_m = s.Number("radius_m", 1e-3, max_size_m);
     shape.length_m = s.Number("length_m", 1e-3, max_size_m);
   } else {
-    s.Fail(ConfigProblem{"size_m", "", "a box or a cylinder",
-                         "missing (required: 'size_m' for a box, or 'radius_m' and 'length_m' for a "
-                         "cylinder)"});
+    s.Fail(
+        ConfigProblem{"size_m", "", "a box or a cylinder",
+                      "missing (required: 'size_m' for a box, or 'radius_m' and 'length_m' for a "
+                      "cylinder)"});
   }
   if (with_pose) shape.X_LS = s.Pose("pose");
   return shape;
@@ -98,9 +100,10 @@ void ReadHandle(YamlMap h, const Eigen::Isometry3d& X_WG, MechanismSpec* s) {
     shape.X_LS = X_MW * X_WG * shape.X_LS;
     const double gap = DistanceToShape(shape, p_MH);
     if (gap > kMaxHandleToShape_m) {
-      h.Fail(ConfigProblem{"point_m", "", "within " + metres(kMaxHandleToShape_m) + " of the handle's shape",
-                           "the handle point is " + metres(gap) + " from the handle's shape, expected within " +
-                               metres(kMaxHandleToShape_m) + " (the hand holds the handle)"});
+      h.Fail(ConfigProblem{
+          "point_m", "", "within " + metres(kMaxHandleToShape_m) + " of the handle's shape",
+          "the handle point is " + metres(gap) + " from the handle's shape, expected within " +
+              metres(kMaxHandleToShape_m) + " (the hand holds the handle)"});
     }
     s->handle_shape = shape;
   }
@@ -108,16 +111,18 @@ void ReadHandle(YamlMap h, const Eigen::Isometry3d& X_WG, MechanismSpec* s) {
   for (const auto& shape : s->shapes) gap = std::min(gap, DistanceToShape(shape, p_MH));
   if (gap > kMaxHandleGap_m) {
     h.Fail(ConfigProblem{"point_m", "", "within " + metres(kMaxHandleGap_m) + " of the moving body",
-                         "the handle point is " + metres(gap) + " from the moving body, expected within " +
-                             metres(kMaxHandleGap_m) + " (a handle belongs to the body it moves)"});
+                         "the handle point is " + metres(gap) +
+                             " from the moving body, expected within " + metres(kMaxHandleGap_m) +
+                             " (a handle belongs to the body it moves)"});
   }
   if (s->rotates()) {
     const Eigen::Vector3d r = s->p_WH - s->p_WA;
     const double lever = (r - r.dot(s->axis_W) * s->axis_W).norm();
     if (lever < kMinLeverArm_m) {
-      h.Fail(ConfigProblem{"point_m", "", "at least " + metres(kMinLeverArm_m) + " from the joint axis",
-                           "the handle point is " + metres(lever) + " from the joint axis, expected at least " +
-                               metres(kMinLeverArm_m) + " (on the axis it has no direction to move)"});
+      h.Fail(ConfigProblem{
+          "point_m", "", "at least " + metres(kMinLeverArm_m) + " from the joint axis",
+          "the handle point is " + metres(lever) + " from the joint axis, expected at least " +
+              metres(kMinLeverArm_m) + " (on the axis it has no direction to move)"});
     }
   }
   h.Finish();
@@ -166,8 +171,9 @@ MechanismSpec ReadYamlMechanism(YamlMap& m, MechanismSpec s) {
   if (type == "revolute") s.type = MechanismSpec::Type::kRevolute;
   else if (type == "prismatic") s.type = MechanismSpec::Type::kPrismatic;
   else if (type == "continuous") s.type = MechanismSpec::Type::kContinuous;
-  else m.Fail(ConfigProblem{"type", "", "'revolute', 'prismatic' or 'continuous'",
-                            "expected 'revolute', 'prismatic' or 'continuous', got '" + type + "'"});
+  else
+    m.Fail(ConfigProblem{"type", "", "'revolute', 'prismatic' or 'continuous'",
+                         "expected 'revolute', 'prismatic' or 'continuous', got '" + type + "'"});
 
   s.axis_W = m.UnitVector3("axis");
   if (s.rotates()) s.p_WA = m.Vector3("axis_point_m");
@@ -207,7 +213,8 @@ MechanismSpec ReadYamlMechanism(YamlMap& m, MechanismSpec s) {
 
 // A mechanism from a URDF (`urdf`, `pose`) and the fields URDF lacks, inline or in a `side` file.
 // Shapes of the URDF's base link become static furniture.
-MechanismSpec ReadUrdfMechanism(YamlMap& m, MechanismSpec s, std::vector<FurnitureSpec>* furniture) {
+MechanismSpec ReadUrdfMechanism(YamlMap& m, MechanismSpec s,
+                                std::vector<FurnitureSpec>* furniture) {
   s.urdf_path = ResolvePath(m.file(), m.String("urdf"));
   geometry::ArticulatedObject urdf;
   try {
@@ -217,9 +224,15 @@ MechanismSpec ReadUrdfMechanism(YamlMap& m, MechanismSpec s, std::vector<Furnitu
   }
   const Eigen::Isometry3d X_WF = m.Pose("pose");
   switch (urdf.joint_type) {
-    case geometry::ArticulatedObject::Joint::kRevolute: s.type = MechanismSpec::Type::kRevolute; break;
-    case geometry::ArticulatedObject::Joint::kPrismatic: s.type = MechanismSpec::Type::kPrismatic; break;
-    case geometry::ArticulatedObject::Joint::kContinuous: s.type = MechanismSpec::Type::kContinuous; break;
+    case geometry::ArticulatedObject::Joint::kRevolute:
+      s.type = MechanismSpec::Type::kRevolute;
+      break;
+    case geometry::ArticulatedObject::Joint::kPrismatic:
+      s.type = MechanismSpec::Type::kPrismatic;
+      break;
+    case geometry::ArticulatedObject::Joint::kContinuous:
+      s.type = MechanismSpec::Type::kContinuous;
+      break;
   }
   s.X_WM = X_WF * urdf.X_FM;
   s.axis_W = s.X_WM.linear() * urdf.axis_M;
@@ -243,7 +256,8 @@ MechanismSpec ReadUrdfMechanism(YamlMap& m, MechanismSpec s, std::vector<Furnitu
   }
   for (std::size_t i = 0; i < urdf.base_shapes.size(); ++i) {
     FurnitureSpec piece;
-    piece.name = s.name + "/" + urdf.base_link + (urdf.base_shapes.size() > 1 ? "/" + std::to_string(i) : "");
+    piece.name = s.name + "/" + urdf.base_link +
+                 (urdf.base_shapes.size() > 1 ? "/" + std::to_string(i) : "");
     piece.X_WF = X_WF;
     piece.shape = urdf.base_shapes[i];
     furniture->push_back(piece);

@@ -31,8 +31,10 @@ SensorFaults ReadFaults(YamlMap f) {
   faults.ft_torque_noise_Nm = number("ft_torque_noise_Nm", 100, 0);
   faults.ft_force_bias_N = number("ft_force_bias_N", 1000, 0);
   faults.ft_torque_bias_Nm = number("ft_torque_bias_Nm", 100, 0);
-  faults.control_delay_cycles = f.Has("control_delay_cycles") ? f.Integer("control_delay_cycles", 0, 1000) : 0;
-  faults.torque_limit_scale = f.Has("torque_limit_scale") ? f.Number("torque_limit_scale", 0.01, 1) : 1.0;
+  faults.control_delay_cycles =
+      f.Has("control_delay_cycles") ? f.Integer("control_delay_cycles", 0, 1000) : 0;
+  faults.torque_limit_scale =
+      f.Has("torque_limit_scale") ? f.Number("torque_limit_scale", 0.01, 1) : 1.0;
   f.Finish();
   return faults;
 }
@@ -141,8 +143,9 @@ robot::BaseParams ReadBase(YamlMap b) {
 
 geometry::BaseZoneParams ReadZone(YamlMap z) {
   geometry::BaseZoneParams p;
-  p.shape = ReadChoice(z, "shape", {"box", "cylinder"},
-                       {geometry::BaseZoneParams::Shape::kBox, geometry::BaseZoneParams::Shape::kCylinder});
+  p.shape = ReadChoice(
+      z, "shape", {"box", "cylinder"},
+      {geometry::BaseZoneParams::Shape::kBox, geometry::BaseZoneParams::Shape::kCylinder});
   p.margin_m = z.Number("margin_m", 0, 2);
   p.height_m = z.Number("height_m", 0, 5);
   p.first_link = z.Integer("first_link", 1, controller::kMaxJoints);

@@ -35,7 +35,8 @@ constexpr ShippedRobot kShippedRobots[] = {
 };
 
 // The platform's drives and their limits (`mobile_base:`); X_WP from the robot's base_pose.
-MobileBaseSpec ReadMobileBase(YamlMap b, const std::string& platform_link, const Eigen::Isometry3d& X_WP) {
+MobileBaseSpec ReadMobileBase(YamlMap b, const std::string& platform_link,
+                              const Eigen::Isometry3d& X_WP) {
   MobileBaseSpec base;
   base.platform_link = platform_link;
   base.X_WP = X_WP;
@@ -84,7 +85,8 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
   std::string platform_link;
   if (r.Has("model")) {
     robot.model = r.String("model");
-    for (const char* key : {"urdf", "base_link", "ee_link", "actuation", "ft_sensor_link", "platform_link"})
+    for (const char* key :
+         {"urdf", "base_link", "ee_link", "actuation", "ft_sensor_link", "platform_link"})
       if (r.Has(key))
         r.Fail(ConfigProblem{key, "", "'model' or 'urdf', not both",
                              "give 'model' (a shipped robot) or 'urdf' with 'base_link' and "
@@ -136,7 +138,8 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
   if (robot.actuation == Actuation::kVelocity) {
     YamlMap s = r.Map("servo");
     // Explicit integration of the servo is stable for w dt well under 1.
-    robot.servo.bandwidth_hz = s.Number("bandwidth_hz", 0.1, 0.1 / (2 * M_PI * kServoMaxTimeStep_s));
+    robot.servo.bandwidth_hz =
+        s.Number("bandwidth_hz", 0.1, 0.1 / (2 * M_PI * kServoMaxTimeStep_s));
     robot.servo.damping_ratio = s.Number("damping_ratio", 1e-3, 10);
     robot.servo.max_tracking_error_rad = s.Angle("max_tracking_error", 1e-6, 1);
     s.Finish();
@@ -147,7 +150,8 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
   }
   robot.seed_posture_rad = r.Angles("seed_posture");
   if (r.Has("home_deg") || r.Has("home_rad") || r.Has("home")) robot.home_rad = r.Angles("home");
-  if (r.Has("grasp_max_force_N")) robot.grasp_max_force_N = r.Number("grasp_max_force_N", 1e-3, 1e6);
+  if (r.Has("grasp_max_force_N"))
+    robot.grasp_max_force_N = r.Number("grasp_max_force_N", 1e-3, 1e6);
   CheckAgainstChain(r, robot);
   r.Finish();
   return robot;

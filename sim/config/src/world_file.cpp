@@ -13,7 +13,8 @@ using robot::RobotSpec;
 
 RobotSpec WorldSpec::RobotForTask(int index) const {
   RobotSpec r = robot;
-  const std::optional<Eigen::Isometry3d>& pose = mechanisms.at(static_cast<std::size_t>(index)).robot_base_pose;
+  const std::optional<Eigen::Isometry3d>& pose =
+      mechanisms.at(static_cast<std::size_t>(index)).robot_base_pose;
   if (!pose) return r;
   if (r.mobile_base) {
     r.mobile_base->X_WP = *pose;
@@ -58,7 +59,8 @@ void ReadScene(YamlMap& top, WorldSpec* world) {
     w.mechanisms.push_back(std::move(s));
   }
   if (w.mechanisms.empty())
-    top.Fail(ConfigProblem{"mechanisms", "", "at least one mechanism", "expected at least one mechanism"});
+    top.Fail(ConfigProblem{"mechanisms", "", "at least one mechanism",
+                           "expected at least one mechanism"});
 }
 
 }  // namespace
@@ -82,7 +84,8 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
                              "give either 'scene' or 'furniture'/'mechanisms'"});
     const std::string scene_path = ResolvePath(path, top.String("scene"));
     if (fs::weakly_canonical(scene_path) == fs::weakly_canonical(path))
-      top.Fail(ConfigProblem{"scene", "", "another world file", "the world cannot be its own scene"});
+      top.Fail(
+          ConfigProblem{"scene", "", "another world file", "the world cannot be its own scene"});
     YamlMap scene(LoadYamlFile(scene_path), scene_path, "");
     if (scene.Has("scene"))
       top.Fail(ConfigProblem{"scene", "", "a world without a scene of its own",

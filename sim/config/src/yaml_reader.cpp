@@ -75,8 +75,8 @@ YAML::Node FindField(const YAML::Node& map, const std::string& key, std::string*
 
 // Fails with `problem`, its field a dotted path below `node` (at `path` in `file`), placed at the
 // deepest part of the path the file has.
-[[noreturn]] void FailBelow(const YAML::Node& node, const std::string& file, const std::string& path,
-                            ConfigProblem problem) {
+[[noreturn]] void FailBelow(const YAML::Node& node, const std::string& file,
+                            const std::string& path, ConfigProblem problem) {
   // The nodes walked down, each held by value: assigning a YAML::Node would rebind the node it
   // held, changing the document.
   std::vector<YAML::Node> walked = {node};
@@ -133,7 +133,8 @@ double YamlValue::Number(double min, double max) const {
   const std::string& text = node_.Scalar();
   for (const char* special : kNotFinite) {
     if (text == special)
-      Fail(ConfigProblem{"", "", "a finite number", "expected a finite number, got '" + text + "'"});
+      Fail(
+          ConfigProblem{"", "", "a finite number", "expected a finite number, got '" + text + "'"});
   }
   double value = 0;
   std::size_t used = 0;
@@ -156,7 +157,8 @@ double YamlValue::Number(double min, double max) const {
 int YamlValue::Integer(int min, int max) const {
   const double value = Number(min, max);
   if (value != std::floor(value))
-    Fail(ConfigProblem{"", "", "a whole number", "expected a whole number, got " + Describe(node_)});
+    Fail(
+        ConfigProblem{"", "", "a whole number", "expected a whole number, got " + Describe(node_)});
   return static_cast<int>(value);
 }
 
@@ -191,7 +193,8 @@ std::string YamlValue::Scalar(const std::string& expected) const {
 
 std::vector<YamlValue> YamlValue::Items() const {
   if (!node_.IsSequence() || node_.size() == 0)
-    Fail(ConfigProblem{"", "", "a non-empty list", "expected a non-empty list, got " + Describe(node_)});
+    Fail(ConfigProblem{"", "", "a non-empty list",
+                       "expected a non-empty list, got " + Describe(node_)});
   std::vector<YamlValue> items;
   for (std::size_t i = 0; i < node_.size(); ++i)
     items.emplace_back(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
@@ -234,7 +237,8 @@ bool YamlMap::Has(const std::string& key) const { return node_[key].IsDefined();
 YAML::Node YamlMap::Get(const std::string& key) {
   YAML::Node child = node_[key];
   if (!child.IsDefined())
-    Throw(file_, node_, ConfigProblem{Join(path_, key), "", "a value (required)", "missing (required)"});
+    Throw(file_, node_,
+          ConfigProblem{Join(path_, key), "", "a value (required)", "missing (required)"});
   read_.insert(key);
   return child;
 }
@@ -285,7 +289,8 @@ std::vector<double> YamlMap::Numbers(const std::string& key) {
                             "expected a list of numbers, got " + Describe(list.node())});
   std::vector<double> values;
   for (std::size_t i = 0; i < list.node().size(); ++i)
-    values.push_back(YamlValue(list.node()[i], file_, list.field() + "[" + std::to_string(i) + "]").Number());
+    values.push_back(
+        YamlValue(list.node()[i], file_, list.field() + "[" + std::to_string(i) + "]").Number());
   return values;
 }
 
@@ -319,7 +324,8 @@ bool AngleInDegrees(const YamlMap& map, const std::string& key, const char* need
   const std::string units = "'" + key + "_deg' or '" + key + "_rad'";
   if (map.Has(key))
     map.Fail(ConfigProblem{key, "", units, std::string(needs_unit) + ": write " + units});
-  if (deg && rad) map.Fail(ConfigProblem{key + "_deg", "", "one of " + units, "give " + units + ", not both"});
+  if (deg && rad)
+    map.Fail(ConfigProblem{key + "_deg", "", "one of " + units, "give " + units + ", not both"});
   if (!deg && !rad)
     map.Fail(ConfigProblem{key + "_deg", "", "a value (required)",
                            "missing (required; or '" + key + "_rad')"});
@@ -365,7 +371,8 @@ std::vector<YamlMap> YamlMap::List(const std::string& key) {
     list.Fail(ConfigProblem{"", "", "a list", "expected a list, got " + Describe(list.node())});
   std::vector<YamlMap> items;
   for (std::size_t i = 0; i < list.node().size(); ++i)
-    items.push_back(YamlValue(list.node()[i], file_, list.field() + "[" + std::to_string(i) + "]").Map());
+    items.push_back(
+        YamlValue(list.node()[i], file_, list.field() + "[" + std::to_string(i) + "]").Map());
   return items;
 }
 
@@ -373,7 +380,8 @@ void YamlMap::Finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (read_.count(key) == 0)
-      Throw(file_, it->first, ConfigProblem{Join(path_, key), key, "a field this section knows", "unknown field"});
+      Throw(file_, it->first,
+            ConfigProblem{Join(path_, key), key, "a field this section knows", "unknown field"});
   }
 }
 

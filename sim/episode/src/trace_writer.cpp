@@ -16,8 +16,12 @@ using robot::RobotSpec;
 
 namespace {
 
-void Header3(std::FILE* f, const char* name) { std::fprintf(f, ",%s_x,%s_y,%s_z", name, name, name); }
-void Row3(std::FILE* f, const Eigen::Vector3d& v) { std::fprintf(f, ",%.9g,%.9g,%.9g", v.x(), v.y(), v.z()); }
+void Header3(std::FILE* f, const char* name) {
+  std::fprintf(f, ",%s_x,%s_y,%s_z", name, name, name);
+}
+void Row3(std::FILE* f, const Eigen::Vector3d& v) {
+  std::fprintf(f, ",%.9g,%.9g,%.9g", v.x(), v.y(), v.z());
+}
 
 // `path` made absolute against the working folder and normalised; as given if that fails.
 std::string AbsolutePath(const std::string& path) {
@@ -44,7 +48,8 @@ void TraceWriter::Describe(const WorldSpec& world, int mechanism_index,
                mechanism.name.c_str(), controller.name.c_str());
   std::fprintf(file_, "# opening_unit: %s\n# target: %.9g\n", mechanism.rotates() ? "rad" : "m",
                mechanism.target);
-  if (controller.force_limit_N) std::fprintf(file_, "# force_limit_N: %.9g\n", *controller.force_limit_N);
+  if (controller.force_limit_N)
+    std::fprintf(file_, "# force_limit_N: %.9g\n", *controller.force_limit_N);
   std::fprintf(file_, "# has_base: %d\n", robot.mobile_base ? 1 : 0);
 }
 
@@ -86,16 +91,19 @@ void TraceWriter::Write(const StepSample& s) {
   if (!wrote_column_names_) WriteColumnNames();
   const ControllerTelemetry& t = *s.telemetry;
   std::fprintf(file_, "%.6f,%.9g", s.time_s, s.opening);
-  for (const Eigen::Vector3d* v : {&s.f_WH, &s.tangent_W, &s.p_WH, &t.d_hat_W, &t.explore_W, &t.f_hat_WE})
+  for (const Eigen::Vector3d* v :
+       {&s.f_WH, &s.tangent_W, &s.p_WH, &t.d_hat_W, &t.explore_W, &t.f_hat_WE})
     Row3(file_, *v);
   std::fprintf(file_, ",%.6g,%d", t.exploration_scale, t.searching ? 1 : 0);
   for (int i = 0; i < num_joints_; ++i) std::fprintf(file_, ",%.9g", s.state->q[i]);
   // A controller of one's own may leave its telemetry's q_d unset (or of another size): nan then.
   for (int i = 0; i < num_joints_; ++i)
-    std::fprintf(file_, ",%.9g", i < t.q_d.size() ? t.q_d[i] : std::numeric_limits<double>::quiet_NaN());
+    std::fprintf(file_, ",%.9g",
+                 i < t.q_d.size() ? t.q_d[i] : std::numeric_limits<double>::quiet_NaN());
   const Eigen::Vector3d x_W = s.X_WP.linear().col(0);
-  std::fprintf(file_, ",%.9g,%.9g,%.9g,%.9g,%.9g", s.X_WP.translation().x(), s.X_WP.translation().y(),
-               std::atan2(x_W.y(), x_W.x()), t.quality, t.min_zone_distance_m);
+  std::fprintf(file_, ",%.9g,%.9g,%.9g,%.9g,%.9g", s.X_WP.translation().x(),
+               s.X_WP.translation().y(), std::atan2(x_W.y(), x_W.x()), t.quality,
+               t.min_zone_distance_m);
   Row3(file_, t.base_command_W);
   Row3(file_, t.quality_gradient);
   std::fprintf(file_, ",%d\n", t.estimate_valid ? 1 : 0);

@@ -39,8 +39,9 @@ inline btVector3 DiagonalInertia(const geometry::ChainLink& link) {
   const Eigen::Matrix3d& I = link.inertial.I_C_L;
   const double off = I(0, 1) * I(0, 1) + I(0, 2) * I(0, 2) + I(1, 2) * I(1, 2);
   if (off > 1e-12 * std::max(1e-12, I.squaredNorm()))
-    throw geometry::ModelError("link '" + link.name +
-                               "': the simulator needs an inertia tensor diagonal in the link frame");
+    throw geometry::ModelError(
+        "link '" + link.name +
+        "': the simulator needs an inertia tensor diagonal in the link frame");
   return btVector3(I(0, 0), I(1, 1), I(2, 2));
 }
 

@@ -174,8 +174,8 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
   body->setJointVel(0, 0);
   std::vector<geometry::CollisionShape> parts = spec.shapes;
   if (spec.handle_shape) parts.push_back(*spec.handle_shape);
-  m.AddCollider(body.get(), 0, m.MakeCompound(parts, X_MP.inverse()), kGroupMechanism, kGroupArm, 0.5,
-                "mechanism/" + spec.name);
+  m.AddCollider(body.get(), 0, m.MakeCompound(parts, X_MP.inverse()), kGroupMechanism, kGroupArm,
+                0.5, "mechanism/" + spec.name);
 
   if (spec.type != MechanismSpec::Type::kContinuous) {  // a crank turns without end
     m.constraints.push_back(
@@ -214,8 +214,8 @@ void BulletWorld::Grasp(int mechanism_index) {
   Impl& m = *impl_;
   Impl::Mechanism& mech = m.mechanisms.at(mechanism_index);
   const int last = m.LastArmLink();
-  auto p2p = std::make_unique<btMultiBodyPoint2Point>(m.arm, last, mech.body, 0, m.arm_pivot_in_last,
-                                                      mech.handle_in_link);
+  auto p2p = std::make_unique<btMultiBodyPoint2Point>(m.arm, last, mech.body, 0,
+                                                      m.arm_pivot_in_last, mech.handle_in_link);
   p2p->setMaxAppliedImpulse(1e9);
   m.grasp = p2p.get();
   m.grasped = mechanism_index;
@@ -238,8 +238,8 @@ void BulletWorld::OpenHandAround(int mechanism_index) {
     btMultiBodyLinkCollider* hand = m.arm->getLinkCollider(link);
     if (hand == nullptr || target == nullptr) continue;
     m.pair_filter.Ignore(hand, target);
-    m.world->getPairCache()->removeOverlappingPair(hand->getBroadphaseHandle(),
-                                                   target->getBroadphaseHandle(), m.dispatcher.get());
+    m.world->getPairCache()->removeOverlappingPair(
+        hand->getBroadphaseHandle(), target->getBroadphaseHandle(), m.dispatcher.get());
   }
 }
 

@@ -39,7 +39,8 @@ btCollisionShape* BulletWorld::Impl::MakeShape(const geometry::CollisionShape& p
 btCollisionShape* BulletWorld::Impl::MakeCompound(
     const std::vector<geometry::CollisionShape>& parts, const Eigen::Isometry3d& X_CL) {
   auto compound = std::make_unique<btCompoundShape>();
-  for (const auto& part : parts) compound->addChildShape(ToBtTransform(X_CL * part.X_LS), MakeShape(part));
+  for (const auto& part : parts)
+    compound->addChildShape(ToBtTransform(X_CL * part.X_LS), MakeShape(part));
   return Keep(std::move(compound));
 }
 
@@ -67,8 +68,9 @@ void BulletWorld::Impl::SyncTransforms(btMultiBody* body) {
 
 void BulletWorld::Impl::UpdateWrench() {
   const int last = LastArmLink();
-  const Eigen::Isometry3d X_WL = ToEigen(btTransform(
-      arm->localFrameToWorld(last, btMatrix3x3::getIdentity()), arm->localPosToWorld(last, btVector3(0, 0, 0))));
+  const Eigen::Isometry3d X_WL =
+      ToEigen(btTransform(arm->localFrameToWorld(last, btMatrix3x3::getIdentity()),
+                          arm->localPosToWorld(last, btVector3(0, 0, 0))));
   // Bullet's link frame is the link's COM frame: shift to the chain link frame L.
   Eigen::Isometry3d X_WLchain = X_WL;
   X_WLchain.translation() -= X_WL.linear() * arm_p_LC.back();
@@ -79,8 +81,9 @@ void BulletWorld::Impl::UpdateWrench() {
   sensor_p_WC[0] = p_WC;
   sensor_history = std::min(sensor_history + 1, 3);
   const Eigen::Vector3d a_WC =
-      sensor_history < 3 ? Eigen::Vector3d::Zero()
-                         : Eigen::Vector3d((sensor_p_WC[0] - 2 * sensor_p_WC[1] + sensor_p_WC[2]) / (dt * dt));
+      sensor_history < 3
+          ? Eigen::Vector3d::Zero()
+          : Eigen::Vector3d((sensor_p_WC[0] - 2 * sensor_p_WC[1] + sensor_p_WC[2]) / (dt * dt));
   const Eigen::Vector3d inertial_W = sensor->inertial_S.mass_kg * (a_WC - gravity_W);
   Eigen::Vector3d f_W = inertial_W;
   Eigen::Vector3d m_W = (p_WC - p_WS).cross(inertial_W);
@@ -103,7 +106,8 @@ void BulletWorld::Impl::UpdateWrench() {
                                      point.m_lateralFrictionDir1 * point.m_appliedImpulseLateral1 +
                                      point.m_lateralFrictionDir2 * point.m_appliedImpulseLateral2;
       const Eigen::Vector3d f_on_hand = ToEigen(hand_is_a ? impulse_on_a : -impulse_on_a) / dt;
-      const Eigen::Vector3d p_Wk = ToEigen(hand_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB());
+      const Eigen::Vector3d p_Wk =
+          ToEigen(hand_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB());
       f_W -= f_on_hand;
       m_W -= (p_Wk - p_WS).cross(f_on_hand);
     }
@@ -125,7 +129,8 @@ void BulletWorld::Impl::BuildArm(const geometry::KinematicChain& chain, const Ve
     const Eigen::Vector3d& c_child = links[i + 1].inertial.p_LC;
     const btQuaternion rot_parent_to_this =
         ToBtQuat(Eigen::Matrix3d(joint.X_PJ.linear().transpose()));
-    const btVector3 parent_com_to_pivot = ToBt(Eigen::Vector3d(joint.X_PJ.translation() - c_parent));
+    const btVector3 parent_com_to_pivot =
+        ToBt(Eigen::Vector3d(joint.X_PJ.translation() - c_parent));
     const btVector3 pivot_to_com = ToBt(c_child);
     const double mass = links[i + 1].inertial.mass_kg;
     const int link = arm_link0 + 1 + i;

@@ -25,7 +25,8 @@ namespace internal {
 // overrides checkCollideWithOverride and so ignores btCollisionObject::setIgnoreCollisionCheck.)
 struct PairFilter : public btOverlapFilterCallback {
   std::set<std::pair<const void*, const void*>> ignored;
-  bool needBroadphaseCollision(btBroadphaseProxy* proxy0, btBroadphaseProxy* proxy1) const override {
+  bool needBroadphaseCollision(btBroadphaseProxy* proxy0,
+                               btBroadphaseProxy* proxy1) const override {
     const bool groups = (proxy0->m_collisionFilterGroup & proxy1->m_collisionFilterMask) != 0 &&
                         (proxy1->m_collisionFilterGroup & proxy0->m_collisionFilterMask) != 0;
     if (!groups) return false;

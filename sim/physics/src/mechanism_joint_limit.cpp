@@ -7,11 +7,13 @@
 
 namespace ajar::physics::internal {
 
-MechanismJointLimit::MechanismJointLimit(btMultiBody* body, int link, const config::MechanismSpec& spec)
+MechanismJointLimit::MechanismJointLimit(btMultiBody* body, int link,
+                                         const config::MechanismSpec& spec)
     : btMultiBodyJointLimitConstraint(body, link, spec.lower, spec.upper),
-      open_stiffness_(spec.rotates() ? kOpenStopStiffness_N_per_m *
-                                           std::pow(std::max(spec.handle_radius_m(), kMinLeverArm_m), 2)
-                                     : kOpenStopStiffness_N_per_m) {}
+      open_stiffness_(spec.rotates()
+                          ? kOpenStopStiffness_N_per_m *
+                                std::pow(std::max(spec.handle_radius_m(), kMinLeverArm_m), 2)
+                          : kOpenStopStiffness_N_per_m) {}
 
 void MechanismJointLimit::createConstraintRows(btMultiBodyConstraintArray& rows,
                                                btMultiBodyJacobianData& data,
@@ -30,8 +32,9 @@ void MechanismJointLimit::createConstraintRows(btMultiBodyConstraintArray& rows,
     c.m_multiBodyA = m_bodyA;
     c.m_multiBodyB = m_bodyB;
     const btVector3 zero(0, 0, 0);
-    const btScalar rel_vel = fillMultiBodyConstraint(c, data, jacobianA(row), jacobianB(row), zero,
-                                                     zero, zero, zero, 0, info, 0, m_maxAppliedImpulse);
+    const btScalar rel_vel =
+        fillMultiBodyConstraint(c, data, jacobianA(row), jacobianB(row), zero, zero, zero, zero, 0,
+                                info, 0, m_maxAppliedImpulse);
     c.m_contactNormal1.setZero();
     c.m_contactNormal2.setZero();
     c.m_relpos1CrossNormal.setZero();

@@ -34,7 +34,8 @@ const RobotState& FaultySensors::Measure(const RobotState& truth) {
   for (int i = 0; i < slot.q.size(); ++i) {
     if (faults_.encoder_noise_rad > 0) slot.q[i] += faults_.encoder_noise_rad * random_.Gaussian();
     if (faults_.encoder_resolution_rad > 0)
-      slot.q[i] = faults_.encoder_resolution_rad * std::round(slot.q[i] / faults_.encoder_resolution_rad);
+      slot.q[i] =
+          faults_.encoder_resolution_rad * std::round(slot.q[i] / faults_.encoder_resolution_rad);
     if (faults_.velocity_noise_rad_per_s > 0)
       slot.qdot[i] += faults_.velocity_noise_rad_per_s * random_.Gaussian();
   }
@@ -42,8 +43,10 @@ const RobotState& FaultySensors::Measure(const RobotState& truth) {
     slot.f_S += force_bias_S_;
     slot.m_S += torque_bias_S_;
     for (int k = 0; k < 3; ++k) {
-      if (faults_.ft_force_noise_N > 0) slot.f_S[k] += faults_.ft_force_noise_N * random_.Gaussian();
-      if (faults_.ft_torque_noise_Nm > 0) slot.m_S[k] += faults_.ft_torque_noise_Nm * random_.Gaussian();
+      if (faults_.ft_force_noise_N > 0)
+        slot.f_S[k] += faults_.ft_force_noise_N * random_.Gaussian();
+      if (faults_.ft_torque_noise_Nm > 0)
+        slot.m_S[k] += faults_.ft_torque_noise_Nm * random_.Gaussian();
     }
   }
   const int size = static_cast<int>(delay_line_.size());

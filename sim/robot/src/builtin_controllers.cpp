@@ -23,7 +23,8 @@ std::optional<ControllerKind> ControllerKindFromString(const std::string& name) 
 }
 
 ControllerKind DefaultController(const RobotSpec& robot) {
-  return robot.actuation == Actuation::kVelocity ? ControllerKind::kCartesian : ControllerKind::kJoint;
+  return robot.actuation == Actuation::kVelocity ? ControllerKind::kCartesian
+                                                 : ControllerKind::kJoint;
 }
 
 ControllerFactory BuiltinController(ControllerKind kind, const ControllerParams& params) {
@@ -38,9 +39,11 @@ ControllerFactory BuiltinController(ControllerKind kind, const ControllerParams&
       if (params.mobile) factory.force_limit_N = params.mobile->force_limit.limit_N;
       break;
   }
-  factory.make = [kind, params](const ControllerContext& context) -> std::unique_ptr<RobotController> {
+  factory.make = [kind,
+                  params](const ControllerContext& context) -> std::unique_ptr<RobotController> {
     if (kind == ControllerKind::kCartesian) {
-      if (context.platform == nullptr || context.mobile_base == nullptr || context.wrist_sensor == nullptr)
+      if (context.platform == nullptr || context.mobile_base == nullptr ||
+          context.wrist_sensor == nullptr)
         throw ConfigError("controller 'cartesian' needs a robot on a mobile base with a wrist "
                           "force/torque sensor");
       return std::make_unique<MobileRobotController>(params, context.chain, *context.platform,
@@ -49,7 +52,8 @@ ControllerFactory BuiltinController(ControllerKind kind, const ControllerParams&
                                                      context.world_model);
     }
     if (context.actuation != Actuation::kTorque)
-      throw ConfigError(std::string("controller '") + ToString(kind) + "' needs a torque-controlled robot");
+      throw ConfigError(std::string("controller '") + ToString(kind) +
+                        "' needs a torque-controlled robot");
     return std::make_unique<SetpointRobotController>(kind, params, context.chain, context.X_WB,
                                                      context.control_period_s);
   };

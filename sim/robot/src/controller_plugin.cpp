@@ -21,7 +21,9 @@ class PluginController final : public RobotController {
   PluginController(const PluginController&) = delete;
   PluginController& operator=(const PluginController&) = delete;
 
-  void Start(const RobotState& state, const TaskHint& hint) override { controller_->Start(state, hint); }
+  void Start(const RobotState& state, const TaskHint& hint) override {
+    controller_->Start(state, hint);
+  }
   void Update(const RobotState& state, RobotCommand* command) noexcept override {
     controller_->Update(state, command);
   }
@@ -53,11 +55,13 @@ ControllerFactory LoadControllerPlugin(const std::string& path) {
                       " (extern \"C\", see ajar/robot/controller_plugin.h): " + DlError());
   const auto entry = reinterpret_cast<AjarControllerPluginEntryV1>(symbol);
   const AjarControllerPluginV1* plugin = entry();
-  if (plugin == nullptr) throw ConfigError(where + AJAR_CONTROLLER_PLUGIN_ENTRY_POINT " returned null");
+  if (plugin == nullptr)
+    throw ConfigError(where + AJAR_CONTROLLER_PLUGIN_ENTRY_POINT " returned null");
   if (plugin->abi_version != kControllerPluginAbiVersion)
     throw ConfigError(where + "built for controller plugin ABI version " +
                       std::to_string(plugin->abi_version) + ", this ajar loads version " +
-                      std::to_string(kControllerPluginAbiVersion) + ": rebuild it against these headers");
+                      std::to_string(kControllerPluginAbiVersion) +
+                      ": rebuild it against these headers");
   if (plugin->name == nullptr || plugin->name[0] == '\0')
     throw ConfigError(where + "names no controller (name is empty)");
   if (plugin->create == nullptr || plugin->destroy == nullptr)
@@ -66,7 +70,8 @@ ControllerFactory LoadControllerPlugin(const std::string& path) {
   ControllerFactory factory;
   factory.name = plugin->name;
   if (!std::isnan(plugin->force_limit_N)) factory.force_limit_N = plugin->force_limit_N;
-  factory.make = [plugin, library](const ControllerContext& context) -> std::unique_ptr<RobotController> {
+  factory.make = [plugin,
+                  library](const ControllerContext& context) -> std::unique_ptr<RobotController> {
     const char* error = nullptr;
     RobotController* controller = plugin->create(&context, &error);
     if (controller == nullptr)
@@ -87,7 +92,8 @@ ControllerFactory LoadControllerPluginOrFailing(const std::string& path, std::st
   }
   ControllerFactory failing;
   failing.name = "plugin:" + path;
-  failing.make = [reason = *load_error](const ControllerContext&) -> std::unique_ptr<RobotController> {
+  failing.make = [reason =
+                      *load_error](const ControllerContext&) -> std::unique_ptr<RobotController> {
     throw std::runtime_error(reason);
   };
   return failing;

@@ -56,7 +56,8 @@ const controller::VectorJ& JointServo::Update(const controller::VectorJ& q,
                                               const Eigen::Isometry3d& X_WB) noexcept {
   const double bound = spec_.max_tracking_error_rad;
   for (int i = 0; i < q.size(); ++i) {
-    const double next = std::clamp(q_ref_[i] + qdot_cmd[i] * dt_, limits_.lower[i], limits_.upper[i]);
+    const double next =
+        std::clamp(q_ref_[i] + qdot_cmd[i] * dt_, limits_.lower[i], limits_.upper[i]);
     q_ref_[i] = std::clamp(next, q[i] - bound, q[i] + bound);
     // At a joint limit the reference stops, and so does the damper's reference: the servo brakes
     // onto the limit instead of driving the joint into its hard stop.
@@ -71,7 +72,8 @@ const controller::VectorJ& JointServo::Update(const controller::VectorJ& q,
   acceleration_ = w * w * (q_ref_ - q) + 2 * spec_.damping_ratio * w * (qdot_ref_ - qdot);
   tau_.noalias() = M_ * acceleration_;
   tau_ += g_;
-  for (int i = 0; i < tau_.size(); ++i) tau_[i] = std::clamp(tau_[i], -effort_limit_[i], effort_limit_[i]);
+  for (int i = 0; i < tau_.size(); ++i)
+    tau_[i] = std::clamp(tau_[i], -effort_limit_[i], effort_limit_[i]);
   return tau_;
 }
 

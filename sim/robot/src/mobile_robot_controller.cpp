@@ -15,7 +15,8 @@ namespace {
 
 const MobileControllerParams& MobileSection(const ControllerParams& params) {
   if (!params.mobile)
-    throw ConfigError("the mobile manipulator's controller needs the parameter file's 'mobile' section");
+    throw ConfigError(
+        "the mobile manipulator's controller needs the parameter file's 'mobile' section");
   return *params.mobile;
 }
 
@@ -68,7 +69,8 @@ MobileRobotController::MobileRobotController(const ControllerParams& params,
 void MobileRobotController::Start(const RobotState& state, const TaskHint& hint) {
   estimator_.Reset(hint.initial_direction_W);
   search_.Reset(hint.initial_direction_W);
-  const Eigen::Isometry3d X_WB = geometry::PlatformPoseFromPlanar(state.base_pose_W) * platform_.X_PA;
+  const Eigen::Isometry3d X_WB =
+      geometry::PlatformPoseFromPlanar(state.base_pose_W) * platform_.X_PA;
   geometry::ForwardKinematics(chain_, X_WB, state.q, &data_);
   admittance_.Reset(data_.X_WE);
   p_d_W_ = data_.X_WE.translation();  // no offset: no force at the start

@@ -13,7 +13,8 @@ controller::VectorJ Uniform(int n, double value) {
 
 }  // namespace
 
-SetpointRobotController::SetpointRobotController(ControllerKind kind, const ControllerParams& params,
+SetpointRobotController::SetpointRobotController(ControllerKind kind,
+                                                 const ControllerParams& params,
                                                  const geometry::KinematicChain& chain,
                                                  const Eigen::Isometry3d& X_WB,
                                                  double control_period_s)
@@ -26,10 +27,10 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind, const Cont
       estimator_(params.estimator),
       search_(StartupSearchLaw(params, kind)),
       give_up_(GiveUpLaw(params)),
-      joint_law_(JointLaw(params), Uniform(chain.num_joints(), params.impedance.stiffness_Nm_per_rad),
-                 limits_),
-      follow_law_(FollowLaw(params), Uniform(chain.num_joints(), params.impedance.stiffness_Nm_per_rad),
-                  limits_),
+      joint_law_(JointLaw(params),
+                 Uniform(chain.num_joints(), params.impedance.stiffness_Nm_per_rad), limits_),
+      follow_law_(FollowLaw(params),
+                  Uniform(chain.num_joints(), params.impedance.stiffness_Nm_per_rad), limits_),
       data_(chain),
       data_d_(chain) {
   const int n = chain.num_joints();
@@ -77,7 +78,8 @@ void SetpointRobotController::Update(const RobotState& state, RobotCommand* comm
   const double margin = limit_margin_rad_ + 1e-9;
   const bool pinned = ((q_d_ - limits_.lower).minCoeff() <= margin) ||
                       ((limits_.upper - q_d_).minCoeff() <= margin);
-  telemetry_.verdict = give_up_.Update(command_.exploration_scale, data_.X_WE.translation(), pinned, dt_);
+  telemetry_.verdict =
+      give_up_.Update(command_.exploration_scale, data_.X_WE.translation(), pinned, dt_);
 
   telemetry_.q_d = q_d_;
   telemetry_.d_hat_W = estimate.d_hat_W;

@@ -34,7 +34,8 @@ controller::VectorJ StartGraspSeed(const geometry::KinematicChain& chain, const 
   const int n = chain.num_joints();
   if (static_cast<int>(robot.seed_posture_rad.size()) != n)
     throw std::invalid_argument("StartGraspSeed: expected " + std::to_string(n) +
-                                " seed angles, got " + std::to_string(robot.seed_posture_rad.size()));
+                                " seed angles, got " +
+                                std::to_string(robot.seed_posture_rad.size()));
   controller::VectorJ seed(n);
   for (int i = 0; i < n; ++i) seed[i] = robot.seed_posture_rad[i];
   const geometry::ChainJoint& first = chain.joints()[0];

@@ -65,8 +65,8 @@ std::string CheckForce(const RandomMechanism& m, const RandomMechanismRanges& r)
 // Empty if the closed mechanism rests: what gravity and the spring leave must be held by friction,
 // or, towards closing, by the stop at 0 (a crank has none); else why not.
 std::string CheckAtRest(const RandomMechanism& m, const Vec3& gravity_W) {
-  const double drive =
-      GravityOpeningForce(m.spec, m.mass_kg, m.X_WM.translation(), gravity_W) - m.spec.spring_preload;
+  const double drive = GravityOpeningForce(m.spec, m.mass_kg, m.X_WM.translation(), gravity_W) -
+                       m.spec.spring_preload;
   const bool stop_at_closed = m.spec.lower == 0;
   if (!(drive > m.spec.friction || (!stop_at_closed && -drive > m.spec.friction))) return "";
   return std::string("does not rest when closed: gravity and spring drive it ") +
@@ -98,7 +98,8 @@ std::string CheckBaseClearance(const RandomMechanism& m, const RandomMechanismRa
       const Vec3 d = Moved(s, p, q) - robot.p_WB;
       const Vec3 horizontal = d - Dot(d, robot.up) * robot.up;
       if (Dot(horizontal, horizontal) < r.base_clearance_m * r.base_clearance_m)
-        return "body passes within " + Num(r.base_clearance_m) + " m of the robot base's axis at opening " +
+        return "body passes within " + Num(r.base_clearance_m) +
+               " m of the robot base's axis at opening " +
                (rotates ? Format("%.0f deg", q / kDeg) : Format("%.3f m", q));
     }
   }

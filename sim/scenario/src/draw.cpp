@@ -81,7 +81,8 @@ Front DrawFront(PortableRandom& rng, const RandomMechanismRanges& r, const Place
 }
 
 // The moving body: one solid box, in the spec and in the draw's own record.
-void SetBody(RandomMechanism* m, const Vec3& size_m, const Eigen::Isometry3d& X_WM, double mass_kg) {
+void SetBody(RandomMechanism* m, const Vec3& size_m, const Eigen::Isometry3d& X_WM,
+             double mass_kg) {
   m->spec.SetBox(size_m, X_WM, mass_kg);
   m->body_size_m = size_m;
   m->X_WM = X_WM;
@@ -149,14 +150,14 @@ double DrawDoor(PortableRandom& rng, const DoorRanges& d, bool side, bool first,
     out->variant = first ? "hinge left" : "hinge right";
     s.p_WA = F.At(proud, sign * along, 0);
     s.axis_W = -sign * F.z;
-    SetBody(out, Vec3(t, width, extent), Pose(F.R(), F.At(proud + t / 2, sign * (along - width / 2), 0)),
-            mass);
+    SetBody(out, Vec3(t, width, extent),
+            Pose(F.R(), F.At(proud + t / 2, sign * (along - width / 2), 0)), mass);
   } else {
     out->variant = first ? "hinge below (drop-down)" : "hinge above (lift-up flap)";
     s.p_WA = F.At(proud, 0, -sign * along);
     s.axis_W = -sign * F.y;
-    SetBody(out, Vec3(t, extent, width), Pose(F.R(), F.At(proud + t / 2, 0, -sign * (along - width / 2))),
-            mass);
+    SetBody(out, Vec3(t, extent, width),
+            Pose(F.R(), F.At(proud + t / 2, 0, -sign * (along - width / 2))), mass);
   }
   out->handle_radius_m = radius;
   return radius * s.target;
@@ -227,13 +228,15 @@ double DrawCrank(PortableRandom& rng, const CrankRanges& c, bool vertical, doubl
   SetBody(out, Vec3(radius + w, w, t), Pose(R, s.p_WA + (radius / 2) * u + (t / 2) * normal), mass);
   // The knob: from the arm's face out to the handle point, along the axis.
   const Vec3 p_MH = out->X_WM.inverse() * s.p_WH;
-  s.handle_shape = HandleBar(knob_radius_m, proud, AlongZ(), Vec3(p_MH.x(), p_MH.y(), p_MH.z() + proud / 2));
+  s.handle_shape =
+      HandleBar(knob_radius_m, proud, AlongZ(), Vec3(p_MH.x(), p_MH.y(), p_MH.z() + proud / 2));
   out->handle_radius_m = radius;
   return radius * s.target;
 }
 
 // The task: the first direction guess on its cap around the true initial tangent, the time limit.
-void DrawTask(PortableRandom& rng, const RandomMechanismRanges& r, double path_m, RandomMechanism* out) {
+void DrawTask(PortableRandom& rng, const RandomMechanismRanges& r, double path_m,
+              RandomMechanism* out) {
   MechanismSpec& s = out->spec;
   out->initial_tangent_W = s.type == MechanismSpec::Type::kPrismatic
                                ? s.axis_W
@@ -266,9 +269,9 @@ Placement RobotPlacement(const config::WorldSpec& world) {
 KindDraw DrawKind(PortableRandom& rng, const RandomMechanismRanges& r) {
   const double weights[] = {r.weight_side_door, r.weight_flap_door, r.weight_drawer, r.weight_sash,
                             r.weight_crank};
-  const RandomMechanismKind kinds[] = {RandomMechanismKind::kSideDoor, RandomMechanismKind::kFlapDoor,
-                                       RandomMechanismKind::kDrawer, RandomMechanismKind::kSash,
-                                       RandomMechanismKind::kCrank};
+  const RandomMechanismKind kinds[] = {RandomMechanismKind::kSideDoor,
+                                       RandomMechanismKind::kFlapDoor, RandomMechanismKind::kDrawer,
+                                       RandomMechanismKind::kSash, RandomMechanismKind::kCrank};
   double total = 0;
   for (double w : weights) total += w;
   double pick = rng.Uniform01() * total;
@@ -287,8 +290,8 @@ KindDraw DrawKind(PortableRandom& rng, const RandomMechanismRanges& r) {
   return out;
 }
 
-RandomMechanism DrawOnce(PortableRandom& rng, const RandomMechanismRanges& r, const Placement& robot,
-                         const KindDraw& kind, std::uint64_t seed) {
+RandomMechanism DrawOnce(PortableRandom& rng, const RandomMechanismRanges& r,
+                         const Placement& robot, const KindDraw& kind, std::uint64_t seed) {
   RandomMechanism out;
   out.seed = seed;
   out.kind = kind.kind;
@@ -318,7 +321,8 @@ RandomMechanism DrawOnce(PortableRandom& rng, const RandomMechanismRanges& r, co
     // A bar centred on the handle point: vertical on a side door, horizontal on the rest.
     const Vec3 p_MH = out.X_WM.inverse() * s.p_WH;
     const bool vertical = out.kind == RandomMechanismKind::kSideDoor;
-    s.handle_shape = HandleBar(r.handle_bar_radius_m, front.bar_length, vertical ? AlongZ() : AlongY(), p_MH);
+    s.handle_shape =
+        HandleBar(r.handle_bar_radius_m, front.bar_length, vertical ? AlongZ() : AlongY(), p_MH);
   }
   DrawTask(rng, r, path_m, &out);
   return out;

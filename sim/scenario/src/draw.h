@@ -29,7 +29,7 @@ struct KindDraw {
 KindDraw DrawKind(PortableRandom& rng, const RandomMechanismRanges& r);
 
 // One draw of everything but the kind, before any check.
-RandomMechanism DrawOnce(PortableRandom& rng, const RandomMechanismRanges& r, const Placement& robot,
-                         const KindDraw& kind, std::uint64_t seed);
+RandomMechanism DrawOnce(PortableRandom& rng, const RandomMechanismRanges& r,
+                         const Placement& robot, const KindDraw& kind, std::uint64_t seed);
 
 }  // namespace ajar::scenario::internal

@@ -13,7 +13,9 @@ constexpr double kTwoPi = 2.0 * M_PI;
 
 using Vec3 = Eigen::Vector3d;
 
-inline double Dot(const Vec3& a, const Vec3& b) { return a.x() * b.x() + a.y() * b.y() + a.z() * b.z(); }
+inline double Dot(const Vec3& a, const Vec3& b) {
+  return a.x() * b.x() + a.y() * b.y() + a.z() * b.z();
+}
 inline Vec3 Cross(const Vec3& a, const Vec3& b) {
   return Vec3(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
               a.x() * b.y() - a.y() * b.x());

@@ -37,7 +37,8 @@ RandomMechanism DrawRandomMechanism(std::uint64_t seed, const RandomMechanismRan
     RandomMechanism m = internal::DrawOnce(rng, ranges, robot, kind, seed);
     m.attempt = attempt;
     m.force_limit_N = force_limit_N;
-    m.required_force_N = RequiredHandleForce_N(m.spec, m.mass_kg, m.X_WM.translation(), world.gravity_W);
+    m.required_force_N =
+        RequiredHandleForce_N(m.spec, m.mass_kg, m.X_WM.translation(), world.gravity_W);
     const std::string why = internal::RejectionReason(m, ranges, world, robot, chain);
     if (why.empty()) {
       m.rejections = std::move(rejections);
@@ -50,7 +51,8 @@ RandomMechanism DrawRandomMechanism(std::uint64_t seed, const RandomMechanismRan
                     " draws (is the robot's reach in the ranges? last: " + rejections.back() + ")");
 }
 
-config::WorldSpec RandomMechanismWorld(const config::WorldSpec& world, const RandomMechanism& drawn) {
+config::WorldSpec RandomMechanismWorld(const config::WorldSpec& world,
+                                       const RandomMechanism& drawn) {
   config::WorldSpec out = world;
   out.furniture.clear();
   out.mechanisms = {drawn.spec};

@@ -128,15 +128,16 @@ class BoundsCheck {
 
  private:
   void Set(const char* key, std::string value, std::string expected, std::string what) {
-    problem = ConfigProblem{section_ + "." + key, std::move(value), std::move(expected), std::move(what)};
+    problem =
+        ConfigProblem{section_ + "." + key, std::move(value), std::move(expected), std::move(what)};
   }
   std::string section_;
 };
 
 // The checks across fields.
 ConfigCheck CrossFieldProblem(const RandomMechanismRanges& r) {
-  if (!(r.weight_side_door > 0 || r.weight_flap_door > 0 || r.weight_drawer > 0 || r.weight_sash > 0 ||
-        r.weight_crank > 0))
+  if (!(r.weight_side_door > 0 || r.weight_flap_door > 0 || r.weight_drawer > 0 ||
+        r.weight_sash > 0 || r.weight_crank > 0))
     return ConfigProblem{"kinds", "", "at least one kind with a weight > 0",
                          "expected at least one kind with a weight > 0"};
   for (const auto& [door, name] :
@@ -152,7 +153,8 @@ ConfigCheck CrossFieldProblem(const RandomMechanismRanges& r) {
     }
   }
   if (!(r.time_limit_base_s > 0 || r.time_limit_per_m_s > 0))
-    return ConfigProblem{"task.time_limit_base_s", "", "time_limit_base_s or time_limit_per_m_s above 0",
+    return ConfigProblem{"task.time_limit_base_s", "",
+                         "time_limit_base_s or time_limit_per_m_s above 0",
                          "expected a positive time limit: time_limit_base_s or time_limit_per_m_s "
                          "above 0"};
   return std::nullopt;
@@ -178,8 +180,12 @@ class FileReader {
     current_ = &sections_.emplace(name, top_->Map(name)).first->second;
   }
   void Value(const char* key, double& value, double, double) { value = current_->Number(key); }
-  void Interval(const char* key, Range& range, double, double) { range = ReadRange(*current_, key); }
-  void Count(const char* key, int& value, int, int) { value = current_->Integer(key, INT_MIN, INT_MAX); }
+  void Interval(const char* key, Range& range, double, double) {
+    range = ReadRange(*current_, key);
+  }
+  void Count(const char* key, int& value, int, int) {
+    value = current_->Integer(key, INT_MIN, INT_MAX);
+  }
 
   void Finish() {
     FinishSection();
@@ -201,11 +207,15 @@ class FileReader {
 class FieldList {
  public:
   void Section(const char* name) { section_ = name; }
-  void Value(const char* key, double, double lo, double hi) { Add(key, RangesField::Kind::kNumber, lo, hi); }
+  void Value(const char* key, double, double lo, double hi) {
+    Add(key, RangesField::Kind::kNumber, lo, hi);
+  }
   void Interval(const char* key, const Range&, double lo, double hi) {
     Add(key, RangesField::Kind::kRange, lo, hi);
   }
-  void Count(const char* key, int, int lo, int hi) { Add(key, RangesField::Kind::kInteger, lo, hi); }
+  void Count(const char* key, int, int lo, int hi) {
+    Add(key, RangesField::Kind::kInteger, lo, hi);
+  }
 
   std::vector<RangesField> fields;
 
@@ -235,10 +245,13 @@ RandomMechanismRanges LoadRandomMechanismRanges(const std::string& path) {
   return ranges;
 }
 
-std::string ShippedRandomMechanismRangesPath() { return config::DataDir() + "/random_mechanisms.yaml"; }
+std::string ShippedRandomMechanismRangesPath() {
+  return config::DataDir() + "/random_mechanisms.yaml";
+}
 
 const RandomMechanismRanges& ShippedRandomMechanismRanges() {
-  static const RandomMechanismRanges shipped = LoadRandomMechanismRanges(ShippedRandomMechanismRangesPath());
+  static const RandomMechanismRanges shipped =
+      LoadRandomMechanismRanges(ShippedRandomMechanismRangesPath());
   return shipped;
 }
 

@@ -26,11 +26,13 @@ namespace ajar::controller {
 struct DirectionSearchParams {
   bool enabled = false;
   double stall_time_s = 0;           ///< how long the force must sit at its limit (> 0)
-  double stall_scale = 0;            ///< exploration scale s at or below which it counts as at the limit ([-1, 1))
+  double stall_scale =
+      0;  ///< exploration scale s at or below which it counts as at the limit ([-1, 1))
   double cone_rate_rad_per_s = 0;    ///< widening rate of the cone's half-angle (> 0)
   double max_cone_rad = 0;           ///< largest half-angle ((0, pi])
   double azimuth_rate_rad_per_s = 0; ///< rotation rate of the direction around d0 (> 0)
-  double handover_travel_m = 0;      ///< hand displacement after which the estimator leads for good (> 0)
+  double handover_travel_m =
+      0;  ///< hand displacement after which the estimator leads for good (> 0)
   /// Nothing when usable (disabled, or every field in its range), else the first problem.
   ConfigCheck Validate() const;
 };

@@ -17,7 +17,8 @@ struct ArticulatedObject {
   std::string base_link, joint, moving_link;
   /// Frames: F the base link's frame, M the moving link's frame at joint position 0.
   Eigen::Isometry3d X_FM = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d axis_M = Eigen::Vector3d::UnitZ();  ///< unit joint axis (URDF: in the child frame)
+  Eigen::Vector3d axis_M =
+      Eigen::Vector3d::UnitZ();  ///< unit joint axis (URDF: in the child frame)
   double lower = 0, upper = 0;  ///< <limit> (revolute, prismatic), rad or m; +-inf for continuous
   Inertial inertial;            ///< the moving link's, in M
   std::vector<CollisionShape> moving_shapes;  ///< poses in M

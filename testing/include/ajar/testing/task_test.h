@@ -39,7 +39,9 @@ struct TaskExpectations {
 
   // The same, one call each, for chaining on a temporary (designated initializers that skip a
   // field draw -Wmissing-field-initializers from GCC).
-  TaskExpectations OpenedToTarget() const { return With(&TaskExpectations::opened_to_target, true); }
+  TaskExpectations OpenedToTarget() const {
+    return With(&TaskExpectations::opened_to_target, true);
+  }
   TaskExpectations WithinTime(double s) const { return With(&TaskExpectations::max_time_s, s); }
   TaskExpectations PeakForceBelow(double N) const {
     return With(&TaskExpectations::max_peak_force_N, N);

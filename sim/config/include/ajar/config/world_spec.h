@@ -86,7 +86,8 @@ struct MechanismSpec {
   std::string name;
   Type type = Type::kRevolute;
   std::string urdf_path;  ///< the URDF it came from (absolute), empty for a YAML body
-  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();     ///< a point on the joint axis (revolute, continuous)
+  Eigen::Vector3d p_WA =
+      Eigen::Vector3d::Zero();  ///< a point on the joint axis (revolute, continuous)
   Eigen::Vector3d axis_W = Eigen::Vector3d::UnitZ();  ///< unit; positive motion opens
   Eigen::Vector3d p_WH = Eigen::Vector3d::Zero();     ///< handle point, closed
   Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();  ///< moving body frame M, closed

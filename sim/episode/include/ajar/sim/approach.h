@@ -26,7 +26,8 @@ inline constexpr double kApproachLimitMargin_rad = 5.0 * M_PI / 180.0;
 /// segment from pre-grasp to grasp stays that close on the kitchen's handles, so the line is one
 /// motion); at most 10 simplification rounds; the start grasp's IK settings; and
 /// PlannerSeed(seed).
-geometry::ApproachOptions StartApproachOptions(const config::ApproachParams& params, std::uint64_t seed);
+geometry::ApproachOptions StartApproachOptions(const config::ApproachParams& params,
+                                               std::uint64_t seed);
 
 /// The planners' 32-bit seed from the episode's 64-bit `seed`: its low half xor its high half, so
 /// every bit counts (seeds that differ in one half only plan apart) and a seed below 2^32 is kept
@@ -53,7 +54,8 @@ geometry::ApproachRequest StartApproachRequest(const config::WorldSpec& world,
                                                const controller::VectorJ& q_start);
 
 /// The same with the arm's base where `robot` says (robot.X_WB; a mobile robot's placed base).
-geometry::ApproachRequest StartApproachRequest(const config::WorldSpec& world, const robot::RobotSpec& robot,
+geometry::ApproachRequest StartApproachRequest(const config::WorldSpec& world,
+                                               const robot::RobotSpec& robot,
                                                const geometry::KinematicChain& chain,
                                                const geometry::CollisionWorld& model,
                                                const config::MechanismSpec& mechanism,
@@ -74,7 +76,8 @@ geometry::BasePlacementOptions StartBasePlacementOptions();
 /// The base's path: 5 cm clear of the world, checked every 1 cm, planned in a box 1 m beyond
 /// start and goal, within the approach's planning_time_s, the approach's simplification rounds,
 /// seeded by PlannerSeed(seed).
-geometry::BasePathOptions StartBasePathOptions(const config::ApproachParams& params, std::uint64_t seed);
+geometry::BasePathOptions StartBasePathOptions(const config::ApproachParams& params,
+                                               std::uint64_t seed);
 
 /// Where the base goes and how: the placement, the path there timed rest to rest, and the time
 /// planning took.
@@ -101,7 +104,8 @@ geometry::CollisionWorld WorldWithZone(const geometry::CollisionWorld& model,
 geometry::ApproachRequest MobileApproachRequest(const config::WorldSpec& world,
                                                 const geometry::KinematicChain& chain,
                                                 const geometry::CollisionWorld& model_with_zone,
-                                                int zone_object, const config::MechanismSpec& mechanism,
+                                                int zone_object,
+                                                const config::MechanismSpec& mechanism,
                                                 const Eigen::Vector3d& pose_W,
                                                 const controller::VectorJ& q_start);
 
@@ -114,10 +118,12 @@ BasePlan PlanBase(const config::WorldSpec& world, const geometry::KinematicChain
                   std::uint64_t seed);
 
 /// The arm's approach of a mobile robot whose platform stands at pose_W with the arm at q_start.
-geometry::ApproachPlan PlanMobileArm(const config::WorldSpec& world, const geometry::KinematicChain& chain,
+geometry::ApproachPlan PlanMobileArm(const config::WorldSpec& world,
+                                     const geometry::KinematicChain& chain,
                                      const geometry::PlatformModel& platform,
                                      const geometry::CollisionWorld& model,
-                                     const config::MechanismSpec& mechanism, const Eigen::Vector3d& pose_W,
+                                     const config::MechanismSpec& mechanism,
+                                     const Eigen::Vector3d& pose_W,
                                      const controller::VectorJ& q_start, std::uint64_t seed);
 
 /// The planar pose (x, y, yaw) of a platform frame on the floor.

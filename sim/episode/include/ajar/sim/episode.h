@@ -231,6 +231,7 @@ class Episode {
 /// result, and so is a controller that breaks its contract: a command of the wrong mode, size or a
 /// non-finite one, an exception from its Start(): `controller-error: ...`); throws ConfigError /
 /// geometry::ModelError for unusable input.
-EpisodeResult RunEpisode(const config::WorldSpec& world, int mechanism_index, const EpisodeOptions& options);
+EpisodeResult RunEpisode(const config::WorldSpec& world, int mechanism_index,
+                         const EpisodeOptions& options);
 
 }  // namespace ajar::sim

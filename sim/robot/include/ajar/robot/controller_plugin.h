@@ -55,26 +55,26 @@ typedef const AjarControllerPluginV1* (*AjarControllerPluginEntryV1)(void);
 /// Defines the entry point for `Class`, a RobotController constructible from a
 /// `const ajar::robot::ControllerContext&`, named `name` (a string literal) with force limit
 /// `force_limit_N` (NaN: none). Use once per shared library, at namespace scope.
-#define AJAR_CONTROLLER_PLUGIN(Class, name, force_limit_N)                                        \
-  extern "C" __attribute__((visibility("default"))) const AjarControllerPluginV1*                \
-  ajar_controller_plugin_v1(void) {                                                               \
-    static const AjarControllerPluginV1 plugin{                                                   \
-        ajar::robot::kControllerPluginAbiVersion, name, force_limit_N,                              \
-        [](const ajar::robot::ControllerContext* context,                                           \
-           const char** error) -> ajar::robot::RobotController* {                                   \
-          thread_local std::string message;                                                       \
-          try {                                                                                   \
-            return new Class(*context);                                                           \
-          } catch (const std::exception& e) {                                                     \
-            message = e.what();                                                                   \
-          } catch (...) {                                                                         \
-            message = "a non-standard exception";                                                 \
-          }                                                                                       \
-          if (error != nullptr) *error = message.c_str();                                         \
-          return nullptr;                                                                         \
-        },                                                                                        \
-        [](ajar::robot::RobotController* controller) { delete controller; }};                       \
-    return &plugin;                                                                               \
+#define AJAR_CONTROLLER_PLUGIN(Class, name, force_limit_N)                        \
+  extern "C" __attribute__((visibility("default"))) const AjarControllerPluginV1* \
+  ajar_controller_plugin_v1(void) {                                               \
+    static const AjarControllerPluginV1 plugin{                                   \
+        ajar::robot::kControllerPluginAbiVersion, name, force_limit_N,            \
+        [](const ajar::robot::ControllerContext* context,                         \
+           const char** error) -> ajar::robot::RobotController* {                 \
+          thread_local std::string message;                                       \
+          try {                                                                   \
+            return new Class(*context);                                           \
+          } catch (const std::exception& e) {                                     \
+            message = e.what();                                                   \
+          } catch (...) {                                                         \
+            message = "a non-standard exception";                                 \
+          }                                                                       \
+          if (error != nullptr) *error = message.c_str();                         \
+          return nullptr;                                                         \
+        },                                                                        \
+        [](ajar::robot::RobotController* controller) { delete controller; }};     \
+    return &plugin;                                                               \
   }
 
 namespace ajar::robot {

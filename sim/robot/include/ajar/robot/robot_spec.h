@@ -21,8 +21,10 @@ enum class Actuation {
 /// the floor under the footprint's centre (z up); its shape and mass come from the robot's URDF.
 struct MobileBaseSpec {
   std::string platform_link;  ///< the URDF link of the platform (the URDF's root)
-  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  ///< platform start pose (z = 0, yaw only)
-  Eigen::Isometry3d X_PA = Eigen::Isometry3d::Identity();  ///< the arm's base on the platform (URDF)
+  Eigen::Isometry3d X_WP =
+      Eigen::Isometry3d::Identity();  ///< platform start pose (z = 0, yaw only)
+  Eigen::Isometry3d X_PA =
+      Eigen::Isometry3d::Identity();   ///< the arm's base on the platform (URDF)
   double max_speed_m_per_s = 0;        ///< floor-plane speed of P's origin
   double max_yaw_rate_rad_per_s = 0;
   double max_accel_m_per_s2 = 0;

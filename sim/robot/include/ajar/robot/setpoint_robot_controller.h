@@ -26,7 +26,8 @@ class SetpointRobotController final : public RobotController {
   /// parameters are made from `params` by law_params.h; throws ConfigError on parameters their
   /// constructors reject.
   SetpointRobotController(ControllerKind kind, const ControllerParams& params,
-                          const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB, double control_period_s);
+                          const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                          double control_period_s);
 
   void Start(const RobotState& state, const TaskHint& hint) override;
   void Update(const RobotState& state, RobotCommand* command) noexcept override;

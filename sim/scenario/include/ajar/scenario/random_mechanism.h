@@ -68,12 +68,13 @@ double RequiredHandleForce_N(const config::MechanismSpec& spec, double mass_kg,
 /// about the axis (revolute, continuous) or N along it (prismatic), positive if gravity opens it. A
 /// draw is accepted only if it rests when closed: this minus the preload is at most the friction,
 /// and, for a joint without a stop at 0 (a crank), at least minus the friction.
-double GravityOpeningForce(const config::MechanismSpec& spec, double mass_kg, const Eigen::Vector3d& p_WC,
-                           const Eigen::Vector3d& gravity_W);
+double GravityOpeningForce(const config::MechanismSpec& spec, double mass_kg,
+                           const Eigen::Vector3d& p_WC, const Eigen::Vector3d& gravity_W);
 
 /// The world an episode on a random mechanism runs in: `world`'s gravity, time step, parameters
 /// and robot, none of its furniture and mechanisms, and the drawn mechanism as its only one.
-config::WorldSpec RandomMechanismWorld(const config::WorldSpec& world, const RandomMechanism& drawn);
+config::WorldSpec RandomMechanismWorld(const config::WorldSpec& world,
+                                       const RandomMechanism& drawn);
 
 /// The ranges as YAML comment lines ("# ..."), for `--describe`.
 std::string DescribeRanges(const RandomMechanismRanges& ranges);

@@ -75,7 +75,7 @@ struct RandomMechanismRanges {
 
   // Relative weights of the kinds (need not sum to 1; at least one > 0).
   double weight_side_door = 0;        ///< vertical hinge, on the left or right
-  double weight_flap_door = 0;        ///< horizontal hinge: below (drop-down) or above (lift-up flap)
+  double weight_flap_door = 0;  ///< horizontal hinge: below (drop-down) or above (lift-up flap)
   double weight_drawer = 0;           ///< horizontal drawer
   double weight_sash = 0;             ///< vertical drawer or sash, lifted against gravity
   double weight_crank = 0;            ///< continuous revolute (only if the simulator has cranks)
