@@ -2,9 +2,10 @@
 # metrics, the trace file; `e2e`: whole episodes in Bullet, the program, controllers of one's own.
 ajar_add_test(sim_tests
   SOURCES world_model_test.cpp approach_test.cpp episode_metrics_test.cpp trace_writer_test.cpp
+          simulated_robot_test.cpp
   LIBS ajar::sim ajar::physics ajar_test_support
   LABELS unit)
-# The metrics accumulator is internal to ajar::sim (sim/episode/src).
+# The metrics accumulator and the simulated robot are internal to ajar::sim (sim/episode/src).
 target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/episode/src)
 ajar_add_test(episode_tests
   SOURCES episode_test.cpp episode_step_test.cpp startup_search_test.cpp mobile_episode_test.cpp
