@@ -212,7 +212,7 @@ std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldS
 // The ranges a group's random mechanisms are drawn from: its `random_ranges` file (relative to the
 // suite) or the shipped one. Its path goes into *files_read (the suite's hash covers its text).
 scenario::RandomMechanismRanges ReadRanges(YamlMap& g, const std::string& suite_path,
-                                          std::vector<std::string>* files_read) {
+                                           std::vector<std::string>* files_read) {
   const std::optional<YamlValue> field = g.Find("random_ranges");
   if (!field) {
     files_read->push_back(scenario::ShippedRandomMechanismRangesPath());

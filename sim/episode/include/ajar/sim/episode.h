@@ -134,7 +134,7 @@ std::string ControllerMismatch(const config::WorldSpec& world, robot::Controller
 /// cannot run (ControllerMismatch), both a law and a custom controller asked for, or a custom
 /// controller without a name or a make.
 robot::ControllerFactory EpisodeController(const config::WorldSpec& world, int mechanism_index,
-                                    const EpisodeOptions& options);
+                                           const EpisodeOptions& options);
 
 /// Ground truth of the episode's mechanism: the simulator's, which the robot never sees.
 struct MechanismTruth {

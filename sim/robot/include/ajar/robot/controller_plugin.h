@@ -42,7 +42,7 @@ struct AjarControllerPluginV1 {
   /// A new controller for one episode, or nullptr when it cannot be made (then `error`, if not
   /// null, points to a message in the plugin's storage, valid until the thread's next create call).
   ajar::robot::RobotController* (*create)(const ajar::robot::ControllerContext* context,
-                                        const char** error);
+                                          const char** error);
   void (*destroy)(ajar::robot::RobotController* controller);  ///< frees what create made
 };
 
