@@ -15,6 +15,11 @@ nlohmann::json ToJson(const sim::EpisodeResult& r) {
       {"time_s", r.time_s},
       {"peak_force_N", r.peak_force_N},
       {"perp_force_ratio", r.perp_force_ratio},
+      {"p99_force_N", r.p99_force_N},
+      {"force_above_limit_share", r.force_above_limit_share
+                                      ? nlohmann::json(*r.force_above_limit_share)
+                                      : nlohmann::json(nullptr)},
+      {"mean_perp_force_N", r.mean_perp_force_N},
       {"max_estimate_error_deg", r.max_estimate_error_deg},
       {"handle_travel_m", r.handle_travel_m},
       {"max_grasp_error_m", r.max_grasp_error_m},

@@ -27,9 +27,14 @@ void PrintSummary(const sim::EpisodeResult& r) {
   std::printf("  opening %.3f of %.3f %s in %.3f s simulated (%.3f s wall, %.0fx real time)\n",
               r.opening * scale, r.target * scale, unit, r.time_s, r.wall_time_s,
               r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0);
-  std::printf("  peak handle force %.1f N, force across the motion %.1f%%, "
-              "estimate error at most %.2f deg\n",
-              r.peak_force_N, 100.0 * r.perp_force_ratio, r.max_estimate_error_deg);
+  std::printf("  peak handle force %.1f N, 99th percentile %.1f N, ", r.peak_force_N, r.p99_force_N);
+  if (r.force_above_limit_share)
+    std::printf("above the controller's limit in %.2f%% of the steps\n",
+                100.0 * *r.force_above_limit_share);
+  else
+    std::printf("no force limit stated by the controller\n");
+  std::printf("  force across the motion %.1f%% (mean %.2f N), estimate error at most %.2f deg\n",
+              100.0 * r.perp_force_ratio, r.mean_perp_force_N, r.max_estimate_error_deg);
   if (r.approached)
     std::printf("  approach from home: planned in %.1f ms (clearance %.3f m), %.3f s simulated "
                 "until the hand-over\n",

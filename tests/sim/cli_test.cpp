@@ -114,6 +114,17 @@ TEST(CliTest, RunJsonPrintsOneObjectWithTheOutcome) {
   const double perp = JsonNumber(out.text, "perp_force_ratio");
   EXPECT_GE(perp, 0.0);
   EXPECT_LE(perp, 1.0);
+  // The force figures' order: the 99th percentile at most the peak; the share above the joint
+  // law's 60 N limit a fraction; the mean force across the motion at most the peak.
+  const double p99 = JsonNumber(out.text, "p99_force_N");
+  EXPECT_GT(p99, 0.0);
+  EXPECT_LE(p99, JsonNumber(out.text, "peak_force_N"));
+  const double above = JsonNumber(out.text, "force_above_limit_share");
+  EXPECT_GE(above, 0.0);
+  EXPECT_LE(above, 1.0);
+  const double across = JsonNumber(out.text, "mean_perp_force_N");
+  EXPECT_GE(across, 0.0);
+  EXPECT_LE(across, JsonNumber(out.text, "peak_force_N"));
   EXPECT_GE(JsonNumber(out.text, "max_estimate_error_deg"), 0.0);
   EXPECT_GT(JsonNumber(out.text, "wall_time_s"), 0.0);
   EXPECT_EQ(out.text.find("\"plan_time_ms\""), std::string::npos) << out.text;  // no approach
@@ -135,7 +146,8 @@ TEST(CliTest, AFailedEpisodeIsAResultNotAnError) {
       << human.text;
 }
 
-// The summary is the JSON's numbers in three lines: what happened, how far in how long, the forces.
+// The summary is the JSON's numbers in four lines: what happened, how far in how long, the
+// handle force, the force across the motion and the estimate.
 TEST(CliTest, HumanSummarySaysWhatHappened) {
   const std::string args = "run --world " + World() + " --start grasped --mechanism drawer";
   const Output out = Ajar(args);
@@ -143,7 +155,7 @@ TEST(CliTest, HumanSummarySaysWhatHappened) {
   const Output json = Ajar(args + " --json");  // the same episode (runs are deterministic)
   ASSERT_EQ(json.exit_code, 0) << json.text;
   const std::vector<std::string> lines = Lines(out.text);
-  ASSERT_EQ(lines.size(), 3u) << out.text;
+  ASSERT_EQ(lines.size(), 4u) << out.text;
   EXPECT_EQ(lines[0], "SUCCESS: opened on 'drawer' with the joint controller (target-reached)");
   // The wall time and the speed-up differ from run to run: the line up to them.
   EXPECT_EQ(lines[1].rfind(Format("  opening %.3f of 0.300 m in %.3f s simulated (",
@@ -153,10 +165,16 @@ TEST(CliTest, HumanSummarySaysWhatHappened) {
       << lines[1] << "\n" << json.text;
   EXPECT_NE(lines[1].find(" s wall, "), std::string::npos) << lines[1];
   EXPECT_EQ(lines[1].substr(lines[1].size() - 12), "x real time)") << lines[1];
-  EXPECT_EQ(lines[2], Format("  peak handle force %.1f N, force across the motion %.1f%%, estimate "
-                             "error at most %.2f deg",
+  EXPECT_EQ(lines[2], Format("  peak handle force %.1f N, 99th percentile %.1f N, above the "
+                             "controller's limit in %.2f%% of the steps",
                              JsonNumber(json.text, "peak_force_N"),
+                             JsonNumber(json.text, "p99_force_N"),
+                             100 * JsonNumber(json.text, "force_above_limit_share")))
+      << json.text;
+  EXPECT_EQ(lines[3], Format("  force across the motion %.1f%% (mean %.2f N), estimate error at "
+                             "most %.2f deg",
                              100 * JsonNumber(json.text, "perp_force_ratio"),
+                             JsonNumber(json.text, "mean_perp_force_N"),
                              JsonNumber(json.text, "max_estimate_error_deg")))
       << json.text;
 }
@@ -242,7 +260,7 @@ TEST(CliTest, RandomMechanismRunsTheDrawnMechanismWithTheRobotAlone) {
   const Output human = Ajar("run --world " + World() + " --start grasped --random-mechanism 1");
   EXPECT_EQ(human.exit_code, 0) << human.text;
   const std::vector<std::string> lines = Lines(human.text);
-  ASSERT_EQ(lines.size(), 4u) << human.text;
+  ASSERT_EQ(lines.size(), 5u) << human.text;
   EXPECT_EQ(lines[0], "random mechanism random_1: side-door, hinge left");
   EXPECT_EQ(lines[1], "SUCCESS: opened on 'random_1' with the joint controller (target-reached)");
   // A hinge's opening in degrees.

@@ -33,7 +33,7 @@ VectorJ Q(double q0, double q1) {
 const Eigen::Isometry3d kStill = Eigen::Isometry3d::Identity();
 
 TEST(EpisodeMetricsTest, ForceAcrossTheTangentMakesThePerpendicularRatio) {
-  EpisodeMetrics metrics(TwoJoints());
+  EpisodeMetrics metrics(TwoJoints(), 100, 20.0);
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
   metrics.StartControl(Q(0, 0), kStill, Eigen::Vector3d::Zero());
   // Within the first 20 ms: 10 N straight across the tangent counts for nothing but the travel.
@@ -57,7 +57,7 @@ TEST(EpisodeMetricsTest, ForceAcrossTheTangentMakesThePerpendicularRatio) {
 }
 
 TEST(EpisodeMetricsTest, TheEstimateCountsOnlyAfterTwoCentimetres) {
-  EpisodeMetrics metrics(TwoJoints());
+  EpisodeMetrics metrics(TwoJoints(), 100, 20.0);
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
   metrics.StartControl(Q(0, 0), kStill, Eigen::Vector3d::Zero());
@@ -71,7 +71,7 @@ TEST(EpisodeMetricsTest, TheEstimateCountsOnlyAfterTwoCentimetres) {
 }
 
 TEST(EpisodeMetricsTest, PostureGivesTheLimitMarginAndTheGraspError) {
-  EpisodeMetrics metrics(TwoJoints());
+  EpisodeMetrics metrics(TwoJoints(), 100, 20.0);
   // Joint 1 at 1.5 rad is 0.5 rad from its upper limit.
   metrics.StartControl(Q(0, 1.5), kStill, Eigen::Vector3d::Zero());
   EpisodeResult r;
@@ -86,7 +86,7 @@ TEST(EpisodeMetricsTest, PostureGivesTheLimitMarginAndTheGraspError) {
 }
 
 TEST(EpisodeMetricsTest, ContactsCountTimeFirstPairAndLargestForce) {
-  EpisodeMetrics metrics(TwoJoints());
+  EpisodeMetrics metrics(TwoJoints(), 100, 20.0);
   const double dt = 0.001;
   EXPECT_FALSE(metrics.RecordContacts({}, dt));
   EXPECT_TRUE(metrics.RecordContacts({{"arm/link_7", "furniture/cabinet", 12.0}}, dt));
@@ -102,7 +102,7 @@ TEST(EpisodeMetricsTest, ContactsCountTimeFirstPairAndLargestForce) {
 }
 
 TEST(EpisodeMetricsTest, TheGraspLettingGoCountsItsForceAtOnce) {
-  EpisodeMetrics metrics(TwoJoints());
+  EpisodeMetrics metrics(TwoJoints(), 100, 20.0);
   metrics.StartControl(Q(0, 0), kStill, Eigen::Vector3d::Zero());
   metrics.ObserveGraspLoss({0, 30, 40});  // at any time: 50 N
   EpisodeResult r;
@@ -113,11 +113,49 @@ TEST(EpisodeMetricsTest, TheGraspLettingGoCountsItsForceAtOnce) {
 TEST(EpisodeMetricsTest, NothingMeasuredIsZero) {
   EpisodeResult r;
   r.peak_force_N = r.min_joint_limit_margin_deg = r.perp_force_ratio = 1;
-  EpisodeMetrics(TwoJoints()).WriteTo(&r);
+  EpisodeMetrics(TwoJoints(), 100, 20.0).WriteTo(&r);
   EXPECT_EQ(r.peak_force_N, 0.0);
   EXPECT_EQ(r.min_joint_limit_margin_deg, 0.0);
   EXPECT_EQ(r.perp_force_ratio, 0.0);
+  EXPECT_EQ(r.p99_force_N, 0.0);
+  EXPECT_EQ(r.mean_perp_force_N, 0.0);
+  ASSERT_TRUE(r.force_above_limit_share.has_value());
+  EXPECT_EQ(*r.force_above_limit_share, 0.0);
   EXPECT_EQ(r.first_contact, "");
+}
+
+// 200 settled steps along x with |f| = 1, 2, ..., 200 N, each half of it across the tangent
+// (f = (0.6, 0.8, 0) |f|: 0.8 |f| across). Nearest rank of the 99th percentile: ceil(0.99 * 200)
+// = 198, the 198th smallest, 198 N. Above the 150 N limit: 151 ... 200, 50 of 200 steps. Mean
+// force across the motion: 0.8 * mean(1..200) = 0.8 * 100.5 = 80.4 N. A step in the first 20 ms
+// counts in none of them.
+TEST(EpisodeMetricsTest, PercentileShareAboveTheLimitAndMeanForceAcross) {
+  EpisodeMetrics metrics(TwoJoints(), 201, 150.0);
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  metrics.StartControl(Q(0, 0), kStill, Eigen::Vector3d::Zero());
+  metrics.ObserveHandle(0.01, Eigen::Vector3d::Zero(), x, {0, 1000, 0}, x);
+  for (int k = 200; k >= 1; --k)  // out of order: the percentile sorts
+    metrics.ObserveHandle(0.03 + 0.001 * k, Eigen::Vector3d::Zero(), x,
+                          Eigen::Vector3d(0.6, 0.8, 0) * k, x);
+  EpisodeResult r;
+  metrics.WriteTo(&r);
+  EXPECT_DOUBLE_EQ(r.p99_force_N, 198.0);
+  ASSERT_TRUE(r.force_above_limit_share.has_value());
+  EXPECT_DOUBLE_EQ(*r.force_above_limit_share, 50.0 / 200.0);
+  EXPECT_NEAR(r.mean_perp_force_N, 80.4, 1e-9);
+  EXPECT_DOUBLE_EQ(r.peak_force_N, 200.0);  // the 1000 N of the first 20 ms not counted
+}
+
+TEST(EpisodeMetricsTest, NoStatedLimitGivesNoShare) {
+  EpisodeMetrics metrics(TwoJoints(), 10, std::nullopt);
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  metrics.StartControl(Q(0, 0), kStill, Eigen::Vector3d::Zero());
+  metrics.ObserveHandle(0.03, Eigen::Vector3d::Zero(), x, {500, 0, 0}, x);
+  EpisodeResult r;
+  metrics.WriteTo(&r);
+  EXPECT_FALSE(r.force_above_limit_share.has_value());
+  EXPECT_DOUBLE_EQ(r.p99_force_N, 500.0);
+  EXPECT_DOUBLE_EQ(r.mean_perp_force_N, 0.0);
 }
 
 // The platform drives 1 m along x turning 90 deg, then 0.5 m along y turning back 30 deg: 1.5 m
@@ -136,13 +174,13 @@ TEST(EpisodeMetricsTest, ThePlatformsTravelTurnAndDistances) {
     X_WP.linear() = Eigen::AngleAxisd(yaw_deg * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     return X_WP;
   };
-  EpisodeMetrics once(chain.limits());
+  EpisodeMetrics once(chain.limits(), 100, std::nullopt);
   once.MeasureBase(chain, platform, zone);
   once.StartControl(q, pose(0, 0, 0), Eigen::Vector3d::Zero());
   EpisodeResult at_start;
   once.WriteTo(&at_start);
 
-  EpisodeMetrics metrics(chain.limits());
+  EpisodeMetrics metrics(chain.limits(), 100, std::nullopt);
   metrics.MeasureBase(chain, platform, zone);
   metrics.StartControl(q, pose(0, 0, 0), Eigen::Vector3d::Zero());
   metrics.ObservePosture(q, pose(1, 0, 90), 0);

@@ -57,6 +57,9 @@ void ExpectSameRun(const EpisodeResult& a, const EpisodeResult& b) {
   AJAR_EXPECT_FIELD(time_s);
   AJAR_EXPECT_FIELD(peak_force_N);
   AJAR_EXPECT_FIELD(perp_force_ratio);
+  AJAR_EXPECT_FIELD(p99_force_N);
+  AJAR_EXPECT_FIELD(force_above_limit_share);
+  AJAR_EXPECT_FIELD(mean_perp_force_N);
   AJAR_EXPECT_FIELD(max_estimate_error_deg);
   AJAR_EXPECT_FIELD(handle_travel_m);
   AJAR_EXPECT_FIELD(max_grasp_error_m);

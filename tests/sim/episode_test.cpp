@@ -121,6 +121,8 @@ TEST_F(EpisodeTest, RunsAreBitIdentical) {
   EXPECT_EQ(a.opening, b.opening);
   EXPECT_EQ(a.peak_force_N, b.peak_force_N);
   EXPECT_EQ(a.perp_force_ratio, b.perp_force_ratio);
+  EXPECT_EQ(a.p99_force_N, b.p99_force_N);
+  EXPECT_EQ(a.mean_perp_force_N, b.mean_perp_force_N);
   EXPECT_EQ(a.max_estimate_error_deg, b.max_estimate_error_deg);
   EXPECT_EQ(a.handle_travel_m, b.handle_travel_m);
 }

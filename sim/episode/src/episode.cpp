@@ -163,7 +163,7 @@ void Episode::Impl::Clear() {
   robot.reset();
   sim.reset();
   faults.reset();
-  metrics.emplace(chain.limits());
+  metrics.emplace(chain.limits(), max_steps, factory.force_limit_N);
   if (platform && world.params.mobile)
     metrics->MeasureBase(chain, *platform, world.params.mobile->zone);
   handed_over = false;

@@ -67,7 +67,11 @@ void BaseMetrics::WriteTo(EpisodeResult* result) const {
   result->base_rotation_deg = rotation_deg_;
 }
 
-EpisodeMetrics::EpisodeMetrics(const controller::JointLimits& limits) : limits_(limits) {}
+EpisodeMetrics::EpisodeMetrics(const controller::JointLimits& limits, long max_control_steps,
+                               std::optional<double> force_limit_N)
+    : limits_(limits), force_limit_N_(force_limit_N) {
+  settled_forces_N_.reserve(static_cast<std::size_t>(std::max(max_control_steps, 0L)) + 1);
+}
 
 void EpisodeMetrics::MeasureBase(const geometry::KinematicChain& chain,
                                  const geometry::PlatformModel& platform,
@@ -124,11 +128,15 @@ void EpisodeMetrics::ObserveHandle(double time_s, const Eigen::Vector3d& p_WH,
   const double force = f_WH.norm();
   if (time_s > kForceSettleTime_s) {
     peak_force_N_ = std::max(peak_force_N_, force);
+    const double f_perp_N = (f_WH - f_WH.dot(tangent_W) * tangent_W).norm();
     if (force > kMinForceForRatio_N) {
-      const Eigen::Vector3d f_perp = f_WH - f_WH.dot(tangent_W) * tangent_W;
-      perp_sum_ += f_perp.norm() / force;
+      perp_sum_ += f_perp_N / force;
       ++perp_count_;
     }
+    // Within the room made at construction (max_control_steps), so no allocation.
+    if (settled_forces_N_.size() < settled_forces_N_.capacity()) settled_forces_N_.push_back(force);
+    if (force_limit_N_ && force > *force_limit_N_) ++above_limit_count_;
+    perp_force_sum_N_ += f_perp_N;
   }
   if (handle_travel_m_ >= kEstimateTravel_m) {
     const double cosine = std::clamp(d_hat_W.dot(tangent_W), -1.0, 1.0);
@@ -144,6 +152,21 @@ void EpisodeMetrics::WriteTo(EpisodeResult* result) const {
   result->peak_force_N = peak_force_N_;
   result->perp_force_ratio = perp_count_ > 0 ? perp_sum_ / static_cast<double>(perp_count_) : 0.0;
   result->max_estimate_error_deg = max_estimate_error_deg_;
+  const long settled = static_cast<long>(settled_forces_N_.size());
+  result->p99_force_N = 0;
+  if (settled > 0) {
+    // Nearest rank: the smallest force that at least 99% of the settled steps do not exceed.
+    std::vector<double> sorted = settled_forces_N_;
+    const auto rank = static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(settled))) - 1;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(rank),
+                     sorted.end());
+    result->p99_force_N = sorted[rank];
+  }
+  result->force_above_limit_share = std::nullopt;
+  if (force_limit_N_)
+    result->force_above_limit_share =
+        settled > 0 ? static_cast<double>(above_limit_count_) / static_cast<double>(settled) : 0.0;
+  result->mean_perp_force_N = settled > 0 ? perp_force_sum_N_ / static_cast<double>(settled) : 0.0;
   result->handle_travel_m = handle_travel_m_;
   result->max_grasp_error_m = max_grasp_error_m_;
   result->min_joint_limit_margin_deg = min_limit_margin_rad_ * 180.0 / M_PI;

@@ -53,8 +53,11 @@ class BaseMetrics {
 /// (the approach's too); the rest from the hand-over on (StartControl).
 class EpisodeMetrics {
  public:
-  /// The arm's joint position limits (n x 1 each).
-  explicit EpisodeMetrics(const controller::JointLimits& limits);
+  /// The arm's joint position limits (n x 1 each), the most control steps the episode can take
+  /// (room for the handle forces' percentile is made once, here) and the limit the controller
+  /// states it keeps the force under (ControllerFactory::force_limit_N; nullopt: none).
+  EpisodeMetrics(const controller::JointLimits& limits, long max_control_steps,
+                 std::optional<double> force_limit_N);
   /// Measures the platform too (BaseMetrics); the arguments as there.
   void MeasureBase(const geometry::KinematicChain& chain, const geometry::PlatformModel& platform,
                    const geometry::BaseZoneParams& zone);
@@ -78,7 +81,8 @@ class EpisodeMetrics {
   void ObserveGraspLoss(const Eigen::Vector3d& f_WH);
 
   /// Writes every metric field of `result` (peak_force_N ... max_contact_force_N, the platform's
-  /// with MeasureBase); those not measured yet are 0.
+  /// with MeasureBase); those not measured yet are 0 (force_above_limit_share: nullopt without
+  /// a stated limit).
   void WriteTo(EpisodeResult* result) const;
 
   double handle_travel_m() const { return handle_travel_m_; }
@@ -89,9 +93,15 @@ class EpisodeMetrics {
   // From the hand-over.
   Eigen::Vector3d p_WH_last_ = Eigen::Vector3d::Zero();
   double min_limit_margin_rad_ = 0;
+  std::optional<double> force_limit_N_;
   double peak_force_N_ = 0;
   double perp_sum_ = 0;
   long perp_count_ = 0;
+  // Steps after the first 20 ms: their handle force magnitudes (for the 99th percentile), how
+  // many passed the limit and the summed force across the motion.
+  std::vector<double> settled_forces_N_;
+  long above_limit_count_ = 0;
+  double perp_force_sum_N_ = 0;
   double max_estimate_error_deg_ = 0;
   double handle_travel_m_ = 0;
   double max_grasp_error_m_ = 0;

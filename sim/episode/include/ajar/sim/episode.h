@@ -41,6 +41,13 @@ struct EpisodeResult {
   /// Mean share |f_perp| / |f| of the handle force orthogonal to the true motion direction, over
   /// the steps after the first 20 ms with |f| > 1 N.
   double perp_force_ratio = 0;
+  /// Over the steps after the first 20 ms: the 99th percentile of the handle force (nearest
+  /// rank), the share of steps whose handle force passed the controller's stated force limit
+  /// (nullopt when it states none: ControllerFactory::force_limit_N) and the mean magnitude of
+  /// the handle force orthogonal to the true motion direction, N.
+  double p99_force_N = 0;
+  std::optional<double> force_above_limit_share;
+  double mean_perp_force_N = 0;
   /// Largest angle between the estimate and the true tangent once the handle has travelled 2 cm
   /// (0 if it never did).
   double max_estimate_error_deg = 0;
