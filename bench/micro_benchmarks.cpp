@@ -77,9 +77,10 @@ void BM_JointSetpointLaw(benchmark::State& state) {
                                                       chain.limits());
   VectorJ q_d = q;
   q_d[1] += 0.01;
+  const VectorJ tau_ext = K.cwiseProduct(q_d - q);  // as if at rest
   ajar::controller::SetpointCommand command;
   for (auto _ : state) {
-    law.Compute(q, q_d, J, Eigen::Vector3d(-1, 0, 0), &command);
+    law.Compute(q, q_d, J, Eigen::Vector3d(-1, 0, 0), tau_ext, &command);
     benchmark::DoNotOptimize(command.u.data());
   }
 }
@@ -89,10 +90,12 @@ BENCHMARK(BM_JointSetpointLaw);
 void BM_ControlCycle(benchmark::State& state) {
   const auto kind = static_cast<ajar::robot::ControllerKind>(state.range(0));
   ajar::robot::SetpointRobotController controller(kind, World().params, Chain(), World().robot.X_WB,
-                                                World().time_step_s);
+                                                World().gravity_W, World().time_step_s);
   ajar::robot::RobotState robot;
   robot.q = SomePosture();
   robot.qdot = VectorJ::Constant(7, 0.01);
+  robot.has_joint_torque = true;  // an LWR's joint torque sensors
+  robot.tau_J_Nm = VectorJ::Constant(7, 1.0);
   controller.Start(robot, ajar::robot::TaskHint{});
   ajar::robot::RobotCommand command;
   for (auto _ : state) {

@@ -24,7 +24,7 @@ JointSetpointController::JointSetpointController(const JointSetpointParams& para
 }
 
 void JointSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
-                                      const Eigen::Vector3d& d_hat_W,
+                                      const Eigen::Vector3d& d_hat_W, const VectorJ& tau_ext,
                                       SetpointCommand* command) const {
   const Eigen::Index n = q.size();
   // The wrench's angular part is zero (point grasp, Sec. 2), so J^T [f, 0] = J_p^T f.
@@ -36,19 +36,25 @@ void JointSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, cons
   u_exp_raw.noalias() = J_p.transpose() * force_rate;
   u_exp_raw.array() /= stiffness_.array();
 
-  // Eq. (7): remove the deflection's part across d_hat_q = u_exp / |u_exp|.
+  // Eq. (7): remove the deflection's part across d_hat_q = u_exp / |u_exp|. With measured_torque
+  // the deflection is the one the transmitted torque amounts to, K_q^-1 tau_ext.
   const VectorJ dq = q_d - q;
   VectorJ dq_perp = dq;
+  if (params_.measured_torque) dq_perp.array() = tau_ext.array() / stiffness_.array();
   const double u_exp_norm = u_exp_raw.norm();
   if (u_exp_norm > kMinExplorationSpeed) {
     const VectorJ d_hat_q = u_exp_raw / u_exp_norm;
-    dq_perp -= d_hat_q.dot(dq) * d_hat_q;
+    dq_perp -= d_hat_q.dot(dq_perp) * d_hat_q;
   }
   command->u_cor = -params_.k_cor_per_s * dq_perp;
 
-  // Force limit: the force the spring deflection commands at the hand.
-  const VectorJ tau_spring = stiffness_.cwiseProduct(dq);
-  command->f_hat_WE = StaticForceFromTorque(J_p, tau_spring, params_.pinv_damping);
+  // Force limit: the force the spring deflection commands at the hand, or the one it transmits.
+  if (params_.measured_torque) {
+    command->f_hat_WE = StaticForceFromTorque(J_p, tau_ext, params_.pinv_damping);
+  } else {
+    const VectorJ tau_spring = stiffness_.cwiseProduct(dq);
+    command->f_hat_WE = StaticForceFromTorque(J_p, tau_spring, params_.pinv_damping);
+  }
   command->exploration_scale = ExplorationScale(command->f_hat_WE.norm(), params_.force_limit);
   command->u_exp = command->exploration_scale * u_exp_raw;
 

@@ -43,6 +43,7 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
   const JointSetpointController joint_law({.kappa_d_N_per_s = 5,
                                            .k_cor_per_s = 2,
                                            .pinv_damping = 0.01,
+                                           .measured_torque = true,  // ajar's addition too
                                            .force_limit = {.limit_N = 40, .band_N = 5},
                                            .null_space = {.gain_per_s = 0.5, .pinv_damping = 0.01, .max_speed_rad_per_s = 1e9}},
                                           K, limits);
@@ -77,7 +78,7 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
   for (int cycle = 0; cycle < 20; ++cycle) {
     const Eigen::Vector3d v_WE(0.02 + 0.001 * cycle, 0.01, -0.005);
     const ConstraintEstimate& estimate = estimator.Update(v_WE);
-    joint_law.Compute(q, q_d, J_WE, estimate.d_hat_W, &joint_command);
+    joint_law.Compute(q, q_d, J_WE, estimate.d_hat_W, g, &joint_command);
     IntegrateSetpoint(joint_command.u, 0.001, limits, 0.05, &q_d);
     JointImpedance(q, qdot, q_d, g, M, impedance, &torque_command);
     follow_law.Compute(q, q_d, J_WE, J_WE_d, p_WE, p_WE_d, estimate.d_hat_W, &follow_command);

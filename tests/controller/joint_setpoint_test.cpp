@@ -43,6 +43,9 @@ Jacobian6 HandJacobian() {
   return J;
 }
 
+// No measured torque (the paper's law does not read it).
+VectorJ Still(int n) { return VectorJ::Zero(n); }
+
 TEST(JointSetpointTest, Equations6And7ByHand) {
   const VectorJ K = Vec({2, 4, 0.5});
   const JointSetpointController controller(BaseParams(), K, WideLimits(3));
@@ -55,7 +58,7 @@ TEST(JointSetpointTest, Equations6And7ByHand) {
   const VectorJ q = Vec({0.1, 0.2, 0.3});
   const VectorJ q_d = q + Vec({0.43, -0.26, 0.12});
   SetpointCommand command;
-  controller.Compute(q, q_d, HandJacobian(), d_hat, &command);
+  controller.Compute(q, q_d, HandJacobian(), d_hat, Still(3), &command);
 
   // Force estimate: tau = K dq = (0.86, -1.04, 0.06) = J_p^T f solved exactly (J_p square):
   // f_y = -1.04 / 2 = -0.52, f_x = 0.86, f_x + f_z = 0.06 -> f_z = -0.8. |f| = sqrt(1.65) < 8,
@@ -75,7 +78,8 @@ TEST(JointSetpointTest, CorrectionRemovesExactlyThePerpendicularPart) {
   const VectorJ q = Vec({0.1, 0.2, 0.3});
   const VectorJ dq = Vec({0.43, -0.26, 0.12});
   SetpointCommand command;
-  controller.Compute(q, q + dq, HandJacobian(), Eigen::Vector3d(0.6, 0.8, 0), &command);
+  controller.Compute(q, q + dq, HandJacobian(), Eigen::Vector3d(0.6, 0.8, 0), Still(3),
+                     &command);
   // The correction is orthogonal to d_hat_q = (3, 4, 12) / 13: it leaves the parallel part alone.
   EXPECT_NEAR(command.u_cor.dot(Vec({3, 4, 12})), 0, 1e-14);
   // One step of length 1 / k_cor leaves only the parallel part 0.01 (3, 4, 12) of dq.
@@ -83,8 +87,8 @@ TEST(JointSetpointTest, CorrectionRemovesExactlyThePerpendicularPart) {
   EXPECT_TRUE(NearEach(dq_after, Vec({0.03, 0.04, 0.12}), 1e-15));
 
   // A deflection already along d_hat_q needs no correction.
-  controller.Compute(q, q + Vec({0.03, 0.04, 0.12}), HandJacobian(), Eigen::Vector3d(0.6, 0.8, 0),
-                     &command);
+  controller.Compute(q, q + Vec({0.03, 0.04, 0.12}), HandJacobian(),
+                     Eigen::Vector3d(0.6, 0.8, 0), Still(3), &command);
   EXPECT_TRUE(NearEach(command.u_cor, VectorJ::Zero(3), 1e-15));
 }
 
@@ -99,7 +103,8 @@ TEST(JointSetpointTest, NoJointDirectionWhenTheArmCannotPushAlongTheEstimate) {
   params.k_cor_per_s = 2;
   const JointSetpointController controller(params, Vec({2, 4, 0.5}), WideLimits(3));
   SetpointCommand command;
-  controller.Compute(VectorJ::Zero(3), Vec({0.5, -0.25, 1}), J, Eigen::Vector3d::UnitZ(), &command);
+  controller.Compute(Still(3), Vec({0.5, -0.25, 1}), J, Eigen::Vector3d::UnitZ(), Still(3),
+                     &command);
   EXPECT_TRUE(NearEach(command.u_exp, VectorJ::Zero(3), 0));
   EXPECT_TRUE(NearEach(command.u_cor, Vec({-1, 0.5, -2}), 1e-15));
   EXPECT_TRUE(command.u.allFinite());
@@ -111,8 +116,8 @@ double ScaleAtForceLimit(double limit_N, SetpointCommand* command) {
   JointSetpointParams params = BaseParams();
   params.force_limit = {.limit_N = limit_N, .band_N = 2};
   const JointSetpointController controller(params, Vec({2, 4, 0.5}), WideLimits(3));
-  controller.Compute(VectorJ::Zero(3), Vec({1.5, 1, 0}), Jacobian6::Identity(6, 3),
-                     Eigen::Vector3d::UnitX(), command);
+  controller.Compute(Still(3), Vec({1.5, 1, 0}), Jacobian6::Identity(6, 3),
+                     Eigen::Vector3d::UnitX(), Still(3), command);
   EXPECT_TRUE(NearEach(command->f_hat_WE, Eigen::Vector3d(3, 4, 0), 1e-15));
   EXPECT_TRUE(NearEach(command->u_exp, command->exploration_scale * Vec({5, 0, 0}), 1e-15));
   return command->exploration_scale;
@@ -144,12 +149,38 @@ TEST(JointSetpointTest, NullSpaceTermIsAdded) {
   const JointSetpointController controller(params, K, limits);
   const VectorJ q = Vec({0.5, -1, 1.5, -0.3});
   SetpointCommand command;
-  controller.Compute(q, q + Vec({0.1, 0, 0, 0}), J, Eigen::Vector3d::UnitX(), &command);
+  controller.Compute(q, q + Vec({0.1, 0, 0, 0}), J, Eigen::Vector3d::UnitX(), Still(4),
+                     &command);
   const VectorJ expected_null =
       NullSpacePostureVelocity(q, J.topRows<3>(), K, limits, params.null_space);
   ASSERT_GT(expected_null.norm(), 0.1);
   EXPECT_TRUE(NearEach(command.u_null, expected_null, 0));
   EXPECT_TRUE(NearEach(command.u, command.u_exp + command.u_cor + command.u_null, 1e-15));
+}
+
+// measured_torque: the law acts on the transmitted torque tau_ext, not on the deflection. Same
+// arm as Equations6And7ByHand (K = (2, 4, 0.5), d_hat_q = (3, 4, 12) / 13), no deflection at all
+// (q_d = q), and tau_ext = K (0.43, -0.26, 0.12) = (0.86, -1.04, 0.06): the law must give what the
+// paper's law gives for that deflection. f_hat = (0.86, -0.52, -0.8), u_cor = (-2, 1.5, 0).
+TEST(JointSetpointTest, MeasuredTorqueActsOnTheTransmittedForce) {
+  JointSetpointParams params = BaseParams();
+  params.measured_torque = true;
+  const VectorJ K = Vec({2, 4, 0.5});
+  const JointSetpointController controller(params, K, WideLimits(3));
+  const VectorJ q = Vec({0.1, 0.2, 0.3});
+  SetpointCommand command;
+  controller.Compute(q, q, HandJacobian(), Eigen::Vector3d(0.6, 0.8, 0),
+                     Vec({0.86, -1.04, 0.06}), &command);
+  EXPECT_TRUE(NearEach(command.f_hat_WE, Eigen::Vector3d(0.86, -0.52, -0.8), 1e-14));
+  EXPECT_TRUE(NearEach(command.u_cor, Vec({-2, 1.5, 0}), 1e-14));
+  EXPECT_TRUE(NearEach(command.u_exp, Vec({3, 4, 12}), 1e-14));
+
+  // Over the force limit (10 N, band 2) on the transmitted force though the spring commands
+  // nothing: tau_ext = J_p^T (12, 0, 0) = (12, 0, 12), |f| = 12 -> s = (10 - 12) / 2 = -1.
+  controller.Compute(q, q, HandJacobian(), Eigen::Vector3d(0.6, 0.8, 0),
+                     Vec({12, 0, 12}), &command);
+  EXPECT_TRUE(NearEach(command.f_hat_WE, Eigen::Vector3d(12, 0, 0), 1e-14));
+  EXPECT_EQ(command.exploration_scale, -1.0);
 }
 
 TEST(JointSetpointTest, ValidateNamesFieldValueAndExpectation) {

@@ -57,6 +57,7 @@ ControllerParams Params() {
 const VectorJ kQ = Q2(M_PI / 2, -M_PI / 2);
 // The first guess, unit: J_p^T d = (-0.6 + 0.8, 0.8) = (0.2, 0.8).
 const Eigen::Vector3d kGuess_W(0.6, 0.8, 0);
+const Eigen::Vector3d kGravity_W(0, -test_support::kPlanarG, 0);  // along -y, as planar_arm.h's g(q)
 
 RobotState AtRest(const VectorJ& q) {
   RobotState state;
@@ -92,7 +93,7 @@ TEST(PlanarSetpointTest, TheArmIsWhereTheFormulasSay) {
 TEST(JointLawTest, TheFirstCommandIsQPlusUDtByEquationSix) {
   const geometry::KinematicChain chain = PlanarArm();
   SetpointRobotController controller(ControllerKind::kJoint, Params(), chain,
-                                     Eigen::Isometry3d::Identity(), kDt);
+                                     Eigen::Isometry3d::Identity(), kGravity_W, kDt);
   const RobotState state = AtRest(kQ);
   controller.Start(state, Guess(kGuess_W));
   EXPECT_EQ(controller.telemetry().q_d, kQ);  // Start: no deflection
@@ -121,7 +122,7 @@ TEST(JointLawTest, TheFirstCommandIsQPlusUDtByEquationSix) {
 TEST(JointLawTest, TheSecondCommandAddsTheSameStepAndReadsTheForceItBuilt) {
   const geometry::KinematicChain chain = PlanarArm();
   SetpointRobotController controller(ControllerKind::kJoint, Params(), chain,
-                                     Eigen::Isometry3d::Identity(), kDt);
+                                     Eigen::Isometry3d::Identity(), kGravity_W, kDt);
   const RobotState state = AtRest(kQ);
   controller.Start(state, Guess(kGuess_W));
   RobotCommand command;
@@ -141,7 +142,7 @@ TEST(JointLawTest, EquationSevenCorrectsTheDeflectionAcrossTheExplorationDirecti
   const geometry::KinematicChain chain = PlanarArm();
   const ControllerParams params = Params();
   SetpointRobotController controller(ControllerKind::kJoint, params, chain,
-                                     Eigen::Isometry3d::Identity(), kDt);
+                                     Eigen::Isometry3d::Identity(), kGravity_W, kDt);
   controller.Start(AtRest(kQ), Guess(kGuess_W));
   RobotCommand command;
   controller.Update(AtRest(kQ), &command);
@@ -166,7 +167,7 @@ TEST(JointLawTest, EquationSevenCorrectsTheDeflectionAcrossTheExplorationDirecti
 TEST(FollowLawTest, TheFirstCommandIsQPlusUDtByEquationFour) {
   const geometry::KinematicChain chain = PlanarArm();
   SetpointRobotController controller(ControllerKind::kFollow, Params(), chain,
-                                     Eigen::Isometry3d::Identity(), kDt);
+                                     Eigen::Isometry3d::Identity(), kGravity_W, kDt);
   const RobotState state = AtRest(kQ);
   controller.Start(state, Guess(kGuess_W));
   RobotCommand command;
@@ -194,7 +195,7 @@ TEST(JointLawTest, ABlockedArmGivesUpAfterGiveUpTimeAtTheForceLimit) {
   params.force_limit.limit_N = 2;
   params.force_limit.band_N = 1;
   SetpointRobotController controller(ControllerKind::kJoint, params, chain,
-                                     Eigen::Isometry3d::Identity(), kDt);
+                                     Eigen::Isometry3d::Identity(), kGravity_W, kDt);
   const RobotState state = AtRest(kQ);
   controller.Start(state, Guess(kGuess_W));
   // The monitor's clock adds one period a cycle: the cycle at which it reaches time_s.
@@ -222,7 +223,7 @@ TEST(JointLawTest, ABlockedArmGivesUpAfterGiveUpTimeAtTheForceLimit) {
 TEST(JointLawTest, ABlockedArmBelowTheForceLimitKeepsWorking) {
   const geometry::KinematicChain chain = PlanarArm();
   SetpointRobotController controller(ControllerKind::kJoint, Params(), chain,
-                                     Eigen::Isometry3d::Identity(), kDt);
+                                     Eigen::Isometry3d::Identity(), kGravity_W, kDt);
   const RobotState state = AtRest(kQ);
   controller.Start(state, Guess(kGuess_W));
   RobotCommand command;
@@ -251,7 +252,7 @@ TEST(SetpointRobotControllerTest, TheControlCycleDoesNotAllocate) {
       params.startup_search = {.enabled = true, .stall_time_s = 0.05, .stall_scale = 0.1,
                                .cone_rate_rad_per_s = 0.5, .max_cone_rad = 2.5,
                                .azimuth_rate_rad_per_s = 1.5, .handover_travel_m = 0.02};
-      SetpointRobotController controller(kind, params, *chain, Eigen::Isometry3d::Identity(), kDt);
+      SetpointRobotController controller(kind, params, *chain, Eigen::Isometry3d::Identity(), kGravity_W, kDt);
       RobotState state = AtRest(q);
       controller.Start(state, Guess(kGuess_W));
       RobotCommand command;
@@ -267,6 +268,49 @@ TEST(SetpointRobotControllerTest, TheControlCycleDoesNotAllocate) {
       EXPECT_TRUE(command.q_d_rad.allFinite());
       EXPECT_GT(controller.telemetry().exploration_scale, 0);
     }
+  }
+}
+
+// joint.measured_torque: the force the law sees comes from the joint torque sensors less the
+// model's gravity. At kQ (link 1 along y, link 2 along x) J_p = [[-1, 0], [1, 1]] (rows x, y)
+// and g(q) = |g| (0.5, 0.5). Sensors reading g(q) + J_p^T (3, 4) = g(q) + (1, 4) mean the hand
+// pushes (3, 4, 0) N though the set-point is not deflected at all; the damped inverse
+// (lambda = 0.01) moves that by about lambda^2 / sigma_min^2 of it, under 5 mN.
+TEST(JointLawTest, MeasuredTorqueGivesTheTransmittedForce) {
+  const geometry::KinematicChain chain = PlanarArm();
+  ControllerParams params = Params();
+  params.joint.measured_torque = true;
+  SetpointRobotController controller(ControllerKind::kJoint, params, chain,
+                                     Eigen::Isometry3d::Identity(), kGravity_W, kDt);
+  RobotState state = AtRest(kQ);
+  state.has_joint_torque = true;
+  state.tau_J_Nm = Q2(0.5 * test_support::kPlanarG + 1, 0.5 * test_support::kPlanarG + 4);
+  controller.Start(state, Guess(kGuess_W));
+  RobotCommand command;
+  controller.Update(state, &command);
+  EXPECT_NEAR(controller.telemetry().f_hat_WE.x(), 3.0, 5e-3);
+  EXPECT_NEAR(controller.telemetry().f_hat_WE.y(), 4.0, 5e-3);
+  EXPECT_NEAR(controller.telemetry().f_hat_WE.z(), 0.0, 1e-12);
+  // Without the option the same sensors are ignored: no deflection, no force.
+  SetpointRobotController paper(ControllerKind::kJoint, Params(), chain,
+                                Eigen::Isometry3d::Identity(), kGravity_W, kDt);
+  paper.Start(state, Guess(kGuess_W));
+  paper.Update(state, &command);
+  EXPECT_EQ(paper.telemetry().f_hat_WE, Eigen::Vector3d::Zero());
+}
+
+// A robot without joint torque sensors cannot run the option: Start() says so.
+TEST(JointLawTest, MeasuredTorqueNeedsJointTorqueSensors) {
+  const geometry::KinematicChain chain = PlanarArm();
+  ControllerParams params = Params();
+  params.joint.measured_torque = true;
+  SetpointRobotController controller(ControllerKind::kJoint, params, chain,
+                                     Eigen::Isometry3d::Identity(), kGravity_W, kDt);
+  try {
+    controller.Start(AtRest(kQ), Guess(kGuess_W));
+    FAIL() << "Start() accepted a robot without joint torque sensors";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "joint.measured_torque: the robot has no joint torque sensors");
   }
 }
 

@@ -31,6 +31,8 @@ SensorFaults ReadFaults(YamlMap f) {
   faults.ft_torque_noise_Nm = number("ft_torque_noise_Nm", 100, 0);
   faults.ft_force_bias_N = number("ft_force_bias_N", 1000, 0);
   faults.ft_torque_bias_Nm = number("ft_torque_bias_Nm", 100, 0);
+  faults.joint_torque_noise_Nm = number("joint_torque_noise_Nm", 100, 0);
+  faults.joint_torque_bias_Nm = number("joint_torque_bias_Nm", 100, 0);
   faults.control_delay_cycles =
       f.Has("control_delay_cycles") ? f.Integer("control_delay_cycles", 0, 1000) : 0;
   faults.torque_limit_scale =
@@ -221,6 +223,7 @@ ParameterFile ReadParams(YamlMap top, std::optional<double> control_period_s) {
     YamlMap j = top.Map("joint");
     p.joint.kappa_d_N_per_s = j.Number("kappa_d_N_per_s", 1e-6, 1e5);
     p.joint.k_cor_per_s = j.Number("k_cor_per_s", 0, 1e4);
+    p.joint.measured_torque = j.Has("measured_torque") && j.Boolean("measured_torque");
     j.Finish();
   }
   p.follow = ReadCartesianLaw(top.Map("follow"));

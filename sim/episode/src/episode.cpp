@@ -305,6 +305,10 @@ void Episode::Impl::ReadSensors() {
   state.time_s = sim->time_s() - handover_s;
   state.q = reading.q;
   state.qdot = reading.qdot;
+  if (robot && spec.actuation == robot::Actuation::kTorque) {
+    state.has_joint_torque = true;
+    state.tau_J_Nm = robot->applied_torques_Nm();
+  }
   if (sensor) {
     const physics::WrenchReading wrench = sim->ReadWrench();
     state.has_wrench = true;

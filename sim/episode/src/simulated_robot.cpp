@@ -11,7 +11,8 @@ SimulatedRobot::SimulatedRobot(physics::BulletWorld* sim, const config::WorldSpe
     : sim_(sim),
       platform_(platform),
       X_WB_fixed_(spec.X_WB),
-      motor_limit_Nm_(world.params.faults.torque_limit_scale * chain.effort_limits()) {
+      motor_limit_Nm_(world.params.faults.torque_limit_scale * chain.effort_limits()),
+      applied_tau_Nm_(VectorJ::Zero(chain.num_joints())) {
   if (spec.actuation == robot::Actuation::kVelocity)
     servo_ = std::make_unique<robot::JointServo>(chain, spec.servo, world.gravity_W,
                                                  world.time_step_s);
@@ -38,7 +39,8 @@ void SimulatedRobot::Step(const robot::RobotCommand& command, const VectorJ& q,
       sim_->SetBaseVelocity(command.base_velocity_W);
       break;
   }
-  sim_->SetArmTorques(tau_Nm.cwiseMax(-motor_limit_Nm_).cwiseMin(motor_limit_Nm_));
+  applied_tau_Nm_ = tau_Nm.cwiseMax(-motor_limit_Nm_).cwiseMin(motor_limit_Nm_);
+  sim_->SetArmTorques(applied_tau_Nm_);
   sim_->Step();
   ++steps_;
 }

@@ -37,6 +37,9 @@ class SimulatedRobot {
   void Step(const robot::RobotCommand& command, const controller::VectorJ& q,
             const controller::VectorJ& qdot, const Eigen::Isometry3d& X_WB);
 
+  /// The torques the motors applied over the last step (n x 1, N m; zero before the first): what
+  /// a torque-controlled arm's joint torque sensors read (RobotState::tau_J_Nm).
+  const controller::VectorJ& applied_torques_Nm() const { return applied_tau_Nm_; }
   /// A velocity-controlled arm's servo; nullptr for a torque-controlled arm.
   robot::JointServo* servo() { return servo_.get(); }
   bool has_platform() const { return platform_ != nullptr; }
@@ -50,6 +53,7 @@ class SimulatedRobot {
   std::unique_ptr<robot::JointServo> servo_;               // a velocity-controlled arm's
   std::unique_ptr<robot::JointImpedanceLayer> impedance_;  // a torque-controlled arm's
   controller::VectorJ motor_limit_Nm_;                     // (n x 1)
+  controller::VectorJ applied_tau_Nm_;                     // (n x 1)
   long steps_ = 0;
 };
 

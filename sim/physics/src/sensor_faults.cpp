@@ -26,6 +26,13 @@ FaultySensors::FaultySensors(const SensorFaults& faults, std::uint64_t seed)
       delay_line_(static_cast<std::size_t>(faults.control_delay_cycles) + 1) {
   force_bias_S_ = faults.ft_force_bias_N * RandomDirection(&random_);
   torque_bias_S_ = faults.ft_torque_bias_Nm * RandomDirection(&random_);
+  // Drawn only when there is a bias, after the others: files without one draw what they drew.
+  if (faults.joint_torque_bias_Nm > 0) {
+    joint_torque_bias_Nm_.resize(controller::kMaxJoints);
+    for (int i = 0; i < controller::kMaxJoints; ++i)
+      joint_torque_bias_Nm_[i] = random_.Uniform01() < 0.5 ? -faults.joint_torque_bias_Nm
+                                                         : faults.joint_torque_bias_Nm;
+  }
 }
 
 const RobotState& FaultySensors::Measure(const RobotState& truth) {
@@ -47,6 +54,13 @@ const RobotState& FaultySensors::Measure(const RobotState& truth) {
         slot.f_S[k] += faults_.ft_force_noise_N * random_.Gaussian();
       if (faults_.ft_torque_noise_Nm > 0)
         slot.m_S[k] += faults_.ft_torque_noise_Nm * random_.Gaussian();
+    }
+  }
+  if (slot.has_joint_torque) {
+    for (int i = 0; i < slot.tau_J_Nm.size(); ++i) {
+      if (faults_.joint_torque_bias_Nm > 0) slot.tau_J_Nm[i] += joint_torque_bias_Nm_[i];
+      if (faults_.joint_torque_noise_Nm > 0)
+        slot.tau_J_Nm[i] += faults_.joint_torque_noise_Nm * random_.Gaussian();
     }
   }
   const int size = static_cast<int>(delay_line_.size());

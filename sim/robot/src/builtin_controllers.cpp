@@ -55,7 +55,7 @@ ControllerFactory BuiltinController(ControllerKind kind, const ControllerParams&
       throw ConfigError(std::string("controller '") + ToString(kind) +
                         "' needs a torque-controlled robot");
     return std::make_unique<SetpointRobotController>(kind, params, context.chain, context.X_WB,
-                                                     context.control_period_s);
+                                                     context.gravity_W, context.control_period_s);
   };
   return factory;
 }

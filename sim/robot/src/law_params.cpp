@@ -63,6 +63,7 @@ controller::JointSetpointParams JointLaw(const ControllerParams& params) {
   law.kappa_d_N_per_s = params.joint.kappa_d_N_per_s;
   law.k_cor_per_s = params.joint.k_cor_per_s;
   law.pinv_damping = params.pinv_damping;
+  law.measured_torque = params.joint.measured_torque;
   law.force_limit = params.force_limit;
   law.null_space = NullSpaceLaw(params);
   return law;

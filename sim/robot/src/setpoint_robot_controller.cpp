@@ -17,10 +17,12 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind,
                                                  const ControllerParams& params,
                                                  const geometry::KinematicChain& chain,
                                                  const Eigen::Isometry3d& X_WB,
+                                                 const Eigen::Vector3d& gravity_W,
                                                  double control_period_s)
     : kind_(kind),
       chain_(chain),
       X_WB_(X_WB),
+      gravity_W_(gravity_W),
       dt_(control_period_s),
       limit_margin_rad_(params.setpoint_limit_margin_rad),
       limits_(chain.limits()),
@@ -37,9 +39,13 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind,
   J_.resize(6, n);
   J_d_.resize(6, n);
   q_d_.resize(n);
+  tau_ext_ = VectorJ::Zero(n);
 }
 
 void SetpointRobotController::Start(const RobotState& state, const TaskHint& hint) {
+  if (kind_ == ControllerKind::kJoint && joint_law_.params().measured_torque &&
+      !state.has_joint_torque)
+    throw ConfigError("joint.measured_torque: the robot has no joint torque sensors");
   estimator_.Reset(hint.initial_direction_W);
   search_.Reset(hint.initial_direction_W);
   q_d_ = state.q;  // no deflection: no force at the start
@@ -64,7 +70,11 @@ void SetpointRobotController::Update(const RobotState& state, RobotCommand* comm
       search_.Update(estimate, command_.exploration_scale, hand_displacement_m, dt_);
 
   if (kind_ == ControllerKind::kJoint) {
-    joint_law_.Compute(state.q, q_d_, J_, explore_W, &command_);
+    if (joint_law_.params().measured_torque) {
+      geometry::GravityTorques(chain_, data_, gravity_W_, &tau_ext_);
+      tau_ext_ = state.tau_J_Nm - tau_ext_;
+    }
+    joint_law_.Compute(state.q, q_d_, J_, explore_W, tau_ext_, &command_);
   } else {
     geometry::ForwardKinematics(chain_, X_WB_, q_d_, &data_d_);
     geometry::EndEffectorJacobian(chain_, data_d_, &J_d_);

@@ -10,6 +10,13 @@
 // offset, which is why the Cartesian baseline (follow_setpoint.h) fails on heavy mechanisms.
 // s is the force-limit scale (force_limit.h), u_null the posture term (null_space_posture.h).
 //
+// ajar's addition (not in the paper; off unless asked for, so the law above is eqs. (6)-(7)):
+// measured_torque: the force the law acts on is what the hand transmits, estimated from the joint
+// torque sensors, tau_ext = tau_J - g(q), not the spring's command K_q (q_d - q). Under joint
+// compliance the two differ by the damping torque D_q qdot (and the arm's own inertia), which in
+// motion presses the hand across the path and past the limit. Eq. (7) then removes the part of
+// K_q^-1 tau_ext across d_hat_q, and the force limit bounds |f_hat| of tau_ext.
+//
 // J is the arm's Jacobian at the measured q (forces act through the real configuration).
 // Real-time contract: Compute() neither allocates, blocks nor throws.
 #include "ajar/controller/force_limit.h"
@@ -23,6 +30,7 @@ struct JointSetpointParams {
   double kappa_d_N_per_s = 0;  ///< kappa_d: rate of force build-up along d_hat (> 0)
   double k_cor_per_s = 0;      ///< k_cor: correction gain (>= 0)
   double pinv_damping = 0;     ///< lambda of the force estimate's damped inverse (>= 0)
+  bool measured_torque = false;  ///< act on tau_ext = tau_J - g(q) (see above)
   ForceLimitParams force_limit;
   NullSpacePostureParams null_space;
   /// Nothing when usable, else the first problem; a part's field is prefixed with the part's
@@ -36,7 +44,9 @@ struct SetpointCommand {
   VectorJ u_exp;   ///< exploration term, already scaled by exploration_scale
   VectorJ u_cor;   ///< correction term
   VectorJ u_null;  ///< null-space posture term
-  Eigen::Vector3d f_hat_WE = Eigen::Vector3d::Zero();  ///< commanded static hand force, N, in W
+  /// The static hand force the law acts on, N, in W: the spring's command, or with
+  /// measured_torque the force the joint torques say the hand transmits.
+  Eigen::Vector3d f_hat_WE = Eigen::Vector3d::Zero();
   double exploration_scale = 0;                         ///< s in [-1, 1]
 };
 
@@ -47,9 +57,14 @@ class JointSetpointController {
   JointSetpointController(const JointSetpointParams& params, const VectorJ& stiffness,
                           const JointLimits& limits);
 
-  /// q, q_d: measured and virtual joint positions; J_WE: Jacobian at q; d_hat_W: unit estimate.
+  /// q, q_d: measured and virtual joint positions; J_WE: Jacobian at q; d_hat_W: unit estimate;
+  /// tau_ext: measured joint torques less the model's gravity torques, N m (n x 1; read only
+  /// with measured_torque).
   void Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
-               const Eigen::Vector3d& d_hat_W, SetpointCommand* command) const;
+               const Eigen::Vector3d& d_hat_W, const VectorJ& tau_ext,
+               SetpointCommand* command) const;
+
+  const JointSetpointParams& params() const { return params_; }
 
  private:
   JointSetpointParams params_;

@@ -28,13 +28,16 @@ struct SensorFaults {
   double ft_torque_noise_Nm = 0;         ///< on each torque axis
   double ft_force_bias_N = 0;            ///< magnitude of the sensor's force offset
   double ft_torque_bias_Nm = 0;          ///< magnitude of its torque offset
+  double joint_torque_noise_Nm = 0;      ///< on each joint torque sensor's reading
+  double joint_torque_bias_Nm = 0;       ///< each joint torque sensor's offset (sign drawn)
   int control_delay_cycles = 0;          ///< the controller sees the sensors this many cycles late
   /// The motors deliver at most this share of the model's effort limits (1: what the URDF says).
   double torque_limit_scale = 1;
   bool any() const {
     return encoder_noise_rad > 0 || encoder_resolution_rad > 0 || velocity_noise_rad_per_s > 0 ||
            ft_force_noise_N > 0 || ft_torque_noise_Nm > 0 || ft_force_bias_N > 0 ||
-           ft_torque_bias_Nm > 0 || control_delay_cycles > 0 || torque_limit_scale < 1;
+           ft_torque_bias_Nm > 0 || joint_torque_noise_Nm > 0 || joint_torque_bias_Nm > 0 ||
+           control_delay_cycles > 0 || torque_limit_scale < 1;
   }
 };
 

@@ -50,6 +50,8 @@ struct GiveUpParams {
 struct JointLawParams {
   double kappa_d_N_per_s = 0;  ///< kappa_d (> 0)
   double k_cor_per_s = 0;      ///< k_cor (>= 0)
+  /// ajar's addition (controller/joint_setpoint.h); absent from the file: off (eqs. (6)-(7)).
+  bool measured_torque = false;
 };
 
 /// `follow:` and `mobile.cartesian:`, the gains of eqs. (4)-(5).

@@ -31,6 +31,11 @@ struct RobotState {
   bool has_base = false;
   Eigen::Vector3d base_pose_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_velocity_W = Eigen::Vector3d::Zero();
+  /// Joint torque sensors, where the arm has them (a torque-controlled, LWR-class arm): the torque
+  /// each joint transmits, N m (n x 1), over the last step. Less the model's gravity torques it is
+  /// the external torque J^T f at rest (the arm's own inertia and damping act on it in motion).
+  bool has_joint_torque = false;
+  VectorJ tau_J_Nm;
 };
 
 /// How a command drives the arm: which field of RobotCommand counts.

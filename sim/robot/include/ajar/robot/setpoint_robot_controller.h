@@ -3,7 +3,8 @@
 //   encoders q, qdot -> model: X_WE(q), J(q), g(q), M(q)
 //   -> estimator (Sec. 2.1) on v_WE = J_p qdot; before any motion, the start-up direction search
 //      (direction_search.h, joint law only) may sweep the guess
-//   -> set-point law: eqs. (6)-(7) (`joint`) or the baseline (`follow`); q_d += u dt
+//   -> set-point law: eqs. (6)-(7) (`joint`; with joint.measured_torque on the joint torque
+//      sensors' tau_J - g(q)) or the baseline (`follow`); q_d += u dt
 //   -> q_d to the robot's joint impedance layer, tau = K_q (q_d - q) - D_q qdot + g(q), which runs
 //      inside the robot (sim/joint_layers.h), as the LWR's does: the controller sets its set-point
 // It uses only the robot's own model (geometry/) and the laws (controller/): no simulator.
@@ -22,12 +23,14 @@ namespace ajar::robot {
 
 class SetpointRobotController final : public RobotController {
  public:
-  /// `chain` must outlive the controller. X_WB: where the robot believes its base is. The laws'
-  /// parameters are made from `params` by law_params.h; throws ConfigError on parameters their
-  /// constructors reject.
+  /// `chain` must outlive the controller. X_WB: where the robot believes its base is; gravity_W
+  /// (m/s^2, in W) for the model's gravity torques. The laws' parameters are made from `params`
+  /// by law_params.h; throws ConfigError on parameters their constructors reject.
   SetpointRobotController(ControllerKind kind, const ControllerParams& params,
                           const geometry::KinematicChain& chain, const Eigen::Isometry3d& X_WB,
-                          double control_period_s);
+                          const Eigen::Vector3d& gravity_W, double control_period_s);
+
+  /// Throws ConfigError when joint.measured_torque is asked for and `state` has no joint torques.
 
   void Start(const RobotState& state, const TaskHint& hint) override;
   void Update(const RobotState& state, RobotCommand* command) noexcept override;
@@ -37,6 +40,7 @@ class SetpointRobotController final : public RobotController {
   ControllerKind kind_;
   const geometry::KinematicChain& chain_;
   Eigen::Isometry3d X_WB_;
+  Eigen::Vector3d gravity_W_;
   double dt_;
   double limit_margin_rad_;  // setpoint_limit_margin_rad
   controller::JointLimits limits_;
@@ -50,6 +54,7 @@ class SetpointRobotController final : public RobotController {
   geometry::KinematicsData data_d_;  // at q_d (the baseline's virtual arm)
   controller::Jacobian6 J_, J_d_;
   VectorJ q_d_;
+  VectorJ tau_ext_;  // measured joint torques less the model's gravity torques (measured_torque)
   Eigen::Vector3d p_WE_start_ = Eigen::Vector3d::Zero();  // hand position at Start(), model
   controller::SetpointCommand command_;
   ControllerTelemetry telemetry_;
