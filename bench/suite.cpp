@@ -2,9 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -158,7 +160,7 @@ std::vector<SuiteMechanism> ReadNamedMechanisms(
   std::vector<SuiteMechanism> out;
   if (f.IsScalar() && f.node().Scalar() == "all") {
     for (std::size_t i = 0; i < world->mechanisms.size(); ++i)
-      out.push_back({world->mechanisms[i].name, world, static_cast<int>(i)});
+      out.push_back({world->mechanisms[i].name, world, static_cast<int>(i), nullptr, ""});
     return out;
   }
   const std::string expected = "'all' or a list of mechanism names";
@@ -179,14 +181,15 @@ std::vector<SuiteMechanism> ReadNamedMechanisms(
       if (earlier.name == name)
         item.Fail(ConfigProblem{"", "", "a mechanism not given before",
                                 "mechanism '" + name + "' given twice"});
-    out.push_back({name, world, *index});
+    out.push_back({name, world, *index, nullptr, ""});
   }
   return out;
 }
 
 // `random_mechanisms: {first_seed, count}`: each drawn once, into a world of its own.
 std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldSpec& world,
-                                                 const scenario::RandomMechanismRanges& ranges) {
+                                                 const scenario::RandomMechanismRanges& ranges,
+                                                 const std::string& ranges_path) {
   const std::uint64_t first = r.Seed("first_seed");
   const int count = r.Integer("count", 1, kMaxRandomMechanisms);
   r.Finish();
@@ -197,11 +200,12 @@ std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldS
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
     try {
-      const scenario::RandomMechanism drawn = scenario::DrawRandomMechanism(seed, ranges, world);
+      auto drawn = std::make_shared<const scenario::RandomMechanism>(
+          scenario::DrawRandomMechanism(seed, ranges, world));
       out.push_back(
-          {drawn.spec.name,
-           std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(world, drawn)),
-           0});
+          {drawn->spec.name,
+           std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(world, *drawn)),
+           0, drawn, ranges_path});
     } catch (const std::exception& e) {  // ConfigError: nothing drawn passes (or the model's)
       r.FailHere("random mechanism of seed " + std::to_string(seed) + ": " + e.what());
     }
@@ -211,8 +215,10 @@ std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldS
 
 // The ranges a group's random mechanisms are drawn from: its `random_ranges` file (relative to the
 // suite) or the shipped one. Its path goes into *files_read (the suite's hash covers its text).
+// *given_path is the file's absolute path, empty for the shipped one.
 scenario::RandomMechanismRanges ReadRanges(YamlMap& g, const std::string& suite_path,
-                                           std::vector<std::string>* files_read) {
+                                           std::vector<std::string>* files_read,
+                                           std::string* given_path) {
   const std::optional<YamlValue> field = g.Find("random_ranges");
   if (!field) {
     files_read->push_back(scenario::ShippedRandomMechanismRangesPath());
@@ -222,6 +228,7 @@ scenario::RandomMechanismRanges ReadRanges(YamlMap& g, const std::string& suite_
   try {
     scenario::RandomMechanismRanges ranges = scenario::LoadRandomMechanismRanges(path);
     files_read->push_back(path);
+    *given_path = std::filesystem::absolute(path).lexically_normal().string();
     return ranges;
   } catch (const ConfigError& e) {
     field->Fail(e.what());
@@ -239,8 +246,9 @@ std::vector<SuiteMechanism> ReadMechanisms(YamlMap& g,
   if (named && g.Has("random_ranges"))
     g.Fail("random_ranges", "is for a group of 'random_mechanisms'");
   if (named) return ReadNamedMechanisms(g.Value("mechanisms"), world, world_path);
-  const scenario::RandomMechanismRanges ranges = ReadRanges(g, suite_path, files_read);
-  return ReadRandomMechanisms(g.Map("random_mechanisms"), *world, ranges);
+  std::string ranges_path;
+  const scenario::RandomMechanismRanges ranges = ReadRanges(g, suite_path, files_read, &ranges_path);
+  return ReadRandomMechanisms(g.Map("random_mechanisms"), *world, ranges, ranges_path);
 }
 
 std::vector<robot::ControllerKind> ReadControllers(std::optional<YamlValue> f,
@@ -339,6 +347,7 @@ SuiteGroup ReadGroup(YamlMap g, const std::string& suite_path,
   std::string params_path;
   if (const std::optional<YamlValue> p = g.Find("params"))
     params_path = config::ResolvePath(suite_path, p->String());
+  group.params = params_path;
   std::shared_ptr<const config::WorldSpec> world;
   try {
     world = std::make_shared<const config::WorldSpec>(

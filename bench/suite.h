@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ajar/config/world_spec.h"
+#include "ajar/scenario/random_mechanism.h"
 #include "ajar/sim/episode.h"
 
 namespace ajar::bench {
@@ -54,11 +55,17 @@ struct SuiteMechanism {
   std::string name;
   std::shared_ptr<const config::WorldSpec> world;
   int index = 0;  ///< in world->mechanisms
+  /// A random mechanism's draw (its kind, variant and drawn values, for the JSON lines); null for
+  /// a world's own mechanism.
+  std::shared_ptr<const scenario::RandomMechanism> random;
+  /// The ranges file it was drawn from, absolute; empty: the shipped ranges (or a world's own).
+  std::string random_ranges_path;
 };
 
 struct SuiteGroup {
   std::string name;
   std::string world;  ///< the world file as the suite names it (relative to the suite file)
+  std::string params;  ///< `params:` resolved against the suite file; empty: the world's own
   std::vector<SuiteMechanism> mechanisms;
   std::vector<robot::ControllerKind> controllers;
   /// Where its episodes start (`start:`, default grasped: the figures of the shipped suites are

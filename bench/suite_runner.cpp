@@ -54,6 +54,41 @@ ordered_json OverrideValue(const std::string& text) {
   return text;
 }
 
+// A random mechanism's kind, variant, one-line description and drawn values, as it was drawn
+// (the values it ran with are the record's `perturbed`).
+ordered_json RandomMechanismJson(const SuiteMechanism& mechanism, const config::WorldSpec& world) {
+  const scenario::RandomMechanism& m = *mechanism.random;
+  const config::MechanismSpec& s = m.spec;
+  // The handle's place relative to the robot base: along gravity and across it.
+  const Eigen::Vector3d up = world.gravity_W.norm() > 0 ? Eigen::Vector3d(-world.gravity_W.normalized())
+                                                        : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d p_BH_W = s.p_WH - world.robot.X_WB.translation();
+  const double height = p_BH_W.dot(up);
+  ordered_json drawn{
+      {"handle_radius_m", m.handle_radius_m},
+      {"handle_distance_m", (p_BH_W - height * up).norm()},
+      {"handle_height_m", height},
+      {"mass_kg", m.mass_kg},
+      {"damping", s.damping},
+      {"friction", s.friction},
+      {"spring_stiffness", s.spring_stiffness},
+      {"spring_preload", s.spring_preload},
+      {"target", s.target},
+      {"time_limit_s", s.time_limit_s},
+      {"required_force_N", m.required_force_N},
+      {"initial_direction_error_deg", m.initial_direction_error_deg},
+      {"attempt", m.attempt},
+  };
+  return {{"seed", m.seed},
+          {"kind", scenario::ToString(m.kind)},
+          {"variant", m.variant},
+          {"describe", scenario::DescribeInOneLine(m)},
+          {"ranges_file", mechanism.random_ranges_path.empty()
+                              ? ordered_json(nullptr)
+                              : ordered_json(mechanism.random_ranges_path)},
+          {"drawn", drawn}};
+}
+
 }  // namespace
 
 std::optional<Shard> ParseShard(const std::string& text) {
@@ -125,6 +160,15 @@ ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e,
         {"spring_stiffness", e.values.spring_stiffness},
         {"spring_preload", e.values.spring_preload}}},
   };
+  // Added fields (bench/suites/README.md): where to run it again, the limit it ran under, and for
+  // a random mechanism what was drawn.
+  record["world_file"] = std::filesystem::absolute(mechanism.world->path).lexically_normal().string();
+  if (!group.params.empty())
+    record["params_file"] = std::filesystem::absolute(group.params).lexically_normal().string();
+  record["start"] = sim::ToString(group.start);
+  record["force_limit_N"] =
+      group.settings.at(static_cast<std::size_t>(e.setting)).params.force_limit.limit_N;
+  if (mechanism.random) record["random_mechanism"] = RandomMechanismJson(mechanism, *mechanism.world);
   const nlohmann::json outcome = ToJson(result);  // named: items() must not outlive it
   for (const auto& [key, value] : outcome.items())
     if (key != "world" && key != "mechanism" && key != "controller") record[key] = value;

@@ -59,9 +59,7 @@ std::string PoseText(const Eigen::Isometry3d& X) {
 // The draw's summary and its redrawn attempts, as comment lines.
 std::string SummaryText(const RandomMechanism& m) {
   std::string t;
-  t += "# Seed " + std::to_string(m.seed) + ": " + ToString(m.kind) + ", " + m.variant;
-  if (m.handle_radius_m > 0)
-    t += ", handle radius " + internal::Format("%.3f", m.handle_radius_m) + " m";
+  t += "# Seed " + std::to_string(m.seed) + ": " + DescribeInOneLine(m);
   t += "\n#   drawn at attempt " + std::to_string(m.attempt) +
        "; static handle force needed at most " + internal::Format("%.1f", m.required_force_N) +
        " N of the " + Num(m.force_limit_N) + " N limit; first guess " +
@@ -102,6 +100,13 @@ std::string JointText(const MechanismSpec& s) {
 }
 
 }  // namespace
+
+std::string DescribeInOneLine(const RandomMechanism& m) {
+  std::string t = std::string(ToString(m.kind)) + ", " + m.variant;
+  if (m.handle_radius_m > 0)
+    t += ", handle radius " + internal::Format("%.3f", m.handle_radius_m) + " m";
+  return t;
+}
 
 std::string DescribeRanges(const RandomMechanismRanges& r) {
   std::string t;

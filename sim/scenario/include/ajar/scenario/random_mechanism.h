@@ -78,6 +78,9 @@ config::WorldSpec RandomMechanismWorld(const config::WorldSpec& world,
 
 /// The ranges as YAML comment lines ("# ..."), for `--describe`.
 std::string DescribeRanges(const RandomMechanismRanges& ranges);
+/// The draw in one line, as --describe's first: "side-door, hinge right, handle radius 0.450 m"
+/// (the radius for the rotating kinds only).
+std::string DescribeInOneLine(const RandomMechanism& drawn);
 /// The draw's summary (kind, attempt, rejections, force, guess error) as YAML comment lines, then
 /// "mechanisms:" and the mechanism as a list item in the world-file format (worlds/README.md), which
 /// a user can paste into a world file.
