@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -13,6 +15,7 @@
 #include "ajar/scenario/random_mechanism.h"
 #include "cli_conventions.h"
 #include "result_json.h"
+#include "suite.h"
 
 namespace ajar::bench {
 namespace {
@@ -77,6 +80,15 @@ RunCommand::RunCommand(CLI::App* app) : world_path_(AJAR_DEFAULT_WORLD) {
                  "Mobile manipulator: the base holds still (the arm alone; Sec. 2.3 switched off)");
   run_->add_option("--params", params_path_, "Controller parameter file (default: the world's)")
       ->check(CLI::ExistingFile);
+  run_->add_option("--set", overrides_,
+                   "Override a value of the parameter file, as a suite's grid does: "
+                   "PATH=VALUE with a dotted path (joint.kappa_d_N_per_s=300); repeatable")
+      ->type_name("PATH=VALUE");
+  run_->add_option("--perturbed", perturbed_,
+                   "Set the mechanism's mass_kg, damping, friction, spring_stiffness or "
+                   "spring_preload (SI, as a sweep's JSON line's 'perturbed'; the mass scales the "
+                   "inertia with it); repeatable")
+      ->type_name("KEY=VALUE");
   run_->add_option("--faults", faults_path_,
                    "Sensor and actuator faults (a file with a 'faults:' section, e.g. "
                    "worlds/faults/realistic.yaml), replacing the parameter file's")
@@ -123,6 +135,63 @@ bool RunCommand::HoldBase(config::WorldSpec* world) const {
   return true;
 }
 
+bool RunCommand::ApplySettings(config::WorldSpec* world) const {
+  std::vector<ParamOverride> overrides;
+  for (const std::string& text : overrides_) {
+    const std::size_t eq = text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
+      std::cerr << "ajar run: --set: expected PATH=VALUE (joint.kappa_d_N_per_s=300), got '"
+                << text << "'\n";
+      return false;
+    }
+    overrides.push_back({text.substr(0, eq), text.substr(eq + 1)});
+  }
+  if (!overrides.empty()) {
+    try {
+      world->params = ParamsWithOverrides(*world, overrides);
+    } catch (const ConfigError& e) {
+      std::cerr << "ajar run: --set: " << e.what() << "\n";
+      return false;
+    }
+  }
+  if (!faults_path_.empty()) world->params.faults = config::LoadFaultsFile(faults_path_);
+  return HoldBase(world);
+}
+
+bool RunCommand::ApplyPerturbed(config::WorldSpec* world, int index) const {
+  if (perturbed_.empty()) return true;
+  config::MechanismSpec& m = world->mechanisms.at(static_cast<std::size_t>(index));
+  MechanismValues v{m.inertial.mass_kg, m.damping, m.friction, m.spring_stiffness,
+                    m.spring_preload};
+  const std::pair<const char*, double*> keys[] = {{"mass_kg", &v.mass_kg},
+                                                  {"damping", &v.damping},
+                                                  {"friction", &v.friction},
+                                                  {"spring_stiffness", &v.spring_stiffness},
+                                                  {"spring_preload", &v.spring_preload}};
+  for (const std::string& text : perturbed_) {
+    const std::size_t eq = text.find('=');
+    double* target = nullptr;
+    for (const auto& [key, value] : keys)
+      if (eq != std::string::npos && text.compare(0, eq, key) == 0 && eq == std::strlen(key))
+        target = value;
+    char* end = nullptr;
+    const double number =
+        eq == std::string::npos ? 0 : std::strtod(text.c_str() + eq + 1, &end);
+    const bool finite = end != nullptr && end != text.c_str() + eq + 1 && *end == '\0' &&
+                        std::isfinite(number) && number >= 0;
+    if (target == nullptr || !finite || (target == &v.mass_kg && number <= 0)) {
+      std::cerr << "ajar run: --perturbed: expected KEY=VALUE with KEY one of mass_kg, damping, "
+                   "friction, spring_stiffness, spring_preload and a number >= 0 (a mass > 0), "
+                   "got '"
+                << text << "'\n";
+      return false;
+    }
+    *target = number;
+  }
+  SetMechanismValues(v, &m);
+  return true;
+}
+
 bool RunCommand::StartUsable(const config::WorldSpec& world,
                              const sim::EpisodeOptions& options) const {
   if (options.start != sim::EpisodeStart::kHome || world.robot.home_rad) return true;
@@ -163,7 +232,8 @@ int RunCommand::RunRandom(const config::WorldSpec& world, sim::EpisodeOptions op
     return 0;
   }
   if (!StartUsable(world, options)) return kExitUsage;
-  const config::WorldSpec drawn_world = scenario::RandomMechanismWorld(world, drawn);
+  config::WorldSpec drawn_world = scenario::RandomMechanismWorld(world, drawn);
+  if (!ApplySettings(&drawn_world) || !ApplyPerturbed(&drawn_world, 0)) return kExitUsage;
   if (trace != nullptr) {
     trace->Describe(drawn_world, 0, options);
     trace->DescribeExtra("random_mechanism_seed", std::to_string(*seed));
@@ -183,17 +253,19 @@ int RunCommand::Run() const {
   config::WorldSpec world = config::LoadWorldFile(world_path_, params_path_);
   sim::EpisodeOptions options;
   if (!MakeOptions(world, &options)) return kExitUsage;
-  if (!faults_path_.empty()) world.params.faults = config::LoadFaultsFile(faults_path_);
   std::unique_ptr<sim::TraceWriter> trace;
   if (!trace_path_.empty()) {
     trace = std::make_unique<sim::TraceWriter>(trace_path_,
                                                robot::LoadRobotChain(world.robot).num_joints());
     options.observer = [&trace](const sim::StepSample& sample) { trace->Write(sample); };
   }
-  if (!HoldBase(&world)) return kExitUsage;
+  // A random mechanism is drawn for the parameter file as it is (as a suite draws it), and the
+  // settings are applied to the world it runs in.
   if (!random_seed_.empty()) return RunRandom(world, options, trace.get());
+  if (!ApplySettings(&world)) return kExitUsage;
   const std::optional<int> index = MechanismIndex(world, world_path_, mechanism_name_, "ajar run");
   if (!index) return kExitUsage;
+  if (!ApplyPerturbed(&world, *index)) return kExitUsage;
   if (!StartUsable(world, options)) return kExitUsage;
   if (trace) trace->Describe(world, *index, options);
   RunAndPrint(world, *index, options, trace.get(), "");

@@ -4,8 +4,16 @@
 //   ajar run  [--world FILE] [--mechanism NAME | --random-mechanism SEED [--random-ranges FILE]
 //             [--describe]]
 //             [--start home|grasped] [--controller joint|follow|cartesian | --controller-plugin LIB]
-//             [--hold-base] [--params FILE] [--faults FILE] [--seed N] [--trace FILE.csv] [--json]
+//             [--hold-base] [--params FILE] [--set PATH=VALUE]... [--perturbed KEY=VALUE]...
+//             [--faults FILE] [--seed N] [--trace FILE.csv] [--json]
 //   ajar list [--world FILE]
+//
+// `--set` overrides one value of the parameter file as a suite's `grid:` does (a dotted path, the
+// value checked by the parameter file's own reader); `--perturbed` sets the mechanism's mass_kg,
+// damping, friction, spring_stiffness or spring_preload as a suite's perturbation does (the keys
+// of a JSON line's `perturbed`). A random mechanism is drawn for the parameter file as it is, as
+// a suite draws it, and runs with the overrides. So `ajar summary`'s rerun commands give the
+// episode of the sweep again.
 //
 // `run` starts from the robot's home by default (README.md, "Using it"); it prints a summary, or
 // with --json one object of every EpisodeResult field (result_json.h). Exit codes
@@ -16,6 +24,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "ajar/config/world_spec.h"
 #include "ajar/sim/episode.h"
@@ -38,6 +47,11 @@ class RunCommand {
  private:
   // --hold-base applied to `world`; false (having said why) for a robot without a base.
   bool HoldBase(config::WorldSpec* world) const;
+  // --set, --faults and --hold-base applied to `world`, in that order; false (having said why)
+  // for an override the parameter reader rejects or a robot without a base.
+  bool ApplySettings(config::WorldSpec* world) const;
+  // --perturbed applied to mechanism `index` of `world`; false (having said why) for a bad one.
+  bool ApplyPerturbed(config::WorldSpec* world, int index) const;
   // The options of --controller, --controller-plugin, --seed and --start; false (having said why)
   // for a law the robot cannot run.
   bool MakeOptions(const config::WorldSpec& world, sim::EpisodeOptions* options) const;
@@ -63,6 +77,8 @@ class RunCommand {
   std::string faults_path_;
   std::uint64_t noise_seed_ = 0;
   std::string params_path_;
+  std::vector<std::string> overrides_;  // --set PATH=VALUE
+  std::vector<std::string> perturbed_;  // --perturbed KEY=VALUE
   bool json_ = false;
   std::string random_seed_;
   std::string random_ranges_path_;  // empty: the shipped ranges

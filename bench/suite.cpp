@@ -483,15 +483,57 @@ std::pair<config::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEp
   const SuiteMechanism& mech = group.mechanisms.at(static_cast<std::size_t>(e.mechanism));
   config::WorldSpec world = *mech.world;
   world.params = group.settings.at(static_cast<std::size_t>(e.setting)).params;
-  config::MechanismSpec& m = world.mechanisms.at(static_cast<std::size_t>(mech.index));
-  // Scaling the mass scales the inertia tensor with it: the same body, denser or lighter.
-  m.inertial.I_C_L *= e.values.mass_kg / m.inertial.mass_kg;
-  m.inertial.mass_kg = e.values.mass_kg;
-  m.damping = e.values.damping;
-  m.friction = e.values.friction;
-  m.spring_stiffness = e.values.spring_stiffness;
-  m.spring_preload = e.values.spring_preload;
+  SetMechanismValues(e.values, &world.mechanisms.at(static_cast<std::size_t>(mech.index)));
   return {std::move(world), mech.index};
+}
+
+void SetMechanismValues(const MechanismValues& values, config::MechanismSpec* m) {
+  // Scaling the mass scales the inertia tensor with it: the same body, denser or lighter.
+  m->inertial.I_C_L *= values.mass_kg / m->inertial.mass_kg;
+  m->inertial.mass_kg = values.mass_kg;
+  m->damping = values.damping;
+  m->friction = values.friction;
+  m->spring_stiffness = values.spring_stiffness;
+  m->spring_preload = values.spring_preload;
+}
+
+config::ParameterFile ParamsWithOverrides(const config::WorldSpec& world,
+                                          const std::vector<ParamOverride>& overrides) {
+  YAML::Node tree = YAML::Load(ReadText(world.params_path));
+  std::string with;
+  for (const ParamOverride& o : overrides) {
+    std::vector<std::string> parts;
+    std::string part;
+    std::istringstream in(o.path);
+    while (std::getline(in, part, '.')) parts.push_back(part);
+    const bool dotted = !parts.empty() && o.path.back() != '.' &&
+                        std::none_of(parts.begin(), parts.end(),
+                                     [](const std::string& p) { return p.empty(); });
+    if (!dotted)
+      throw ConfigError(world.params_path, 0,
+                        ConfigProblem{"", o.path,
+                                      "a dotted parameter path like 'joint.kappa_d_N_per_s'",
+                                      "expected a dotted parameter path like "
+                                      "'joint.kappa_d_N_per_s', got '" + o.path + "'"});
+    YAML::Node map = tree;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (!map[parts[i]]) map[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node child = map[parts[i]];
+      if (!child.IsMap())
+        throw ConfigError(world.params_path, 0,
+                          ConfigProblem{"", o.path, "a value of the parameter file",
+                                        "'" + parts[i] + "' of '" + o.path +
+                                            "' is a value in the parameter file, not a section"});
+      map.reset(child);  // not `map = child`: that would overwrite the node map refers to
+    }
+    map[parts.back()] = YAML::Load(o.value);
+    with += (with.empty() ? "" : ", ") + o.path + " = " + o.value;
+  }
+  if (overrides.empty()) return config::LoadParamsFile(world.params_path, world.time_step_s);
+  YAML::Emitter out;
+  out << tree;
+  return config::LoadParamsFromYaml(out.c_str(), world.params_path + " with " + with,
+                                    world.time_step_s);
 }
 
 void UseController(Suite* suite, robot::ControllerFactory controller) {

@@ -132,6 +132,17 @@ std::string EpisodeControllerName(const Suite& suite, const SuiteEpisode& e);
 /// "error: <what>", so a sweep never aborts on one episode.
 sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e);
 
+/// Applies grid overrides (a dotted path and its YAML scalar each, as a suite's `grid:` or
+/// `ajar run --set` gives them) to the parameter file `world.params_path` and reads it again,
+/// checked as the file itself (at the world's time step). Throws ConfigError with the parameter
+/// reader's objection, naming the file "<params> with <path> = <value>, ...".
+config::ParameterFile ParamsWithOverrides(const config::WorldSpec& world,
+                                          const std::vector<ParamOverride>& overrides);
+
+/// Sets a mechanism's physical parameters to `values` as a suite's perturbation does (the mass
+/// scales the inertia tensor with it: the same body, denser or lighter).
+void SetMechanismValues(const MechanismValues& values, config::MechanismSpec* mechanism);
+
 /// The perturbation of `nominal` by `ranges` drawn from `stream` (scenario::PortableRandom; the five
 /// factors are drawn in the order of PerturbRanges whatever their ranges).
 MechanismValues Perturb(const MechanismValues& nominal, const PerturbRanges& ranges,
