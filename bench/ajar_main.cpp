@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <string>
 #include <stdexcept>
 
 #include "ajar/controller/config_error.h"
@@ -46,8 +47,10 @@ int main(int argc, char** argv) {
   const ajar::bench::PlotSweepCommand plot_sweep(&app);
   const ajar::bench::TuneZoneCommand tune_zone(&app);
   const ajar::bench::ReplayCommand replay(&app);
-  const ajar::bench::BenchCommand bench(&app);
-  const ajar::bench::SummaryCommand summary(&app);
+  // The rerun commands `ajar bench` and `ajar summary` print call this program as it was called.
+  const std::string program = argc > 0 ? argv[0] : "ajar";
+  const ajar::bench::BenchCommand bench(&app, program);
+  const ajar::bench::SummaryCommand summary(&app, program);
 
   try {
     app.parse(argc, argv);

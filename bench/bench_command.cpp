@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include "ajar/controller/config_error.h"
 #include "ajar/robot/controller_plugin.h"
 #include "cli_conventions.h"
 #include "suite.h"
@@ -33,7 +34,8 @@ std::string ShardText(const Shard& s) {
 
 }  // namespace
 
-BenchCommand::BenchCommand(CLI::App* app) : suite_path_(AJAR_DEFAULT_SUITE), jobs_(DefaultJobs()) {
+BenchCommand::BenchCommand(CLI::App* app, std::string program)
+    : suite_path_(AJAR_DEFAULT_SUITE), jobs_(DefaultJobs()), program_(std::move(program)) {
   command_ = app->add_subcommand(
       "bench", "Run a suite of episodes (bench/suites/README.md) in parallel, one JSON line per "
                "episode, and print its summary table");
@@ -126,7 +128,11 @@ int BenchCommand::Run() const {
                    1e3 * stats.writing_s, 100 * stats.writing_s / stats.episodes_s);
     std::vector<nlohmann::ordered_json> records = ReadJsonLines(out_path).records;
     if (records.empty()) std::cerr << "ajar bench: no episodes in " << out_path << ": no table\n";
-    else std::cout << FormatSummary(Summarize(std::move(records)));
+    else {
+      SummaryOptions options;
+      options.program = program_;
+      std::cout << FormatSummary(Summarize(std::move(records), options));
+    }
     return 0;
   } catch (const UsageError& e) {
     std::cerr << "ajar bench: " << e.what() << "\n";
@@ -159,13 +165,29 @@ int BenchCommand::RunSpeedup(const Suite& suite) const {
   return 0;
 }
 
-SummaryCommand::SummaryCommand(CLI::App* app) {
+SummaryCommand::SummaryCommand(CLI::App* app, std::string program)
+    : program_(std::move(program)) {
   command_ = app->add_subcommand(
       "summary",
       "Print the summary table of `ajar bench` JSON lines: one run's, or its shards' together");
   command_->add_option("files", paths_, "JSON-lines files of one suite")
       ->required()
       ->check(CLI::ExistingFile);
+  command_->add_option("--by", by_,
+                       "Rows per group, controller, setting and these keys: kind, variant, "
+                       "mechanism, or a field of the lines, FIELD:WIDTH to bin a number "
+                       "(kind,handle_radius_m:0.1). Default: a random mechanism by its kind, a "
+                       "world's mechanism by its name; 'mechanism': a row per mechanism")
+      ->type_name("KEY,...")
+      ->check([](const std::string& text) {
+        std::string error;
+        return ParsePoolKeys(text, &error) ? std::string() : error;
+      });
+  command_->add_option("--worst", worst_,
+                       "Episodes named in each list of worst episodes (largest peak force, longest "
+                       "time to open, failures), each with the command that runs it again; 0: no "
+                       "lists (default 3)")
+      ->check(CLI::Range(0, 1000));
   command_->add_flag("--json", json_, "Print the table as one JSON object");
 }
 
@@ -175,7 +197,21 @@ int SummaryCommand::Run() const {
     std::cerr << "ajar summary: no episodes in the files given\n";
     return kExitInputError;
   }
-  const Summary summary = Summarize(std::move(records));
+  SummaryOptions options;
+  options.program = program_;
+  options.worst = worst_;
+  if (!by_.empty()) {
+    std::string error;
+    options.by = *ParsePoolKeys(by_, &error);
+  }
+  Summary summary;
+  try {
+    summary = Summarize(std::move(records), options);
+  } catch (const ConfigError& e) {
+    if (by_.empty() || std::string(e.what()).rfind("--by", 0) != 0) throw;
+    std::cerr << "ajar summary: " << e.what() << "\n";
+    return kExitUsage;
+  }
   if (json_) std::cout << SummaryToJson(summary).dump() << "\n";
   else std::cout << FormatSummary(summary);
   return 0;

@@ -3,7 +3,7 @@
 //
 //   ajar bench [SUITE.yaml] [--out FILE.jsonl] [--jobs N] [--resume] [--shard i/N] [--quiet]
 //   ajar bench [SUITE.yaml] --speedup [--jobs N]
-//   ajar summary FILE.jsonl... [--json]
+//   ajar summary FILE.jsonl... [--by KEY,...] [--worst N] [--json]
 //
 // `ajar bench` runs the suite's episodes (without SUITE, bench/suites/default.yaml) on N threads
 // (default: all cores), appends one JSON line per episode to the output as it finishes, shows its
@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ajar::bench {
@@ -23,7 +24,8 @@ namespace ajar::bench {
 class BenchCommand {
  public:
   /// Adds `bench` to `app` (which must outlive this object).
-  explicit BenchCommand(CLI::App* app);
+  /// `program`: the name the rerun commands of the table's worst episodes call.
+  BenchCommand(CLI::App* app, std::string program);
   BenchCommand(const BenchCommand&) = delete;
   BenchCommand& operator=(const BenchCommand&) = delete;
 
@@ -45,12 +47,14 @@ class BenchCommand {
   bool quiet_ = false;
   bool speedup_ = false;
   std::string plugin_path_;  // --controller-plugin; empty: the suite's laws
+  std::string program_;
 };
 
 class SummaryCommand {
  public:
   /// Adds `summary` to `app` (which must outlive this object).
-  explicit SummaryCommand(CLI::App* app);
+  /// `program`: the name the rerun commands of the worst episodes call.
+  SummaryCommand(CLI::App* app, std::string program);
   SummaryCommand(const SummaryCommand&) = delete;
   SummaryCommand& operator=(const SummaryCommand&) = delete;
 
@@ -63,6 +67,9 @@ class SummaryCommand {
   CLI::App* command_ = nullptr;
   std::vector<std::string> paths_;
   bool json_ = false;
+  std::string by_;  // --by; empty: the default pooling
+  int worst_ = 3;
+  std::string program_;
 };
 
 }  // namespace ajar::bench

@@ -146,8 +146,8 @@ void WriteSweepCells(const Summary& summary, const std::vector<SweepGroup>& grou
     }
     out << "," << row.n << "," << row.successes << ","
         << Number(static_cast<double>(row.successes) / row.n) << "," << Number(row.ci95.low) << ","
-        << Number(row.ci95.high) << "," << NumberOr(row.median_max_estimate_error_deg) << ","
-        << NumberOr(row.median_peak_force_N) << "," << NumberOr(row.median_time_to_open_s) << "\n";
+        << Number(row.ci95.high) << "," << NumberOr(row.Median("max_estimate_error_deg")) << ","
+        << NumberOr(row.Median("peak_force_N")) << "," << NumberOr(row.Median("time_s")) << "\n";
   }
 }
 

@@ -1,10 +1,16 @@
 #include "summary.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "ajar/config/world_file.h"
@@ -114,17 +120,272 @@ std::string OverrideValueText(const ordered_json& value) {
   return value.is_string() ? value.get<std::string>() : value.dump();
 }
 
-Summary Summarize(std::vector<ordered_json> records) {
+const std::vector<MetricColumn>& SummaryMetrics() {
+  static const std::vector<MetricColumn> metrics = {
+      {"time_s", "time to open", "%.2f s", "median_time_to_open_s", true, true},
+      {"peak_force_N", "peak force", "%.1f N", "median_peak_force_N", false, true},
+      {"perp_force_ratio", "perp. ratio", "%.2f", "median_perp_force_ratio", false, true},
+      {"max_estimate_error_deg", "est. error", "%.2f deg", "median_max_estimate_error_deg", false,
+       true},
+  };
+  return metrics;
+}
+
+std::optional<double> SummaryRow::Median(const std::string& field) const {
+  const std::vector<MetricColumn>& metrics = SummaryMetrics();
+  for (std::size_t i = 0; i < metrics.size() && i < medians.size(); ++i)
+    if (field == metrics[i].field) return medians[i];
+  return std::nullopt;
+}
+
+std::optional<std::vector<PoolKey>> ParsePoolKeys(const std::string& text, std::string* error) {
+  std::vector<PoolKey> keys;
+  std::string part;
+  std::istringstream in(text);
+  const auto fail = [&](const std::string& why) {
+    *error = why;
+    return std::nullopt;
+  };
+  while (std::getline(in, part, ',')) {
+    PoolKey key;
+    const std::size_t colon = part.find(':');
+    key.field = part.substr(0, colon);
+    if (key.field.empty())
+      return fail("expected FIELD or FIELD:WIDTH parts separated by ',', got '" + text + "'");
+    if (colon != std::string::npos) {
+      const std::string width = part.substr(colon + 1);
+      char* end = nullptr;
+      const double w = std::strtod(width.c_str(), &end);
+      if (width.empty() || *end != '\0' || !std::isfinite(w) || w <= 0)
+        return fail("the bin width of '" + key.field + "' must be a number > 0, got '" + width +
+                    "'");
+      key.bin_width = w;
+    }
+    for (const PoolKey& earlier : keys)
+      if (earlier.field == key.field) return fail("'" + key.field + "' is given twice");
+    keys.push_back(key);
+  }
+  if (keys.empty() || text.back() == ',')
+    return fail("expected FIELD or FIELD:WIDTH parts separated by ',', got '" + text + "'");
+  return keys;
+}
+
+namespace {
+
+const ordered_json* RandomPart(const ordered_json& r) {
+  const auto it = r.find("random_mechanism");
+  return it != r.end() && it->is_object() ? &*it : nullptr;
+}
+
+// The value of pool key `field` in a record: a JSON value, or null where the record has none.
+ordered_json PoolValue(const ordered_json& r, const std::string& field) {
+  const ordered_json* random = RandomPart(r);
+  if (field == "kind" || field == "variant") {
+    if (random && random->contains(field)) return (*random)[field];
+    return field == "kind" ? r.value("mechanism", ordered_json(nullptr)) : ordered_json(nullptr);
+  }
+  if (field.find('.') != std::string::npos) {
+    const ordered_json* at = &r;
+    std::string part;
+    std::istringstream in(field);
+    while (std::getline(in, part, '.')) {
+      if (!at->is_object() || !at->contains(part)) return nullptr;
+      at = &(*at)[part];
+    }
+    return *at;
+  }
+  if (r.contains(field) && !r[field].is_object()) return r[field];
+  const auto perturbed = r.find("perturbed");
+  if (perturbed != r.end() && perturbed->is_object() && perturbed->contains(field))
+    return (*perturbed)[field];
+  if (random && random->contains("drawn") && (*random)["drawn"].contains(field))
+    return (*random)["drawn"][field];
+  return nullptr;
+}
+
+std::string NumberText(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+// A key part's text and its place in the row order (bins by their index, the rest by first
+// appearance: numbers below everything else).
+struct KeyPart {
+  std::string text;
+  double bin = 0;  // the bin's index, or the value of an unbinned number
+  bool numeric = false;
+};
+
+KeyPart PoolPart(const ordered_json& r, const PoolKey& key) {
+  const ordered_json value = PoolValue(r, key.field);
+  if (value.is_null()) return {"n/a", 0, false};
+  if (key.bin_width) {
+    if (!value.is_number())
+      throw ConfigError("--by " + key.field + ":" + NumberText(*key.bin_width) + ": episode " +
+                        r.value("id", ordered_json(nullptr)).dump() + "'s '" + key.field +
+                        "' is " + value.dump() + ", not a number to bin");
+    const double w = *key.bin_width;
+    const double bin = std::floor(value.get<double>() / w);
+    return {key.field + " " + NumberText(bin * w) + "-" + NumberText((bin + 1) * w), bin, true};
+  }
+  if (value.is_number()) return {key.field + " " + value.dump(), value.get<double>(), true};
+  return {value.is_string() ? value.get<std::string>() : value.dump(), 0, false};
+}
+
+// Shell quoting for a word of a printed command: as it is when plain, else in single quotes.
+std::string ShellWord(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./=:,+-@%", c) != nullptr;
+  });
+  if (plain) return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+std::string RelativePath(const std::string& absolute) {
+  std::error_code error;
+  const std::filesystem::path here = std::filesystem::current_path(error);
+  if (error) return absolute;
+  const std::filesystem::path relative = std::filesystem::path(absolute).lexically_proximate(here);
+  const std::string text = relative.string();
+  return text.empty() || text.size() >= absolute.size() ? absolute : text;
+}
+
+// The setting as "path=value, ..." with the kind and variant of a random mechanism before it.
+std::string WhatText(const ordered_json& r) {
+  std::string what = "group '" + r.value("group", std::string("?")) + "', ";
+  const ordered_json* random = RandomPart(r);
+  what += random ? r.value("mechanism", std::string("?")) + " (" +
+                       random->value("describe", std::string("?")) + ")"
+                 : r.value("mechanism", std::string("?"));
+  const auto overrides = r.find("overrides");
+  if (overrides != r.end() && overrides->is_object() && !overrides->empty())
+    what += ", " + SettingText(*overrides);
+  return what;
+}
+
+std::string OutcomeText(const ordered_json& r) {
+  std::string text = "peak " + Format("%.1f N", r.value("peak_force_N", 0.0));
+  if (r.contains("force_limit_N") && r["force_limit_N"].is_number())
+    text += " (limit " + Format("%g N", r["force_limit_N"].get<double>()) + ")";
+  const bool opened = r.value("success", false);
+  text += opened ? ", opened in " + Format("%.2f s", r.value("time_s", 0.0))
+                 : ", failed after " + Format("%.2f s", r.value("time_s", 0.0)) + ": " +
+                       r.value("reason", std::string("?"));
+  text += ", est. error " + Format("%.2f deg", r.value("max_estimate_error_deg", 0.0));
+  return text;
+}
+
+WorstEpisode Worst(const ordered_json& r, const std::string& program) {
+  WorstEpisode w;
+  w.id = r.value("id", 0L);
+  w.what = WhatText(r);
+  w.outcome = OutcomeText(r);
+  w.command = RerunCommand(r, program, &w.note);
+  return w;
+}
+
+}  // namespace
+
+std::string PoolLabel(const ordered_json& r, const SummaryOptions& options) {
+  const std::vector<PoolKey> by =
+      !options.by.empty() ? options.by
+                          : std::vector<PoolKey>{{RandomPart(r) ? "kind" : "mechanism", std::nullopt}};
+  std::string label;
+  for (std::size_t k = 0; k < by.size(); ++k) label += (k ? ", " : "") + PoolPart(r, by[k]).text;
+  return label;
+}
+
+std::string RerunCommand(const ordered_json& r, const std::string& program, std::string* note) {
+  note->clear();
+  const auto world = r.find("world_file");
+  if (world == r.end() || !world->is_string()) {
+    *note = "the line has no world_file (written by an older ajar)";
+    return "";
+  }
+  std::vector<std::string> words{program, "run", "--world", RelativePath(world->get<std::string>())};
+  if (r.contains("params_file") && r["params_file"].is_string())
+    words.insert(words.end(), {"--params", RelativePath(r["params_file"].get<std::string>())});
+  const ordered_json* random = RandomPart(r);
+  if (random) {
+    words.insert(words.end(), {"--random-mechanism", (*random)["seed"].dump()});
+    if (random->contains("ranges_file") && (*random)["ranges_file"].is_string())
+      words.insert(words.end(),
+                   {"--random-ranges", RelativePath((*random)["ranges_file"].get<std::string>())});
+  } else {
+    words.insert(words.end(), {"--mechanism", r.value("mechanism", std::string())});
+  }
+  const std::string start =
+      r.value("start", std::string(r.contains("plan_time_ms") ? "home" : "grasped"));
+  words.insert(words.end(), {"--start", start});
+  const std::string controller = r.value("controller", std::string());
+  if (controller == "joint" || controller == "follow" || controller == "cartesian")
+    words.insert(words.end(), {"--controller", controller});
+  else
+    *note = "controller '" + controller + "' is a plugin's: add --controller-plugin LIB";
+  const auto overrides = r.find("overrides");
+  if (overrides != r.end() && overrides->is_object())
+    for (const auto& [path, value] : overrides->items())
+      words.insert(words.end(), {"--set", path + "=" + OverrideValueText(value)});
+  // The values the mechanism ran with where they differ from its own (a random one's drawn
+  // values; a world's mechanism: every value but a zero, which a perturbation leaves zero).
+  const auto perturbed = r.find("perturbed");
+  if (perturbed != r.end() && perturbed->is_object()) {
+    for (const auto& [key, value] : perturbed->items()) {
+      if (!value.is_number()) continue;
+      const ordered_json* drawn = random && random->contains("drawn") ? &(*random)["drawn"] : nullptr;
+      const bool same = drawn ? drawn->contains(key) && (*drawn)[key] == value
+                              : value.get<double>() == 0;
+      if (!same) words.insert(words.end(), {"--perturbed", key + "=" + value.dump()});
+    }
+  }
+  words.insert(words.end(), {"--seed", r.value("sensor_seed", ordered_json(0)).dump()});
+  std::string command;
+  for (const std::string& word : words) command += (command.empty() ? "" : " ") + ShellWord(word);
+  return command;
+}
+
+Summary Summarize(std::vector<ordered_json> records, const SummaryOptions& options) {
   std::vector<std::pair<long, const ordered_json*>> by_id;
   for (const ordered_json& r : records) by_id.emplace_back(NeedId(r), &r);
   std::sort(by_id.begin(), by_id.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::vector<MetricColumn>& metrics = SummaryMetrics();
   Summary s;
+  bool any_random = false, any_named = false;
+  for (const auto& [id, record] : by_id) (RandomPart(*record) ? any_random : any_named) = true;
+  const bool pooled_default = options.by.empty();
+  if (pooled_default) {
+    s.by_header = any_random && any_named ? "kind or mechanism" : any_random ? "kind" : "mechanism";
+  } else {
+    for (const PoolKey& key : options.by) {
+      s.by_header += (s.by_header.empty() ? "" : ", ") + key.field;
+      if (key.field == "kind" || key.field == "variant" || key.field == "mechanism") continue;
+      const bool somewhere = std::any_of(by_id.begin(), by_id.end(), [&](const auto& e) {
+        return !PoolValue(*e.second, key.field).is_null();
+      });
+      if (!somewhere)
+        throw ConfigError("--by " + key.field + ": no episode's line has a field '" + key.field +
+                          "' (nor in its 'perturbed' or 'random_mechanism.drawn')");
+    }
+  }
+
   struct Samples {
-    std::vector<double> time_s, peak_N, perp, error_deg;
+    std::vector<std::vector<double>> values;
+    std::set<std::string> mechanisms;
+    long first_id = 0;
+    std::vector<double> order;  // the sort key
   };
   std::vector<Samples> samples;
-  std::map<std::string, std::size_t> row_of;  // group key -> row
+  std::map<std::string, std::size_t> row_of;  // row key -> row
+  // First appearances: the ranks that order the rows like the suite's episodes.
+  std::map<std::string, int> rank;
+  const auto rank_of = [&rank](const std::string& domain, const std::string& value) {
+    const auto [it, added] = rank.emplace(domain + '\0' + value, static_cast<int>(rank.size()));
+    return static_cast<double>(it->second);
+  };
   for (std::size_t i = 0; i < by_id.size(); ++i) {
     const auto& [id, record] = by_id[i];
     const ordered_json& r = *record;
@@ -145,53 +406,125 @@ Summary Summarize(std::vector<ordered_json> records) {
     SummaryRow key;
     key.group = NeedString(r, "group");
     key.world = NeedString(r, "world");
-    key.mechanism = NeedString(r, "mechanism");
+    const std::string mechanism = NeedString(r, "mechanism");
     key.controller = NeedString(r, "controller");
     key.overrides = Need(r, "overrides", ordered_json::value_t::object);
+    std::vector<double> order{rank_of("group", key.group)};
+    const std::vector<PoolKey> by =
+        !pooled_default ? options.by
+                        : std::vector<PoolKey>{{RandomPart(r) ? "kind" : "mechanism", std::nullopt}};
+    for (std::size_t k = 0; k < by.size(); ++k) {
+      const KeyPart part = PoolPart(r, by[k]);
+      key.by.push_back(part.text);
+      key.mechanism += (k ? ", " : "") + part.text;
+      order.push_back(part.numeric ? 0 : 1);  // numbers first, then by first appearance
+      order.push_back(part.numeric ? part.bin : rank_of(key.group + '\0' + by[k].field, part.text));
+    }
+    order.push_back(rank_of("controller", key.controller));
+    order.push_back(rank_of(key.group + '\0' + "setting", key.overrides.dump()));
     const std::string key_text = ordered_json::array({key.group, key.world, key.mechanism,
                                                       key.controller, key.overrides}).dump();
     const auto [it, added] = row_of.emplace(key_text, s.rows.size());
     if (added) {
       s.rows.push_back(key);
-      samples.emplace_back();
+      samples.push_back({std::vector<std::vector<double>>(metrics.size()), {}, id, order});
     }
     SummaryRow& row = s.rows[it->second];
     Samples& x = samples[it->second];
+    x.mechanisms.insert(mechanism);
     const bool success = Need(r, "success", ordered_json::value_t::boolean).get<bool>();
     ++row.n;
     ++s.episodes;
     if (success) {
       ++row.successes;
       ++s.successes;
-      x.time_s.push_back(NeedNumber(r, "time_s"));
+    } else {
+      ++s.failure_reasons[r.value("reason", std::string("?"))];
     }
-    x.peak_N.push_back(NeedNumber(r, "peak_force_N"));
-    x.perp.push_back(NeedNumber(r, "perp_force_ratio"));
-    x.error_deg.push_back(NeedNumber(r, "max_estimate_error_deg"));
+    for (std::size_t m = 0; m < metrics.size(); ++m) {
+      if (metrics[m].opened_only && !success) continue;
+      if (metrics[m].required) {
+        x.values[m].push_back(NeedNumber(r, metrics[m].field));
+      } else {
+        const auto v = r.find(metrics[m].field);
+        if (v != r.end() && v->is_number()) x.values[m].push_back(v->get<double>());
+      }
+    }
+    const auto limit = r.find("force_limit_N");
+    if (limit != r.end() && limit->is_number()) {
+      ++row.limited;
+      if (NeedNumber(r, "peak_force_N") > 1.1 * limit->get<double>()) ++row.over_limit;
+    }
   }
   for (std::size_t i = 0; i < s.rows.size(); ++i) {
     SummaryRow& row = s.rows[i];
     row.ci95 = WilsonInterval(row.successes, row.n);
-    row.median_time_to_open_s = Median(samples[i].time_s);
-    row.median_peak_force_N = Median(samples[i].peak_N);
-    row.median_perp_force_ratio = Median(samples[i].perp);
-    row.median_max_estimate_error_deg = Median(samples[i].error_deg);
+    row.mechanisms = static_cast<int>(samples[i].mechanisms.size());
+    for (std::size_t m = 0; m < metrics.size(); ++m)
+      row.medians.push_back(Median(samples[i].values[m]));
+  }
+  // The suite's order: group, key (bins by value, the rest as they first came), controller,
+  // setting; the first episode id breaks ties.
+  std::vector<std::size_t> order(s.rows.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&samples](std::size_t a, std::size_t b) {
+    if (samples[a].order != samples[b].order) return samples[a].order < samples[b].order;
+    return samples[a].first_id < samples[b].first_id;
+  });
+  std::vector<SummaryRow> sorted;
+  for (std::size_t i : order) sorted.push_back(std::move(s.rows[i]));
+  s.rows = std::move(sorted);
+
+  if (options.worst > 0) {
+    const auto list = [&](const std::string& title, auto keep, auto worse) {
+      std::vector<const ordered_json*> picked;
+      for (const auto& [id, record] : by_id)
+        if (keep(*record)) picked.push_back(record);
+      std::stable_sort(picked.begin(), picked.end(), worse);
+      WorstList out{title, {}};
+      for (std::size_t k = 0; k < picked.size() && k < static_cast<std::size_t>(options.worst); ++k)
+        out.episodes.push_back(Worst(*picked[k], options.program));
+      s.worst.push_back(std::move(out));
+    };
+    const auto by_number = [](const char* field) {
+      return [field](const ordered_json* a, const ordered_json* b) {
+        return a->value(field, 0.0) > b->value(field, 0.0);
+      };
+    };
+    list("largest peak force", [](const ordered_json&) { return true; },
+         by_number("peak_force_N"));
+    list("longest time to open", [](const ordered_json& r) { return r.value("success", false); },
+         by_number("time_s"));
+    list("failures (first by id)", [](const ordered_json& r) { return !r.value("success", false); },
+         [](const ordered_json*, const ordered_json*) { return false; });
   }
   return s;
 }
 
 std::string FormatSummary(const Summary& s) {
-  std::vector<std::vector<std::string>> cells = {
-      {"group", "mechanism", "controller", "params", "n", "success", "95% interval", "time to open",
-       "peak force", "perp. ratio", "est. error"}};
+  const std::vector<MetricColumn>& metrics = SummaryMetrics();
+  std::vector<std::string> header = {"group", s.by_header, "controller", "params", "n",
+                                     "success", "95% interval"};
+  const bool limits = std::any_of(s.rows.begin(), s.rows.end(),
+                                  [](const SummaryRow& r) { return r.limited > 0; });
+  for (std::size_t m = 0; m < metrics.size(); ++m) {
+    header.push_back(metrics[m].header);
+    if (limits && std::string(metrics[m].field) == "peak_force_N") header.push_back("> 1.1 limit");
+  }
+  std::vector<std::vector<std::string>> cells = {header};
   for (const SummaryRow& r : s.rows) {
-    cells.push_back(
-        {r.group, r.mechanism, r.controller, SettingText(r.overrides), std::to_string(r.n),
-         std::to_string(r.successes) + " (" + Format("%.0f%%", 100.0 * r.successes / r.n) + ")",
-         Format("%.0f", 100 * r.ci95.low) + "-" + Format("%.0f%%", 100 * r.ci95.high),
-         FormatOr("%.2f s", r.median_time_to_open_s), FormatOr("%.1f N", r.median_peak_force_N),
-         FormatOr("%.2f", r.median_perp_force_ratio),
-         FormatOr("%.2f deg", r.median_max_estimate_error_deg)});
+    std::vector<std::string> row = {
+        r.group, r.mechanism, r.controller, SettingText(r.overrides), std::to_string(r.n),
+        std::to_string(r.successes) + " (" + Format("%.0f%%", 100.0 * r.successes / r.n) + ")",
+        Format("%.0f", 100 * r.ci95.low) + "-" + Format("%.0f%%", 100 * r.ci95.high)};
+    for (std::size_t m = 0; m < metrics.size(); ++m) {
+      row.push_back(FormatOr(metrics[m].format, m < r.medians.size() ? r.medians[m] : std::nullopt));
+      if (limits && std::string(metrics[m].field) == "peak_force_N")
+        row.push_back(r.limited == 0 ? "-"
+                                     : std::to_string(r.over_limit) + " (" +
+                                           Format("%.0f%%", 100.0 * r.over_limit / r.limited) + ")");
+    }
+    cells.push_back(std::move(row));
   }
   constexpr std::size_t kFirstNumberColumn = 4;  // text columns left-aligned, numbers right
   std::vector<std::size_t> width(cells[0].size(), 0);
@@ -212,34 +545,79 @@ std::string FormatSummary(const Summary& s) {
   }
   std::vector<std::pair<std::string, std::string>> worlds;  // group -> world, in the table's order
   for (const SummaryRow& r : s.rows)
-    if (worlds.empty() || worlds.back().first != r.group) worlds.emplace_back(r.group, r.world);
+    if (std::none_of(worlds.begin(), worlds.end(),
+                     [&r](const auto& w) { return w.first == r.group; }))
+      worlds.emplace_back(r.group, r.world);
   out += "worlds:";
   for (std::size_t i = 0; i < worlds.size(); ++i)
     out += (i ? "; " : " ") + worlds[i].first + " = " + worlds[i].second;
-  return out + "\n";
+  out += "\n";
+  if (s.worst.empty()) return out;
+  out += "\nworst episodes (each with the command that runs it again):\n";
+  for (const WorstList& list : s.worst) {
+    if (list.title.rfind("failures", 0) == 0) {
+      int failures = 0;
+      std::string reasons;
+      for (const auto& [reason, count] : s.failure_reasons) {
+        failures += count;
+        reasons += (reasons.empty() ? "" : ", ") + reason + " " + std::to_string(count);
+      }
+      out += "  failures: " + std::to_string(failures) +
+             (failures ? " (" + reasons + ")" : std::string()) + "\n";
+    } else {
+      out += "  " + list.title + ":\n";
+    }
+    for (const WorstEpisode& w : list.episodes) {
+      out += "    episode " + std::to_string(w.id) + ", " + w.what + ": " + w.outcome + "\n";
+      if (!w.command.empty()) out += "      " + w.command + "\n";
+      if (!w.note.empty()) out += "      (" + w.note + ")\n";
+    }
+  }
+  return out;
 }
 
 ordered_json SummaryToJson(const Summary& s) {
+  const std::vector<MetricColumn>& metrics = SummaryMetrics();
   ordered_json rows = ordered_json::array();
   for (const SummaryRow& r : s.rows) {
-    rows.push_back({{"group", r.group},
-                    {"world", r.world},
-                    {"mechanism", r.mechanism},
-                    {"controller", r.controller},
-                    {"overrides", r.overrides},
-                    {"n", r.n},
-                    {"successes", r.successes},
-                    {"success_rate", static_cast<double>(r.successes) / r.n},
-                    {"ci95_low", r.ci95.low},
-                    {"ci95_high", r.ci95.high},
-                    {"median_time_to_open_s", JsonOr(r.median_time_to_open_s)},
-                    {"median_peak_force_N", JsonOr(r.median_peak_force_N)},
-                    {"median_perp_force_ratio", JsonOr(r.median_perp_force_ratio)},
-                    {"median_max_estimate_error_deg", JsonOr(r.median_max_estimate_error_deg)}});
+    ordered_json row{{"group", r.group},
+                     {"world", r.world},
+                     {"mechanism", r.mechanism},
+                     {"by", r.by},
+                     {"mechanisms", r.mechanisms},
+                     {"controller", r.controller},
+                     {"overrides", r.overrides},
+                     {"n", r.n},
+                     {"successes", r.successes},
+                     {"success_rate", static_cast<double>(r.successes) / r.n},
+                     {"ci95_low", r.ci95.low},
+                     {"ci95_high", r.ci95.high},
+                     {"over_limit", r.over_limit},
+                     {"limited", r.limited}};
+    for (std::size_t m = 0; m < metrics.size(); ++m)
+      row[metrics[m].json_key] = JsonOr(m < r.medians.size() ? r.medians[m] : std::nullopt);
+    rows.push_back(std::move(row));
   }
-  return {{"suite", s.suite},           {"suite_hash", s.suite_hash},
-          {"suite_episodes", s.suite_episodes}, {"episodes", s.episodes},
-          {"successes", s.successes},    {"rows", rows}};
+  ordered_json worst = ordered_json::array();
+  for (const WorstList& list : s.worst) {
+    ordered_json episodes = ordered_json::array();
+    for (const WorstEpisode& w : list.episodes)
+      episodes.push_back({{"id", w.id},
+                          {"what", w.what},
+                          {"outcome", w.outcome},
+                          {"command", w.command},
+                          {"note", w.note}});
+    worst.push_back({{"title", list.title}, {"episodes", episodes}});
+  }
+  return {{"suite", s.suite},
+          {"suite_hash", s.suite_hash},
+          {"suite_episodes", s.suite_episodes},
+          {"episodes", s.episodes},
+          {"successes", s.successes},
+          {"by", s.by_header},
+          {"rows", rows},
+          {"failure_reasons", s.failure_reasons},
+          {"worst", worst}};
 }
 
 }  // namespace ajar::bench

@@ -1,7 +1,10 @@
 // `ajar bench` and `ajar summary` as a user meets them: exit codes, messages, the table.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
+#include <map>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -15,6 +18,7 @@
 
 #include "ajar/robot/controller_plugin.h"
 #include "suite_files.h"
+#include "summary.h"
 #include "test_text.h"
 
 namespace ajar::bench {
@@ -239,6 +243,141 @@ TEST(BenchCliTest, ASweepKilledAtRandomAndResumedEqualsAnUninterruptedOne) {
     EXPECT_EQ(Ajar(dir, "summary " + out).out, Ajar(dir, "summary whole.jsonl").out);
   }
   EXPECT_GT(interrupted, 0);
+}
+
+// Runs each worst episode's command of `ajar summary FILE --json` (run in `dir`) with --json, and
+// checks that it gives the line's episode again: its outcome and metrics, exactly. Returns how many
+// distinct episodes it ran.
+int RerunWorstEpisodes(const std::filesystem::path& dir, const std::string& file) {
+  const Output summary = Ajar(dir, "summary " + file + " --json");
+  EXPECT_EQ(summary.exit_code, 0) << summary.err;
+  const nlohmann::json s = nlohmann::json::parse(summary.out);
+  std::map<long, nlohmann::json> lines;
+  for (const auto& r : ReadJsonLines((dir / file).string()).records)
+    lines[r["id"].get<long>()] = nlohmann::json::parse(r.dump());
+  std::set<long> done;
+  for (const auto& list : s["worst"]) {
+    for (const auto& w : list["episodes"]) {
+      const long id = w["id"].get<long>();
+      if (!done.insert(id).second) continue;
+      const std::string command = w["command"].get<std::string>();
+      SCOPED_TRACE("episode " + std::to_string(id) + ": " + command);
+      EXPECT_EQ(w["note"], "");
+      EXPECT_EQ(command.rfind(std::string(AJAR_BINARY) + " run ", 0), 0u);
+      const std::string args = command.substr(std::string(AJAR_BINARY).size() + 1);
+      const Output rerun = Ajar(dir, args + " --json");
+      EXPECT_EQ(rerun.exit_code, 0) << rerun.err;
+      if (rerun.exit_code != 0) continue;
+      const nlohmann::json again = nlohmann::json::parse(rerun.out);
+      const nlohmann::json& line = lines.at(id);
+      for (const char* key : {"success", "reason", "opening", "time_s", "peak_force_N",
+                              "perp_force_ratio", "max_estimate_error_deg", "handle_travel_m",
+                              "steps"})
+        EXPECT_EQ(again[key], line[key]) << key;
+    }
+  }
+  return static_cast<int>(done.size());
+}
+
+// Issue 22: a sweep of random mechanisms over a two-axis grid. Its lines name each mechanism's
+// kind, variant and drawn values; `ajar summary` pools them per kind and setting, lists the worst
+// episodes, and each printed command runs its episode again, exactly.
+TEST(BenchCliTest, RandomSweepIsPooledPerKindAndItsWorstEpisodesRunAgain) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "random.yaml",
+            "name: random\n"
+            "groups:\n"
+            "  - name: random\n"
+            "    world: " + testing::SourcePath("worlds/default.yaml") + "\n"
+            "    random_mechanisms: {first_seed: 0, count: 12}\n"
+            "    grid:\n"
+            "      estimator.window_size: [50, 100]\n"
+            "      joint.kappa_d_N_per_s: [200, 300]\n"
+            "    seeds: 1\n");
+  const Output bench = Ajar(dir, "bench random.yaml --quiet --jobs 2");
+  ASSERT_EQ(bench.exit_code, 0) << bench.err;
+  const std::vector<nlohmann::ordered_json> records = ReadJsonLines((dir / "bench-random.jsonl").string()).records;
+  ASSERT_EQ(records.size(), 48u);
+  std::set<std::string> kinds;
+  for (const auto& r : records) {
+    const auto& m = r["random_mechanism"];
+    kinds.insert(m["kind"].get<std::string>());
+    EXPECT_FALSE(m["variant"].get<std::string>().empty());
+    EXPECT_EQ(m["describe"].get<std::string>().rfind(m["kind"].get<std::string>() + ", " +
+                                                     m["variant"].get<std::string>(), 0), 0u);
+    // As drawn, and as the world's mechanism has it (from the body's frame: rounding apart).
+    EXPECT_NEAR(m["drawn"]["handle_radius_m"].get<double>(), r["handle_radius_m"].get<double>(),
+                1e-12);
+    EXPECT_EQ(m["drawn"]["mass_kg"], r["perturbed"]["mass_kg"]);  // no perturbation
+    EXPECT_TRUE(m["ranges_file"].is_null());
+    EXPECT_EQ(r["start"], "grasped");
+    EXPECT_EQ(r["force_limit_N"], 60.0);
+    EXPECT_EQ(r["world_file"], std::filesystem::path(testing::SourcePath("worlds/default.yaml"))
+                                   .lexically_normal().string());
+  }
+  EXPECT_GE(kinds.size(), 3u);
+
+  const Output summary = Ajar(dir, "summary bench-random.jsonl --json");
+  ASSERT_EQ(summary.exit_code, 0) << summary.err;
+  const nlohmann::json s = nlohmann::json::parse(summary.out);
+  EXPECT_EQ(s["by"], "kind");
+  EXPECT_EQ(s["rows"].size(), 4 * kinds.size());
+  int n = 0;
+  for (const auto& row : s["rows"]) n += row["n"].get<int>();
+  EXPECT_EQ(n, 48);
+  EXPECT_EQ(s["worst"].size(), 3u);
+  EXPECT_GE(RerunWorstEpisodes(dir, "bench-random.jsonl"), 3);
+
+  const Output text = Ajar(dir, "summary bench-random.jsonl");
+  EXPECT_TRUE(Contains(text.out, "\nworst episodes (each with the command that runs it again):\n"));
+  EXPECT_EQ(nlohmann::json::parse(Ajar(dir, "summary bench-random.jsonl --by mechanism --json").out)
+                ["rows"].size(), 48u);
+  EXPECT_EQ(Ajar(dir, "summary bench-random.jsonl --by kind,handle_radius_m:0.1").exit_code, 0);
+  const Output bad = Ajar(dir, "summary bench-random.jsonl --by kind,");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.err, "expected FIELD or FIELD:WIDTH")) << bad.err;
+  const Output unknown = Ajar(dir, "summary bench-random.jsonl --by nothing:1");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(Contains(unknown.err, "no episode's line has a field 'nothing'")) << unknown.err;
+}
+
+// A world's mechanism, perturbed: the rerun command sets the values it ran with, and its overrides.
+TEST(BenchCliTest, APerturbedWorldMechanismsWorstEpisodesRunAgain) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  ASSERT_EQ(Ajar(dir, "bench tiny.yaml --quiet --jobs 2").exit_code, 0);
+  const Output summary = Ajar(dir, "summary bench-tiny.jsonl");
+  EXPECT_TRUE(Contains(summary.out, " --mechanism sash --start grasped --controller joint --set "
+                                    "joint.kappa_d_N_per_s=")) << summary.out;
+  EXPECT_TRUE(Contains(summary.out, " --perturbed mass_kg=")) << summary.out;
+  EXPECT_GE(RerunWorstEpisodes(dir, "bench-tiny.jsonl"), 2);
+}
+
+// `ajar run --set` and `--perturbed` check what they are given, as a suite's grid does.
+TEST(BenchCliTest, RunSetAndPerturbedAreChecked) {
+  const std::filesystem::path dir = TestDir();
+  const std::string world = "--world " + testing::SourcePath("worlds/default.yaml") +
+                            " --start grasped --mechanism sash --json ";
+  const Output bad_path = Ajar(dir, "run " + world + "--set kappa");
+  EXPECT_EQ(bad_path.exit_code, 2);
+  EXPECT_TRUE(Contains(bad_path.err, "--set: expected PATH=VALUE")) << bad_path.err;
+  const Output bad_value = Ajar(dir, "run " + world + "--set joint.kappa_d_N_per_s=-5");
+  EXPECT_EQ(bad_value.exit_code, 2);
+  EXPECT_TRUE(Contains(bad_value.err, "joint.kappa_d_N_per_s = -5")) << bad_value.err;
+  const Output unknown = Ajar(dir, "run " + world + "--set joint.no_such=1");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(Contains(unknown.err, "no_such")) << unknown.err;
+  const Output bad_key = Ajar(dir, "run " + world + "--perturbed volume=3");
+  EXPECT_EQ(bad_key.exit_code, 2);
+  EXPECT_TRUE(Contains(bad_key.err, "--perturbed: expected KEY=VALUE")) << bad_key.err;
+  EXPECT_EQ(Ajar(dir, "run " + world + "--perturbed mass_kg=0").exit_code, 2);
+  // A lighter sash (4 kg against the world's 5 kg) is lifted sooner.
+  const auto time = [&](const std::string& extra) {
+    const Output out = Ajar(dir, "run " + world + extra);
+    EXPECT_EQ(out.exit_code, 0) << out.err;
+    return nlohmann::json::parse(out.out)["time_s"].get<double>();
+  };
+  EXPECT_LT(time("--perturbed mass_kg=4"), time(""));
 }
 
 }  // namespace
