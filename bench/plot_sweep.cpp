@@ -129,8 +129,9 @@ void WriteSweepCells(const Summary& summary, const std::vector<SweepGroup>& grou
     out << "\n";
   }
   out << "group,label,mechanism,controller,axis_1,value_1,axis_2,value_2,n,successes,success_rate,"
-         "ci95_low,ci95_high,median_max_estimate_error_deg,median_peak_force_N,"
-         "median_time_to_open_s\n";
+         "ci95_low,ci95_high,over_limit,limited,mechanisms";
+  for (const MetricColumn& m : SummaryMetrics()) out << "," << m.json_key;
+  out << "\n";
   for (const SummaryRow& row : summary.rows) {
     const SweepGroup& g = GroupNamed(groups, row.group);
     out << Field(row.group) << "," << Field(SweepLabel(row, g)) << "," << Field(row.mechanism)
@@ -146,21 +147,34 @@ void WriteSweepCells(const Summary& summary, const std::vector<SweepGroup>& grou
     }
     out << "," << row.n << "," << row.successes << ","
         << Number(static_cast<double>(row.successes) / row.n) << "," << Number(row.ci95.low) << ","
-        << Number(row.ci95.high) << "," << NumberOr(row.Median("max_estimate_error_deg")) << ","
-        << NumberOr(row.Median("peak_force_N")) << "," << NumberOr(row.Median("time_s")) << "\n";
+        << Number(row.ci95.high) << "," << row.over_limit << "," << row.limited << ","
+        << row.mechanisms;
+    for (const std::optional<double>& median : row.medians) out << "," << NumberOr(median);
+    out << "\n";
   }
 }
 
 void WriteSweepEpisodes(const std::vector<ordered_json>& records,
-                        const std::vector<SweepGroup>& groups, std::ostream& out) {
+                        const std::vector<SweepGroup>& groups, std::ostream& out,
+                        const SummaryOptions& options) {
   std::vector<const ordered_json*> by_id;
   for (const ordered_json& r : records) by_id.push_back(&r);
   std::sort(by_id.begin(), by_id.end(), [](const ordered_json* a, const ordered_json* b) {
     return a->at("id").get<long>() < b->at("id").get<long>();
   });
+  static const char* const kDrawn[] = {"required_force_N", "handle_distance_m", "handle_height_m",
+                                       "initial_direction_error_deg"};
+  std::vector<const char*> metrics;  // beyond the columns written anyway
+  for (const MetricColumn& m : SummaryMetrics())
+    if (std::string(m.field) != "time_s" && std::string(m.field) != "max_estimate_error_deg" &&
+        std::string(m.field) != "peak_force_N")
+      metrics.push_back(m.field);
   out << "id,group,label,mechanism,controller,mechanism_type,success,reason,time_s,"
          "max_estimate_error_deg,peak_force_N,handle_radius_m,mass_kg,damping,friction,"
-         "spring_stiffness,spring_preload\n";
+         "spring_stiffness,spring_preload,kind,variant,force_limit_N";
+  for (const char* key : kDrawn) out << "," << key;
+  for (const char* key : metrics) out << "," << key;
+  out << "\n";
   static const ordered_json kNone = ordered_json::object();
   for (const ordered_json* r : by_id) {
     const std::string group = StringField(*r, "group");
@@ -168,20 +182,61 @@ void WriteSweepEpisodes(const std::vector<ordered_json>& records,
     const auto perturbed = r->find("perturbed");
     const ordered_json& values =
         perturbed != r->end() && perturbed->is_object() ? *perturbed : kNone;
-    const std::string mechanism = StringField(*r, "mechanism");
+    const auto random_it = r->find("random_mechanism");
+    const ordered_json& random =
+        random_it != r->end() && random_it->is_object() ? *random_it : kNone;
+    const auto drawn_it = random.find("drawn");
+    const ordered_json& drawn = drawn_it != random.end() && drawn_it->is_object() ? *drawn_it : kNone;
     const std::string controller = StringField(*r, "controller");
     out << r->at("id").get<long>() << "," << Field(group) << ","
-        << Field(Label(mechanism, controller, overrides != r->end() ? *overrides : kNone,
-                       GroupNamed(groups, group)))
-        << "," << Field(mechanism) << "," << Field(controller) << ","
+        << Field(Label(PoolLabel(*r, options), controller,
+                       overrides != r->end() ? *overrides : kNone, GroupNamed(groups, group)))
+        << "," << Field(StringField(*r, "mechanism")) << "," << Field(controller) << ","
         << Field(StringField(*r, "mechanism_type")) << ","
         << (r->value("success", false) ? 1 : 0) << "," << Field(StringField(*r, "reason")) << ","
         << NumberField(*r, "time_s") << "," << NumberField(*r, "max_estimate_error_deg") << ","
         << NumberField(*r, "peak_force_N") << "," << NumberField(*r, "handle_radius_m");
     for (const char* key : {"mass_kg", "damping", "friction", "spring_stiffness", "spring_preload"})
       out << "," << NumberField(values, key);
+    out << "," << Field(StringField(random, "kind")) << "," << Field(StringField(random, "variant"))
+        << "," << NumberField(*r, "force_limit_N");
+    for (const char* key : kDrawn) out << "," << NumberField(drawn, key);
+    for (const char* key : metrics) out << "," << NumberField(*r, key);
     out << "\n";
   }
+}
+
+std::vector<SweepFigure> SweepFigures(const Summary& summary, const std::vector<SweepGroup>& groups,
+                                      const std::vector<std::string>& only, const std::string& dir,
+                                      const std::string& prefix,
+                                      const std::vector<ordered_json>& records) {
+  std::set<std::string> random_groups;
+  for (const ordered_json& r : records)
+    if (r.contains("random_mechanism")) random_groups.insert(StringField(r, "group"));
+  std::vector<SweepFigure> figures;
+  const auto png = [&](const std::string& name) {
+    return (std::filesystem::path(dir) / (prefix + "_" + name + ".png")).lexically_normal().string();
+  };
+  for (const SweepGroup& g : groups) {
+    if (!only.empty() && std::find(only.begin(), only.end(), g.name) == only.end()) continue;
+    const std::string base = FileNamePart(g.name);
+    if (g.axes.empty()) {  // one figure of the group's episodes
+      figures.push_back({g.name, png(base), false, 0, 0});
+      continue;
+    }
+    std::vector<std::string> labels;
+    for (const SummaryRow& row : summary.rows)
+      if (row.group == g.name) {
+        const std::string label = SweepLabel(row, g);
+        if (std::find(labels.begin(), labels.end(), label) == labels.end()) labels.push_back(label);
+      }
+    const int count = static_cast<int>(labels.size());
+    for (int first = 0, part = 1; first < count; first += kLabelsPerFigure, ++part)
+      figures.push_back({g.name, png(part == 1 ? base : base + "_" + std::to_string(part)), false,
+                         first, std::min(kLabelsPerFigure, count - first)});
+    if (random_groups.count(g.name) > 0) figures.push_back({g.name, png(base + "_drawn"), true, 0, 0});
+  }
+  return figures;
 }
 
 PlotSweepCommand::PlotSweepCommand(CLI::App* app) {
@@ -198,6 +253,14 @@ PlotSweepCommand::PlotSweepCommand(CLI::App* app) {
                      "File names NAME_cells.csv, NAME_<group>.png ... (default: the first file's "
                      "name without its extension)");
   sweep_->add_option("--group", only_groups_, "Draw only this group (repeatable; default: all)");
+  sweep_->add_option("--by", by_,
+                     "Pool the rows as `ajar summary --by` does (default: a random mechanism by "
+                     "its kind, a world's mechanism by its name; 'mechanism': one a label)")
+      ->type_name("KEY,...")
+      ->check([](const std::string& text) {
+        std::string error;
+        return ParsePoolKeys(text, &error) ? std::string() : error;
+      });
 }
 
 int PlotSweepCommand::Run() const {
@@ -209,7 +272,13 @@ int PlotSweepCommand::Run() const {
     std::cerr << "ajar plot sweep: no episodes in the files given\n";
     return kExitInputError;
   }
-  const Summary summary = Summarize(records);
+  SummaryOptions options;
+  options.worst = 0;
+  if (!by_.empty()) {
+    std::string error;
+    options.by = *ParsePoolKeys(by_, &error);
+  }
+  const Summary summary = Summarize(records, options);
   const std::vector<SweepGroup> groups = SweepGroups(summary);
   for (const std::string& name : only_groups_) {
     if (std::none_of(groups.begin(), groups.end(),
@@ -234,18 +303,17 @@ int PlotSweepCommand::Run() const {
     if (!out) throw std::runtime_error("cannot write the CSV file '" + path + "'");
   };
   write(cells_path, [&](std::ostream& out) { WriteSweepCells(summary, groups, out); });
-  write(episodes_path, [&](std::ostream& out) { WriteSweepEpisodes(records, groups, out); });
+  write(episodes_path,
+        [&](std::ostream& out) { WriteSweepEpisodes(records, groups, out, options); });
 
-  // The script draws the groups it is given, each into the PNG named after it.
+  // The script draws the figures it is given: group, PNG, what ("grid" or "drawn"), labels.
   std::vector<std::string> args{cells_path, episodes_path};
   std::vector<std::string> pngs;
-  for (const SweepGroup& g : groups) {
-    if (!only_groups_.empty() &&
-        std::find(only_groups_.begin(), only_groups_.end(), g.name) == only_groups_.end())
-      continue;
-    pngs.push_back(
-        (dir / (prefix + "_" + FileNamePart(g.name) + ".png")).lexically_normal().string());
-    args.insert(args.end(), {g.name, pngs.back()});
+  for (const SweepFigure& f :
+       SweepFigures(summary, groups, only_groups_, dir.string(), prefix, records)) {
+    pngs.push_back(f.png);
+    args.insert(args.end(), {f.group, f.png, f.drawn ? "drawn" : "grid",
+                             std::to_string(f.first) + ":" + std::to_string(f.count)});
   }
   const std::string failure = RunPlotScript("sweep.py", args);
   if (!failure.empty()) {

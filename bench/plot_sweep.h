@@ -2,7 +2,7 @@
 // `ajar plot sweep`: a sweep's JSON lines (`ajar bench`) as success and heat-map figures, one PNG
 // per group of the suite.
 //
-//   ajar plot sweep FILE.jsonl... [--out-dir DIR] [--prefix NAME] [--group NAME]...
+//   ajar plot sweep FILE.jsonl... [--out-dir DIR] [--prefix NAME] [--group NAME]... [--by KEY,...]
 //
 //   $ ajar bench bench/limits.yaml --out /tmp/limits.jsonl && ajar plot sweep /tmp/limits.jsonl
 //
@@ -19,6 +19,12 @@
 //              mechanisms' spread), opened and failed marked apart.
 // A group run with several controllers draws them apart (the mechanism's label names the
 // controller); axes beyond the second are folded into the labels the same way.
+// Rows are pooled as `ajar summary` pools them (--by, bench/summary.h): a group of random
+// mechanisms draws a line or a heat map per kind, pooled over its mechanisms, and also each
+// episode's outcome (opened or not, peak force, estimate error) against its drawn handle radius,
+// mass, friction and required force (NAME_<group>_drawn.png), where the method stops working
+// shows. A figure holds at most kLabelsPerFigure labels (at most 4000 px a side): a group with
+// more is drawn over several files.
 //
 // Output: DIR/NAME_cells.csv (a row per summary row: `ajar summary`'s cells with the group's axis
 // values), DIR/NAME_episodes.csv (a row per episode) and DIR/NAME_<group>.png (characters of the
@@ -58,19 +64,47 @@ std::vector<SweepGroup> SweepGroups(const Summary& summary);
 std::string SweepLabel(const SummaryRow& row, const SweepGroup& group);
 
 /// The cells CSV: '# group <name>: axes=<a>,<b>; fixed=<p=v> ...' lines (the suite first), a header
-/// row, then per summary row: group, label, mechanism, controller, axis_1, value_1, axis_2,
-/// value_2 (empty where the group has fewer axes), n, successes, success_rate, ci95_low,
-/// ci95_high, median_max_estimate_error_deg, median_peak_force_N, median_time_to_open_s (empty
-/// for none).
+/// row, then per summary row: group, label, mechanism (what the row pools: SummaryRow::mechanism),
+/// controller, axis_1, value_1, axis_2, value_2 (empty where the group has fewer axes), n,
+/// successes, success_rate, ci95_low, ci95_high, over_limit, limited, mechanisms, then the median
+/// of every SummaryMetrics() column under its `--json` key (empty for none).
 void WriteSweepCells(const Summary& summary, const std::vector<SweepGroup>& groups,
                      std::ostream& out);
 
-/// The episodes CSV: a header row, then per record (by id): id, group, label, mechanism,
-/// controller, mechanism_type, success (0/1), reason, time_s, max_estimate_error_deg, peak_force_N,
-/// handle_radius_m, mass_kg, damping, friction, spring_stiffness, spring_preload (empty where a
-/// record lacks the field: lines written before it was recorded).
+/// The episodes CSV: a header row, then per record (by id): id, group, label (its row's, as in the
+/// cells CSV), mechanism, controller, mechanism_type, success (0/1), reason, time_s,
+/// max_estimate_error_deg, peak_force_N, handle_radius_m, mass_kg, damping, friction,
+/// spring_stiffness, spring_preload (as it ran), kind, variant (a random mechanism's), force_limit_N,
+/// required_force_N, handle_distance_m, handle_height_m, initial_direction_error_deg (a random
+/// mechanism's drawn values), then every other SummaryMetrics() field (empty where a record lacks
+/// the field: lines written before it was recorded, a world's mechanism).
 void WriteSweepEpisodes(const std::vector<nlohmann::ordered_json>& records,
-                        const std::vector<SweepGroup>& groups, std::ostream& out);
+                        const std::vector<SweepGroup>& groups, std::ostream& out,
+                        const SummaryOptions& options = {});
+
+/// The most labels (mechanisms, kinds, bins) one figure of a group's grid holds; a group with more
+/// is drawn over several files (NAME_<group>.png, NAME_<group>_2.png, ...), so that no figure is
+/// larger than 4000 px a side.
+inline constexpr int kLabelsPerFigure = 8;
+
+/// One figure the script draws: a group's grid figure for its labels [first, first + count), or
+/// (`drawn`) each episode's outcome against its mechanism's values.
+struct SweepFigure {
+  std::string group;
+  std::string png;
+  bool drawn = false;
+  int first = 0;
+  int count = 0;
+};
+
+/// The figures of `groups` (all of them, or those named in `only`) into `dir`/`prefix`_...: a
+/// group's grid figures, split every kLabelsPerFigure labels (a group without a grid: one figure
+/// of its episodes against their values), and for a group with random mechanisms and a grid also
+/// NAME_<group>_drawn.png, its episodes' outcomes against their drawn values.
+std::vector<SweepFigure> SweepFigures(const Summary& summary, const std::vector<SweepGroup>& groups,
+                                      const std::vector<std::string>& only,
+                                      const std::string& dir, const std::string& prefix,
+                                      const std::vector<nlohmann::ordered_json>& records);
 
 class PlotSweepCommand {
  public:
@@ -89,6 +123,7 @@ class PlotSweepCommand {
   std::string out_dir_;
   std::string prefix_;
   std::vector<std::string> only_groups_;
+  std::string by_;  // --by, as `ajar summary`'s
 };
 
 }  // namespace ajar::bench

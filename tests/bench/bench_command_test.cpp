@@ -380,5 +380,38 @@ TEST(BenchCliTest, RunSetAndPerturbedAreChecked) {
   EXPECT_LT(time("--perturbed mass_kg=4"), time(""));
 }
 
+// Issue 22's bars on a made-up sweep of 300 random mechanisms x 6 settings (the lines `ajar bench`
+// writes for it; tests/bench/suite_files.h): `ajar plot sweep` writes figures of at most 4000 px
+// a side, a heat map per kind and the drawn values' figure, in under a minute.
+TEST(BenchCliTest, PlotSweepOfThreeHundredRandomMechanismsIsBoundedInSize) {
+  const std::filesystem::path dir = TestDir();
+  std::string text;
+  for (const auto& r : testing::SyntheticRandomSweep(300)) text += r.dump() + "\n";
+  WriteFile(dir / "big.jsonl", text);
+  const auto start = std::chrono::steady_clock::now();
+  const Output plot = Ajar(dir, "plot sweep big.jsonl --out-dir figures");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (plot.exit_code == 1 && Contains(plot.err, "matplotlib is missing"))
+    GTEST_SKIP() << "matplotlib is missing: " << plot.err;
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_LT(seconds, 60.0);
+  int pngs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "figures")) {
+    if (entry.path().extension() != ".png") continue;
+    ++pngs;
+    const auto [width, height] = test_support::PngSize(entry.path());
+    EXPECT_GT(width, 0) << entry.path();
+    EXPECT_LE(width, 4000) << entry.path();
+    EXPECT_LE(height, 4000) << entry.path();
+  }
+  EXPECT_EQ(pngs, 2);  // big_random.png (five kinds) and big_random_drawn.png
+  EXPECT_TRUE(test_support::IsPng(dir / "figures" / "big_random.png")) << plot.out;
+  EXPECT_TRUE(test_support::IsPng(dir / "figures" / "big_random_drawn.png")) << plot.out;
+  const Output summary = Ajar(dir, "summary big.jsonl");
+  const std::string table = summary.out.substr(0, summary.out.find("\nworst episodes"));
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 33);  // 30 rows: 5 kinds x 6 settings
+}
+
 }  // namespace
 }  // namespace ajar::bench

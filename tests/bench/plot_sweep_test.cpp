@@ -6,6 +6,7 @@
 
 #include <sstream>
 
+#include "suite_files.h"
 #include "test_text.h"
 
 namespace ajar::bench {
@@ -84,8 +85,9 @@ TEST(SweepCsvTest, CellsCarryTheAxisValuesAndTheSummaryFigures) {
   // The door at a=1, b=x: one episode, opened; Wilson's interval of 1/1 is [0.2065, 1].
   EXPECT_TRUE(Contains(csv, "\ngrid,door,door,joint,a,1,b,x,1,1,1,0.206549"));
   EXPECT_TRUE(Contains(csv, "\ngrid,door,door,joint,a,2,b,x,1,0,0,0,"));
-  // A failed row has no time to open: its last field is empty.
-  EXPECT_TRUE(Contains(csv, ",1.5,30,\n"));
+  // A failed row has no time to open: its first median is empty (then peak, perp. ratio, error).
+  EXPECT_TRUE(Contains(csv, "\ngrid,door,door,joint,a,2,b,x,1,0,0,0,0.793450"));
+  EXPECT_TRUE(Contains(csv, ",0,0,1,,30,0.9,1.5\n"));
   EXPECT_TRUE(Contains(csv, "\nline,door / follow,door,follow,k,100,,,1,0,0,"));
   EXPECT_TRUE(Contains(csv, "\nnone,sash,sash,joint,,,,,2,1,0.5,"));
 }
@@ -102,13 +104,52 @@ TEST(SweepCsvTest, EpisodesCarryTheMechanismAsItRanInIdOrder) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "id,group,label,mechanism,controller,mechanism_type,success,reason,time_s,"
             "max_estimate_error_deg,peak_force_N,handle_radius_m,mass_kg,damping,friction,"
-            "spring_stiffness,spring_preload");
+            "spring_stiffness,spring_preload,kind,variant,force_limit_N,required_force_N,"
+            "handle_distance_m,handle_height_m,initial_direction_error_deg,perp_force_ratio");
+  // A world's mechanism has no kind, variant or drawn values.
   EXPECT_TRUE(Contains(csv, "\n0,grid,door,door,joint,revolute,1,target-reached,6.5,1.5,30,0.45,3,"
-                            "0.2,0.25,0,0\n1,"));
+                            "0.2,0.25,0,0,,,,,,,,0.9\n1,"));
   EXPECT_TRUE(Contains(csv, "\n3,line,door / joint,door,joint,revolute,1,"
                             "\"diverged: joint speed, wrist\",6.5,"));
   EXPECT_TRUE(Contains(csv, "\n5,line,door / joint,door,joint,revolute,1,target-reached,6.5,1.5,30,,3,"));
   EXPECT_TRUE(Contains(csv, "\n7,none,sash,sash,joint,revolute,0,time-limit,"));
+}
+
+// Issue 22: a sweep of random mechanisms is drawn pooled per kind; a row per mechanism is split
+// over figures of kLabelsPerFigure labels, and the drawn values get a figure of their own.
+TEST(SweepFiguresTest, PooledKindsFitOneFigureAndMechanismsAreSplit) {
+  const std::vector<ordered_json> records = testing::SyntheticRandomSweep(20);
+  const Summary pooled = Summarize(records);
+  const std::vector<SweepGroup> groups = SweepGroups(pooled);
+  ASSERT_EQ(groups.size(), 1u);
+  EXPECT_EQ(groups[0].axes, (std::vector<std::string>{"estimator.window_size",
+                                                      "joint.kappa_d_N_per_s"}));
+  const std::vector<SweepFigure> figures = SweepFigures(pooled, groups, {}, "out", "p", records);
+  ASSERT_EQ(figures.size(), 2u);
+  EXPECT_EQ(figures[0].png, "out/p_random.png");
+  EXPECT_EQ(figures[0].count, 5);  // the five kinds
+  EXPECT_FALSE(figures[0].drawn);
+  EXPECT_EQ(figures[1].png, "out/p_random_drawn.png");
+  EXPECT_TRUE(figures[1].drawn);
+
+  SummaryOptions by_mechanism;
+  by_mechanism.by = {{"mechanism", std::nullopt}};
+  const Summary each = Summarize(records, by_mechanism);
+  const std::vector<SweepFigure> split =
+      SweepFigures(each, SweepGroups(each), {}, "out", "p", records);
+  ASSERT_EQ(split.size(), 4u);  // 20 labels: 8, 8, 4; then the drawn values
+  EXPECT_EQ(split[0].png, "out/p_random.png");
+  EXPECT_EQ(split[1].png, "out/p_random_2.png");
+  EXPECT_EQ(split[1].first, 8);
+  EXPECT_EQ(split[2].png, "out/p_random_3.png");
+  EXPECT_EQ(split[2].count, 4);
+  EXPECT_TRUE(split[3].drawn);
+
+  // The episodes CSV names each episode's kind, its row's label and its drawn values.
+  std::ostringstream out;
+  WriteSweepEpisodes(records, groups, out);
+  EXPECT_TRUE(Contains(out.str(), "\n7,random,flap-door,random_1,joint,revolute,1,target-reached,"));
+  EXPECT_TRUE(Contains(out.str(), ",flap-door,hinge left,60,12.12,"));
 }
 
 }  // namespace

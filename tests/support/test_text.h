@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -50,6 +51,18 @@ inline bool IsPng(const std::filesystem::path& path) {
   std::array<char, 4> magic{};
   in.read(magic.data(), magic.size());
   return in && std::string(magic.data(), 4) == "\x89PNG" && std::filesystem::file_size(path) > 1000;
+}
+
+/// A PNG's width and height in pixels (its IHDR chunk); {0, 0} for a file that is not a PNG.
+inline std::pair<int, int> PngSize(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::array<unsigned char, 24> head{};
+  in.read(reinterpret_cast<char*>(head.data()), head.size());
+  if (!in || head[0] != 0x89 || head[1] != 'P') return {0, 0};
+  const auto be32 = [&head](int at) {
+    return (head[at] << 24) | (head[at + 1] << 16) | (head[at + 2] << 8) | head[at + 3];
+  };
+  return {be32(16), be32(20)};
 }
 
 }  // namespace ajar::test_support
