@@ -11,6 +11,7 @@
 #include <time.h>
 
 #include "ajar/config/world_file.h"
+#include "ajar/robot/builtin_controllers.h"
 #include "result_json.h"
 #include "summary.h"
 
@@ -166,8 +167,15 @@ ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e,
   if (!group.params.empty())
     record["params_file"] = std::filesystem::absolute(group.params).lexically_normal().string();
   record["start"] = sim::ToString(group.start);
-  record["force_limit_N"] =
-      group.settings.at(static_cast<std::size_t>(e.setting)).params.force_limit.limit_N;
+  // The limit of the law that ran (the mobile manipulator's is its own section's; a plugin's
+  // its own, or none).
+  const std::optional<double> limit =
+      suite.custom_controller
+          ? suite.custom_controller->force_limit_N
+          : robot::BuiltinController(e.controller,
+                                     group.settings.at(static_cast<std::size_t>(e.setting)).params)
+                .force_limit_N;
+  record["force_limit_N"] = limit ? ordered_json(*limit) : ordered_json(nullptr);
   if (mechanism.random) record["random_mechanism"] = RandomMechanismJson(mechanism, *mechanism.world);
   const nlohmann::json outcome = ToJson(result);  // named: items() must not outlive it
   for (const auto& [key, value] : outcome.items())
