@@ -353,6 +353,25 @@ TEST(BenchCliTest, APerturbedWorldMechanismsWorstEpisodesRunAgain) {
   EXPECT_GE(RerunWorstEpisodes(dir, "bench-tiny.jsonl"), 2);
 }
 
+// A random mechanism perturbed by its group: the command sets the values that differ from the draw.
+TEST(BenchCliTest, APerturbedRandomMechanismsWorstEpisodesRunAgain) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "perturbed.yaml",
+            "name: perturbed\n"
+            "groups:\n"
+            "  - name: random\n"
+            "    world: " + testing::SourcePath("worlds/default.yaml") + "\n"
+            "    random_mechanisms: {first_seed: 3, count: 3}\n"
+            "    seeds: 1\n"
+            "    perturb: {mass: 0.2, friction: 0.3}\n");
+  ASSERT_EQ(Ajar(dir, "bench perturbed.yaml --quiet --jobs 2").exit_code, 0);
+  const Output summary = Ajar(dir, "summary bench-perturbed.jsonl");
+  EXPECT_TRUE(Contains(summary.out, " --perturbed mass_kg=")) << summary.out;
+  EXPECT_TRUE(Contains(summary.out, " --perturbed friction=")) << summary.out;
+  EXPECT_FALSE(Contains(summary.out, " --perturbed damping=")) << summary.out;  // as drawn
+  EXPECT_GE(RerunWorstEpisodes(dir, "bench-perturbed.jsonl"), 3);
+}
+
 // `ajar run --set` and `--perturbed` check what they are given, as a suite's grid does.
 TEST(BenchCliTest, RunSetAndPerturbedAreChecked) {
   const std::filesystem::path dir = TestDir();
