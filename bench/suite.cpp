@@ -2,9 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <optional>
@@ -158,7 +160,7 @@ std::vector<SuiteMechanism> ReadNamedMechanisms(
   std::vector<SuiteMechanism> out;
   if (f.IsScalar() && f.node().Scalar() == "all") {
     for (std::size_t i = 0; i < world->mechanisms.size(); ++i)
-      out.push_back({world->mechanisms[i].name, world, static_cast<int>(i)});
+      out.push_back({world->mechanisms[i].name, world, static_cast<int>(i), nullptr, ""});
     return out;
   }
   const std::string expected = "'all' or a list of mechanism names";
@@ -179,14 +181,15 @@ std::vector<SuiteMechanism> ReadNamedMechanisms(
       if (earlier.name == name)
         item.Fail(ConfigProblem{"", "", "a mechanism not given before",
                                 "mechanism '" + name + "' given twice"});
-    out.push_back({name, world, *index});
+    out.push_back({name, world, *index, nullptr, ""});
   }
   return out;
 }
 
 // `random_mechanisms: {first_seed, count}`: each drawn once, into a world of its own.
 std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldSpec& world,
-                                                 const scenario::RandomMechanismRanges& ranges) {
+                                                 const scenario::RandomMechanismRanges& ranges,
+                                                 const std::string& ranges_path) {
   const std::uint64_t first = r.Seed("first_seed");
   const int count = r.Integer("count", 1, kMaxRandomMechanisms);
   r.Finish();
@@ -197,11 +200,12 @@ std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldS
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
     try {
-      const scenario::RandomMechanism drawn = scenario::DrawRandomMechanism(seed, ranges, world);
+      auto drawn = std::make_shared<const scenario::RandomMechanism>(
+          scenario::DrawRandomMechanism(seed, ranges, world));
       out.push_back(
-          {drawn.spec.name,
-           std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(world, drawn)),
-           0});
+          {drawn->spec.name,
+           std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(world, *drawn)),
+           0, drawn, ranges_path});
     } catch (const std::exception& e) {  // ConfigError: nothing drawn passes (or the model's)
       r.FailHere("random mechanism of seed " + std::to_string(seed) + ": " + e.what());
     }
@@ -211,8 +215,10 @@ std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldS
 
 // The ranges a group's random mechanisms are drawn from: its `random_ranges` file (relative to the
 // suite) or the shipped one. Its path goes into *files_read (the suite's hash covers its text).
+// *given_path is the file's absolute path, empty for the shipped one.
 scenario::RandomMechanismRanges ReadRanges(YamlMap& g, const std::string& suite_path,
-                                           std::vector<std::string>* files_read) {
+                                           std::vector<std::string>* files_read,
+                                           std::string* given_path) {
   const std::optional<YamlValue> field = g.Find("random_ranges");
   if (!field) {
     files_read->push_back(scenario::ShippedRandomMechanismRangesPath());
@@ -222,6 +228,7 @@ scenario::RandomMechanismRanges ReadRanges(YamlMap& g, const std::string& suite_
   try {
     scenario::RandomMechanismRanges ranges = scenario::LoadRandomMechanismRanges(path);
     files_read->push_back(path);
+    *given_path = std::filesystem::absolute(path).lexically_normal().string();
     return ranges;
   } catch (const ConfigError& e) {
     field->Fail(e.what());
@@ -239,8 +246,9 @@ std::vector<SuiteMechanism> ReadMechanisms(YamlMap& g,
   if (named && g.Has("random_ranges"))
     g.Fail("random_ranges", "is for a group of 'random_mechanisms'");
   if (named) return ReadNamedMechanisms(g.Value("mechanisms"), world, world_path);
-  const scenario::RandomMechanismRanges ranges = ReadRanges(g, suite_path, files_read);
-  return ReadRandomMechanisms(g.Map("random_mechanisms"), *world, ranges);
+  std::string ranges_path;
+  const scenario::RandomMechanismRanges ranges = ReadRanges(g, suite_path, files_read, &ranges_path);
+  return ReadRandomMechanisms(g.Map("random_mechanisms"), *world, ranges, ranges_path);
 }
 
 std::vector<robot::ControllerKind> ReadControllers(std::optional<YamlValue> f,
@@ -339,6 +347,7 @@ SuiteGroup ReadGroup(YamlMap g, const std::string& suite_path,
   std::string params_path;
   if (const std::optional<YamlValue> p = g.Find("params"))
     params_path = config::ResolvePath(suite_path, p->String());
+  group.params = params_path;
   std::shared_ptr<const config::WorldSpec> world;
   try {
     world = std::make_shared<const config::WorldSpec>(
@@ -474,15 +483,57 @@ std::pair<config::WorldSpec, int> EpisodeWorld(const Suite& suite, const SuiteEp
   const SuiteMechanism& mech = group.mechanisms.at(static_cast<std::size_t>(e.mechanism));
   config::WorldSpec world = *mech.world;
   world.params = group.settings.at(static_cast<std::size_t>(e.setting)).params;
-  config::MechanismSpec& m = world.mechanisms.at(static_cast<std::size_t>(mech.index));
-  // Scaling the mass scales the inertia tensor with it: the same body, denser or lighter.
-  m.inertial.I_C_L *= e.values.mass_kg / m.inertial.mass_kg;
-  m.inertial.mass_kg = e.values.mass_kg;
-  m.damping = e.values.damping;
-  m.friction = e.values.friction;
-  m.spring_stiffness = e.values.spring_stiffness;
-  m.spring_preload = e.values.spring_preload;
+  SetMechanismValues(e.values, &world.mechanisms.at(static_cast<std::size_t>(mech.index)));
   return {std::move(world), mech.index};
+}
+
+void SetMechanismValues(const MechanismValues& values, config::MechanismSpec* m) {
+  // Scaling the mass scales the inertia tensor with it: the same body, denser or lighter.
+  m->inertial.I_C_L *= values.mass_kg / m->inertial.mass_kg;
+  m->inertial.mass_kg = values.mass_kg;
+  m->damping = values.damping;
+  m->friction = values.friction;
+  m->spring_stiffness = values.spring_stiffness;
+  m->spring_preload = values.spring_preload;
+}
+
+config::ParameterFile ParamsWithOverrides(const config::WorldSpec& world,
+                                          const std::vector<ParamOverride>& overrides) {
+  YAML::Node tree = YAML::Load(ReadText(world.params_path));
+  std::string with;
+  for (const ParamOverride& o : overrides) {
+    std::vector<std::string> parts;
+    std::string part;
+    std::istringstream in(o.path);
+    while (std::getline(in, part, '.')) parts.push_back(part);
+    const bool dotted = !parts.empty() && o.path.back() != '.' &&
+                        std::none_of(parts.begin(), parts.end(),
+                                     [](const std::string& p) { return p.empty(); });
+    if (!dotted)
+      throw ConfigError(world.params_path, 0,
+                        ConfigProblem{"", o.path,
+                                      "a dotted parameter path like 'joint.kappa_d_N_per_s'",
+                                      "expected a dotted parameter path like "
+                                      "'joint.kappa_d_N_per_s', got '" + o.path + "'"});
+    YAML::Node map = tree;
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      if (!map[parts[i]]) map[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node child = map[parts[i]];
+      if (!child.IsMap())
+        throw ConfigError(world.params_path, 0,
+                          ConfigProblem{"", o.path, "a value of the parameter file",
+                                        "'" + parts[i] + "' of '" + o.path +
+                                            "' is a value in the parameter file, not a section"});
+      map.reset(child);  // not `map = child`: that would overwrite the node map refers to
+    }
+    map[parts.back()] = YAML::Load(o.value);
+    with += (with.empty() ? "" : ", ") + o.path + " = " + o.value;
+  }
+  if (overrides.empty()) return config::LoadParamsFile(world.params_path, world.time_step_s);
+  YAML::Emitter out;
+  out << tree;
+  return config::LoadParamsFromYaml(out.c_str(), world.params_path + " with " + with,
+                                    world.time_step_s);
 }
 
 void UseController(Suite* suite, robot::ControllerFactory controller) {

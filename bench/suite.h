@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ajar/config/world_spec.h"
+#include "ajar/scenario/random_mechanism.h"
 #include "ajar/sim/episode.h"
 
 namespace ajar::bench {
@@ -54,11 +55,17 @@ struct SuiteMechanism {
   std::string name;
   std::shared_ptr<const config::WorldSpec> world;
   int index = 0;  ///< in world->mechanisms
+  /// A random mechanism's draw (its kind, variant and drawn values, for the JSON lines); null for
+  /// a world's own mechanism.
+  std::shared_ptr<const scenario::RandomMechanism> random;
+  /// The ranges file it was drawn from, absolute; empty: the shipped ranges (or a world's own).
+  std::string random_ranges_path;
 };
 
 struct SuiteGroup {
   std::string name;
   std::string world;  ///< the world file as the suite names it (relative to the suite file)
+  std::string params;  ///< `params:` resolved against the suite file; empty: the world's own
   std::vector<SuiteMechanism> mechanisms;
   std::vector<robot::ControllerKind> controllers;
   /// Where its episodes start (`start:`, default grasped: the figures of the shipped suites are
@@ -124,6 +131,17 @@ std::string EpisodeControllerName(const Suite& suite, const SuiteEpisode& e);
 /// An episode that throws (it cannot run at all) comes back as a failed result whose reason is
 /// "error: <what>", so a sweep never aborts on one episode.
 sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e);
+
+/// Applies grid overrides (a dotted path and its YAML scalar each, as a suite's `grid:` or
+/// `ajar run --set` gives them) to the parameter file `world.params_path` and reads it again,
+/// checked as the file itself (at the world's time step). Throws ConfigError with the parameter
+/// reader's objection, naming the file "<params> with <path> = <value>, ...".
+config::ParameterFile ParamsWithOverrides(const config::WorldSpec& world,
+                                          const std::vector<ParamOverride>& overrides);
+
+/// Sets a mechanism's physical parameters to `values` as a suite's perturbation does (the mass
+/// scales the inertia tensor with it: the same body, denser or lighter).
+void SetMechanismValues(const MechanismValues& values, config::MechanismSpec* mechanism);
 
 /// The perturbation of `nominal` by `ranges` drawn from `stream` (scenario::PortableRandom; the five
 /// factors are drawn in the order of PerturbRanges whatever their ranges).
