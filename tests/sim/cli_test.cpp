@@ -708,7 +708,9 @@ TEST(CliTest, PlotDeadbandRunsWithAndWithoutTheDeadbandAndReplaysTheEstimator) {
   EXPECT_GE(valid["no_deadband"], valid["deadband"]);
   EXPECT_LT(valid["deadband"], rows["deadband"]);  // at rest at the start, the estimate is held
   EXPECT_EQ(run_field("deadband", "success"), "1");
-  EXPECT_EQ(run_field("no_deadband", "reason"), "time-limit");
+  // Without it the sash stays shut: the robot gives up, or the time runs out.
+  EXPECT_EQ(run_field("no_deadband", "success"), "0");
+  EXPECT_NE(run_field("no_deadband", "reason"), "target-reached");
   EXPECT_NE(out.text.find("equals the controller's on " + std::to_string(rows["deadband"]) +
                           " of " + std::to_string(rows["deadband"]) + " steps"),
             std::string::npos) << out.text;

@@ -29,6 +29,7 @@ give_up:                      # ajar's addition: a robot that pushes and nothing
 joint:                        # eqs. (6)-(7)
   kappa_d_N_per_s: 200
   k_cor_per_s: 50
+  measured_torque: true        # ajar's addition: act on the force the hand transmits
 follow:                       # the baseline: eqs. (4)-(5) on the Cartesian set-point, q_d by IK
   nu_d_m_per_s: 0.1
   k_cor_per_s: 50
