@@ -230,6 +230,12 @@ EstimatorReplay::EstimatorReplay(const config::WorldSpec& world, int mechanism_i
     initial_.base_pose_W = Eigen::Vector3d(X_WP.translation().x(), X_WP.translation().y(),
                                            std::atan2(X_WP.linear()(1, 0), X_WP.linear()(0, 0)));
   }
+  // The sensors a torque-controlled arm has: their noise is drawn as in the run (the estimator
+  // does not read the torques themselves).
+  if (robot_.actuation == robot::Actuation::kTorque) {
+    initial_.has_joint_torque = true;
+    initial_.tau_J_Nm = controller::VectorJ::Zero(chain_.num_joints());
+  }
 }
 
 Eigen::Vector3d EstimatorReplay::HandVelocity_W(const robot::RobotState& state) {

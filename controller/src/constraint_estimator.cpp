@@ -5,6 +5,13 @@
 #include <stdexcept>
 
 namespace ajar::controller {
+namespace {
+
+// The largest turn lag compensation may give the estimate: 30 deg, twice the trail of the
+// 95th-percentile crank at N = 100.
+const double kCosMaxLagTurn = std::cos(30.0 * M_PI / 180.0);
+
+}  // namespace
 
 ConstraintEstimator::ConstraintEstimator(const ConstraintEstimatorParams& params)
     : params_(params) {
@@ -48,14 +55,30 @@ const ConstraintEstimate& ConstraintEstimator::Update(const Eigen::Vector3d& v_W
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < count_; ++k) sum += window_[static_cast<std::size_t>(k)];
   const Eigen::Vector3d mean = sum / static_cast<double>(params_.window_size);
+  // The newest half of the window (lag_compensation): its slots counted back from the newest.
+  Eigen::Vector3d direction = mean;
+  const int half = params_.window_size / 2;
+  if (params_.lag_compensation && half >= 1) {
+    Eigen::Vector3d sum_half = Eigen::Vector3d::Zero();
+    for (int j = 0; j < std::min(half, count_); ++j)
+      sum_half += window_[static_cast<std::size_t>(
+          (next_ - 1 - j + params_.window_size) % params_.window_size)];
+    const Eigen::Vector3d extrapolated = 2.0 * (sum_half / static_cast<double>(half)) - mean;
+    // A path turns smoothly; a newest half that points far from the whole window is a reversal
+    // or a knock (the hand bouncing off a stop), which the extrapolation would overshoot into a
+    // reversed estimate: beyond kMaxLagTurn the plain mean stands.
+    if (extrapolated.dot(mean) > kCosMaxLagTurn * extrapolated.norm() * mean.norm())
+      direction = extrapolated;
+  }
 
   // Normalise after filtering (Sec. 2.1): fast samples weigh more than slow ones.
   const double speed = mean.norm();
   estimate_.speed_m_per_s = speed;
   // Strictly greater: with a zero dead-band a zero mean still falls back instead of dividing by 0.
   // A NaN sample makes the comparison false, so it falls back too.
-  if (speed > params_.deadband_m_per_s) {
-    estimate_.d_hat_W = mean / speed;
+  const double direction_norm = direction.norm();
+  if (speed > params_.deadband_m_per_s && direction_norm > 0) {
+    estimate_.d_hat_W = direction / direction_norm;
     estimate_.source = EstimateSource::kMeasured;
     last_valid_W_ = estimate_.d_hat_W;
   } else if (params_.fallback == ConstraintEstimatorParams::Fallback::kLastValid) {

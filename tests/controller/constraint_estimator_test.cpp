@@ -27,6 +27,42 @@ ConstraintEstimatorParams Params(int window_size, double deadband, Fallback fall
   return params;
 }
 
+// lag_compensation, N = 4: samples (1, 0, 0) twice, then (1, 0.5, 0) twice. Mean of 4:
+// (1, 0.25, 0); mean of the newest 2: (1, 0.5, 0); extrapolated 2 (1, 0.5, 0) - (1, 0.25, 0) =
+// (1, 0.75, 0), unit (0.8, 0.6, 0): 22.8 deg from the mean, under the 30 deg cap. The speed and
+// the validity stay the mean's: |(1, 0.25, 0)| = sqrt(1.0625).
+TEST(ConstraintEstimatorTest, LagCompensationExtrapolatesOverTheWindowsDelay) {
+  ConstraintEstimatorParams params = Params(4, 0.1, Fallback::kLastValid);
+  params.lag_compensation = true;
+  ConstraintEstimator estimator(params);
+  estimator.Update({1, 0, 0});
+  estimator.Update({1, 0, 0});
+  estimator.Update({1, 0.5, 0});
+  const ConstraintEstimate& estimate = estimator.Update({1, 0.5, 0});
+  EXPECT_TRUE(NearEach(estimate.d_hat_W, Eigen::Vector3d(0.8, 0.6, 0), 1e-15));
+  EXPECT_DOUBLE_EQ(estimate.speed_m_per_s, std::sqrt(1.0625));
+  EXPECT_TRUE(estimate.valid());
+  // Without it: the mean's direction, (1, 0.25, 0) / sqrt(1.0625).
+  ConstraintEstimator plain(Params(4, 0.1, Fallback::kLastValid));
+  for (const Eigen::Vector3d& v : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 0, 0),
+                                   Eigen::Vector3d(1, 0.5, 0), Eigen::Vector3d(1, 0.5, 0)})
+    plain.Update(v);
+  EXPECT_TRUE(NearEach(plain.estimate().d_hat_W,
+                       Eigen::Vector3d(1, 0.25, 0) / std::sqrt(1.0625), 1e-15));
+}
+
+// A knock: (1, 0, 0) three times, then (-1, 2, 0). Mean (0.5, 0.5, 0); newest half (0, 1, 0);
+// extrapolated (-0.5, 1.5, 0) would turn the estimate 63 deg from the mean's 45 deg: over the
+// cap, so the mean's direction stands, (1, 1, 0) / sqrt(2).
+TEST(ConstraintEstimatorTest, LagCompensationDoesNotFollowAKnock) {
+  ConstraintEstimatorParams params = Params(4, 0.1, Fallback::kLastValid);
+  params.lag_compensation = true;
+  ConstraintEstimator estimator(params);
+  for (int k = 0; k < 3; ++k) estimator.Update({1, 0, 0});
+  const ConstraintEstimate& estimate = estimator.Update({-1, 2, 0});
+  EXPECT_TRUE(NearEach(estimate.d_hat_W, Eigen::Vector3d(1, 1, 0) / std::sqrt(2.0), 1e-15));
+}
+
 TEST(ConstraintEstimatorTest, BeforeAnySampleTheEstimateIsTheInitialAxis) {
   ConstraintEstimator estimator(Params(3, 0.1, Fallback::kLastValid));
   EXPECT_TRUE(NearEach(estimator.estimate().d_hat_W, Eigen::Vector3d::UnitX(), 0));

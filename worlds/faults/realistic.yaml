@@ -10,5 +10,7 @@ faults:
   ft_torque_noise_Nm: 0.005       # 0.003-0.005 N m
   ft_force_bias_N: 1.0            # what remains of the offset a while after taring (drift)
   ft_torque_bias_Nm: 0.05
+  joint_torque_noise_Nm: 0.1      # an LWR-class arm's joint torque sensors (strain gauges at each
+  joint_torque_bias_Nm: 0.3       # joint): about 0.1 N m of noise, a few tenths of offset drift
   control_delay_cycles: 2         # 1-2 ms between measurement and command over a 1 kHz field bus
   torque_limit_scale: 1.0         # the motors reach the model's limits

@@ -6,10 +6,11 @@ estimator:                    # Sec. 2.1
   window_size: 100            # N, samples (100 ms at 1 kHz)
   deadband_m_per_s: 0.003     # filtered hand speed below which the direction is not trusted
   fallback: last_valid        # last_valid | initial_axis
+  lag_compensation: true      # ajar's addition: extrapolate over the window's 50 ms delay
 impedance:                    # tau = K_q (q_d - q) - D_q qdot + g(q)
   stiffness_Nm_per_rad: 500   # K_q on every joint
   damping_ratio: 0.7          # D_ii = 2 zeta sqrt(K_ii / (M^-1)_ii)
-force_limit:                  # the commanded hand force never grows past limit_N
+force_limit:                  # the hand force the law acts on never grows past limit_N
   limit_N: 60
   band_N: 5
 null_space:                   # posture: ascend eq. (9) without adding hand force
@@ -28,8 +29,8 @@ give_up:                      # ajar's addition: a robot that pushes and nothing
   travel_m: 0.02              # limit (blocked) or the set-point at a joint limit (at-limit): give up
 joint:                        # eqs. (6)-(7)
   kappa_d_N_per_s: 200
-  k_cor_per_s: 50
-  measured_torque: true        # ajar's addition: act on the force the hand transmits
+  k_cor_per_s: 200           # on the transmitted force: 50 left it 20-80 deg off d_hat on cranks
+  measured_torque: true       # ajar's addition: act on the force the hand transmits
 follow:                       # the baseline: eqs. (4)-(5) on the Cartesian set-point, q_d by IK
   nu_d_m_per_s: 0.1
   k_cor_per_s: 50

@@ -175,6 +175,7 @@ controller::ConstraintEstimatorParams ReadEstimator(YamlMap e) {
   p.deadband_m_per_s = e.Number("deadband_m_per_s", 0, 10);
   p.fallback = ReadChoice(e, "fallback", {"last_valid", "initial_axis"},
                           {Fallback::kLastValid, Fallback::kInitialAxis});
+  p.lag_compensation = e.Has("lag_compensation") && e.Boolean("lag_compensation");
   e.Finish();
   return p;
 }

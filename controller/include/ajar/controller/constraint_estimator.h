@@ -6,6 +6,15 @@
 // below the threshold the direction is not trusted and a constant vector stands in, either the
 // last valid estimate or a configured axis.
 //
+// ajar's addition, lag_compensation (not in the paper; off unless asked for): the mean of N
+// samples is the velocity of (N - 1) / 2 samples ago, so on a curved path the estimate trails
+// the tangent by the path's turn over that time (14 deg at the 95th percentile on cranks at
+// N = 100). The mean of the newest N/2 samples trails by half as much; extrapolating the two
+// linearly to no delay, 2 mean_half - mean_N, cancels the trail on a path that turns at a
+// steady rate and leaves a straight path's estimate as it was. An extrapolation that would turn
+// the estimate by more than 30 deg (a reversal, a knock) is not taken. Validity and the dead-band
+// stay those of the N-sample mean.
+//
 // Real-time contract: Update() neither allocates, blocks nor throws. The window is allocated once,
 // in the constructor.
 #include <Eigen/Core>
@@ -24,6 +33,7 @@ struct ConstraintEstimatorParams {
   int window_size = 0;          ///< N, samples (>= 1)
   double deadband_m_per_s = 0;  ///< filtered speed below which the direction is dropped (>= 0)
   Fallback fallback = Fallback::kLastValid;
+  bool lag_compensation = false;  ///< extrapolate over the filter's delay (see above)
   ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
