@@ -124,7 +124,10 @@ const std::vector<MetricColumn>& SummaryMetrics() {
   static const std::vector<MetricColumn> metrics = {
       {"time_s", "time to open", "%.2f s", "median_time_to_open_s", true, true},
       {"peak_force_N", "peak force", "%.1f N", "median_peak_force_N", false, true},
+      // Lines written before these fields existed lack them: left out of those rows.
+      {"p99_force_N", "p99 force", "%.1f N", "median_p99_force_N", false, false},
       {"perp_force_ratio", "perp. ratio", "%.2f", "median_perp_force_ratio", false, true},
+      {"mean_perp_force_N", "across", "%.2f N", "median_mean_perp_force_N", false, false},
       {"max_estimate_error_deg", "est. error", "%.2f deg", "median_max_estimate_error_deg", false,
        true},
   };

@@ -59,8 +59,8 @@ struct MetricColumn {
   bool opened_only;      ///< the median over the episodes that opened (time to open)
   bool required;         ///< a line without it is not ajar's (an error); else it is left out
 };
-/// The columns, in the table's order: time to open (opened only), peak force, perpendicular-force
-/// ratio, largest estimate error.
+/// The columns, in the table's order: time to open (opened only), peak force, its 99th percentile,
+/// perpendicular-force ratio, mean force across the motion, largest estimate error.
 const std::vector<MetricColumn>& SummaryMetrics();
 
 /// One part of a row's key beyond group, controller and setting (`ajar summary --by`):

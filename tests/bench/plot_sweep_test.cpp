@@ -34,7 +34,9 @@ ordered_json Record(long id, const std::string& group, const std::string& mechan
           {"reason", success ? "target-reached" : "time-limit"},
           {"time_s", 6.5},
           {"peak_force_N", 30.0},
+          {"p99_force_N", 28.0},
           {"perp_force_ratio", 0.9},
+          {"mean_perp_force_N", 4.0},
           {"max_estimate_error_deg", 1.5}};
 }
 
@@ -87,7 +89,7 @@ TEST(SweepCsvTest, CellsCarryTheAxisValuesAndTheSummaryFigures) {
   EXPECT_TRUE(Contains(csv, "\ngrid,door,door,joint,a,2,b,x,1,0,0,0,"));
   // A failed row has no time to open: its first median is empty (then peak, perp. ratio, error).
   EXPECT_TRUE(Contains(csv, "\ngrid,door,door,joint,a,2,b,x,1,0,0,0,0.793450"));
-  EXPECT_TRUE(Contains(csv, ",0,0,1,,30,0.9,1.5\n"));
+  EXPECT_TRUE(Contains(csv, ",0,0,1,,30,28,0.9,4,1.5\n"));
   EXPECT_TRUE(Contains(csv, "\nline,door / follow,door,follow,k,100,,,1,0,0,"));
   EXPECT_TRUE(Contains(csv, "\nnone,sash,sash,joint,,,,,2,1,0.5,"));
 }
@@ -105,10 +107,11 @@ TEST(SweepCsvTest, EpisodesCarryTheMechanismAsItRanInIdOrder) {
             "id,group,label,mechanism,controller,mechanism_type,success,reason,time_s,"
             "max_estimate_error_deg,peak_force_N,handle_radius_m,mass_kg,damping,friction,"
             "spring_stiffness,spring_preload,kind,variant,force_limit_N,required_force_N,"
-            "handle_distance_m,handle_height_m,initial_direction_error_deg,perp_force_ratio");
+            "handle_distance_m,handle_height_m,initial_direction_error_deg,p99_force_N,"
+            "perp_force_ratio,mean_perp_force_N");
   // A world's mechanism has no kind, variant or drawn values.
   EXPECT_TRUE(Contains(csv, "\n0,grid,door,door,joint,revolute,1,target-reached,6.5,1.5,30,0.45,3,"
-                            "0.2,0.25,0,0,,,,,,,,0.9\n1,"));
+                            "0.2,0.25,0,0,,,,,,,,28,0.9,4\n1,"));
   EXPECT_TRUE(Contains(csv, "\n3,line,door / joint,door,joint,revolute,1,"
                             "\"diverged: joint speed, wrist\",6.5,"));
   EXPECT_TRUE(Contains(csv, "\n5,line,door / joint,door,joint,revolute,1,target-reached,6.5,1.5,30,,3,"));

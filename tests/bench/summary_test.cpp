@@ -21,7 +21,8 @@ ordered_json Record(long id, const std::string& mechanism, bool success, double 
           {"id", id},              {"group", "g"},      {"world", "w.yaml"},
           {"mechanism", mechanism}, {"controller", "joint"}, {"overrides", overrides},
           {"success", success},    {"time_s", time_s},  {"peak_force_N", peak_N},
-          {"perp_force_ratio", 0.5}, {"max_estimate_error_deg", 1.0}};
+          {"p99_force_N", 0.9 * peak_N}, {"perp_force_ratio", 0.5},
+          {"mean_perp_force_N", 2.0},    {"max_estimate_error_deg", 1.0}};
 }
 
 TEST(WilsonIntervalTest, MatchesHandComputedValues) {
@@ -86,9 +87,9 @@ TEST(SummaryTest, TheTableAsPrinted) {
             "suite s (00000000000000aa): 2 of 6 episodes, 1 opened; medians over a row's episodes "
             "(time to open: over those that opened)\n"
             "group  mechanism  controller  params  n  success  95% interval  time to open  peak force  "
-            "perp. ratio  est. error\n"
+            "p99 force  perp. ratio  across  est. error\n"
             "g      door       joint       -       2  1 (50%)         9-91%        6.00 s      55.0 N  "
-            "       0.50    1.00 deg\n"
+            "   49.5 N         0.50  2.00 N    1.00 deg\n"
             "worlds: g = w.yaml\n");
   const ordered_json j = SummaryToJson(s);
   EXPECT_EQ(j["by"], "mechanism");

@@ -213,6 +213,25 @@ TEST(EpisodeStepTest, UnderFaultsTheControllerSeesOtherThanTheTruth) {
   EXPECT_LT((seen.q - truth.q).cwiseAbs().maxCoeff(), 1e-2);
 }
 
+// A start on the handle: before the first step the arm's joint impedance already holds it at
+// rest (q_d = q, qdot = 0), so its torque sensors read g(q) exactly, not zero: a zero reading is
+// a phantom push of the arm's weight that turned cranks the wrong way at N = 10.
+TEST(EpisodeStepTest, TheJointTorqueSensorsReadTheHoldingTorqueAtTheStart) {
+  const WorldSpec& world = DefaultWorld();
+  Episode episode(world, Index(world, "drawer"), {});
+  episode.Reset();
+  ASSERT_EQ(episode.phase(), EpisodePhase::kControl);
+  const robot::RobotState& state = episode.true_state();
+  ASSERT_TRUE(state.has_joint_torque);
+  const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, world.robot.X_WB, state.q, &data);
+  controller::VectorJ g(chain.num_joints());
+  geometry::GravityTorques(chain, data, world.gravity_W, &g);
+  EXPECT_GT(g.norm(), 1.0);
+  EXPECT_LT((state.tau_J_Nm - g).cwiseAbs().maxCoeff(), 1e-9) << state.tau_J_Nm.transpose();
+}
+
 TEST(EpisodeStepTest, StepAfterTheEndDoesNothing) {
   Episode episode(DefaultWorld(), Index(DefaultWorld(), "drawer"), {});
   const EpisodeResult end = StepToTheEnd(&episode);

@@ -24,6 +24,12 @@ Eigen::Isometry3d SimulatedRobot::X_WB() const {
   return platform_ != nullptr ? sim_->PlatformPose() * platform_->X_PA : X_WB_fixed_;
 }
 
+void SimulatedRobot::HoldStill(const VectorJ& q, const VectorJ& qdot, const Eigen::Isometry3d& X_WB) {
+  if (steps_ > 0 || !impedance_) return;
+  applied_tau_Nm_ =
+      impedance_->Update(q, qdot, q, X_WB).cwiseMax(-motor_limit_Nm_).cwiseMin(motor_limit_Nm_);
+}
+
 void SimulatedRobot::Step(const robot::RobotCommand& command, const VectorJ& q,
                           const VectorJ& qdot, const Eigen::Isometry3d& X_WB) {
   VectorJ tau_Nm(q.size());

@@ -37,9 +37,16 @@ class SimulatedRobot {
   void Step(const robot::RobotCommand& command, const controller::VectorJ& q,
             const controller::VectorJ& qdot, const Eigen::Isometry3d& X_WB);
 
-  /// The torques the motors applied over the last step (n x 1, N m; zero before the first): what
-  /// a torque-controlled arm's joint torque sensors read (RobotState::tau_J_Nm).
+  /// The torques the motors applied over the last step (n x 1, N m): what a torque-controlled
+  /// arm's joint torque sensors read (RobotState::tau_J_Nm). Before the first step, those with
+  /// which the arm's layer holds it where HoldStill() found it (zero until then).
   const controller::VectorJ& applied_torques_Nm() const { return applied_tau_Nm_; }
+  /// Before the first step (a start on the handle): the arm rests at q (n x 1, true) held by its
+  /// low-level layer at its own position, so its torque sensors read that holding torque (g(q)
+  /// less the damping of qdot) instead of zero, a phantom force of the arm's weight. Nothing
+  /// once the robot has stepped or for a velocity-controlled arm.
+  void HoldStill(const controller::VectorJ& q, const controller::VectorJ& qdot,
+                 const Eigen::Isometry3d& X_WB);
   /// A velocity-controlled arm's servo; nullptr for a torque-controlled arm.
   robot::JointServo* servo() { return servo_.get(); }
   bool has_platform() const { return platform_ != nullptr; }
