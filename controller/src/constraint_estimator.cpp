@@ -7,8 +7,8 @@
 namespace ajar::controller {
 namespace {
 
-// The largest turn lag compensation may give the estimate: 30 deg, twice the trail of the
-// 95th-percentile crank at N = 100.
+// The largest turn lag compensation may give the estimate: 30 deg, about 2.5 times the trail of
+// the 95th-percentile random crank at N = 100 (12 deg).
 const double kCosMaxLagTurn = std::cos(30.0 * M_PI / 180.0);
 
 }  // namespace

@@ -508,6 +508,37 @@ TEST(ParamsFileTest, RejectsAnUnknownFallback) {
   std::filesystem::remove(path);
 }
 
+// ajar's additions to the paper's laws are optional: absent, the paper's law (both false); the
+// shipped file turns them on; anything but true or false names its field.
+TEST(ParamsFileTest, AjarsAdditionsAreOffWhenAbsentAndTrueOrFalse) {
+  std::ifstream in(SourcePath("worlds/params/default.yaml"));
+  const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const ParameterFile on = LoadParamsFromYaml(shipped, "shipped.yaml");
+  EXPECT_TRUE(on.joint.measured_torque);
+  EXPECT_TRUE(on.estimator.lag_compensation);
+  EXPECT_DOUBLE_EQ(on.joint.k_cor_per_s, 200);
+  const auto without = [&shipped](const std::string& key) {
+    std::string text = shipped;
+    const auto at = text.find("  " + key + ":");
+    EXPECT_NE(at, std::string::npos) << key;
+    text.erase(at, text.find('\n', at) - at + 1);
+    return text;
+  };
+  std::string paper = without("lag_compensation");
+  const ParameterFile off = LoadParamsFromYaml(without("measured_torque"), "paper.yaml");
+  EXPECT_FALSE(off.joint.measured_torque);
+  EXPECT_FALSE(LoadParamsFromYaml(paper, "paper.yaml").estimator.lag_compensation);
+  std::string bad = shipped;
+  bad.replace(bad.find("measured_torque: true"), 21, "measured_torque: yes");
+  try {
+    LoadParamsFromYaml(bad, "bad.yaml");
+    ADD_FAILURE() << "accepted measured_torque: yes";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "joint.measured_torque") << e.what();
+    EXPECT_EQ(e.value(), "yes") << e.what();
+  }
+}
+
 // The reader's errors carry their parts, not only the sentence.
 TEST_F(BadWorldTest, TheErrorNamesFileLineFieldValueAndExpectation) {
   const std::string from = "    mass_kg: 3.0\n    damping_Nms", to = "    mass_kg: -3.0\n    damping_Nms";

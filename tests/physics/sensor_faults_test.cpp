@@ -86,5 +86,36 @@ TEST(FaultySensorsTest, NoiseAndBiasHaveTheirConfiguredSize) {
   EXPECT_NE(other.Measure(truth).qdot, FaultySensors(faults, 42).Measure(truth).qdot);
 }
 
+// Joint torque sensors: each reading offset by the bias, its sign drawn per joint, plus noise of
+// the configured size (to 3 % over 20000 draws); a state without torque sensors is left alone.
+TEST(FaultySensorsTest, JointTorqueSensorsGetTheirBiasAndNoise) {
+  SensorFaults bias_only;
+  bias_only.joint_torque_bias_Nm = 0.3;
+  RobotState truth = StateAt(0);
+  truth.has_joint_torque = true;
+  truth.tau_J_Nm = VectorJ::Constant(3, 2.0);
+  FaultySensors biased(bias_only, 5);
+  const RobotState first = biased.Measure(truth);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(std::abs(first.tau_J_Nm[i] - 2.0), 0.3, 1e-15) << i;
+  EXPECT_EQ(biased.Measure(truth).tau_J_Nm, first.tau_J_Nm);  // it stays
+  EXPECT_EQ(first.q, truth.q);  // nothing else changes
+
+  SensorFaults noise_only;
+  noise_only.joint_torque_noise_Nm = 0.1;
+  FaultySensors noisy(noise_only, 9);
+  double sum = 0, sum_sq = 0;
+  const int draws = 20000;
+  for (int k = 0; k < draws; ++k) {
+    const double e = noisy.Measure(truth).tau_J_Nm[1] - 2.0;
+    sum += e;
+    sum_sq += e * e;
+  }
+  EXPECT_NEAR(sum / draws, 0.0, 3 * 0.1 / std::sqrt(draws));
+  EXPECT_NEAR(std::sqrt(sum_sq / draws), 0.1, 0.03 * 0.1);
+
+  RobotState no_sensors = StateAt(0);  // has_joint_torque false
+  EXPECT_EQ(FaultySensors(noise_only, 9).Measure(no_sensors).tau_J_Nm.size(), 0);
+}
+
 }  // namespace
 }  // namespace ajar::physics

@@ -8,8 +8,8 @@
 //
 // ajar's addition, lag_compensation (not in the paper; off unless asked for): the mean of N
 // samples is the velocity of (N - 1) / 2 samples ago, so on a curved path the estimate trails
-// the tangent by the path's turn over that time (14 deg at the 95th percentile on cranks at
-// N = 100). The mean of the newest N/2 samples trails by half as much; extrapolating the two
+// the tangent by the path's turn over that time (12 deg at the 95th percentile on random cranks
+// at N = 100). The mean of the newest N/2 samples trails by half as much; extrapolating the two
 // linearly to no delay, 2 mean_half - mean_N, cancels the trail on a path that turns at a
 // steady rate and leaves a straight path's estimate as it was. An extrapolation that would turn
 // the estimate by more than 30 deg (a reversal, a knock) is not taken. Validity and the dead-band

@@ -3,8 +3,8 @@
 // its control loop make of the truth. Each cycle Measure() takes the true state and returns the one
 // the controller gets: joint positions with Gaussian noise, then rounded to the encoder's
 // resolution; velocities with noise; the wrench and the joint torques with noise and a constant
-// bias; all of it
-// `control_delay_cycles` cycles old (until that many cycles have passed, the first state).
+// bias; all of it `control_delay_cycles` cycles old (until that many cycles have passed, the
+// first state).
 // Deterministic: the noise comes from a PortableRandom seeded with the episode's seed.
 //
 // Real-time contract: Measure() allocates nothing (the delay line is allocated at construction).
