@@ -274,10 +274,6 @@ void Episode::Impl::HandOver() {
   if (from_home) result.approach_time_s = sim->time_s();
   handover_s = sim->time_s();
   result.has_base = platform.has_value();
-  if (robot->steps() == 0) {  // a start on the handle: the arm's layer has held it until now
-    const physics::ArmReading reading = sim->ReadArm();
-    robot->HoldStill(reading.q, reading.qdot, robot->X_WB());
-  }
   ReadSensors();
   truth = Truth(sim->ReadMechanism(mechanism_index));
   f_WH = sim->GraspForce_W();

@@ -18,16 +18,19 @@ SimulatedRobot::SimulatedRobot(physics::BulletWorld* sim, const config::WorldSpe
                                                  world.time_step_s);
   else
     impedance_ = std::make_unique<robot::JointImpedanceLayer>(chain, world.params, world.gravity_W);
+  // Before the first step the arm's layer holds it where it was placed (its set-point its own
+  // position), so the torque sensors read that holding torque, g(q) at rest: a zero reading
+  // would be a phantom push of the arm's weight on the handle.
+  if (impedance_) {
+    const physics::ArmReading arm = sim_->ReadArm();
+    applied_tau_Nm_ = impedance_->Update(arm.q, arm.qdot, arm.q, X_WB())
+                          .cwiseMax(-motor_limit_Nm_)
+                          .cwiseMin(motor_limit_Nm_);
+  }
 }
 
 Eigen::Isometry3d SimulatedRobot::X_WB() const {
   return platform_ != nullptr ? sim_->PlatformPose() * platform_->X_PA : X_WB_fixed_;
-}
-
-void SimulatedRobot::HoldStill(const VectorJ& q, const VectorJ& qdot, const Eigen::Isometry3d& X_WB) {
-  if (steps_ > 0 || !impedance_) return;
-  applied_tau_Nm_ =
-      impedance_->Update(q, qdot, q, X_WB).cwiseMax(-motor_limit_Nm_).cwiseMin(motor_limit_Nm_);
 }
 
 void SimulatedRobot::Step(const robot::RobotCommand& command, const VectorJ& q,

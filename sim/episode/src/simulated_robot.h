@@ -21,7 +21,8 @@ namespace ajar::sim {
 class SimulatedRobot {
  public:
   /// The robot of `world` as `spec` describes it (spec.actuation, spec.servo, spec.X_WB), in
-  /// `sim`; its models `chain` and `platform` (nullptr: a stationary arm). All must outlive it.
+  /// `sim`, which holds its arm already; its models `chain` and `platform` (nullptr: a stationary
+  /// arm). All must outlive it.
   SimulatedRobot(physics::BulletWorld* sim, const config::WorldSpec& world,
                  const robot::RobotSpec& spec, const geometry::KinematicChain& chain,
                  const geometry::PlatformModel* platform);
@@ -39,14 +40,9 @@ class SimulatedRobot {
 
   /// The torques the motors applied over the last step (n x 1, N m): what a torque-controlled
   /// arm's joint torque sensors read (RobotState::tau_J_Nm). Before the first step, those with
-  /// which the arm's layer holds it where HoldStill() found it (zero until then).
+  /// which its layer holds the arm where `sim` has it at construction (zero for a
+  /// velocity-controlled arm).
   const controller::VectorJ& applied_torques_Nm() const { return applied_tau_Nm_; }
-  /// Before the first step (a start on the handle): the arm rests at q (n x 1, true) held by its
-  /// low-level layer at its own position, so its torque sensors read that holding torque (g(q)
-  /// less the damping of qdot) instead of zero, a phantom force of the arm's weight. Nothing
-  /// once the robot has stepped or for a velocity-controlled arm.
-  void HoldStill(const controller::VectorJ& q, const controller::VectorJ& qdot,
-                 const Eigen::Isometry3d& X_WB);
   /// A velocity-controlled arm's servo; nullptr for a torque-controlled arm.
   robot::JointServo* servo() { return servo_.get(); }
   bool has_platform() const { return platform_ != nullptr; }
