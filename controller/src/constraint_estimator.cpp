@@ -34,6 +34,7 @@ void ConstraintEstimator::Reset(const Eigen::Vector3d& initial_axis_W) {
   count_ = 0;
   initial_axis_W_ = initial_axis_W / norm;
   last_valid_W_ = initial_axis_W_;
+  measured_since_reset_ = false;
   // Nothing has been measured yet: the estimate is the configured axis, whatever the fallback.
   estimate_.d_hat_W = initial_axis_W_;
   estimate_.speed_m_per_s = 0;
@@ -79,8 +80,11 @@ const ConstraintEstimate& ConstraintEstimator::Update(const Eigen::Vector3d& v_W
   const double direction_norm = direction.norm();
   if (speed > params_.deadband_m_per_s && direction_norm > 0) {
     estimate_.d_hat_W = direction / direction_norm;
+    if (params_.reversal_guard && measured_since_reset_ && estimate_.d_hat_W.dot(last_valid_W_) < 0)
+      estimate_.d_hat_W = -estimate_.d_hat_W;
     estimate_.source = EstimateSource::kMeasured;
     last_valid_W_ = estimate_.d_hat_W;
+    measured_since_reset_ = true;
   } else if (params_.fallback == ConstraintEstimatorParams::Fallback::kLastValid) {
     estimate_.d_hat_W = last_valid_W_;
     estimate_.source = EstimateSource::kLastValid;

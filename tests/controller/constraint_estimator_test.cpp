@@ -63,6 +63,41 @@ TEST(ConstraintEstimatorTest, LagCompensationDoesNotFollowAKnock) {
   EXPECT_TRUE(NearEach(estimate.d_hat_W, Eigen::Vector3d(1, 1, 0) / std::sqrt(2.0), 1e-15));
 }
 
+// reversal_guard, N = 2, dead-band 0.1: (1, 0, 0) twice gives +x. A bounce, (-3, 0.2, 0): mean
+// (-1, 0.1, 0), 174 deg from +x, so it is taken reversed: (1, -0.1, 0) / sqrt(1.01). Without the
+// guard the estimate turns round to (-1, 0.1, 0) / sqrt(1.01).
+TEST(ConstraintEstimatorTest, ReversalGuardKeepsTheSenseThroughABounce) {
+  ConstraintEstimatorParams params = Params(2, 0.1, Fallback::kLastValid);
+  params.reversal_guard = true;
+  ConstraintEstimator guarded(params);
+  ConstraintEstimator plain(Params(2, 0.1, Fallback::kLastValid));
+  for (ConstraintEstimator* e : {&guarded, &plain}) {
+    e->Update({1, 0, 0});
+    EXPECT_TRUE(NearEach(e->Update({1, 0, 0}).d_hat_W, Eigen::Vector3d(1, 0, 0), 1e-15));
+  }
+  const ConstraintEstimate& kept = guarded.Update({-3, 0.2, 0});
+  EXPECT_TRUE(NearEach(kept.d_hat_W, Eigen::Vector3d(1, -0.1, 0) / std::sqrt(1.01), 1e-15));
+  EXPECT_TRUE(kept.valid());
+  EXPECT_DOUBLE_EQ(kept.speed_m_per_s, std::sqrt(1.01));
+  EXPECT_TRUE(NearEach(plain.Update({-3, 0.2, 0}).d_hat_W,
+                       Eigen::Vector3d(-1, 0.1, 0) / std::sqrt(1.01), 1e-15));
+}
+
+// The first measurement after Reset has no sense to keep: opposite to the initial axis it stands
+// as measured (a start-up search found the way open there). The next one is held to it.
+TEST(ConstraintEstimatorTest, ReversalGuardLetsTheFirstMeasurementOpposeTheInitialAxis) {
+  ConstraintEstimatorParams params = Params(1, 0.1, Fallback::kLastValid);
+  params.reversal_guard = true;
+  ConstraintEstimator estimator(params);
+  estimator.Reset({1, 0, 0});
+  EXPECT_TRUE(NearEach(estimator.Update({-1, 0, 0}).d_hat_W, Eigen::Vector3d(-1, 0, 0), 1e-15));
+  EXPECT_TRUE(NearEach(estimator.Update({0, 0, 0}).d_hat_W, Eigen::Vector3d(-1, 0, 0), 1e-15));
+  EXPECT_TRUE(NearEach(estimator.Update({2, 0, 0}).d_hat_W, Eigen::Vector3d(-1, 0, 0), 1e-15));
+  // Reset forgets the sense.
+  estimator.Reset({1, 0, 0});
+  EXPECT_TRUE(NearEach(estimator.Update({0, -1, 0}).d_hat_W, Eigen::Vector3d(0, -1, 0), 1e-15));
+}
+
 TEST(ConstraintEstimatorTest, BeforeAnySampleTheEstimateIsTheInitialAxis) {
   ConstraintEstimator estimator(Params(3, 0.1, Fallback::kLastValid));
   EXPECT_TRUE(NearEach(estimator.estimate().d_hat_W, Eigen::Vector3d::UnitX(), 0));

@@ -15,6 +15,15 @@
 // the estimate by more than 30 deg (a reversal, a knock) is not taken. Validity and the dead-band
 // stay those of the N-sample mean.
 //
+// ajar's addition, reversal_guard (not in the paper; off unless asked for): the estimate is the
+// tangent of a one-degree-of-freedom path, a line the hand moves back and forth on. A hand that
+// bounces back (off a stop, a door swinging back, the grasp's spring releasing) reverses its
+// velocity, and with it the mean; the tangent line has not turned. So a measured direction more
+// than 90 deg from the last measured one is taken reversed: the estimate keeps the sense it had
+// (a bounce no longer turns the controller round and drives the mechanism shut). Until the
+// first measurement after Reset() there is no sense to keep, so the first one stands as measured
+// (a start-up search may find the way open opposite to the configured axis).
+//
 // Real-time contract: Update() neither allocates, blocks nor throws. The window is allocated once,
 // in the constructor.
 #include <Eigen/Core>
@@ -34,6 +43,7 @@ struct ConstraintEstimatorParams {
   double deadband_m_per_s = 0;  ///< filtered speed below which the direction is dropped (>= 0)
   Fallback fallback = Fallback::kLastValid;
   bool lag_compensation = false;  ///< extrapolate over the filter's delay (see above)
+  bool reversal_guard = false;    ///< keep the estimate's sense through reversals (see above)
   ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
@@ -74,6 +84,7 @@ class ConstraintEstimator {
   int count_ = 0;                        // samples held (<= N)
   Eigen::Vector3d initial_axis_W_ = Eigen::Vector3d::UnitX();
   Eigen::Vector3d last_valid_W_ = Eigen::Vector3d::UnitX();
+  bool measured_since_reset_ = false;  // last_valid_W_ was measured (not the initial axis)
   ConstraintEstimate estimate_;
 };
 
