@@ -516,6 +516,9 @@ TEST(ParamsFileTest, AjarsAdditionsAreOffWhenAbsentAndTrueOrFalse) {
   const ParameterFile on = LoadParamsFromYaml(shipped, "shipped.yaml");
   EXPECT_TRUE(on.joint.measured_torque);
   EXPECT_TRUE(on.estimator.lag_compensation);
+  EXPECT_TRUE(on.estimator.reversal_guard);
+  ASSERT_TRUE(on.mobile.has_value());
+  EXPECT_TRUE(on.mobile->measured_force);
   EXPECT_DOUBLE_EQ(on.joint.k_cor_per_s, 200);
   const auto without = [&shipped](const std::string& key) {
     std::string text = shipped;
@@ -528,6 +531,19 @@ TEST(ParamsFileTest, AjarsAdditionsAreOffWhenAbsentAndTrueOrFalse) {
   const ParameterFile off = LoadParamsFromYaml(without("measured_torque"), "paper.yaml");
   EXPECT_FALSE(off.joint.measured_torque);
   EXPECT_FALSE(LoadParamsFromYaml(paper, "paper.yaml").estimator.lag_compensation);
+  EXPECT_FALSE(LoadParamsFromYaml(without("reversal_guard"), "paper.yaml").estimator.reversal_guard);
+  EXPECT_FALSE(LoadParamsFromYaml(without("measured_force"), "paper.yaml").mobile->measured_force);
+  for (const std::string key : {"reversal_guard", "measured_force"}) {
+    std::string wrong = shipped;
+    wrong.replace(wrong.find(key + ": true"), key.size() + 6, key + ": 1");
+    try {
+      LoadParamsFromYaml(wrong, "bad.yaml");
+      ADD_FAILURE() << "accepted " << key << ": 1";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.value(), "1") << e.what();
+      EXPECT_NE(e.field().find(key), std::string::npos) << e.what();
+    }
+  }
   std::string bad = shipped;
   bad.replace(bad.find("measured_torque: true"), 21, "measured_torque: yes");
   try {

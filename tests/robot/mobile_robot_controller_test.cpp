@@ -229,6 +229,49 @@ TEST_F(MobileRobotControllerTest, TheBaseMovesAgainstTheZonesNormalAtTheLink) {
   EXPECT_NEAR(controller.telemetry().min_zone_distance_m, link.distance_m, 1e-12);
 }
 
+// mobile.measured_force: the force limit acts on the wrist sensor's hand force. 62.5 N, 2.5 N past
+// the 60 N limit with a 5 N band: s = (60 - 62.5) / 5 = -0.5, so p_d backs off at 0.5 nu_d, and
+// the base (the zone test's set-up) moves at (1 - 2.5 / 5) = 0.5 of its law's command: the arm
+// cannot be following it. At limit + band (65 N) the base stands. Off, the same reading leaves
+// the static force K_p (p_d - p) = 0 in charge: s = 1, the base at its full command.
+TEST_F(MobileRobotControllerTest, WithMeasuredForceTheLimitAndTheBaseActOnTheWristSensor) {
+  ControllerParams params = Params();
+  MobileControllerParams& m = *params.mobile;
+  m.base.enabled = true;
+  m.base.workspace.gain_xy_m2_per_s = 0;
+  m.base.workspace.gain_yaw_rad2_per_s = 0;
+  m.base.repulsion.influence_m = 1.0;
+  m.base.repulsion.gain_m_per_s = 0.05;
+  m.zone.first_link = 6;
+  MobileBaseSpec drives = Drives();
+  drives.max_accel_m_per_s2 = 100;
+  const Eigen::Vector3d d_W(-1, 0, 0), base_pose_W(-0.1, -0.35, 0);
+  const auto first_cycle = [&](bool measured, double force_N, ControllerTelemetry* telemetry) {
+    m.measured_force = measured;
+    MobileRobotController controller(params, chain_, platform_, drives, sensor_, kGravity_W, kDt);
+    const RobotState state = AtRest(Ready(), base_pose_W, Eigen::Vector3d(0, 0, force_N));
+    controller.Start(state, Guess(d_W));
+    RobotCommand command;
+    controller.Update(state, &command);
+    *telemetry = controller.telemetry();
+    return command.base_velocity_W;
+  };
+  ControllerTelemetry t;
+  const Eigen::Vector3d full = first_cycle(false, 62.5, &t);
+  ASSERT_GT(full.norm(), 1e-3);
+  EXPECT_EQ(t.exploration_scale, 1.0);
+  EXPECT_EQ(t.f_hat_WE, Eigen::Vector3d::Zero());
+
+  const Eigen::Vector3d half = first_cycle(true, 62.5, &t);
+  EXPECT_LT((t.f_hat_WE - Eigen::Vector3d(0, 0, 62.5)).norm(), 1e-9) << t.f_hat_WE.transpose();
+  EXPECT_NEAR(t.exploration_scale, -0.5, 1e-9);
+  Model(AtRest(Ready(), base_pose_W));
+  EXPECT_LT((t.p_d_W - (data_.X_WE.translation() - 0.5 * 0.1 * kDt * d_W)).norm(), 1e-12);
+  EXPECT_LT((half - 0.5 * full).norm(), 1e-9) << half.transpose() << " vs " << full.transpose();
+  EXPECT_EQ(first_cycle(true, 65, &t), Eigen::Vector3d::Zero());
+  EXPECT_EQ(first_cycle(true, 40, &t), full);
+}
+
 TEST_F(MobileRobotControllerTest, WithoutTheMobileSectionOrWithTheObstacleFieldButNoMapItSaysWhy) {
   ControllerParams params = Params();
   params.mobile.reset();

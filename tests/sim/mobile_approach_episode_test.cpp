@@ -97,10 +97,11 @@ class MobileKitchenFromHomeTest : public ::testing::TestWithParam<int> {};
 
 // Every kitchen mechanism: placed, driven to and grasped without a touch; the platform touches
 // nothing while it opens (the obstacle field: without it the base backed into the crank and the
-// back wall on six of the ten, up to 16 kN). Two known limits, asserted as they are so that a
-// change shows: the 5 kg sash rises at the force limit (60 N against 49 N of weight and 2 N of
-// friction) too slowly for its 5 s; the left cupboard door swings into the UR5's wrist, which the
-// hand's opening (the last two links) does not cover.
+// back wall on six of the ten, up to 16 kN). The 5 kg sash opens within its 5 s since the limit
+// acts on the measured hand force (mobile.measured_force): the commanded K_p |p_d - p| held it at
+// 60 N while the hand lifted 49 N of weight and 2 N of friction, too slowly. One known limit,
+// asserted as it is so that a change shows: the left cupboard door swings into the UR5's wrist,
+// which the hand's opening (the last two links) does not cover.
 TEST_P(MobileKitchenFromHomeTest, ApproachesWithoutATouchAndOpens) {
   const WorldSpec& world = MobileKitchen();
   const MechanismSpec& mechanism = world.mechanisms.at(static_cast<std::size_t>(GetParam()));
@@ -109,11 +110,6 @@ TEST_P(MobileKitchenFromHomeTest, ApproachesWithoutATouchAndOpens) {
   EXPECT_GT(r.approach_time_s, 1.0) << mechanism.name << ": " << r.reason;
   EXPECT_GT(r.path_clearance_m, world.params.approach->world_clearance_m);
   EXPECT_EQ(r.base_contact_time_s, 0) << mechanism.name << ": " << r.first_base_contact;
-  if (mechanism.name == "sash") {
-    EXPECT_EQ(r.reason, "time-limit");
-    EXPECT_GT(r.opening, 0.15);  // of 0.25 m
-    return;
-  }
   EXPECT_TRUE(r.success) << mechanism.name << ": " << r.reason << " (first contact '"
                          << r.first_contact << "')";
   EXPECT_LT(r.time_s, mechanism.time_limit_s);

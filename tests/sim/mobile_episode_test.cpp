@@ -98,5 +98,33 @@ TEST_F(MobileEpisodeTest, RunsAreBitIdentical) {
   EXPECT_EQ(a.min_arm_zone_distance_m, b.min_arm_zone_distance_m);
 }
 
+// The kitchen for the mobile manipulator, from the handle: every mechanism opens. Two of ajar's
+// additions are what this needs (each switchable off for the paper's law):
+// - estimator.reversal_guard: the left door swung back and its 100 ms estimate turned by 180 deg,
+//   and the crank's with it (max_estimate_error_deg 180): now under 25 deg.
+// - mobile.measured_force: the crank, once the UR5's shoulder reaches -180 deg, was turned back
+//   and blocked at 241 N (the base went on dragging the hand); the limit on the wrist sensor's
+//   force stands the base, and the crank turns once. The impact of that moment stays (one step at
+//   241 N, 99th percentile 128 N: asserted as it is so that a change shows). The 5 kg sash, which
+//   the commanded force held at 60 N too slowly, opens.
+TEST(MobileKitchenTest, FromTheHandleEveryMechanismOpens) {
+  const WorldSpec kitchen = LoadWorldFile(testing::SourcePath("worlds/kitchen_mobile.yaml"));
+  for (std::size_t i = 0; i < kitchen.mechanisms.size(); ++i) {
+    const std::string& name = kitchen.mechanisms[i].name;
+    SCOPED_TRACE(name);
+    EpisodeOptions options;
+    options.start = EpisodeStart::kGrasped;
+    const EpisodeResult r = RunEpisode(kitchen, static_cast<int>(i), options);
+    EXPECT_TRUE(r.success) << r.reason;
+    EXPECT_LT(r.max_estimate_error_deg, 25.0);
+    EXPECT_GT(r.min_arm_zone_distance_m, 0.0);
+    if (name == "crank") {
+      EXPECT_LT(r.p99_force_N, 130.0);
+    } else {
+      EXPECT_LT(r.peak_force_N, kForceBound_N);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ajar::sim

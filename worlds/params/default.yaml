@@ -7,6 +7,7 @@ estimator:                    # Sec. 2.1
   deadband_m_per_s: 0.003     # filtered hand speed below which the direction is not trusted
   fallback: last_valid        # last_valid | initial_axis
   lag_compensation: true      # ajar's addition: extrapolate over the window's 50 ms delay
+  reversal_guard: true        # ajar's addition: a bounce does not turn the estimate round
 impedance:                    # tau = K_q (q_d - q) - D_q qdot + g(q)
   stiffness_Nm_per_rad: 500   # K_q on every joint
   damping_ratio: 0.7          # D_ii = 2 zeta sqrt(K_ii / (M^-1)_ii)
@@ -53,9 +54,10 @@ mobile:                       # the mobile manipulator (Sec. 2.3, 3.1): admittan
   cartesian:                  # eqs. (4)-(5) on the set-point p_d
     nu_d_m_per_s: 0.1
     k_cor_per_s: 20
-  force_limit:                # on the commanded static force K_p |p_d - p|
+  force_limit:                # on the commanded static force K_p |p_d - p| (or the measured, below)
     limit_N: 60
     band_N: 5
+  measured_force: true        # ajar's addition: the limit acts on the wrist sensor's hand force
   tracking:                   # the arm follows the admittance frame: its velocity plus gain x position error
     gain_per_s: 20
     max_error_m: 0.05         # C is held this close to the hand (a blocked arm does not wind it up)

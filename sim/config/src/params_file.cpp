@@ -161,6 +161,7 @@ robot::MobileControllerParams ReadMobileParams(YamlMap m) {
   p.admittance = ReadAdmittance(m.Map("admittance"));
   p.cartesian = ReadCartesianLaw(m.Map("cartesian"));
   p.force_limit = ReadForceLimit(m.Map("force_limit"));
+  p.measured_force = m.Has("measured_force") && m.Boolean("measured_force");
   p.tracking = ReadTracking(m.Map("tracking"));
   p.base = ReadBase(m.Map("base"));
   p.zone = ReadZone(m.Map("zone"));
@@ -176,6 +177,7 @@ controller::ConstraintEstimatorParams ReadEstimator(YamlMap e) {
   p.fallback = ReadChoice(e, "fallback", {"last_valid", "initial_axis"},
                           {Fallback::kLastValid, Fallback::kInitialAxis});
   p.lag_compensation = e.Has("lag_compensation") && e.Boolean("lag_compensation");
+  p.reversal_guard = e.Has("reversal_guard") && e.Boolean("reversal_guard");
   e.Finish();
   return p;
 }

@@ -78,6 +78,7 @@ void MobileRobotController::Start(const RobotState& state, const TaskHint& hint)
   give_up_.Reset(p_WE_start_);
   b_dot_W_.setZero();
   exploration_scale_ = 1;
+  f_hat_W_.setZero();
   telemetry_ = ControllerTelemetry{};
   telemetry_.q_d = state.q;
   telemetry_.p_d_W = p_d_W_;
@@ -113,7 +114,7 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
   telemetry_.estimate_valid = estimate.valid();
   telemetry_.explore_W = explore_W;
   telemetry_.searching = search_.phase() == controller::SearchPhase::kSearching;
-  telemetry_.f_hat_WE = mobile_.admittance.stiffness_N_per_m * dp_W;
+  telemetry_.f_hat_WE = f_hat_W_;
   telemetry_.exploration_scale = exploration_scale_;
   telemetry_.base_command_W = b_dot_W_;
 }
@@ -136,9 +137,12 @@ bool MobileRobotController::MoveCompliantFrame(const RobotState& state, const Ei
                                                const Eigen::Vector3d& explore_W) noexcept {
   Eigen::Vector3d f_WH, m_WH;
   HandWrench(state, p_WE, &f_WH, &m_WH);
-  // Eqs. (4)-(5) on p_d, the force limit on the commanded static force K_p (p_d - p).
-  exploration_scale_ = controller::ExplorationScale(
-      mobile_.admittance.stiffness_N_per_m * dp_W.norm(), mobile_.force_limit);
+  // Eqs. (4)-(5) on p_d, the force limit on the commanded static force K_p (p_d - p) or, with
+  // mobile.measured_force, on the force the wrist sensor measures.
+  f_hat_W_ = mobile_.measured_force
+                 ? f_WH
+                 : Eigen::Vector3d(mobile_.admittance.stiffness_N_per_m * dp_W);
+  exploration_scale_ = controller::ExplorationScale(f_hat_W_.norm(), mobile_.force_limit);
   p_d_W_ += dt_ * controller::CartesianSetpointVelocity(explore_W, dp_W, exploration_scale_,
                                                          cartesian_);
   // Eq. (3).
@@ -196,6 +200,15 @@ void MobileRobotController::StepBase(const RobotState& state, const Eigen::Isome
   const controller::BaseCommand base =
       controller::ComputeBaseCommand(base_input_, base_law_, b_dot_W_, dt_);
   b_dot_W_ = base.b_dot_W;
+  // Eq. (8) moves the base on the premise that the arm compensates its motion at the hand. A
+  // measured hand force past the limit says the arm is not (a joint at its limit, the hand held
+  // by the mechanism): the base then slows, over the limit's band, to a stand, instead of
+  // dragging the hand (a crank turned back at 130-240 N by the UR5 with its shoulder at -180 deg).
+  if (mobile_.measured_force) {
+    const double over =
+        (f_hat_W_.norm() - mobile_.force_limit.limit_N) / mobile_.force_limit.band_N;
+    b_dot_W_ *= std::clamp(1 - over, 0.0, 1.0);
+  }
   telemetry_.quality = base.quality;
   telemetry_.min_zone_distance_m = base.min_distance_m;
   telemetry_.min_obstacle_distance_m = base.min_obstacle_distance_m;

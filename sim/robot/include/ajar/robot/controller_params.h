@@ -84,7 +84,12 @@ struct BaseParams {
 struct MobileControllerParams {
   controller::AdmittanceParams admittance;  ///< eq. (3)
   CartesianLawParams cartesian;             ///< eqs. (4)-(5) on p_d
-  controller::ForceLimitParams force_limit;  ///< on f_hat = K_p (p_d - p)
+  controller::ForceLimitParams force_limit;  ///< on f_hat = K_p (p_d - p), or the measured force
+  /// ajar's addition (not in the paper); absent from the file: off. The force limit acts on the
+  /// hand force the wrist sensor measures (the hand's weight removed) instead of the static force
+  /// K_p (p_d - p) the set-point commands: the two differ whenever the hand is not at rest in C,
+  /// a joint at its limit or the base dragging the hand, for instance.
+  bool measured_force = false;
   TrackingParams tracking;
   BaseParams base;
   geometry::BaseZoneParams zone;  ///< the critical zone around the platform

@@ -101,6 +101,7 @@ class MobileRobotController final : public RobotController {
   Eigen::Vector3d p_WE_start_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d b_dot_W_ = Eigen::Vector3d::Zero();  // the last base command
   double exploration_scale_ = 1;
+  Eigen::Vector3d f_hat_W_ = Eigen::Vector3d::Zero();  // the force the limit acts on (N, in W)
   ControllerTelemetry telemetry_;
 };
 
