@@ -55,8 +55,20 @@ void JointSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, cons
     const VectorJ tau_spring = stiffness_.cwiseProduct(dq);
     command->f_hat_WE = StaticForceFromTorque(J_p, tau_spring, params_.pinv_damping);
   }
-  command->exploration_scale = ExplorationScale(command->f_hat_WE.norm(), params_.force_limit);
+  const double f_hat_norm = command->f_hat_WE.norm();
+  command->exploration_scale = ExplorationScale(f_hat_norm, params_.force_limit);
   command->u_exp = command->exploration_scale * u_exp_raw;
+  // Past the limit (s < 0) eq. (6) backs the set-point off along -d_hat, which relieves the force
+  // only where it points along d_hat. A start guessed across a drawer's axis presses the drawer
+  // sideways, where -d_hat is as blocked as +d_hat: backing off along it built 180-690 N at
+  // kappa_d. With measured_torque the back-off runs along the measured force instead, at the same
+  // rate: K_q du = s kappa_d J_p^T f_hat / |f_hat| lowers the hand force whichever way it points.
+  if (params_.measured_torque && command->exploration_scale < 0 && f_hat_norm > 0) {
+    command->u_exp.noalias() =
+        J_p.transpose() * ((command->exploration_scale * params_.kappa_d_N_per_s / f_hat_norm) *
+                           command->f_hat_WE);
+    command->u_exp.array() /= stiffness_.array();
+  }
 
   command->u_null = NullSpacePostureVelocity(q, J_p, stiffness_, limits_, params_.null_space);
   command->u = command->u_exp + command->u_cor + command->u_null;

@@ -181,6 +181,18 @@ TEST(JointSetpointTest, MeasuredTorqueActsOnTheTransmittedForce) {
                      Vec({12, 0, 12}), &command);
   EXPECT_TRUE(NearEach(command.f_hat_WE, Eigen::Vector3d(12, 0, 0), 1e-14));
   EXPECT_EQ(command.exploration_scale, -1.0);
+  // It backs off along the measured force, not along -d_hat (which would press on across it):
+  // s kappa_d K^-1 J_p^T f_hat / |f_hat| = -10 K^-1 J_p^T (1, 0, 0) = -10 K^-1 (1, 0, 1)
+  // = (-5, 0, -20).
+  EXPECT_TRUE(NearEach(command.u_exp, Vec({-5, 0, -20}), 1e-14));
+  // The paper's law backs off along -d_hat: -(3, 4, 12) for the same deflection.
+  JointSetpointParams paper = params;
+  paper.measured_torque = false;
+  const JointSetpointController paper_law(paper, K, WideLimits(3));
+  paper_law.Compute(q, q + Vec({6, 0, 24}), HandJacobian(), Eigen::Vector3d(0.6, 0.8, 0),
+                    Still(3), &command);
+  EXPECT_EQ(command.exploration_scale, -1.0);
+  EXPECT_TRUE(NearEach(command.u_exp, Vec({-3, -4, -12}), 1e-14));
 }
 
 TEST(JointSetpointTest, ValidateNamesFieldValueAndExpectation) {

@@ -15,7 +15,9 @@
 // torque sensors, tau_ext = tau_J - g(q), not the spring's command K_q (q_d - q). Under joint
 // compliance the two differ by the damping torque D_q qdot (and the arm's own inertia), which in
 // motion presses the hand across the path and past the limit. Eq. (7) then removes the part of
-// K_q^-1 tau_ext across d_hat_q, and the force limit bounds |f_hat| of tau_ext.
+// K_q^-1 tau_ext across d_hat_q, and the force limit bounds |f_hat| of tau_ext; past the limit
+// (s < 0) exploration backs off along f_hat instead of along -d_hat, so that it relieves a force
+// pointing across the estimate too (a start guessed across a drawer's axis).
 //
 // J is the arm's Jacobian at the measured q (forces act through the real configuration).
 // Real-time contract: Compute() neither allocates, blocks nor throws.
