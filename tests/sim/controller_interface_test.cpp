@@ -140,6 +140,37 @@ TEST(ControllerInterfaceTest, AModeTheRobotDoesNotTakeIsAControllerError) {
   EXPECT_EQ(result.reason, "controller-error: this robot does not take joint velocities");
 }
 
+// A controller that cannot compute a command (an interpreter's exception, say) says why through
+// failure(): the episode ends with it before that cycle's command reaches the robot.
+class FailingAt final : public RobotController {
+ public:
+  explicit FailingAt(int cycle) : cycle_(cycle) {}
+  void Start(const RobotState& state, const TaskHint&) override { q_ = state.q; }
+  void Update(const RobotState&, RobotCommand* command) noexcept override {
+    command->mode = CommandMode::kJointSetpoint;
+    command->q_d_rad = q_;
+    if (calls_++ == cycle_) failure_ = "ValueError: no estimate";
+  }
+  const ControllerTelemetry& telemetry() const override { return telemetry_; }
+  const char* failure() const noexcept override { return failure_; }
+
+ private:
+  int cycle_;
+  int calls_ = 0;
+  const char* failure_ = nullptr;
+  VectorJ q_;
+  ControllerTelemetry telemetry_;
+};
+
+TEST(ControllerInterfaceTest, AFailureTheControllerReportsIsAControllerError) {
+  const EpisodeResult result = RunWith({"failing", std::nullopt, [](const ControllerContext&) {
+                                          return std::make_unique<FailingAt>(25);
+                                        }});
+  EXPECT_FALSE(result.success);
+  EXPECT_EQ(result.reason, "controller-error: ValueError: no estimate");
+  EXPECT_EQ(result.steps, 25);  // the failed cycle's command never reached the robot
+}
+
 TEST(ControllerInterfaceTest, ASetUpThatThrowsIsAControllerError) {
   const EpisodeResult from_make = RunWith({"bad", std::nullopt,
                                            [](const ControllerContext&) -> std::unique_ptr<RobotController> {

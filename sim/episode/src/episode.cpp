@@ -328,6 +328,10 @@ void Episode::Impl::ReadSensors() {
 void Episode::Impl::Step() {
   if (phase != EpisodePhase::kControl) return;
   controller->Update(*seen, &command);
+  if (const char* failure = controller->failure(); failure != nullptr) {
+    Finish(std::string("controller-error: ") + failure);
+    return;
+  }
   // A command that breaks the contract (robot_controller.h) never reaches the robot.
   if (const char* problem = CommandProblem(command, spec.actuation, chain.num_joints());
       problem != nullptr) {

@@ -92,6 +92,12 @@ class RobotController {
   virtual void Start(const RobotState& state, const TaskHint& hint) = 0;
   virtual void Update(const RobotState& state, RobotCommand* command) noexcept = 0;
   virtual const ControllerTelemetry& telemetry() const = 0;
+  /// Why the last Update() could not compute a command, or nullptr (the default: it always can).
+  /// A controller that cannot keep the contract by construction (one run by an interpreter, whose
+  /// code may raise: the Python package's trampoline) says so here instead of throwing; the
+  /// episode checks it after every Update() and ends `controller-error: <this>` before the command
+  /// reaches the robot. The text stays valid until the next Update().
+  virtual const char* failure() const noexcept { return nullptr; }
 };
 
 }  // namespace ajar::robot
