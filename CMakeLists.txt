@@ -22,6 +22,14 @@ option(AJAR_BUILD_SIM "Build sim/ and the ajar program" ON)
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything ajar compiles (CMakePresets.json,
 # preset `sanitize`; scripts/sanitizers.sh). Any report fails the test that triggered it.
 option(AJAR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# The Python package (python/, pybind11). Off under the sanitizers: an ASan-built extension
+# module does not load into an interpreter that was built without ASan.
+if(AJAR_SANITIZE)
+  set(ajar_python_default OFF)
+else()
+  set(ajar_python_default ON)
+endif()
+option(AJAR_BUILD_PYTHON "Build the Python package ajar (needs AJAR_BUILD_SIM)" ${ajar_python_default})
 if(AJAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
@@ -52,6 +60,9 @@ endif()
 if(AJAR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(AJAR_BUILD_SIM AND AJAR_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 ajar_check_layers()

@@ -9,6 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy   # the plots of `ajar plot quality` and `ajar tune-zone`
+  python3-dev pybind11-dev python3-pybind11 python3-pytest   # the Python package (python/) and its tests
   chromium                                   # the end-to-end test of `ajar replay` (tests/replay/)
 )
 # `ajar replay`'s viewer is bundled with npm packages (bench/replay/package-lock.json): Node.js and
