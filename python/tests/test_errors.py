@@ -10,29 +10,24 @@ import ajar
 def test_bad_world_file_names_file_line_and_field(tmp_path, root, ajar_program):
     text = (root / "worlds/default.yaml").read_text()
     assert "time_step_s: 0.001" in text
+    # The world's relative paths made absolute, so that the copy reads the shipped files.
+    text = text.replace("params: params/", "params: %s/worlds/params/" % root)
+    text = text.replace("urdf: robots/", "urdf: %s/worlds/robots/" % root)
     bad = tmp_path / "bad_world.yaml"
     bad.write_text(text.replace("time_step_s: 0.001", "time_step_s: -1"))
-    # Relative paths in the world file are relative to it: keep it beside the shipped files.
-    bad_here = root / "worlds" / ".pytest_bad_world.yaml"
-    bad_here.write_text(bad.read_text())
-    try:
-        with pytest.raises(ajar.ConfigError) as caught:
-            ajar.load_world(bad_here)
-        error = caught.value
-        assert isinstance(error, ValueError)
-        assert error.file == str(bad_here)
-        line = [i + 1 for i, l in enumerate(bad_here.read_text().split("\n"))
-                if l.strip().startswith("time_step_s:")][0]
-        assert error.line == line
-        assert error.field == "time_step_s"
-        assert error.value == "-1"
-        assert error.expected
-        program = subprocess.run([ajar_program, "list", "--world", str(bad_here)],
-                                 capture_output=True, text=True)
-        assert program.returncode == 1
-        assert str(error) in program.stderr
-    finally:
-        bad_here.unlink()
+    with pytest.raises(ajar.ConfigError) as caught:
+        ajar.load_world(bad)
+    error = caught.value
+    assert isinstance(error, ValueError)
+    assert error.file == str(bad)
+    line = [i + 1 for i, l in enumerate(bad.read_text().split("\n"))
+            if l.strip().startswith("time_step_s:")][0]
+    assert (error.line, error.field, error.value) == (line, "time_step_s", "-1")
+    assert error.expected
+    program = subprocess.run([ajar_program, "list", "--world", str(bad)],
+                             capture_output=True, text=True)
+    assert program.returncode == 1
+    assert str(error) in program.stderr
 
 
 def test_bad_override_names_the_parameter(root):

@@ -98,3 +98,11 @@ def test_start_from_home_needs_a_home(default_world, root):
         ajar.run_episode(world, "nothing", start="grasped")
     with pytest.raises(ValueError, match="cartesian"):
         ajar.run_episode(world, "drawer", controller="cartesian", start="grasped")
+
+
+def test_from_home_the_result_is_the_programs(kitchen, ajar_program, root):
+    ours = ajar.run_episode(kitchen, "drawer")  # start="home", the default, as the program's
+    theirs = program_json(ajar_program, "--world", str(root / "worlds/kitchen.yaml"),
+                          "--mechanism", "drawer")
+    assert ours["success"] is True and ours["approach_time_s"] > 0
+    assert without_wall_times(ours) == without_wall_times(theirs)
