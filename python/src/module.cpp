@@ -636,14 +636,15 @@ PYBIND11_MODULE(_ajar, m) {
           py::arg("tau"), "joint torques, N m (n)")
       .def_static(
           "velocity",
-          [](const Eigen::VectorXd& qdot, const Eigen::Vector3d& base) {
+          [](const Eigen::VectorXd& qdot, const std::optional<Eigen::Vector3d>& base) {
             RobotCommand c;
             c.mode = CommandMode::kJointVelocity;
             c.qdot_rad_per_s = ToVectorJ(qdot, "qdot");
-            c.base_velocity_W = base;
+            c.base_velocity_W = base.value_or(Eigen::Vector3d::Zero());
             return c;
           },
-          py::arg("qdot"), py::arg("base_velocity") = Eigen::Vector3d::Zero(),
+          // None, not a zero vector, as the default: the module imports without NumPy.
+          py::arg("qdot"), py::arg("base_velocity") = py::none(),
           "joint velocities, rad/s (n), and the platform's velocity in W (m/s, m/s, rad/s)")
       .def_property_readonly("mode", [](const RobotCommand& c) {
         return c.mode == CommandMode::kJointSetpoint ? "setpoint"

@@ -112,3 +112,12 @@ def test_context_gives_the_model_and_lives_with_the_episode(kitchen):
 def test_a_controller_of_the_wrong_kind_is_a_type_error(kitchen):
     with pytest.raises(TypeError):
         ajar.run_episode(kitchen, "drawer", controller=42, start="grasped")
+
+
+def test_commands_carry_their_mode():
+    assert ajar.Command.setpoint(np.zeros(7)).mode == "setpoint"
+    assert ajar.Command.torque(np.zeros(7)).mode == "torque"
+    assert ajar.Command.velocity(np.zeros(6)).mode == "velocity"
+    assert ajar.Command.velocity(np.zeros(6), base_velocity=np.ones(3)).mode == "velocity"
+    with pytest.raises(ValueError, match="at most 7"):
+        ajar.Command.setpoint(np.zeros(8))

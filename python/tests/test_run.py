@@ -106,3 +106,15 @@ def test_from_home_the_result_is_the_programs(kitchen, ajar_program, root):
                           "--mechanism", "drawer")
     assert ours["success"] is True and ours["approach_time_s"] > 0
     assert without_wall_times(ours) == without_wall_times(theirs)
+
+
+def test_running_an_episode_needs_no_numpy(root):
+    # So the bar's one-liner runs under any CPython 3.11 on PYTHONPATH, NumPy installed or not.
+    import os
+    import sys
+    code = ("import sys, ajar; w = ajar.load_world('worlds/kitchen.yaml'); "
+            "print(ajar.run_episode(w, 'drawer', start='grasped')['success'], "
+            "'numpy' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True,
+                         text=True, cwd=root, env=dict(os.environ)).stdout.split()
+    assert out == ["True", "False"]
