@@ -209,10 +209,8 @@ class ProxyController final : public robot::RobotController {
   }
   void Update(const RobotState& state, RobotCommand* command) noexcept override {
     inner_->Update(state, command);
-    if (pending_->active) {
-      *command = pending_->command;
-      overridden_ = true;
-    }
+    overridden_ = pending_->active;
+    if (overridden_) *command = pending_->command;
   }
   const robot::ControllerTelemetry& telemetry() const override {
     if (!overridden_) return inner_->telemetry();

@@ -76,3 +76,16 @@ def test_actions_drive_the_robot_and_the_end_is_truncated_at_the_time_limit(kitc
     assert len(rewards) == ep.result()["steps"]
     with pytest.raises(RuntimeError, match="ended"):
         ep.step(hold)
+
+
+def test_the_law_takes_over_again_after_actions(kitchen):
+    ep = ajar.Episode(kitchen, "drawer", start="grasped")
+    obs, info = ep.reset()
+    hold = obs["q"].copy()
+    for _ in range(500):
+        obs, reward, terminated, truncated, info = ep.step(hold)
+    assert abs(info["opening"]) < 0.002 and not terminated
+    while not (terminated or truncated):
+        obs, reward, terminated, truncated, info = ep.step(None)
+    assert terminated and info["reason"] == "target-reached"
+    assert obs["estimate_valid"] and obs["d_hat"] @ info["tangent_W"] > 0.99
