@@ -25,11 +25,12 @@ option(AJAR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # The Python package (python/, pybind11). Off under the sanitizers: an ASan-built extension
 # module does not load into an interpreter that was built without ASan.
 if(AJAR_SANITIZE)
-  set(ajar_python_default OFF)
+  set(ajar_build_python_default OFF)
 else()
-  set(ajar_python_default ON)
+  set(ajar_build_python_default ON)
 endif()
-option(AJAR_BUILD_PYTHON "Build the Python package ajar (needs AJAR_BUILD_SIM)" ${ajar_python_default})
+option(AJAR_BUILD_PYTHON "Build the Python package ajar (needs AJAR_BUILD_SIM)"
+       ${ajar_build_python_default})
 if(AJAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)

@@ -11,12 +11,15 @@ controller's episode against the C++ laws'. Prints the figures (README.md, "ajar
    drawer, and against the same pull law in C++ (examples/pull_controller's plugin, when
    build/test-example/libpull_controller_plugin.so is there: ctest's package_example_against_install
    builds it). Wall times are the results' wall_time_s (Reset and steps; models loaded before).
+3. A sweep from Python: ajar.bench on bench/suites/default.yaml's first group (the kitchen, 50
+   episodes) with jobs=1 and jobs=2, the interpreter's lock released while C++ runs.
 The best of --repeats runs counts (the least disturbed by other programs on the machine).
 """
 import argparse
 import importlib.util
 import os
 import pathlib
+import tempfile
 import time
 
 import ajar
@@ -89,6 +92,20 @@ def main():
             print("  Python pull / %s: %.2fx" % (name, python / best[name]))
     if not plugin.exists():
         print("  (no %s: run ctest -R package_example_against_install for the C++ pull)" % plugin)
+
+    with tempfile.TemporaryDirectory() as folder:
+        suite = pathlib.Path(folder) / "kitchen.yaml"
+        suite.write_text("name: py-kitchen\ngroups:\n  - name: kitchen\n    world: %s\n"
+                         "    mechanisms: all\n    controllers: [joint]\n    seeds: 5\n"
+                         "    perturb: {mass: 0.2, damping: 0.2, friction: 0.2}\n"
+                         % (ROOT / "worlds" / "kitchen.yaml"))
+        wall = {}
+        for jobs in (1, 2):
+            t0 = time.perf_counter()
+            lines = ajar.bench(suite, jobs=jobs, out=pathlib.Path(folder) / "out.jsonl")
+            wall[jobs] = time.perf_counter() - t0
+        print("sweep, %d kitchen episodes by ajar.bench: %.2f s on 1 job, %.2f s on 2: %.2fx"
+              % (len(lines), wall[1], wall[2], wall[1] / wall[2]))
 
 
 if __name__ == "__main__":
