@@ -47,6 +47,8 @@ def test_bench_gives_the_programs_lines(tmp_path, root, ajar_program):
 
 
 def test_bench_runs_a_python_controller(tmp_path, root):
+    # On 2 threads: each takes the interpreter's lock for its controller's calls, which it could
+    # not while ajar.bench held it (the sweep would hang).
     suite = suite_file(tmp_path, root, name="pypull", mechanisms="[drawer]", seeds=2)
     lines = ajar.bench(suite, jobs=2, out=tmp_path / "pull.jsonl", controller=Pull)
     assert [l["controller"] for l in lines] == ["pull", "pull"]
