@@ -77,6 +77,27 @@ MobileBaseSpec Drives() {
   return base;
 }
 
+// The base on with only the zone's field, reaching 1 m, on the last link alone (rigid with the
+// hand).
+ControllerParams ZoneFieldParams() {
+  ControllerParams params = Params();
+  MobileControllerParams& m = *params.mobile;
+  m.base.enabled = true;
+  m.base.workspace.gain_xy_m2_per_s = 0;
+  m.base.workspace.gain_yaw_rad2_per_s = 0;
+  m.base.repulsion.influence_m = 1.0;
+  m.base.repulsion.gain_m_per_s = 0.05;
+  m.zone.first_link = 6;
+  return params;
+}
+
+// Drives that reach any command in one cycle: no ramp in the way.
+MobileBaseSpec FastDrives() {
+  MobileBaseSpec drives = Drives();
+  drives.max_accel_m_per_s2 = 100;
+  return drives;
+}
+
 class MobileRobotControllerTest : public ::testing::Test {
  protected:
   MobileRobotControllerTest()
@@ -194,16 +215,9 @@ TEST_F(MobileRobotControllerTest, TheHandForceIsTheReadingLessTheToolLoadAtTheGr
 // that link by -db relative to the platform and its zone, so the link's distance changes by
 // -n . db: the field drives the base along -n (floor part), at gain (influence - d) / influence.
 TEST_F(MobileRobotControllerTest, TheBaseMovesAgainstTheZonesNormalAtTheLink) {
-  ControllerParams params = Params();
-  MobileControllerParams& m = *params.mobile;
-  m.base.enabled = true;
-  m.base.workspace.gain_xy_m2_per_s = 0;
-  m.base.workspace.gain_yaw_rad2_per_s = 0;
-  m.base.repulsion.influence_m = 1.0;
-  m.base.repulsion.gain_m_per_s = 0.05;
-  m.zone.first_link = 6;
-  MobileBaseSpec drives = Drives();
-  drives.max_accel_m_per_s2 = 100;  // from rest in one cycle: no ramp in the way
+  ControllerParams params = ZoneFieldParams();
+  const MobileControllerParams& m = *params.mobile;
+  const MobileBaseSpec drives = FastDrives();
   MobileRobotController controller(params, chain_, platform_, drives, sensor_, kGravity_W, kDt);
   const RobotState state = AtRest(Ready(), Eigen::Vector3d(-0.1, -0.35, 0));
   controller.Start(state, Guess(Eigen::Vector3d(-1, 0, 0)));
@@ -235,16 +249,9 @@ TEST_F(MobileRobotControllerTest, TheBaseMovesAgainstTheZonesNormalAtTheLink) {
 // cannot be following it. At limit + band (65 N) the base stands. Off, the same reading leaves
 // the static force K_p (p_d - p) = 0 in charge: s = 1, the base at its full command.
 TEST_F(MobileRobotControllerTest, WithMeasuredForceTheLimitAndTheBaseActOnTheWristSensor) {
-  ControllerParams params = Params();
+  ControllerParams params = ZoneFieldParams();
   MobileControllerParams& m = *params.mobile;
-  m.base.enabled = true;
-  m.base.workspace.gain_xy_m2_per_s = 0;
-  m.base.workspace.gain_yaw_rad2_per_s = 0;
-  m.base.repulsion.influence_m = 1.0;
-  m.base.repulsion.gain_m_per_s = 0.05;
-  m.zone.first_link = 6;
-  MobileBaseSpec drives = Drives();
-  drives.max_accel_m_per_s2 = 100;
+  const MobileBaseSpec drives = FastDrives();
   const Eigen::Vector3d d_W(-1, 0, 0), base_pose_W(-0.1, -0.35, 0);
   const auto first_cycle = [&](bool measured, double force_N, ControllerTelemetry* telemetry) {
     m.measured_force = measured;
