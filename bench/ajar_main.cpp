@@ -8,10 +8,13 @@
 //   ajar tune-zone ...      (bench/tune_zone.h)
 //   ajar bench, ajar summary (bench/bench_command.h)
 // Exit codes (cli_conventions.h): 0 ran (a failed episode is a result, not an error), 1 unusable
-// input file, 2 bad command line.
+// input file or unwritable output (and any other failure: one message on stderr), 2 bad command
+// line, 128 + N a sweep stopped by signal N (`ajar bench`).
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <iostream>
+#include <new>
 #include <string>
 #include <stdexcept>
 
@@ -31,6 +34,26 @@ namespace {
 
 using ajar::bench::kExitInputError;
 using ajar::bench::kExitUsage;
+
+int RunParsed(const ajar::bench::RunCommand& run, const ajar::bench::ListCommand& list,
+              const ajar::bench::PlotQualityCommand& plot_quality,
+              const ajar::bench::PlotTraceCommand& plot_trace,
+              const ajar::bench::PlotDeadbandCommand& plot_deadband,
+              const ajar::bench::PlotSweepCommand& plot_sweep,
+              const ajar::bench::TuneZoneCommand& tune_zone,
+              const ajar::bench::ReplayCommand& replay, const ajar::bench::BenchCommand& bench,
+              const ajar::bench::SummaryCommand& summary) {
+  if (plot_quality.parsed()) return plot_quality.Run();
+  if (plot_trace.parsed()) return plot_trace.Run();
+  if (plot_deadband.parsed()) return plot_deadband.Run();
+  if (plot_sweep.parsed()) return plot_sweep.Run();
+  if (tune_zone.parsed()) return tune_zone.Run();
+  if (replay.parsed()) return replay.Run();
+  if (bench.parsed()) return bench.Run();
+  if (summary.parsed()) return summary.Run();
+  if (list.parsed()) return list.Run();
+  return run.Run();
+}
 
 }  // namespace
 
@@ -59,22 +82,28 @@ int main(int argc, char** argv) {
     return e.get_exit_code() == 0 ? code : kExitUsage;
   }
 
+  int code = kExitInputError;
   try {
-    if (plot_quality.parsed()) return plot_quality.Run();
-    if (plot_trace.parsed()) return plot_trace.Run();
-    if (plot_deadband.parsed()) return plot_deadband.Run();
-    if (plot_sweep.parsed()) return plot_sweep.Run();
-    if (tune_zone.parsed()) return tune_zone.Run();
-    if (replay.parsed()) return replay.Run();
-    if (bench.parsed()) return bench.Run();
-    if (summary.parsed()) return summary.Run();
-    if (list.parsed()) return list.Run();
-    return run.Run();
+    code = RunParsed(run, list, plot_quality, plot_trace, plot_deadband, plot_sweep, tune_zone,
+                     replay, bench, summary);
   } catch (const ajar::ConfigError& e) {  // a URDF's too (geometry::ModelError)
     std::cerr << "ajar: " << e.what() << "\n";
     return kExitInputError;
-  } catch (const std::runtime_error& e) {  // an output file that cannot be written
+  } catch (const std::bad_alloc&) {
+    std::cerr << "ajar: out of memory\n";
+    return kExitInputError;
+  } catch (const std::exception& e) {  // an output that cannot be written; a file's bad JSON
     std::cerr << "ajar: " << e.what() << "\n";
     return kExitInputError;
+  } catch (...) {
+    std::cerr << "ajar: stopped by an exception of an unknown type\n";
+    return kExitInputError;
   }
+  // What went to stdout must have arrived (a full disk, a closed pipe).
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0) {
+    std::cerr << "ajar: cannot write the standard output (disk full?)\n";
+    return kExitInputError;
+  }
+  return code;
 }

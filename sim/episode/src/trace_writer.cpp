@@ -32,7 +32,8 @@ std::string AbsolutePath(const std::string& path) {
 
 }  // namespace
 
-TraceWriter::TraceWriter(const std::string& path, int num_joints) : num_joints_(num_joints) {
+TraceWriter::TraceWriter(const std::string& path, int num_joints)
+    : path_(path), num_joints_(num_joints) {
   file_ = std::fopen(path.c_str(), "w");
   if (file_ == nullptr) throw std::runtime_error("cannot write the trace file '" + path + "'");
 }
@@ -65,6 +66,14 @@ void TraceWriter::Finish(const EpisodeResult& result) {
     if (ch == '\n' || ch == '\r') ch = ' ';
   std::fprintf(file_, "# success: %d\n# reason: %s\n# time_s: %.6f\n", result.success ? 1 : 0,
                reason.c_str(), result.time_s);
+  // The rows' writes are not checked as they go (a step does not throw); a failed one leaves the
+  // stream's error flag, and the flush of the last buffer may fail too.
+  const bool failed = std::fflush(file_) != 0 || std::ferror(file_) != 0;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (failed || !closed)
+    throw std::runtime_error("cannot write the trace file '" + path_ +
+                             "' (disk full?): it is incomplete");
 }
 
 void TraceWriter::WriteColumnNames() {

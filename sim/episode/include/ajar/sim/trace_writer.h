@@ -40,7 +40,8 @@ class TraceWriter {
   /// One more '# key: value' line before the rows (call before the first Write). `value` must be
   /// one line.
   void DescribeExtra(const std::string& key, const std::string& value);
-  /// The footer: how the episode ended. Call once, after the last Write.
+  /// The footer: how the episode ended, and closes the file. Call once, after the last Write.
+  /// Throws std::runtime_error naming the file when any of its writes failed (a full disk).
   void Finish(const EpisodeResult& result);
   /// One row; the column names go before the first (or, for an episode without a step, at the end).
   void Write(const StepSample& sample);
@@ -48,6 +49,7 @@ class TraceWriter {
  private:
   void WriteColumnNames();
 
+  std::string path_;
   std::FILE* file_ = nullptr;
   int num_joints_ = 0;
   bool wrote_column_names_ = false;
