@@ -54,7 +54,8 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/.git/logs/HEAD)
 endif()
 find_package(Threads REQUIRED)
 add_library(ajar_sweep STATIC
-  suite.cpp suite_runner.cpp summary.cpp progress.cpp bench_command.cpp result_json.cpp
+  suite.cpp suite_inputs.cpp suite_runner.cpp episode_process.cpp sweep_output.cpp summary.cpp
+  progress.cpp bench_command.cpp result_json.cpp
   plot_sweep.cpp)
 target_include_directories(ajar_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ajar_sweep

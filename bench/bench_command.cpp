@@ -21,7 +21,7 @@ namespace {
 // `--speedup` times this many of the suite's first episodes, after one untimed to warm the caches.
 constexpr long kSpeedupEpisodes = 30;
 
-struct FileCloser {
+struct FileCloser {  // --speedup's scratch file
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
@@ -44,7 +44,7 @@ BenchCommand::BenchCommand(CLI::App* app, std::string program)
   command_->add_option("--out", out_path_,
                        "JSON-lines output (default: bench-<suite name>.jsonl in the current "
                        "directory, bench-<suite name>.shard-<i>-of-<N>.jsonl for a shard); "
-                       "overwritten unless --resume");
+                       "one that holds lines needs --resume or --force");
   command_->add_option("--jobs", jobs_, "Episodes run at once (default: the cores, here " +
                                             std::to_string(DefaultJobs()) + ")")
       ->check(CLI::Range(1, 4096));
@@ -52,9 +52,22 @@ BenchCommand::BenchCommand(CLI::App* app, std::string program)
       "--speedup", speedup_,
       "Time the suite's first " + std::to_string(kSpeedupEpisodes) +
           " episodes with 1 job, then with --jobs (at least 2); print episodes/s and the ratio");
-  command_->add_flag("--resume", resume_,
-                     "Keep the output's episodes and run only the others (after a crash or kill)")
+  CLI::Option* resume = command_->add_flag(
+      "--resume", resume_,
+      "Keep the output's episodes and run only the others (after a crash or kill); the output "
+      "must be of this suite, its inputs unchanged");
+  resume->excludes(speedup);
+  command_->add_flag("--force", force_, "Overwrite an output file that holds lines already")
+      ->excludes(resume)
       ->excludes(speedup);
+  command_->add_flag("--rerun-crashed", rerun_crashed_,
+                     "With --resume: run the episodes whose process crashed again (by default "
+                     "their lines are kept)")
+      ->needs(resume);
+  command_->add_flag("--isolate", isolate_,
+                     "Run each episode in a process of its own, so that a crash is the episode's "
+                     "line (reason crashed: SIGSEGV, say), not the sweep's end (always with "
+                     "--controller-plugin)");
   command_->add_option("--shard", shard_,
                        "Run only the episodes with id mod N == i (default from SLURM_ARRAY_TASK_ID "
                        "and SLURM_ARRAY_TASK_COUNT when set)")
@@ -90,48 +103,68 @@ int BenchCommand::Run() const {
     }
     if (speedup_) return RunSpeedup(suite);
     const std::string out_path = out_path_.empty() ? DefaultOutputPath(suite, shard) : out_path_;
-    bool cut_torn_line = false;
-    const std::set<long> done =
-        resume_ ? PrepareResume(out_path, suite, shard, &cut_torn_line) : std::set<long>{};
+    SweepOutput out(out_path, resume_  ? OutputMode::kResume
+                              : force_ ? OutputMode::kForce
+                                       : OutputMode::kNew);
+    const ResumeState resumed =
+        resume_ ? PrepareResume(&out, suite, shard, rerun_crashed_) : ResumeState{};
+    if (out.regular()) WriteInputsFile(out_path, suite);
     std::vector<long> ids;
     long in_shard = 0;
     for (const SuiteEpisode& e : suite.episodes) {
       if (!shard.Holds(e.id)) continue;
       ++in_shard;
-      if (done.count(e.id) == 0) ids.push_back(e.id);
+      if (resumed.done.count(e.id) == 0) ids.push_back(e.id);
     }
-    const File out(std::fopen(out_path.c_str(), resume_ ? "ab" : "wb"));
-    if (!out) throw std::runtime_error(out_path + ": cannot open for writing");
+    SweepOptions options;
+    options.jobs = jobs_;
+    options.isolate = isolate_ || suite.custom_controller.has_value();
+    for (const std::string& note : resumed.notes) std::cerr << "ajar bench: " << note << "\n";
     if (!quiet_) {
       const int threads =
           std::min<int>(jobs_, static_cast<int>(std::max<std::size_t>(1, ids.size())));
       std::fprintf(
-          stderr, "ajar bench: suite %s (%s): %ld episodes%s, %zu to run on %d job%s, to %s\n",
+          stderr, "ajar bench: suite %s (%s): %ld episodes%s, %zu to run on %d %s%s, to %s\n",
           suite.name.c_str(), suite.path.c_str(), in_shard,
           shard.count > 1
               ? (" in shard " + ShardText(shard) + " of " + std::to_string(suite.episodes.size()))
                     .c_str()
               : "",
-          ids.size(), threads, threads == 1 ? "" : "s", out_path.c_str());
+          ids.size(), threads, options.isolate ? "process" : "job",
+          threads == 1 ? "" : (options.isolate ? "es" : "s"), out_path.c_str());
       if (resume_)
-        std::fprintf(stderr, "ajar bench: resuming: %zu episodes already there%s\n", done.size(),
-                     cut_torn_line ? "; a torn last line cut off (its episode runs again)" : "");
+        std::fprintf(stderr, "ajar bench: resuming: %zu episodes already there\n",
+                     resumed.done.size());
     }
     Progress progress(in_shard, in_shard - static_cast<long>(ids.size()),
                       Progress::ModeFor(stderr, quiet_));
-    const SweepStats stats = RunSweep(suite, ids, jobs_, out.get(), &progress);
+    InstallStopHandlers();
+    const SweepStats stats = RunSweep(suite, ids, options, out.file(), &progress);
+    if (stats.crashed > 0)
+      std::fprintf(stderr, "ajar bench: %ld episode%s crashed (reason crashed: ...); --resume "
+                   "keeps them, --resume --rerun-crashed runs them again\n",
+                   stats.crashed, stats.crashed == 1 ? "" : "s");
+    if (stats.stopped_by != 0) {
+      std::fprintf(stderr,
+                   "ajar bench: stopped by %s: %ld episodes written, %ld running ones dropped; "
+                   "%s holds whole lines: continue with --resume\n",
+                   SignalName(stats.stopped_by).c_str(), stats.episodes, stats.dropped,
+                   out_path.c_str());
+      return 128 + stats.stopped_by;
+    }
     if (!quiet_ && stats.episodes > 0)
       std::fprintf(stderr,
                    "ajar bench: %ld episodes in %.1f s (%.2f/s); JSON lines %.2f ms, %.3f%% of the "
                    "episodes' time\n",
                    stats.episodes, stats.wall_s, stats.episodes / stats.wall_s,
                    1e3 * stats.writing_s, 100 * stats.writing_s / stats.episodes_s);
-    std::vector<nlohmann::ordered_json> records = ReadJsonLines(out_path).records;
+    std::vector<nlohmann::ordered_json> records =
+        ReadSweepRecords({out_path}, "ajar bench", std::cerr);
     if (records.empty()) std::cerr << "ajar bench: no episodes in " << out_path << ": no table\n";
     else {
-      SummaryOptions options;
-      options.program = program_;
-      std::cout << FormatSummary(Summarize(std::move(records), options));
+      SummaryOptions summary;
+      summary.program = program_;
+      std::cout << FormatSummary(Summarize(std::move(records), summary));
     }
     return 0;
   } catch (const UsageError& e) {
@@ -146,14 +179,17 @@ int BenchCommand::RunSpeedup(const Suite& suite) const {
   for (long id = 0; id < count; ++id) ids.push_back(id);
   const File sink(std::tmpfile());
   if (!sink) throw std::runtime_error("cannot open a temporary file for the JSON lines");
-  RunSweep(suite, {0}, 1, sink.get(), nullptr);  // warm-up: file caches, first allocations
+  SweepOptions options;
+  options.isolate = isolate_ || suite.custom_controller.has_value();
+  RunSweep(suite, {0}, options, sink.get(), nullptr);  // warm-up: file caches, first allocations
   const int many = std::max(2, jobs_);
   double rate[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     const int jobs = k == 0 ? 1 : many;
     double load[1] = {0};
     getloadavg(load, 1);
-    const SweepStats stats = RunSweep(suite, ids, jobs, sink.get(), nullptr);
+    options.jobs = jobs;
+    const SweepStats stats = RunSweep(suite, ids, options, sink.get(), nullptr);
     rate[k] = stats.episodes / stats.wall_s;
     std::printf(
         "%d job%s: %ld episodes of suite %s in %.2f s, %.3f episodes/s (CPU %.1f ms an "

@@ -1,7 +1,8 @@
 #pragma once
 // `ajar bench` and `ajar summary`: headless sweeps over a suite file (bench/suites/README.md).
 //
-//   ajar bench [SUITE.yaml] [--out FILE.jsonl] [--jobs N] [--resume] [--shard i/N] [--quiet]
+//   ajar bench [SUITE.yaml] [--out FILE.jsonl] [--jobs N] [--resume [--rerun-crashed] | --force]
+//              [--isolate] [--shard i/N] [--quiet]
 //   ajar bench [SUITE.yaml] --speedup [--jobs N]
 //   ajar summary FILE.jsonl... [--by KEY,...] [--worst N] [--json]
 //
@@ -11,8 +12,10 @@
 // stdout. `--speedup` runs the suite's first episodes with 1 job and then with N (at least 2) and
 // prints the episodes per second of each and their ratio. `ajar summary` prints the table of one
 // suite's JSON lines, from one run or from its shards' files together.
-// Exit codes (cli_conventions.h): 1 an unusable suite, world or output file; 2 a bad command line,
-// including a --shard that is no shard and a --resume of another suite's or shard's file.
+// Exit codes (cli_conventions.h): 1 an unusable suite, world or output file (one another process
+// is writing too); 2 a bad command line, including a --shard that is no shard, a --resume of
+// another suite's or shard's file and an output that holds lines without --resume or --force;
+// 128 + the signal when SIGINT or SIGTERM stopped the sweep (the file is resumable).
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -43,6 +46,9 @@ class BenchCommand {
   std::string out_path_;
   int jobs_ = 1;
   bool resume_ = false;
+  bool force_ = false;
+  bool rerun_crashed_ = false;
+  bool isolate_ = false;
   std::string shard_;
   bool quiet_ = false;
   bool speedup_ = false;

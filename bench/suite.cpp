@@ -357,6 +357,7 @@ SuiteGroup ReadGroup(YamlMap g, const std::string& suite_path,
   }
   files_read->push_back(world->path);
   files_read->push_back(world->params_path);
+  files_read->push_back(world->robot.urdf_path);  // a shipped model's is named by no file
   group.mechanisms = ReadMechanisms(g, world, group.world, suite_path, files_read);
   group.controllers = ReadControllers(g.Find("controllers"), *world);
   if (const std::optional<YamlValue> start = g.Find("start"))
@@ -473,7 +474,9 @@ Suite LoadSuite(const std::string& path) {
   }
   top.Finish();
   std::string canonical = Expand(&suite);
-  for (const std::string& file : files_read) canonical += ReadText(file);
+  canonical += "ajar " AJAR_VERSION " schema " + std::to_string(kEpisodeSchemaVersion) + "\n";
+  suite.inputs = CollectInputFiles(files_read);
+  for (const InputFile& file : suite.inputs) canonical += file.hash + '\n';
   AppendHex(StableHash(canonical), &suite.hash);
   return suite;
 }
@@ -565,13 +568,20 @@ sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e) {
   } catch (const std::exception& error) {
     // One episode that cannot run (a perturbed mechanism a URDF or a check rejects, say) is a
     // result of its own: the sweep goes on with the next.
-    sim::EpisodeResult failed;
-    failed.world = world.path;
-    failed.mechanism = world.mechanisms.at(static_cast<std::size_t>(index)).name;
-    failed.controller = EpisodeControllerName(suite, e);
-    failed.reason = std::string("error: ") + error.what();
-    return failed;
+    return FailedEpisodeResult(suite, e, std::string("error: ") + error.what());
   }
+}
+
+sim::EpisodeResult FailedEpisodeResult(const Suite& suite, const SuiteEpisode& e,
+                                       std::string reason) {
+  const SuiteGroup& group = suite.groups.at(static_cast<std::size_t>(e.group));
+  const SuiteMechanism& mech = group.mechanisms.at(static_cast<std::size_t>(e.mechanism));
+  sim::EpisodeResult failed;
+  failed.world = mech.world->path;
+  failed.mechanism = mech.world->mechanisms.at(static_cast<std::size_t>(mech.index)).name;
+  failed.controller = EpisodeControllerName(suite, e);
+  failed.reason = std::move(reason);
+  return failed;
 }
 
 }  // namespace ajar::bench

@@ -14,8 +14,14 @@
 #include "ajar/config/world_spec.h"
 #include "ajar/scenario/random_mechanism.h"
 #include "ajar/sim/episode.h"
+#include "suite_inputs.h"
 
 namespace ajar::bench {
+
+/// The JSON lines' layout; bump it when a field changes meaning, type or goes
+/// (bench/suites/README.md). 2: the seeds are strings of decimal digits (1 wrote them as numbers,
+/// which readers in double precision round above 2^53).
+inline constexpr int kEpisodeSchemaVersion = 2;
 
 /// Relative half-widths of the uniform perturbation of a mechanism's physical parameters: each is
 /// multiplied by 1 + r (2u - 1), u uniform in [0, 1), so 0.2 is +-20 %. 0 leaves it as it is.
@@ -99,9 +105,13 @@ struct Suite {
   std::string path;
   std::string name;
   /// 16 hex digits identifying the episodes: a hash of the expansion (every episode's group,
-  /// world, mechanism, controller, overrides, seed and perturbed values) and of the text of every
-  /// world and parameter file it reads. `--resume` refuses an output file with another hash.
+  /// world, mechanism, controller, overrides, seed and perturbed values), of ajar's version and
+  /// the JSON lines' schema version, and of the bytes of every file in `inputs`. `--resume`
+  /// refuses an output file with another hash.
   std::string hash;
+  /// Every file the episodes read (CollectInputFiles from the worlds, parameter and ranges files
+  /// and the robots' URDFs), with its bytes' hash.
+  std::vector<InputFile> inputs;
   std::vector<SuiteGroup> groups;
   std::vector<SuiteEpisode> episodes;  ///< episodes[i].id == i
   /// `ajar bench --controller-plugin`: the controller every episode runs instead of its group's
@@ -131,6 +141,11 @@ std::string EpisodeControllerName(const Suite& suite, const SuiteEpisode& e);
 /// An episode that throws (it cannot run at all) comes back as a failed result whose reason is
 /// "error: <what>", so a sweep never aborts on one episode.
 sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e);
+
+/// The result of episode `e` when it did not run to its end: not a success, `reason`, nothing
+/// measured (an episode that threw, or crashed in its own process).
+sim::EpisodeResult FailedEpisodeResult(const Suite& suite, const SuiteEpisode& e,
+                                       std::string reason);
 
 /// Applies grid overrides (a dotted path and its YAML scalar each, as a suite's `grid:` or
 /// `ajar run --set` gives them) to the parameter file `world.params_path` and reads it again,

@@ -6,12 +6,20 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <fstream>
+#include <memory>
 #include <thread>
 
+#include <poll.h>
 #include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include "ajar/config/world_file.h"
 #include "ajar/robot/builtin_controllers.h"
+#include "episode_process.h"
 #include "result_json.h"
 #include "summary.h"
 
@@ -80,7 +88,7 @@ ordered_json RandomMechanismJson(const SuiteMechanism& mechanism, const config::
       {"initial_direction_error_deg", m.initial_direction_error_deg},
       {"attempt", m.attempt},
   };
-  return {{"seed", m.seed},
+  return {{"seed", std::to_string(m.seed)},
           {"kind", scenario::ToString(m.kind)},
           {"variant", m.variant},
           {"describe", scenario::DescribeInOneLine(m)},
@@ -145,8 +153,10 @@ ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e,
       {"suite_hash", suite.hash},
       {"suite_episodes", suite.episodes.size()},
       {"id", e.id},
-      {"seed", e.seed},
-      {"sensor_seed", e.sensor_seed},
+      // Seeds are 64-bit: as strings, which a reader in double precision (JavaScript, jq) does
+      // not round.
+      {"seed", std::to_string(e.seed)},
+      {"sensor_seed", std::to_string(e.sensor_seed)},
       {"group", group.name},
       {"world", group.world},
       {"mechanism", mechanism.name},
@@ -183,56 +193,164 @@ ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e,
   return record;
 }
 
-std::set<long> PrepareResume(const std::string& path, const Suite& suite, const Shard& shard,
-                             bool* cut_torn_line) {
-  *cut_torn_line = false;
-  std::set<long> done;
-  if (!std::filesystem::exists(path)) return done;
+std::string InputsFilePath(const std::string& out_path) { return out_path + ".inputs.json"; }
+
+void WriteInputsFile(const std::string& out_path, const Suite& suite) {
+  ordered_json files = ordered_json::array();
+  for (const InputFile& f : suite.inputs) files.push_back({{"path", f.path}, {"hash", f.hash}});
+  const ordered_json inputs{{"suite", suite.name},
+                            {"suite_hash", suite.hash},
+                            {"ajar_version", AJAR_VERSION},
+                            {"schema_version", kEpisodeSchemaVersion},
+                            {"files", files}};
+  WriteFileDurably(InputsFilePath(out_path), inputs.dump(2) + "\n");
+}
+
+namespace {
+
+// Why the output's episodes (of suite hash `hash`) are not `suite`'s: what changed since the
+// inputs file beside the output was written, as far as it tells.
+std::string WhatChanged(const std::string& out_path, const std::string& hash, const Suite& suite) {
+  const std::string path = InputsFilePath(out_path);
+  std::ifstream in(path, std::ios::binary);
+  const ordered_json inputs = ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!in || !inputs.is_object() || inputs.value("suite_hash", std::string()) != hash ||
+      !inputs.contains("files") || !inputs["files"].is_array())
+    return "no " + path + " of that run tells which input changed";
+  std::vector<std::string> changes;
+  const std::string version = inputs.value("ajar_version", std::string());
+  if (version != AJAR_VERSION)
+    changes.push_back("ajar's version (" + version + ", now " AJAR_VERSION ")");
+  if (inputs.value("schema_version", 0) != kEpisodeSchemaVersion)
+    changes.push_back("the JSON lines' schema version");
+  std::vector<InputFile> before;
+  for (const ordered_json& f : inputs["files"])
+    if (f.is_object())
+      before.push_back({f.value("path", std::string()), f.value("hash", std::string())});
+  for (const std::string& change : InputChanges(before, suite.inputs)) changes.push_back(change);
+  if (changes.empty()) return "the episodes themselves (the suite's groups, grid or seeds) changed";
+  std::string text = "since its first lines were written: ";
+  for (std::size_t i = 0; i < changes.size(); ++i) text += (i ? "; " : "") + changes[i];
+  return text;
+}
+
+bool Crashed(const ordered_json& r) {
+  const auto reason = r.find("reason");
+  return reason != r.end() && reason->is_string() &&
+         reason->get<std::string>().rfind("crashed: ", 0) == 0;
+}
+
+}  // namespace
+
+ResumeState PrepareResume(SweepOutput* output, const Suite& suite, const Shard& shard,
+                          bool rerun_crashed) {
+  const std::string& path = output->path();
+  ResumeState state;
   const JsonLines lines = ReadJsonLines(path);
-  long number = 0;
-  for (const ordered_json& r : lines.records) {
-    ++number;
+  std::set<long> dropped = {lines.bad_lines.begin(), lines.bad_lines.end()};
+  for (long number : lines.bad_lines)
+    state.notes.push_back(path + ":" + std::to_string(number) +
+                          ": not a JSON object (a line of ajar bench): dropped");
+  for (std::size_t k = 0; k < lines.records.size(); ++k) {
+    const ordered_json& r = lines.records[k];
+    const long number = lines.line_numbers[k];
     const std::string where = path + ":" + std::to_string(number) + ": ";
     const auto hash = r.find("suite_hash");
-    if (hash == r.end() || !hash->is_string() || *hash != suite.hash)
-      throw UsageError(where + "this file holds episodes of another suite (suite_hash " +
-                       (hash == r.end() ? std::string("missing") : hash->dump()) + ", " +
-                       suite.path + " has \"" + suite.hash +
-                       "\"): resume it with its own suite, or give another --out");
     const auto id = r.find("id");
-    if (id == r.end() || !id->is_number_integer() || id->get<long>() < 0 ||
-        id->get<long>() >= static_cast<long>(suite.episodes.size()))
-      throw ConfigError(where + "no episode id of this suite (field 'id')");
+    const bool has_id = id != r.end() && id->is_number_integer() && id->get<long>() >= 0 &&
+                        id->get<long>() < static_cast<long>(suite.episodes.size());
+    if (hash == r.end() || !hash->is_string() || !has_id) {
+      dropped.insert(number);
+      state.notes.push_back(where + "no episode of a suite (no suite_hash or no valid id): dropped");
+      continue;
+    }
+    if (*hash != suite.hash)
+      throw UsageError(where + "this file holds episodes of another suite (suite_hash " +
+                       hash->dump() + ", " + suite.path + " has \"" + suite.hash + "\"; " +
+                       WhatChanged(path, hash->get<std::string>(), suite) +
+                       "): resume it with its own suite and inputs, or give another --out (or "
+                       "--force to start it again)");
     const long value = id->get<long>();
     if (!shard.Holds(value))
       throw UsageError(where + "episode " + std::to_string(value) + " is not of shard " +
                        std::to_string(shard.index) + "/" + std::to_string(shard.count) +
                        ": resume a shard's file with its own --shard");
-    if (!done.insert(value).second)
-      throw ConfigError(where + "episode " + std::to_string(value) + " is there twice");
+    if (rerun_crashed && Crashed(r)) {
+      dropped.insert(number);
+      state.notes.push_back(where + "episode " + std::to_string(value) + " crashed (" +
+                            r["reason"].get<std::string>() + "): dropped, it runs again");
+      continue;
+    }
+    if (!state.done.insert(value).second) {
+      dropped.insert(number);
+      state.notes.push_back(where + "episode " + std::to_string(value) +
+                            " is there a second time: dropped");
+    }
   }
-  if (lines.torn_tail) {
-    std::filesystem::resize_file(path, lines.complete_bytes);
-    *cut_torn_line = true;
+  if (lines.torn_tail)
+    state.notes.push_back(path + ": a torn last line (a run killed while writing it) cut off; its "
+                          "episode runs again");
+  if (!dropped.empty() || lines.torn_tail) {
+    std::ifstream in(path, std::ios::binary);
+    std::string kept, line;
+    for (long number = 1; std::getline(in, line) && !in.eof(); ++number)
+      if (dropped.count(number) == 0) kept += line + '\n';
+    if (in.bad()) throw std::runtime_error(path + ": read error");
+    output->Replace(kept);
   }
-  return done;
+  return state;
 }
 
-SweepStats RunSweep(const Suite& suite, const std::vector<long>& ids, int jobs, std::FILE* out,
-                    Progress* progress) {
-  std::mutex lock;  // guards everything below it, the output and the progress
+namespace {
+
+// Writes the sweep's lines and keeps its figures. Not thread-safe: the threads call it under
+// their lock.
+class LineWriter {
+ public:
+  LineWriter(std::FILE* out, Progress* progress, SweepStats* stats)
+      : out_(out), progress_(progress), stats_(stats) {}
+
+  // `line` (with its newline) of an episode that ran `run_s` wall and `cpu_s` CPU seconds; the
+  // line took `making_s` to make.
+  void Write(const std::string& line, double run_s, double cpu_s, double making_s) {
+    const Clock::time_point t0 = Clock::now();
+    const bool written = std::fputs(line.c_str(), out_) >= 0 && std::fflush(out_) == 0;
+    last_written_ = Clock::now();
+    if (written && Seconds(last_sync_, last_written_) >= kSyncEveryS) Sync();
+    stats_->episodes_s += run_s;
+    stats_->episodes_cpu_s += cpu_s;
+    stats_->writing_s += making_s + Seconds(t0, Clock::now());
+    ++stats_->episodes;
+    if (!written) throw std::runtime_error("cannot write the output file (disk full?)");
+    if (progress_) progress_->EpisodeDone();
+  }
+  // Flushes and syncs the output to the disk.
+  void Sync() {
+    if (std::fflush(out_) != 0 || fsync(fileno(out_)) != 0)
+      throw std::runtime_error("cannot write the output file (disk full?)");
+    last_sync_ = Clock::now();
+  }
+  Clock::time_point last_written() const { return last_written_; }
+
+ private:
+  static constexpr double kSyncEveryS = 10;
+  std::FILE* out_;
+  Progress* progress_;
+  SweepStats* stats_;
+  Clock::time_point last_written_ = Clock::now();
+  Clock::time_point last_sync_ = Clock::now();
+};
+
+void RunThreads(const Suite& suite, const std::vector<long>& ids, int jobs, LineWriter* writer) {
+  std::mutex lock;  // guards everything below it, the writer and the progress
   std::size_t next = 0;
   std::exception_ptr error;
-  SweepStats stats;
-  const Clock::time_point start = Clock::now();
-  Clock::time_point last_written = start;
-
   const auto worker = [&] {
     for (;;) {
       std::size_t k = 0;
       {
         const std::lock_guard<std::mutex> hold(lock);
-        if (error || next == ids.size()) return;
+        if (error || next == ids.size() || StopSignal() != 0) return;
         k = next++;
       }
       const SuiteEpisode& e = suite.episodes.at(static_cast<std::size_t>(ids[k]));
@@ -244,19 +362,8 @@ SweepStats RunSweep(const Suite& suite, const std::vector<long>& ids, int jobs, 
         const Clock::time_point t1 = Clock::now();
         const std::string line = EpisodeRecord(suite, e, result).dump() + "\n";
         const Clock::time_point t2 = Clock::now();
-        bool written = false;
-        {
-          const std::lock_guard<std::mutex> hold(lock);
-          const Clock::time_point t3 = Clock::now();  // the wait for the lock is not writing
-          written = std::fputs(line.c_str(), out) >= 0 && std::fflush(out) == 0;
-          last_written = Clock::now();
-          stats.episodes_s += Seconds(t0, t1);
-          stats.episodes_cpu_s += cpu_s;
-          stats.writing_s += Seconds(t1, t2) + Seconds(t3, last_written);
-          ++stats.episodes;
-          if (written && progress) progress->EpisodeDone();
-        }
-        if (!written) throw std::runtime_error("cannot write the output file (disk full?)");
+        const std::lock_guard<std::mutex> hold(lock);  // the wait for it is not writing
+        writer->Write(line, Seconds(t0, t1), cpu_s, Seconds(t1, t2));
       } catch (...) {
         const std::lock_guard<std::mutex> hold(lock);
         if (!error) error = std::current_exception();
@@ -269,8 +376,58 @@ SweepStats RunSweep(const Suite& suite, const std::vector<long>& ids, int jobs, 
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+void RunProcesses(const Suite& suite, const std::vector<long>& ids, int jobs, LineWriter* writer,
+                  SweepStats* stats) {
+  std::vector<std::unique_ptr<EpisodeProcess>> running;
+  std::size_t next = 0;
+  for (;;) {
+    while (StopSignal() == 0 && static_cast<int>(running.size()) < jobs && next < ids.size())
+      running.push_back(std::make_unique<EpisodeProcess>(
+          suite, suite.episodes.at(static_cast<std::size_t>(ids[next++]))));
+    if (StopSignal() != 0) {
+      stats->dropped += static_cast<long>(running.size());
+      running.clear();  // kills them
+      return;
+    }
+    if (running.empty()) return;
+    std::vector<pollfd> fds;
+    for (const auto& p : running) fds.push_back({p->fd(), POLLIN, 0});
+    // A stop signal interrupts the wait (EINTR); the timeout bounds a signal that came just
+    // before it.
+    if (poll(fds.data(), fds.size(), 1000) < 0 && errno != EINTR)
+      throw std::runtime_error(std::string("cannot wait for the episodes: ") + std::strerror(errno));
+    for (std::size_t i = fds.size(); i-- > 0;) {
+      if (fds[i].revents == 0 || !running[i]->Read()) continue;
+      const Clock::time_point t0 = Clock::now();
+      const std::string line = running[i]->Finish();
+      if (line.find("\"reason\":\"crashed: ") != std::string::npos) ++stats->crashed;
+      writer->Write(line, running[i]->wall_s(), running[i]->cpu_s(), Seconds(t0, Clock::now()));
+      running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+  }
+}
+
+}  // namespace
+
+SweepStats RunSweep(const Suite& suite, const std::vector<long>& ids, const SweepOptions& options,
+                    std::FILE* out, Progress* progress) {
+  SweepStats stats;
+  const Clock::time_point start = Clock::now();
+  LineWriter writer(out, progress, &stats);
+  std::exception_ptr error;
+  try {
+    if (options.isolate) RunProcesses(suite, ids, std::max(1, options.jobs), &writer, &stats);
+    else RunThreads(suite, ids, options.jobs, &writer);
+    writer.Sync();
+  } catch (...) {
+    error = std::current_exception();
+  }
   if (progress) progress->Finish();
-  stats.wall_s = Seconds(start, last_written);
+  stats.wall_s = Seconds(start, writer.last_written());
+  stats.stopped_by = StopSignal();
   if (error) std::rethrow_exception(error);
   return stats;
 }

@@ -14,11 +14,9 @@
 
 #include "progress.h"
 #include "suite.h"
+#include "sweep_output.h"
 
 namespace ajar::bench {
-
-/// The JSON lines' layout; bump it when a field changes meaning or goes (bench/suites/README.md).
-inline constexpr int kEpisodeSchemaVersion = 1;
 
 /// A command-line problem found after parsing (a bad shard, a resume of another suite's file):
 /// exit 2.
@@ -52,12 +50,29 @@ std::string DefaultOutputPath(const Suite& suite, const Shard& shard);
 nlohmann::ordered_json EpisodeRecord(const Suite& suite, const SuiteEpisode& e,
                                      const sim::EpisodeResult& result);
 
-/// Gets `path` ready for --resume and returns the ids it holds. A torn last line (a kill during
-/// its write) is cut off the file, and its episode runs again. Throws UsageError if the file holds
-/// another suite's episodes (another suite_hash) or ids outside `shard`, ConfigError if it is
-/// not a file of JSON lines or holds an id twice. A missing file holds nothing.
-std::set<long> PrepareResume(const std::string& path, const Suite& suite, const Shard& shard,
-                             bool* cut_torn_line);
+/// The file beside a sweep's output that lists its inputs (Suite::inputs) as the run that began
+/// it found them: `<out>.inputs.json`. --resume names from it the inputs that changed.
+std::string InputsFilePath(const std::string& out_path);
+/// Writes InputsFilePath(out_path): the suite's hash, ajar's version, the schema version and each
+/// input file's path and hash. Throws std::runtime_error when it cannot be written.
+void WriteInputsFile(const std::string& out_path, const Suite& suite);
+
+/// What --resume found in the output file.
+struct ResumeState {
+  std::set<long> done;             ///< the ids the file holds: not run again
+  std::vector<std::string> notes;  ///< what was dropped from the file and why, one a line
+};
+
+/// Gets `output` ready for --resume and returns the ids it holds. Lines its episodes run again are
+/// dropped from the file (SweepOutput::Replace), each said in the notes with its line number: a
+/// torn last line (a kill during its write), a line that is not a JSON object or names no episode
+/// of the suite (a disk's damage), an id there twice (the later), and with `rerun_crashed` the
+/// lines of crashed episodes (reason `crashed: ...`). Throws UsageError if the file holds another
+/// suite's episodes (another suite_hash: naming the input files that changed since the file's
+/// first lines, from InputsFilePath, or ajar's version) or ids outside `shard`. An empty file
+/// holds nothing.
+ResumeState PrepareResume(SweepOutput* output, const Suite& suite, const Shard& shard,
+                          bool rerun_crashed);
 
 struct SweepStats {
   long episodes = 0;
@@ -67,14 +82,25 @@ struct SweepStats {
   /// grow when other programs take the cores, only when the threads slow each other down.
   double episodes_cpu_s = 0;
   double writing_s = 0;    ///< making, writing and flushing the JSON lines
+  long crashed = 0;        ///< isolated episodes whose process crashed (their lines say how)
+  long dropped = 0;        ///< episodes stopped by StopSignal() before their line was written
+  int stopped_by = 0;      ///< the signal that stopped the sweep (StopSignal()), 0: it ran out
 };
 
-/// Runs the episodes `ids` of `suite` on `jobs` threads (the next id to the next free thread, in
-/// order) and appends each one's line to `out`, flushed, as it finishes: a kill loses at most the
-/// episodes running. An episode that throws is a failed line of its own (RunSuiteEpisode); what
-/// else throws (an output file that cannot be written) is thrown again once the other threads have
-/// finished their episodes.
-SweepStats RunSweep(const Suite& suite, const std::vector<long>& ids, int jobs, std::FILE* out,
-                    Progress* progress);
+struct SweepOptions {
+  int jobs = 1;  ///< episodes at once
+  /// Each episode in a process of its own (EpisodeProcess), `jobs` of them at once: a crash is
+  /// the episode's line, not the sweep's end. Otherwise `jobs` threads of this process.
+  bool isolate = false;
+};
+
+/// Runs the episodes `ids` of `suite` (the next id to the next free thread or process, in order)
+/// and appends each one's line to `out`, flushed, as it finishes, and synced to the disk at least
+/// every 10 s and at the end: a kill loses at most the episodes running. An episode that throws
+/// is a failed line of its own (RunSuiteEpisode); what else throws (an output file that cannot be
+/// written) is thrown again once the running episodes have finished. When StopSignal() is set,
+/// no episode starts; threads finish theirs, isolated episodes are killed and dropped.
+SweepStats RunSweep(const Suite& suite, const std::vector<long>& ids, const SweepOptions& options,
+                    std::FILE* out, Progress* progress);
 
 }  // namespace ajar::bench

@@ -72,17 +72,21 @@ JsonLines ReadJsonLines(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open file");
   JsonLines out;
   std::string line;
+  std::uintmax_t bytes = 0;
   for (long number = 1; std::getline(in, line); ++number) {
     if (in.eof()) {  // no newline after it: torn
       out.torn_tail = true;
       break;
     }
+    bytes += line.size() + 1;
+    out.complete_bytes = bytes;
     ordered_json record = ordered_json::parse(line, nullptr, /*allow_exceptions=*/false);
-    if (!record.is_object())
-      throw ConfigError(path + ":" + std::to_string(number) +
-                        ": not a JSON object (a line of ajar bench)");
+    if (!record.is_object()) {
+      out.bad_lines.push_back(number);
+      continue;
+    }
     out.records.push_back(std::move(record));
-    out.complete_bytes += line.size() + 1;
+    out.line_numbers.push_back(number);
   }
   if (in.bad()) throw std::runtime_error(path + ": read error");
   return out;
@@ -105,20 +109,35 @@ std::optional<double> Median(std::vector<double> v) {
 
 std::vector<ordered_json> ReadSweepRecords(const std::vector<std::string>& paths,
                                            const std::string& command, std::ostream& warnings) {
+  constexpr std::size_t kNamed = 20;  // bad lines named one by one, per file
   std::vector<ordered_json> records;
+  std::size_t bad = 0;
   for (const std::string& path : paths) {
     JsonLines lines = ReadJsonLines(path);
+    for (std::size_t i = 0; i < lines.bad_lines.size() && i < kNamed; ++i)
+      warnings << command << ": " << path << ":" << lines.bad_lines[i]
+               << ": not a JSON object (a line of ajar bench): skipped\n";
+    if (lines.bad_lines.size() > kNamed)
+      warnings << command << ": " << path << ": " << lines.bad_lines.size() - kNamed
+               << " more lines that are not JSON objects: skipped\n";
+    bad += lines.bad_lines.size();
     if (lines.torn_tail)
       warnings << command << ": " << path << ": its last line is incomplete (a run killed while "
                   "writing it): left out\n";
     for (auto& r : lines.records) records.push_back(std::move(r));
   }
+  if (bad > 0)
+    warnings << command << ": " << bad << " corrupt line" << (bad == 1 ? "" : "s")
+             << " skipped; the table is of the other " << records.size() << " episodes\n";
   return records;
 }
 
 std::string OverrideValueText(const ordered_json& value) {
   return value.is_string() ? value.get<std::string>() : value.dump();
 }
+
+// A seed of a line: a string of digits (schema 2) or a number (schema 1), as its digits.
+static std::string SeedText(const ordered_json& seed) { return OverrideValueText(seed); }
 
 const std::vector<MetricColumn>& SummaryMetrics() {
   static const std::vector<MetricColumn> metrics = {
@@ -313,7 +332,7 @@ std::string RerunCommand(const ordered_json& r, const std::string& program, std:
     words.insert(words.end(), {"--params", RelativePath(r["params_file"].get<std::string>())});
   const ordered_json* random = RandomPart(r);
   if (random) {
-    words.insert(words.end(), {"--random-mechanism", (*random)["seed"].dump()});
+    words.insert(words.end(), {"--random-mechanism", SeedText((*random)["seed"])});
     if (random->contains("ranges_file") && (*random)["ranges_file"].is_string())
       words.insert(words.end(),
                    {"--random-ranges", RelativePath((*random)["ranges_file"].get<std::string>())});
@@ -344,7 +363,7 @@ std::string RerunCommand(const ordered_json& r, const std::string& program, std:
       if (!same) words.insert(words.end(), {"--perturbed", key + "=" + value.dump()});
     }
   }
-  words.insert(words.end(), {"--seed", r.value("sensor_seed", ordered_json(0)).dump()});
+  words.insert(words.end(), {"--seed", SeedText(r.value("sensor_seed", ordered_json(0)))});
   std::string command;
   for (const std::string& word : words) command += (command.empty() ? "" : " ") + ShellWord(word);
   return command;

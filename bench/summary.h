@@ -21,16 +21,21 @@ namespace ajar::bench {
 /// while writing it): left out of `records` and counted in `torn_tail`.
 struct JsonLines {
   std::vector<nlohmann::ordered_json> records;
+  std::vector<long> line_numbers;  ///< each record's line in the file, from 1
+  /// The whole lines that are not JSON objects (a disk's or an editor's damage), by number:
+  /// skipped.
+  std::vector<long> bad_lines;
   std::uintmax_t complete_bytes = 0;  ///< the file's length up to the end of its last whole line
   bool torn_tail = false;
 };
-/// Reads `path`. Throws ConfigError naming file and line for a whole line that is not a JSON
-/// object, std::runtime_error if it cannot be read.
+/// Reads `path`: every whole line that is a JSON object is a record, the others are skipped and
+/// counted in bad_lines; a last line without its newline is torn. Throws std::runtime_error if
+/// the file cannot be read.
 JsonLines ReadJsonLines(const std::string& path);
 
 /// The records of the files `paths` of one sweep, file after file, for the command `command`
-/// ("ajar summary"): a torn last line is left out with a warning on `warnings`. Throws as
-/// ReadJsonLines.
+/// ("ajar summary"): a torn last line and every line that is not a JSON object are left out, each
+/// said on `warnings` with its file and line number, then their count. Throws as ReadJsonLines.
 std::vector<nlohmann::ordered_json> ReadSweepRecords(const std::vector<std::string>& paths,
                                                      const std::string& command,
                                                      std::ostream& warnings);

@@ -11,7 +11,8 @@ endif()
 # `ajar bench` and `ajar summary`: the suite reader and the summary (no episode runs), the sweeps
 # (four short episodes each), and the commands run as the real binary.
 ajar_add_test(sweep_tests
-  SOURCES suite_test.cpp summary_test.cpp plot_sweep_test.cpp
+  SOURCES suite_test.cpp summary_test.cpp plot_sweep_test.cpp suite_inputs_test.cpp
+          episode_process_test.cpp
   LIBS ajar_sweep ajar_test_support
   LABELS unit)
 ajar_add_test(sweep_e2e_tests
@@ -20,7 +21,7 @@ ajar_add_test(sweep_e2e_tests
   LABELS e2e)
 target_compile_definitions(sweep_e2e_tests PRIVATE AJAR_BINARY="$<TARGET_FILE:ajar>")
 add_dependencies(sweep_e2e_tests ajar)
-foreach(kind hold nan wrong_abi no_entry_point)  # tests/plugins/
+foreach(kind hold nan wrong_abi no_entry_point segv_update throwing_update)  # tests/plugins/
   string(TOUPPER ${kind} KIND)
   target_compile_definitions(sweep_e2e_tests PRIVATE
     AJAR_TEST_PLUGIN_${KIND}="$<TARGET_FILE:ajar_test_plugin_${kind}>")

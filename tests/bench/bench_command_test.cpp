@@ -12,6 +12,8 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -430,6 +432,245 @@ TEST(BenchCliTest, PlotSweepOfThreeHundredRandomMechanismsIsBoundedInSize) {
   const Output summary = Ajar(dir, "summary big.jsonl");
   const std::string table = summary.out.substr(0, summary.out.find("\nworst episodes"));
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 33);  // 30 rows: 5 kinds x 6 settings
+}
+
+}  // namespace
+}  // namespace ajar::bench
+
+namespace ajar::bench {
+namespace {
+
+// The lines of `path`, each parsed.
+std::vector<nlohmann::json> Lines(const std::filesystem::path& path) {
+  std::vector<nlohmann::json> out;
+  std::istringstream lines(ReadFile(path.string()));
+  for (std::string line; std::getline(lines, line);) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+// Issue 20: a plugin that raises SIGSEGV on its first update, or throws out of its noexcept
+// Update(), swept over four episodes: four lines, each `crashed: ...`, exit 0. --resume keeps
+// them; --resume --rerun-crashed runs them again.
+TEST(BenchCliTest, APluginThatCrashesOnItsFirstUpdateGivesALinePerEpisode) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  for (const auto& [plugin, reason] :
+       {std::pair<std::string, std::string>{AJAR_TEST_PLUGIN_SEGV_UPDATE, "crashed: SIGSEGV"},
+        std::pair<std::string, std::string>{AJAR_TEST_PLUGIN_THROWING_UPDATE,
+                                            "crashed: uncaught exception: this plugin throws in Update()"}}) {
+    SCOPED_TRACE(plugin);
+    const std::string args = "bench tiny.yaml --jobs 2 --out crash.jsonl --controller-plugin " + plugin;
+    const Output out = Ajar(dir, args + " --force");
+    EXPECT_EQ(out.exit_code, 0) << out.err;
+    EXPECT_TRUE(Contains(out.err, "4 episodes crashed")) << out.err;
+    const std::vector<nlohmann::json> lines = Lines(dir / "crash.jsonl");
+    ASSERT_EQ(lines.size(), 4u);
+    std::set<int> ids;
+    for (const nlohmann::json& r : lines) {
+      ids.insert(r["id"].get<int>());
+      EXPECT_EQ(r["reason"], reason);
+      EXPECT_FALSE(r["success"].get<bool>());
+      EXPECT_EQ(r["controller"], "hold");
+    }
+    EXPECT_EQ(ids, (std::set<int>{0, 1, 2, 3}));
+    const std::string before = ReadFile((dir / "crash.jsonl").string());
+    const Output resumed = Ajar(dir, args + " --resume");
+    EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+    EXPECT_TRUE(Contains(resumed.err, "0 to run")) << resumed.err;
+    EXPECT_EQ(ReadFile((dir / "crash.jsonl").string()), before);
+    const Output rerun = Ajar(dir, args + " --resume --rerun-crashed");
+    EXPECT_EQ(rerun.exit_code, 0) << rerun.err;
+    EXPECT_TRUE(Contains(rerun.err, "4 to run")) << rerun.err;
+    EXPECT_TRUE(Contains(rerun.err, "crash.jsonl:1: episode")) << rerun.err;
+    EXPECT_EQ(Lines(dir / "crash.jsonl").size(), 4u);
+  }
+}
+
+// A run's output is not overwritten unasked, and two sweeps never write one file.
+TEST(BenchCliTest, AnOutputIsOverwrittenOnlyWithForceAndWrittenByOneSweep) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  ASSERT_EQ(Ajar(dir, "bench tiny.yaml --quiet").exit_code, 0);
+  const std::string first = ReadFile((dir / "bench-tiny.jsonl").string());
+  const Output again = Ajar(dir, "bench tiny.yaml --quiet");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_TRUE(Contains(again.err, "bench-tiny.jsonl holds the lines of a run already: give --resume "
+                                  "to continue it, --force to overwrite it, or another --out"))
+      << again.err;
+  EXPECT_EQ(ReadFile((dir / "bench-tiny.jsonl").string()), first);
+  EXPECT_EQ(Ajar(dir, "bench tiny.yaml --quiet --force --resume").exit_code, 2);
+  EXPECT_EQ(Ajar(dir, "bench tiny.yaml --quiet --rerun-crashed").exit_code, 2);
+  // Another process holding the file's lock: a second sweep.
+  const int fd = open((dir / "bench-tiny.jsonl").c_str(), O_RDWR);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(flock(fd, LOCK_EX), 0);
+  const Output locked = Ajar(dir, "bench tiny.yaml --quiet --resume");
+  close(fd);
+  EXPECT_EQ(locked.exit_code, 1);
+  EXPECT_TRUE(Contains(locked.err, "another process (a second ajar bench?) is writing it")) << locked.err;
+  const Output forced = Ajar(dir, "bench tiny.yaml --quiet --force");
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(Lines(dir / "bench-tiny.jsonl").size(), 4u);
+}
+
+// A garbage line in the middle: `ajar summary` names it, skips it and prints the table of the
+// others; --resume drops it.
+TEST(BenchCliTest, ACorruptMiddleLineIsSkippedWithItsNumberNeverFatal) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  ASSERT_EQ(Ajar(dir, "bench tiny.yaml --quiet --out good.jsonl").exit_code, 0);
+  const std::string text = ReadFile((dir / "good.jsonl").string());
+  const std::size_t second = text.find('\n') + 1;
+  WriteFile(dir / "bad.jsonl", text.substr(0, second) + "\x01\x02 not json {\n" + text.substr(second));
+  const Output summary = Ajar(dir, "summary bad.jsonl");
+  EXPECT_EQ(summary.exit_code, 0) << summary.err;
+  EXPECT_TRUE(Contains(summary.err, "bad.jsonl:2: not a JSON object (a line of ajar bench): skipped"))
+      << summary.err;
+  EXPECT_TRUE(Contains(summary.err, "1 corrupt line skipped; the table is of the other 4 episodes"));
+  EXPECT_EQ(summary.out, Ajar(dir, "summary good.jsonl").out);
+  const Output resumed = Ajar(dir, "bench tiny.yaml --quiet --resume --out bad.jsonl");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_TRUE(Contains(resumed.err, "bad.jsonl:2: not a JSON object (a line of ajar bench): dropped"));
+  EXPECT_EQ(ReadFile((dir / "bad.jsonl").string()), text);
+}
+
+// The cabinet's carcass box (its URDF) changed after the first lines were written: --resume
+// refuses, naming the file.
+TEST(BenchCliTest, ResumeNamesTheInputFileThatChanged) {
+  const std::filesystem::path dir = TestDir();
+  std::filesystem::copy(testing::SourcePath("worlds"), dir / "worlds",
+                        std::filesystem::copy_options::recursive);
+  WriteFile(dir / "cabinet.yaml",
+            "name: cabinet\ngroups:\n  - name: door\n    world: worlds/kitchen.yaml\n"
+            "    mechanisms: [cupboard_right]\n    seeds: 1\n");
+  ASSERT_EQ(Ajar(dir, "bench cabinet.yaml --quiet --out c.jsonl").exit_code, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "c.jsonl.inputs.json"));
+  EXPECT_EQ(Ajar(dir, "bench cabinet.yaml --quiet --out c.jsonl --resume").exit_code, 0);
+  const std::filesystem::path urdf = dir / "worlds" / "furniture" / "cabinet_door.urdf";
+  const std::string text = ReadFile(urdf.string());
+  const std::size_t box = text.find("<box size=\"0.40 ");  // the carcass, 0.40 m deep
+  ASSERT_NE(box, std::string::npos);
+  WriteFile(urdf, text.substr(0, box + 11) + "0.41" + text.substr(box + 15));
+  const Output out = Ajar(dir, "bench cabinet.yaml --quiet --out c.jsonl --resume");
+  EXPECT_EQ(out.exit_code, 2);
+  EXPECT_TRUE(Contains(out.err, "c.jsonl:1: this file holds episodes of another suite")) << out.err;
+  EXPECT_TRUE(Contains(out.err, "since its first lines were written: changed: " +
+                                    std::filesystem::absolute(urdf).lexically_normal().string()))
+      << out.err;
+}
+
+// SIGTERM (a batch system's cancel) or SIGINT: no episode starts, the running ones finish
+// (threads) or are dropped (processes), the file holds whole lines, the exit code is 128 + the
+// signal, and --resume completes it to the uninterrupted run's lines.
+TEST(BenchCliTest, ASignalStopsTheSweepAndLeavesAResumableFile) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "stop.yaml", test_support::ReplaceFirst(testing::TinySuite(), "seeds: 2", "seeds: 6"));
+  ASSERT_EQ(Ajar(dir, "bench stop.yaml --quiet --out whole.jsonl").exit_code, 0);
+  for (const auto& [flags, signal] : {std::pair<std::string, int>{"", SIGTERM},
+                                      std::pair<std::string, int>{"--isolate", SIGINT}}) {
+    SCOPED_TRACE(flags);
+    const std::string out = "stopped" + std::to_string(signal) + ".jsonl";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      if (chdir(dir.c_str()) != 0 || freopen("stderr.txt", "w", stderr) == nullptr) _exit(127);
+      if (flags.empty())
+        execl(AJAR_BINARY, AJAR_BINARY, "bench", "stop.yaml", "--quiet", "--jobs", "1", "--out",
+              out.c_str(), static_cast<char*>(nullptr));
+      else
+        execl(AJAR_BINARY, AJAR_BINARY, "bench", "stop.yaml", "--quiet", "--jobs", "1", "--out",
+              out.c_str(), flags.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    // The signal once the first line is there (the sweep has 12 episodes: it is mid-sweep).
+    int status = 0;
+    bool ended = false;
+    while (ReadFile((dir / out).string()).find('\n') == std::string::npos &&
+           !(ended = waitpid(pid, &status, WNOHANG) == pid))
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_FALSE(ended) << "the sweep ended before its first line";
+    kill(pid, signal);
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
+    const std::string err = ReadFile((dir / "stderr.txt").string());
+    EXPECT_TRUE(Contains(err, "stopped by " + std::string(signal == SIGTERM ? "SIGTERM" : "SIGINT")))
+        << err;
+    const std::string text = ReadFile((dir / out).string());
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.back(), '\n');
+    const std::size_t lines = Lines(dir / out).size();
+    EXPECT_GE(lines, 1u);
+    EXPECT_LT(lines, 12u);
+    const Output resumed = Ajar(dir, "bench stop.yaml --quiet --resume --out " + out + " " + flags);
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    EXPECT_EQ(Lines(dir / out).size(), 12u);
+    EXPECT_EQ(Ajar(dir, "summary " + out).out, Ajar(dir, "summary whole.jsonl").out);
+  }
+}
+
+// Every failure an exit code and one message: a trace or a sweep's output on a full disk, a
+// summary to a full standard output.
+TEST(BenchCliTest, AFullDiskIsExitOneWithAMessage) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", testing::TinySuite());
+  const Output trace = Ajar(dir, "run --world " + testing::SourcePath("worlds/default.yaml") +
+                                     " --mechanism sash --start grasped --trace /dev/full");
+  EXPECT_EQ(trace.exit_code, 1);
+  EXPECT_TRUE(Contains(trace.err, "cannot write the trace file '/dev/full' (disk full?)")) << trace.err;
+  const Output bench = Ajar(dir, "bench tiny.yaml --quiet --out /dev/full");
+  EXPECT_EQ(bench.exit_code, 1);
+  EXPECT_TRUE(Contains(bench.err, "disk full")) << bench.err;
+  ASSERT_EQ(Ajar(dir, "bench tiny.yaml --quiet --out t.jsonl").exit_code, 0);
+  const Output summary = Ajar(dir, "summary t.jsonl >/dev/full");
+  EXPECT_EQ(summary.exit_code, 1);
+  EXPECT_TRUE(Contains(summary.err, "ajar: cannot write the standard output")) << summary.err;
+}
+
+// Seeds are strings of digits in the lines (exact in any JSON reader), the suite's own.
+TEST(BenchCliTest, SeedsAreWrittenAsStrings) {
+  const std::filesystem::path dir = TestDir();
+  WriteFile(dir / "tiny.yaml", test_support::ReplaceFirst(testing::TinySuite(), "seeds: 2",
+                                                          "seeds: [18446744073709551615, 1]"));
+  ASSERT_EQ(Ajar(dir, "bench tiny.yaml --quiet").exit_code, 0);
+  for (const nlohmann::json& r : Lines(dir / "bench-tiny.jsonl")) {
+    ASSERT_TRUE(r["seed"].is_string());
+    ASSERT_TRUE(r["sensor_seed"].is_string());
+    EXPECT_EQ(r["schema_version"], 2);
+    const std::string seed = r["seed"].get<std::string>();
+    EXPECT_TRUE(seed == "18446744073709551615" || seed == "1") << seed;
+    EXPECT_EQ(r["sensor_seed"].get<std::string>().find_first_not_of("0123456789"), std::string::npos);
+  }
+}
+
+// The help says what the program does.
+TEST(BenchCliTest, TheHelpTextsAreTrue) {
+  const std::filesystem::path dir = TestDir();
+  const Output run = Ajar(dir, "run --help");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_TRUE(Contains(run.out, "home (robot.home_deg; plan the approach, reach the handle, grasp "
+                                "it; the default)"))
+      << run.out;
+  EXPECT_FALSE(Contains(run.out, "grasped (the default")) << run.out;
+  const Output bench = Ajar(dir, "bench --help");
+  for (const char* flag : {"--force", "--resume", "--rerun-crashed", "--isolate", "--shard"})
+    EXPECT_TRUE(Contains(bench.out, flag)) << flag;
+  EXPECT_TRUE(Contains(bench.out, "one that holds lines needs --resume or --force")) << bench.out;
+}
+
+// No run's output is tracked (the README's main job writes bench-default.jsonl at the root).
+TEST(BenchCliTest, NoRunOutputIsTrackedInGit) {
+  if (!std::filesystem::exists(testing::SourcePath(".git"))) GTEST_SKIP() << "not a git checkout";
+  const std::string command =
+      "git -C '" + testing::SourcePath("") + "' ls-files -- '*.jsonl' '*.inputs.json' 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string files;
+  std::array<char, 4096> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) files += buffer.data();
+  const int status = pclose(pipe);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) GTEST_SKIP() << "no git: " << files;
+  EXPECT_EQ(files, "");
 }
 
 }  // namespace

@@ -72,9 +72,20 @@ void Sweep(const Suite& suite, const std::string& path, int jobs, Shard shard = 
     if (shard.Holds(e.id) && done.count(e.id) == 0) ids.push_back(e.id);
   std::FILE* out = std::fopen(path.c_str(), "ab");
   ASSERT_NE(out, nullptr);
-  const SweepStats stats = RunSweep(suite, ids, jobs, out, nullptr);
+  SweepOptions options;
+  options.jobs = jobs;
+  const SweepStats stats = RunSweep(suite, ids, options, out, nullptr);
   std::fclose(out);
   EXPECT_EQ(stats.episodes, static_cast<long>(ids.size()));
+}
+
+// --resume's preparation of `path` (see PrepareResume): the ids kept; its notes in *notes.
+std::set<long> Resume(const std::string& path, const Suite& suite, Shard shard = {},
+                      std::vector<std::string>* notes = nullptr, bool rerun_crashed = false) {
+  SweepOutput output(path, OutputMode::kResume);
+  ResumeState state = PrepareResume(&output, suite, shard, rerun_crashed);
+  if (notes) *notes = state.notes;
+  return state.done;
 }
 
 // The file's records by id, without the wall-clock field (the only one allowed to differ).
@@ -155,9 +166,10 @@ TEST(SweepTest, ResumeAfterAKillRunsTheTornAndTheMissingEpisodesOnce) {
   const std::size_t first_end = text.find('\n') + 1;
   const std::string killed = WriteFile(dir / "killed.jsonl", text.substr(0, first_end + 40));
 
-  bool cut = false;
-  const std::set<long> done = PrepareResume(killed, suite, Shard{}, &cut);
-  EXPECT_TRUE(cut);
+  std::vector<std::string> notes;
+  const std::set<long> done = Resume(killed, suite, {}, &notes);
+  EXPECT_EQ(notes, std::vector<std::string>{killed + ": a torn last line (a run killed while "
+                                            "writing it) cut off; its episode runs again"});
   EXPECT_EQ(done.size(), 1u);
   EXPECT_EQ(ReadFile(killed), text.substr(0, first_end));  // the torn line is gone
   Sweep(suite, killed, 2, Shard{}, done);
@@ -165,9 +177,36 @@ TEST(SweepTest, ResumeAfterAKillRunsTheTornAndTheMissingEpisodesOnce) {
   EXPECT_EQ(ById(killed), ById(full));  // each id once, the same lines
   EXPECT_EQ(FormatSummary(Summarize(ReadJsonLines(killed).records)),
             FormatSummary(Summarize(ReadJsonLines(full).records)));
-  const std::set<long> all = PrepareResume(killed, suite, Shard{}, &cut);
-  EXPECT_FALSE(cut);
+  const std::set<long> all = Resume(killed, suite, {}, &notes);
+  EXPECT_TRUE(notes.empty());
   EXPECT_EQ(all.size(), 4u);
+}
+
+// A line that is no JSON object, one without an id and an episode there twice (a file written
+// before the lock, or a disk's damage) are dropped with their line numbers, and their episodes run
+// again; crashed episodes are kept unless asked.
+TEST(SweepTest, ResumeDropsCorruptAndRepeatedLinesAndCrashedOnesWhenAsked) {
+  const std::filesystem::path dir = TestDir();
+  const Suite suite = LoadSuite(WriteFile(dir / "tiny.yaml", testing::TinySuite()));
+  const auto line = [&suite](long id, const std::string& reason) {
+    sim::EpisodeResult result;
+    result.reason = reason;
+    return EpisodeRecord(suite, suite.episodes.at(static_cast<std::size_t>(id)), result).dump() + "\n";
+  };
+  const std::string path = WriteFile(dir / "out.jsonl", line(0, "time-limit") + "\x01garbage\n" +
+                                                            "{\"suite_hash\":\"" + suite.hash + "\"}\n" +
+                                                            line(1, "crashed: SIGSEGV") + line(0, "time-limit"));
+  std::vector<std::string> notes;
+  EXPECT_EQ(Resume(path, suite, {}, &notes), (std::set<long>{0, 1}));
+  EXPECT_EQ(notes, (std::vector<std::string>{
+                       path + ":2: not a JSON object (a line of ajar bench): dropped",
+                       path + ":3: no episode of a suite (no suite_hash or no valid id): dropped",
+                       path + ":5: episode 0 is there a second time: dropped"}));
+  EXPECT_EQ(ReadFile(path), line(0, "time-limit") + line(1, "crashed: SIGSEGV"));
+  EXPECT_EQ(Resume(path, suite, {}, &notes, /*rerun_crashed=*/true), std::set<long>{0});
+  EXPECT_EQ(notes, std::vector<std::string>{path + ":2: episode 1 crashed (crashed: SIGSEGV): "
+                                                   "dropped, it runs again"});
+  EXPECT_EQ(ReadFile(path), line(0, "time-limit"));
 }
 
 TEST(SweepTest, ResumeRefusesAnotherSuitesOrShardsFile) {
@@ -178,18 +217,79 @@ TEST(SweepTest, ResumeRefusesAnotherSuitesOrShardsFile) {
   // A line of `other` (no episode needs to run: the record of a made-up result).
   const std::string path = WriteFile(dir / "other.jsonl",
                                      EpisodeRecord(other, other.episodes[0], sim::EpisodeResult{}).dump() + "\n");
-  bool cut = false;
   try {
-    PrepareResume(path, suite, Shard{}, &cut);
+    Resume(path, suite);
     ADD_FAILURE() << "resumed another suite's file";
   } catch (const UsageError& e) {
     EXPECT_TRUE(Contains(e.what(), "other.jsonl:1: this file holds episodes of another suite"));
+    EXPECT_TRUE(Contains(e.what(), "no " + path + ".inputs.json of that run tells which input changed"))
+        << e.what();
+  }
+  // With the inputs file of the run that wrote it, the message says what changed: here no
+  // input, the episodes themselves.
+  WriteInputsFile(path, other);
+  try {
+    Resume(path, suite);
+    ADD_FAILURE() << "resumed another suite's file";
+  } catch (const UsageError& e) {
+    EXPECT_TRUE(Contains(e.what(), "the episodes themselves (the suite's groups, grid or seeds) changed"))
+        << e.what();
   }
   const std::string mine = WriteFile(dir / "mine.jsonl",
                                      EpisodeRecord(suite, suite.episodes[1], sim::EpisodeResult{}).dump() + "\n");
-  EXPECT_THROW(PrepareResume(mine, suite, Shard{0, 2}, &cut), UsageError);  // id 1 is shard 1's
-  EXPECT_EQ(PrepareResume(mine, suite, Shard{1, 2}, &cut), std::set<long>{1});
-  EXPECT_TRUE(PrepareResume((dir / "absent.jsonl").string(), suite, Shard{}, &cut).empty());
+  EXPECT_THROW(Resume(mine, suite, Shard{0, 2}), UsageError);  // id 1 is shard 1's
+  EXPECT_EQ(Resume(mine, suite, Shard{1, 2}), std::set<long>{1});
+  EXPECT_TRUE(Resume((dir / "absent.jsonl").string(), suite).empty());
+}
+
+// One sweep writes a file at a time; a run's lines are not overwritten without --force.
+TEST(SweepOutputTest, ASecondWriterAndAnUnaskedOverwriteAreRefused) {
+  const std::filesystem::path dir = TestDir();
+  const std::string path = (dir / "out.jsonl").string();
+  {
+    SweepOutput first(path, OutputMode::kNew);
+    std::fputs("{\"id\":0}\n", first.file());
+    first.Checkpoint();
+    try {
+      SweepOutput second(path, OutputMode::kResume);
+      ADD_FAILURE() << "two writers";
+    } catch (const std::runtime_error& e) {
+      EXPECT_TRUE(Contains(e.what(), path + ": another process (a second ajar bench?) is writing it"))
+          << e.what();
+    }
+  }
+  try {
+    SweepOutput again(path, OutputMode::kNew);
+    ADD_FAILURE() << "overwrote a run";
+  } catch (const UsageError& e) {
+    EXPECT_TRUE(Contains(e.what(), "give --resume to continue it, --force to overwrite it"));
+  }
+  EXPECT_EQ(ReadFile(path), "{\"id\":0}\n");
+  { SweepOutput forced(path, OutputMode::kForce); }
+  EXPECT_EQ(ReadFile(path), "");
+  { SweepOutput fresh(path, OutputMode::kNew); }  // an empty file holds no run
+}
+
+// The lines are the same bit for bit whether the episodes run in threads or in processes of their
+// own, on any number of them (the wall clock aside).
+TEST(SweepTest, IsolatedEpisodesGiveTheThreadsLines) {
+  const std::filesystem::path dir = TestDir();
+  const Suite suite = LoadSuite(WriteFile(dir / "tiny.yaml", testing::TinySuite()));
+  const std::string threads = (dir / "threads.jsonl").string();
+  Sweep(suite, threads, 2);
+  for (int jobs : {1, 2}) {
+    const std::string path = (dir / ("isolated" + std::to_string(jobs) + ".jsonl")).string();
+    std::FILE* out = std::fopen(path.c_str(), "wb");
+    ASSERT_NE(out, nullptr);
+    SweepOptions options;
+    options.jobs = jobs;
+    options.isolate = true;
+    const SweepStats stats = RunSweep(suite, {0, 1, 2, 3}, options, out, nullptr);
+    std::fclose(out);
+    EXPECT_EQ(stats.episodes, 4);
+    EXPECT_EQ(stats.crashed, 0);
+    EXPECT_EQ(ById(path), ById(threads)) << jobs;
+  }
 }
 
 }  // namespace

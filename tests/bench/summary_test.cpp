@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <algorithm>
 
 #include "ajar/config/world_file.h"
@@ -278,7 +280,7 @@ TEST(PooledSummaryTest, WorstEpisodesNameTheCommandThatRunsThemAgain) {
   EXPECT_TRUE(Contains(note, "no world_file"));
 }
 
-TEST(JsonLinesTest, ATornLastLineIsLeftOutAndABadWholeLineIsAnError) {
+TEST(JsonLinesTest, ATornLastLineIsLeftOutAndABadWholeLineIsSkippedWithItsNumber) {
   const std::filesystem::path dir = testing::TestDir();
   const std::string torn = testing::WriteFile(dir / "torn.jsonl", "{\"id\":0}\n{\"id\":1}\n{\"id\":");
   const JsonLines lines = ReadJsonLines(torn);
@@ -288,13 +290,35 @@ TEST(JsonLinesTest, ATornLastLineIsLeftOutAndABadWholeLineIsAnError) {
   const JsonLines whole = ReadJsonLines(testing::WriteFile(dir / "whole.jsonl", "{\"id\":0}\n"));
   EXPECT_FALSE(whole.torn_tail);
   EXPECT_EQ(whole.complete_bytes, 9u);
-  const std::string bad = testing::WriteFile(dir / "bad.jsonl", "{\"id\":0}\nnot json\n{\"id\":2}\n");
-  try {
-    ReadJsonLines(bad);
-    ADD_FAILURE() << "no error";
-  } catch (const ConfigError& e) {
-    EXPECT_TRUE(Contains(e.what(), "bad.jsonl:2: not a JSON object"));
-  }
+  const std::string bad = testing::WriteFile(
+      dir / "bad.jsonl", "{\"id\":0}\nnot json\n{\"id\":2}\n[3]\n\x01\xff{\"id\n{\"id\":5}\n");
+  const JsonLines read = ReadJsonLines(bad);
+  EXPECT_EQ(read.bad_lines, (std::vector<long>{2, 4, 5}));
+  EXPECT_EQ(read.line_numbers, (std::vector<long>{1, 3, 6}));
+  ASSERT_EQ(read.records.size(), 3u);
+  EXPECT_EQ(read.records[2]["id"], 5);
+  EXPECT_FALSE(read.torn_tail);
+  // The sweep's reader names each and says how many it left out.
+  std::ostringstream warnings;
+  EXPECT_EQ(ReadSweepRecords({bad, torn}, "ajar summary", warnings).size(), 5u);
+  EXPECT_TRUE(Contains(warnings.str(), "bad.jsonl:2: not a JSON object (a line of ajar bench): skipped"));
+  EXPECT_TRUE(Contains(warnings.str(), "bad.jsonl:5: not a JSON object"));
+  EXPECT_TRUE(Contains(warnings.str(), "torn.jsonl: its last line is incomplete"));
+  EXPECT_TRUE(Contains(warnings.str(), "ajar summary: 3 corrupt lines skipped; the table is of the other 5 episodes"))
+      << warnings.str();
+}
+
+// Seeds are written as strings (schema 2, exact above 2^53); lines of schema 1 hold numbers. Both
+// give the same rerun command.
+TEST(SummaryTest, SeedsAreReadAsStringsAndAsNumbers) {
+  ordered_json r = Record(4, "door", true, 6.0, 20);
+  r["world_file"] = "/w.yaml";
+  r["sensor_seed"] = 18446744073709551557ull;
+  std::string note;
+  const std::string from_number = RerunCommand(r, "ajar", &note);
+  r["sensor_seed"] = "18446744073709551557";
+  EXPECT_EQ(RerunCommand(r, "ajar", &note), from_number);
+  EXPECT_TRUE(Contains(from_number, "--seed 18446744073709551557")) << from_number;
 }
 
 }  // namespace

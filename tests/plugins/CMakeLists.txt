@@ -1,5 +1,7 @@
-# Tiny controller plugins, good and bad, for tests/sim/controller_plugin_test.cpp.
-set(AJAR_TEST_PLUGINS hold nan wrong_size wrong_abi no_entry_point throwing_create)
+# Tiny controller plugins, good and bad, for tests/sim/controller_plugin_test.cpp and the sweeps
+# (tests/bench/).
+set(AJAR_TEST_PLUGINS hold nan wrong_size wrong_abi no_entry_point throwing_create segv_update
+    throwing_update)
 foreach(kind IN LISTS AJAR_TEST_PLUGINS)
   add_library(ajar_test_plugin_${kind} MODULE test_plugin.cpp)
   string(TOUPPER ${kind} KIND)

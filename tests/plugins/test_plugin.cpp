@@ -1,5 +1,6 @@
 // Controller plugins for controller_plugin_test.cpp, one source built as several modules: each
 // AJAR_TEST_PLUGIN_<KIND> definition makes a plugin that is good or bad in one way.
+#include <csignal>
 #include <limits>
 #include <stdexcept>
 
@@ -7,8 +8,16 @@
 
 namespace {
 
+#if defined(AJAR_TEST_PLUGIN_THROWING_UPDATE)
+// Out of line, so that the throw is not seen inside the noexcept Update(): the program must meet
+// it at run time, as a plugin's own bug.
+[[noreturn]] __attribute__((noinline)) void ThrowFromUpdate() {
+  throw std::runtime_error("this plugin throws in Update()");
+}
+#endif
+
 // Holds the start posture through joint set-points; the NAN and WRONG_SIZE variants spoil the
-// command from the fifth cycle on.
+// command from the fifth cycle on; SEGV_UPDATE and THROWING_UPDATE crash on the first.
 class HoldController final : public ajar::robot::RobotController {
  public:
   explicit HoldController(const ajar::robot::ControllerContext& context) {
@@ -22,6 +31,11 @@ class HoldController final : public ajar::robot::RobotController {
     telemetry_.q_d = state.q;
   }
   void Update(const ajar::robot::RobotState&, ajar::robot::RobotCommand* command) noexcept override {
+#if defined(AJAR_TEST_PLUGIN_SEGV_UPDATE)
+    std::raise(SIGSEGV);  // on its first update, as a plugin's stray pointer would
+#elif defined(AJAR_TEST_PLUGIN_THROWING_UPDATE)
+    ThrowFromUpdate();  // out of a noexcept function: std::terminate
+#endif
     command->mode = ajar::robot::CommandMode::kJointSetpoint;
     command->q_d_rad = q_;
     if (++cycle_ < 5) return;
