@@ -182,6 +182,7 @@ ConfigCheck ApproachOptions::Validate() const {
           CheckNonNegative("limit_margin_rad", limit_margin_rad),
           CheckPositive("motion_resolution_rad", motion_resolution_rad),
           CheckPositive("planning_time_s", planning_time_s),
+          CheckPositive("planning_iterations", static_cast<double>(planning_iterations)),
           CheckAtLeast("num_random_ik_seeds", num_random_ik_seeds, 0),
           CheckPositive("line_step_m", line_step_m),
           CheckPositive("line_tolerance_m", line_tolerance_m),
@@ -212,6 +213,8 @@ const char* ApproachStatusName(ApproachStatus status) {
       return "no-ik";
     case ApproachStatus::kNoPath:
       return "no-path";
+    case ApproachStatus::kPlanTimeout:
+      return "plan-timeout";
   }
   return "unknown";
 }
@@ -319,11 +322,17 @@ ApproachPlan PlanApproach(const KinematicChain& chain, const Eigen::Isometry3d& 
   } else {
     const internal::OmplPaths paths = internal::PlanRealVectorPath(
         bounds, [&](const VectorJ& q) { return checker.IsValid(q, transit_query); },
-        request.q_start, q_goal, options.motion_resolution_rad, options.planning_time_s,
-        options.max_simplify_rounds, options.seed);
+        request.q_start, q_goal, options.motion_resolution_rad, options.planning_iterations,
+        options.planning_time_s, options.max_simplify_rounds, options.seed);
+    if (paths.planned.empty() && paths.timed_out)
+      return finish(ApproachStatus::kPlanTimeout,
+                    "RRTConnect reached its safety net of " + Format(options.planning_time_s) +
+                        " s after " + std::to_string(paths.iterations) + " of its " +
+                        std::to_string(options.planning_iterations) + " iterations");
     if (paths.planned.empty())
-      return finish(ApproachStatus::kNoPath,
-                    "RRTConnect found no path within " + Format(options.planning_time_s) + " s");
+      return finish(ApproachStatus::kNoPath, "RRTConnect found no path in " +
+                                                 std::to_string(options.planning_iterations) +
+                                                 " iterations");
     plan.planned_waypoints = static_cast<int>(paths.planned.size());
     transit = paths.simplified;
     clearance = PathClearance(&checker, transit, options.motion_resolution_rad, transit_query);

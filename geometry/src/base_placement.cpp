@@ -197,6 +197,7 @@ ConfigCheck BasePathOptions::Validate() const {
       CheckPositive("resolution_m", resolution_m),
       CheckPositive("margin_m", margin_m),
       CheckPositive("planning_time_s", planning_time_s),
+      CheckPositive("planning_iterations", static_cast<double>(planning_iterations)),
       CheckAtLeast("max_simplify_rounds", max_simplify_rounds, 1),
   });
 }
@@ -241,11 +242,16 @@ BasePath PlanBasePath(const MovingBaseChecker& checker, const Eigen::Vector3d& s
     box.lower[2] -= M_PI * radius;
     box.upper[2] += M_PI * radius;
     const internal::OmplPaths found = internal::PlanRealVectorPath(
-        box, valid, a, b, options.resolution_m, options.planning_time_s,
-        options.max_simplify_rounds, internal::StreamSeed(options.seed, kBasePath));
+        box, valid, a, b, options.resolution_m, options.planning_iterations,
+        options.planning_time_s, options.max_simplify_rounds,
+        internal::StreamSeed(options.seed, kBasePath));
     if (found.planned.empty()) {
-      path.detail = "RRTConnect found no path for the base within " +
-                    Format(options.planning_time_s) + " s";
+      path.timed_out = found.timed_out;
+      path.detail = found.timed_out
+                        ? "RRTConnect reached its safety net of " +
+                              Format(options.planning_time_s) + " s planning the base's path"
+                        : "RRTConnect found no path for the base in " +
+                              std::to_string(options.planning_iterations) + " iterations";
       return path;
     }
     if (path_valid(found.simplified)) {

@@ -11,6 +11,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 
+#include <chrono>
 #include <memory>
 #include <mutex>
 
@@ -82,7 +83,8 @@ std::vector<VectorJ> ToWaypoints(const og::PathGeometric& path, int n) {
 OmplPaths PlanRealVectorPath(const controller::JointLimits& bounds,
                              const std::function<bool(const VectorJ&)>& valid,
                              const VectorJ& start, const VectorJ& goal, double resolution,
-                             double planning_time_s, int max_simplify_rounds, std::uint32_t seed) {
+                             std::uint64_t max_iterations, double planning_time_s,
+                             int max_simplify_rounds, std::uint32_t seed) {
   static std::once_flag quiet;
   std::call_once(quiet, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
 
@@ -115,10 +117,23 @@ OmplPaths PlanRealVectorPath(const controller::JointLimits& bounds,
   auto planner = std::make_shared<SeededRRTConnect>(si, StreamSeed(seed, kPlanner));
   planner->setProblemDefinition(problem);
   planner->setup();
-  const ob::PlannerStatus status =
-      planner->solve(ob::timedPlannerTerminationCondition(planning_time_s));
+  // The planner's loop checks the condition once an iteration: a count bounds it, the clock only
+  // as a safety net (a plan must not depend on the machine's load).
   OmplPaths paths;
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) return paths;
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(planning_time_s));
+  bool late = false;
+  const ob::PlannerTerminationCondition stop([&paths, &late, max_iterations, deadline] {
+    if (++paths.iterations > max_iterations) return true;
+    late = std::chrono::steady_clock::now() >= deadline;
+    return late;
+  });
+  const ob::PlannerStatus status = planner->solve(stop);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    paths.timed_out = late;
+    return paths;
+  }
 
   og::PathGeometric path(*problem->getSolutionPath()->as<og::PathGeometric>());
   paths.planned = ToWaypoints(path, n);

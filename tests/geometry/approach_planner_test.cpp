@@ -39,6 +39,7 @@ ApproachOptions Options() {
   o.grasp_clearance_m = 0.01;
   o.limit_margin_rad = 5.0 * M_PI / 180;
   o.motion_resolution_rad = 0.002;
+  o.planning_iterations = 100000;
   o.planning_time_s = 1.0;
   o.num_random_ik_seeds = 8;
   o.line_step_m = 0.01;
@@ -258,18 +259,41 @@ TEST(ApproachPlannerTest, UnreachableHandleIsNoIk) {
   EXPECT_TRUE(plan.transit.empty());
 }
 
-// A handle the arm reaches but the planner, given too little time, does not get to: no-path, and
-// no later than the limit allows (the IK before planning is the rest of the time).
-TEST(ApproachPlannerTest, NoPathWithinThePlanningTimeEndsCleanly) {
+bool SamePlan(const ApproachPlan& a, const ApproachPlan& b) {
+  if (a.status != b.status || a.transit.waypoints().size() != b.transit.waypoints().size())
+    return false;
+  for (std::size_t k = 0; k < a.transit.waypoints().size(); ++k) {
+    if (a.transit.waypoints()[k] != b.transit.waypoints()[k]) return false;  // bit for bit
+    if (a.transit.times_s()[k] != b.transit.times_s()[k]) return false;
+  }
+  return a.path_clearance_m == b.path_clearance_m && a.planned_waypoints == b.planned_waypoints;
+}
+
+// A handle the arm reaches but the planner, given too few iterations, does not get to: no-path,
+// on any machine; given too little time (the safety net), plan-timeout, no later than the limit
+// allows (the IK before planning is the rest of the time).
+TEST(ApproachPlannerTest, NoPathWithinTheIterationsAndPlanTimeoutPastTheSafetyNet) {
   const KinematicChain chain = Lwr();
   const CollisionWorld world = DoorBehindAnObstacle(chain);
   ApproachOptions o = Options();
   const ApproachPlan solved = PlanApproach(chain, kBase, world, Request(world, {kHandleX, 0, kHandleZ}), o);
   ASSERT_EQ(solved.status, ApproachStatus::kSolved) << solved.detail;
   ASSERT_FALSE(solved.straight_transit);
+  // The stop is a count: a safety net 100 times as long changes nothing of the plan.
+  o.planning_time_s = 100;
+  EXPECT_TRUE(SamePlan(PlanApproach(chain, kBase, world, Request(world, {kHandleX, 0, kHandleZ}), o),
+                       solved));
+  o.planning_iterations = 1;
+  const ApproachPlan few = PlanApproach(chain, kBase, world, Request(world, {kHandleX, 0, kHandleZ}), o);
+  EXPECT_EQ(few.status, ApproachStatus::kNoPath);
+  EXPECT_EQ(few.detail, "RRTConnect found no path in 1 iterations");
+  EXPECT_TRUE(few.pregrasp);
+  EXPECT_TRUE(few.transit.empty());
+  o = Options();
   o.planning_time_s = 1e-6;
   const ApproachPlan plan = PlanApproach(chain, kBase, world, Request(world, {kHandleX, 0, kHandleZ}), o);
-  EXPECT_EQ(plan.status, ApproachStatus::kNoPath);
+  EXPECT_EQ(plan.status, ApproachStatus::kPlanTimeout);
+  EXPECT_STREQ(ApproachStatusName(plan.status), "plan-timeout");
   EXPECT_TRUE(plan.pregrasp);
   EXPECT_TRUE(plan.transit.empty());
   // Had the planner searched on past its limit it would have solved (the status says it did
@@ -290,15 +314,6 @@ TEST(ApproachPlannerTest, StartInCollisionIsReported) {
   EXPECT_EQ(plan.status, ApproachStatus::kStartInvalid);
 }
 
-bool SamePlan(const ApproachPlan& a, const ApproachPlan& b) {
-  if (a.status != b.status || a.transit.waypoints().size() != b.transit.waypoints().size())
-    return false;
-  for (std::size_t k = 0; k < a.transit.waypoints().size(); ++k) {
-    if (a.transit.waypoints()[k] != b.transit.waypoints()[k]) return false;  // bit for bit
-    if (a.transit.times_s()[k] != b.transit.times_s()[k]) return false;
-  }
-  return a.path_clearance_m == b.path_clearance_m && a.planned_waypoints == b.planned_waypoints;
-}
 
 TEST(ApproachPlannerTest, SameSeedSamePathAlsoFromTwoThreads) {
   const KinematicChain chain = Lwr();

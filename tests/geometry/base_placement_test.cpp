@@ -219,6 +219,7 @@ BasePathOptions PathOptions() {
   o.clearance_m = 0.05;
   o.resolution_m = 0.01;
   o.margin_m = 1.0;
+  o.planning_iterations = 100000;
   o.planning_time_s = 2.0;
   o.max_simplify_rounds = 10;
   o.seed = 4;

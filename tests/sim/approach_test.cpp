@@ -96,8 +96,11 @@ TEST(ApproachParamsTest, TheShippedParametersHaveTheSectionAndItsValuesAreChecke
   const ApproachParams& p = WorldApproachParams(Kitchen());
   EXPECT_EQ(p.standoff_m, 0.10);
   EXPECT_EQ(p.motion_resolution_rad, 0.002);
-  EXPECT_EQ(p.planning_time_s, 1.0);
-  EXPECT_EQ(StartApproachOptions(p, 7).planning_time_s, 1.0);
+  EXPECT_EQ(p.planning_iterations, 1000);
+  EXPECT_EQ(p.planning_time_s, 10.0);
+  EXPECT_EQ(StartApproachOptions(p, 7).planning_iterations, 1000u);
+  EXPECT_EQ(StartApproachOptions(p, 7).planning_time_s, 10.0);
+  EXPECT_EQ(StartBasePathOptions(p, 7).planning_iterations, 1000u);
   EXPECT_EQ(StartApproachOptions(p, 7).seed, 7u);
   EXPECT_EQ(StartApproachOptions(p, 7).Validate(), std::nullopt);
   std::ifstream file(Kitchen().params_path);
@@ -110,8 +113,19 @@ TEST(ApproachParamsTest, TheShippedParametersHaveTheSectionAndItsValuesAreChecke
     }
     return std::string();
   };
-  EXPECT_NE(error("planning_time_s: 1.0", "planning_time_s: 0").find("field 'approach.planning_time_s'"),
+  EXPECT_NE(error("planning_time_s: 10.0", "planning_time_s: 0").find("field 'approach.planning_time_s'"),
             std::string::npos);
+  EXPECT_NE(error("planning_iterations: 1000", "planning_iterations: 0")
+                .find("field 'approach.planning_iterations'"),
+            std::string::npos);
+  EXPECT_NE(error("planning_iterations: 1000", "planning_iterations: 1.5")
+                .find("field 'approach.planning_iterations'"),
+            std::string::npos);
+  // A file written before the field plans with the documented 1000 iterations.
+  EXPECT_EQ(LoadParamsFromYaml(test_support::ReplaceFirst(text, "planning_iterations: 1000", ""),
+                               "params.yaml")
+                .approach->planning_iterations,
+            1000);
   EXPECT_NE(error("motion_resolution_rad: 0.002", "motion_resolution: 0.002")
                 .find("field 'approach.motion_resolution'"),
             std::string::npos);

@@ -40,7 +40,8 @@ approach:                     # a start from home (sim/approach.h): plan, reach,
   self_clearance_m: 0.01      # and 1 cm between links
   grasp_clearance_m: 0.01     # the straight grasp line: 1 cm from all but the target mechanism
   motion_resolution_rad: 0.002  # motion checks every 0.002 rad (1 % of the extent let paths collide)
-  planning_time_s: 1.0        # RRTConnect's limit: beyond it the episode ends no-path
+  planning_iterations: 1000   # RRTConnect's iterations: beyond them the episode ends no-path
+  planning_time_s: 10.0       # a safety net only: reached first, the episode ends plan-timeout
   speed_fraction: 0.5         # of each joint's URDF speed limit
   max_acceleration_rad_per_s2: 2.0
 mobile:                       # the mobile manipulator (Sec. 2.3, 3.1): admittance, eqs. (4)-(5), the base

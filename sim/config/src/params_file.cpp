@@ -49,6 +49,10 @@ ApproachParams ReadApproachParams(YamlMap a) {
   p.self_clearance_m = a.Number("self_clearance_m", 0, 0.1);
   p.grasp_clearance_m = a.Number("grasp_clearance_m", 1e-3, 0.1);
   p.motion_resolution_rad = a.Angle("motion_resolution", 1e-5, 0.1);
+  // Optional (files written before it plan as before in all but the stop): the default is
+  // worlds/README.md's.
+  p.planning_iterations =
+      a.Has("planning_iterations") ? a.Integer("planning_iterations", 1, 100000000) : 1000;
   p.planning_time_s = a.Number("planning_time_s", 1e-3, 600);
   p.speed_fraction = a.Number("speed_fraction", 0.01, 1);
   p.max_acceleration_rad_per_s2 = a.Number("max_acceleration_rad_per_s2", 0.01, 100);

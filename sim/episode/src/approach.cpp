@@ -31,6 +31,7 @@ geometry::ApproachOptions StartApproachOptions(const ApproachParams& params, std
   o.grasp_clearance_m = params.grasp_clearance_m;
   o.limit_margin_rad = kApproachLimitMargin_rad;
   o.motion_resolution_rad = params.motion_resolution_rad;
+  o.planning_iterations = static_cast<std::uint64_t>(params.planning_iterations);
   o.planning_time_s = params.planning_time_s;
   o.num_random_ik_seeds = 4;
   o.line_step_m = 0.01;
@@ -134,6 +135,7 @@ geometry::BasePathOptions StartBasePathOptions(const ApproachParams& params, std
   o.clearance_m = 0.05;
   o.resolution_m = 0.01;
   o.margin_m = 1.0;
+  o.planning_iterations = static_cast<std::uint64_t>(params.planning_iterations);
   o.planning_time_s = params.planning_time_s;
   o.max_simplify_rounds = 10;
   o.seed = PlannerSeed(seed);
@@ -220,6 +222,7 @@ BasePlan PlanBase(const WorldSpec& world, const geometry::KinematicChain& chain,
         geometry::PlanBasePath(moving, start_W, placements[k].pose_W, path_options);
     if (!path.found) {
       plan.detail = path.detail;
+      if (path.timed_out) plan.status = geometry::ApproachStatus::kPlanTimeout;
       continue;
     }
     const MobileBaseSpec& base = *world.robot.mobile_base;

@@ -212,7 +212,9 @@ bool Episode::Impl::Plan(VectorJ* q_start, geometry::ApproachPlan* plan, BasePla
 // Whether a plan was found; the episode ends if not.
 bool Episode::Impl::Solved(ApproachStatus status) {
   if (status == ApproachStatus::kSolved) return true;
-  Finish(status == ApproachStatus::kNoIk ? "no-ik" : "no-path");
+  Finish(status == ApproachStatus::kNoIk           ? "no-ik"
+         : status == ApproachStatus::kPlanTimeout ? "plan-timeout"
+                                                  : "no-path");
   return false;
 }
 

@@ -75,7 +75,9 @@ struct ApproachOptions {
   double grasp_clearance_m = 0;   ///< grasp line: arm vs every object but the target, > 0
   double limit_margin_rad = 0;    ///< the planning space stays this far inside the limits, >= 0
   double motion_resolution_rad = 0;  ///< joint-space (2-norm) step between checked states, > 0
-  double planning_time_s = 0;     ///< RRTConnect's time limit, > 0
+  /// RRTConnect's iterations: past them no path (kNoPath), the same on every machine; >= 1.
+  std::uint64_t planning_iterations = 0;
+  double planning_time_s = 0;     ///< the wall-clock safety net, > 0: past it kPlanTimeout
   int num_random_ik_seeds = 0;    ///< pre-grasp IK seeds drawn after the caller's, >= 0
   double line_step_m = 0;         ///< Cartesian step of the grasp line's IK, > 0
   double line_tolerance_m = 0;    ///< E's largest distance from the grasp line, > 0
@@ -134,10 +136,11 @@ enum class ApproachStatus {
   kSolved,
   kStartInvalid,  ///< q_start outside the planning space or within a clearance
   kNoIk,          ///< no pre-grasp with a grasp line
-  kNoPath,        ///< no transit within planning_time_s (or none that passed re-validation)
+  kNoPath,        ///< no transit within planning_iterations (or none that passed re-validation)
+  kPlanTimeout,   ///< the planner reached planning_time_s (the safety net) before its iterations
 };
 
-/// "solved", "start-invalid", "no-ik", "no-path".
+/// "solved", "start-invalid", "no-ik", "no-path", "plan-timeout".
 const char* ApproachStatusName(ApproachStatus status);
 
 struct ApproachPlan {

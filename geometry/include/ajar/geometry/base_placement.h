@@ -131,7 +131,8 @@ struct BasePathOptions {
   double clearance_m = 0;      ///< the moving body vs the world along the path, > 0
   double resolution_m = 0;     ///< between checked states, in the metric above, > 0
   double margin_m = 0;         ///< the planning box beyond start and goal in x and y, > 0
-  double planning_time_s = 0;  ///< RRTConnect's limit, > 0
+  std::uint64_t planning_iterations = 0;  ///< RRTConnect's iterations, >= 1
+  double planning_time_s = 0;  ///< the wall-clock safety net, > 0 (BasePath::timed_out)
   int max_simplify_rounds = 0; ///< > 0
   std::uint32_t seed = 0;
   ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
@@ -145,6 +146,7 @@ struct BasePath {
   std::vector<Eigen::Vector3d> waypoints_W;
   double clearance_m = 0;  ///< the smallest distance over the checked states, m
   bool straight = false;   ///< the straight segment was free (OMPL not needed)
+  bool timed_out = false;  ///< not found: the planner reached planning_time_s first
 };
 
 /// The platform's path from start_pose_W to goal_pose_W (see the header comment). Not found if

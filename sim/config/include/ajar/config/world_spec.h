@@ -49,7 +49,12 @@ struct ApproachParams {
   double self_clearance_m = 0;      ///< between non-adjacent links
   double grasp_clearance_m = 0;     ///< the grasp line: arm vs all but the target mechanism
   double motion_resolution_rad = 0; ///< joint-space step between checked states
-  double planning_time_s = 0;       ///< RRTConnect's limit: beyond it the episode ends no-path
+  /// RRTConnect's iterations (each plan's: the arm's, a mobile base's path): past them the
+  /// episode ends no-path, the same on every machine.
+  int planning_iterations = 0;
+  /// The planner's wall-clock safety net: reached before the iterations ran out, the episode
+  /// ends plan-timeout (a machine too loaded or too slow for the plan, not a property of it).
+  double planning_time_s = 0;
   double speed_fraction = 0;        ///< of each joint's URDF speed limit
   double max_acceleration_rad_per_s2 = 0;  ///< every joint
 };

@@ -22,7 +22,8 @@ struct EpisodeResult {
   std::string controller;
   bool success = false;
   /// "target-reached", "time-limit", "no-ik", "no-path" (from home: no collision-free approach
-  /// within the planning time), "approach-collision" (from home: the arm touched something on the
+  /// within the planner's iterations), "plan-timeout" (from home: the planner's wall-clock
+  /// safety net fired first), "approach-collision" (from home: the arm touched something on the
   /// way to the handle), "approach-missed" (from home: the hand ended the approach farther than
   /// 5 mm from the handle), "blocked" / "at-limit" (the robot gave up:
   /// controller/stall_monitor.h), "grasp-lost" (the grasp let go above robot.grasp_max_force_N),
