@@ -29,14 +29,6 @@ constexpr int kMaxRandomMechanisms = 100000;
 constexpr double kMaxPerturb = 0.9;  // a factor stays >= 0.1: a mass never reaches zero
 constexpr double kMaxEpisodes = 1e8;
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, ConfigProblem{"", "", "a readable file", "cannot open file"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // A name that can stand in a file name (the default output is bench-<suite name>.jsonl).
 bool IsPlainName(const std::string& name) {
   for (char c : name)
@@ -114,7 +106,7 @@ config::ParameterFile ParamsWith(const YAML::Node& params_file, const config::Wo
 // The grid's cross product (the last path varies fastest), each point checked.
 std::vector<ParamSetting> ReadGrid(std::optional<YamlValue> grid, const config::WorldSpec& world) {
   if (!grid) return {ParamSetting{{}, world.params}};
-  const YAML::Node params_file = YAML::Load(ReadText(world.params_path));
+  const YAML::Node params_file = YAML::Load(ReadFileBytes(world.params_path));
   std::vector<std::vector<GridValue>> axes;
   YamlMap map = grid->Map();
   for (auto& [path, field] : map.Entries()) {
@@ -502,7 +494,7 @@ void SetMechanismValues(const MechanismValues& values, config::MechanismSpec* m)
 
 config::ParameterFile ParamsWithOverrides(const config::WorldSpec& world,
                                           const std::vector<ParamOverride>& overrides) {
-  YAML::Node tree = YAML::Load(ReadText(world.params_path));
+  YAML::Node tree = YAML::Load(ReadFileBytes(world.params_path));
   std::string with;
   for (const ParamOverride& o : overrides) {
     std::vector<std::string> parts;

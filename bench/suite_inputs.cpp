@@ -20,14 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, ConfigProblem{"", "", "a readable file", "cannot open file"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::string Extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -102,12 +94,20 @@ std::string HexHash(const std::string& bytes) {
 
 }  // namespace
 
+std::string ReadFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, 0, ConfigProblem{"", "", "a readable file", "cannot open file"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 std::vector<InputFile> CollectInputFiles(const std::vector<std::string>& roots) {
   std::vector<InputFile> out;
   std::set<std::string> seen;
   std::function<void(const std::string&)> visit = [&](const std::string& path) {
     if (!seen.insert(path).second) return;
-    const std::string bytes = ReadBytes(path);
+    const std::string bytes = ReadFileBytes(path);
     out.push_back({path, HexHash(bytes)});
     for (const std::string& named : NamedFiles(path, bytes)) visit(named);
   };

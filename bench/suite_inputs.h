@@ -14,6 +14,9 @@ struct InputFile {
   std::string hash;  ///< 16 hex digits of StableHash(bytes)
 };
 
+/// The bytes of the file `path`; throws ConfigError naming it when it cannot be read.
+std::string ReadFileBytes(const std::string& path);
+
 /// The files `roots` name and every file they name in turn, each once, in the order met (roots
 /// first, then depth first): a YAML file names a file by any scalar that, resolved against the
 /// YAML file's folder, is a regular file with a model's or a data file's extension (.yaml, .yml,
