@@ -12,7 +12,7 @@ endif()
 # (four short episodes each), and the commands run as the real binary.
 ajar_add_test(sweep_tests
   SOURCES suite_test.cpp summary_test.cpp plot_sweep_test.cpp suite_inputs_test.cpp
-          episode_process_test.cpp
+          episode_process_test.cpp input_fuzz_test.cpp
   LIBS ajar_sweep ajar_test_support
   LABELS unit)
 ajar_add_test(sweep_e2e_tests

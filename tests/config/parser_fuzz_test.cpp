@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -14,6 +15,7 @@
 #include "ajar/config/world_file.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "test_worlds.h"
+#include "text_mutation.h"
 
 namespace ajar::config {
 
@@ -24,45 +26,6 @@ constexpr int kMutations = 300;
 std::string Read(const std::string& path) {
   std::ifstream in(path);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-// One random edit of the kinds that break YAML and values: delete, insert or replace a character
-// with one from a hostile alphabet, duplicate or drop a line, or replace a number by an extreme.
-std::string Mutate(std::string text, std::mt19937_64* rng) {
-  static const std::string kAlphabet = ":-[]{},#&*!|>'\"%@` \t\n0123456789.eE+nainf";
-  static const char* kNumbers[] = {"-1", "0", "1e308", "-1e308", ".nan", ".inf", "-.inf", "1e-320",
-                                   "99999999999999999999", "0x10", "[]", "{}", "~", "''"};
-  std::uniform_int_distribution<int> kind(0, 5);
-  if (text.empty()) return "x";
-  std::uniform_int_distribution<std::size_t> at(0, text.size() - 1);
-  std::uniform_int_distribution<std::size_t> letter(0, kAlphabet.size() - 1);
-  const std::size_t i = at(*rng);
-  switch (kind(*rng)) {
-    case 0: text.erase(i, 1); break;
-    case 1: text.insert(i, 1, kAlphabet[letter(*rng)]); break;
-    case 2: text[i] = kAlphabet[letter(*rng)]; break;
-    case 3: {  // duplicate the line holding i
-      const std::size_t begin = text.rfind('\n', i) == std::string::npos ? 0 : text.rfind('\n', i) + 1;
-      const std::size_t end = text.find('\n', i) == std::string::npos ? text.size() : text.find('\n', i);
-      text.insert(end, "\n" + text.substr(begin, end - begin));
-      break;
-    }
-    case 4: {  // drop the line holding i
-      const std::size_t begin = text.rfind('\n', i) == std::string::npos ? 0 : text.rfind('\n', i) + 1;
-      const std::size_t end = text.find('\n', i) == std::string::npos ? text.size() : text.find('\n', i);
-      text.erase(begin, end - begin);
-      break;
-    }
-    default: {  // a number near i becomes an extreme
-      const std::size_t digit = text.find_first_of("0123456789", i);
-      if (digit == std::string::npos) break;
-      std::size_t end = digit;
-      while (end < text.size() && std::string("0123456789.-e").find(text[end]) != std::string::npos) ++end;
-      std::uniform_int_distribution<std::size_t> which(0, std::size(kNumbers) - 1);
-      text.replace(digit, end - digit, kNumbers[which(*rng)]);
-    }
-  }
-  return text;
 }
 
 // Mutates `relative` (a shipped file) kMutations times; each mutant is written beside a copy of
@@ -79,7 +42,7 @@ void Fuzz(const std::string& relative, std::uint64_t seed,
   for (int k = 0; k < kMutations; ++k) {
     std::string text = original;
     const int edits = 1 + static_cast<int>(rng() % 3);
-    for (int e = 0; e < edits; ++e) text = Mutate(text, &rng);
+    for (int e = 0; e < edits; ++e) text = test_support::Mutate(text, &rng);
     std::ofstream(target) << text;
     const auto start = std::chrono::steady_clock::now();
     try {
@@ -120,6 +83,28 @@ TEST(ParserFuzzTest, FaultsFile) {
 TEST(ParserFuzzTest, MechanismSideFile) {
   Fuzz("worlds/furniture/cabinet_door.yaml", 5, [](const std::string& path) {
     LoadWorldFile(std::filesystem::path(path).parent_path().parent_path().string() + "/kitchen.yaml");
+  });
+}
+
+// The mechanism's URDF (the cabinet: its carcass, door and joint) and the robot's, found through
+// the data folder (AJAR_DATA_DIR pointed at the copy).
+TEST(ParserFuzzTest, MechanismUrdf) {
+  Fuzz("worlds/furniture/cabinet_door.urdf", 6, [](const std::string& path) {
+    LoadWorldFile(std::filesystem::path(path).parent_path().parent_path().string() + "/kitchen.yaml");
+  });
+}
+
+TEST(ParserFuzzTest, RobotUrdf) {
+  Fuzz("worlds/robots/lwr4.urdf", 7, [](const std::string& path) {
+    const std::string worlds = std::filesystem::path(path).parent_path().parent_path().string();
+    setenv("AJAR_DATA_DIR", worlds.c_str(), 1);
+    try {
+      LoadWorldFile(worlds + "/kitchen.yaml");
+    } catch (...) {
+      unsetenv("AJAR_DATA_DIR");
+      throw;
+    }
+    unsetenv("AJAR_DATA_DIR");
   });
 }
 
