@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy   # the plots of `ajar plot quality` and `ajar tune-zone`
   chromium                                   # the end-to-end test of `ajar replay` (tests/replay/)
+  slurm-wlm munge                            # the Slurm job array test (scripts/slurm_single_node.sh)
 )
 # `ajar replay`'s viewer is bundled with npm packages (bench/replay/package-lock.json): Node.js and
 # npm, asked for by command, not by package, so that a Node.js from elsewhere (NodeSource's, whose

@@ -27,3 +27,13 @@ foreach(kind hold nan wrong_abi no_entry_point segv_update throwing_update)  # t
     AJAR_TEST_PLUGIN_${KIND}="$<TARGET_FILE:ajar_test_plugin_${kind}>")
   add_dependencies(sweep_e2e_tests ajar_test_plugin_${kind})
 endforeach()
+
+# A real Slurm run (scripts/slurm_single_node.sh): a single-node cluster on loopback, a job array
+# of `ajar bench --shard` submitted with sbatch, the shards' summary against the unsharded run's.
+# Label `slurm`; skipped (exit 77, said why) where it cannot run: not root, no slurm-wlm, or no
+# slurmd coming up.
+add_test(NAME slurm_job_array_of_shards
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm_single_node.sh $<TARGET_FILE:ajar>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_suite.yaml ${AJAR_TEST_TMPDIR}/slurm 4)
+set_tests_properties(slurm_job_array_of_shards PROPERTIES LABELS slurm SKIP_RETURN_CODE 77
+                     TIMEOUT 300 RUN_SERIAL TRUE)
