@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <fcntl.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -52,7 +53,10 @@ void WriteAll(int fd, const std::string& bytes) {
   _exit(kCrashedStatus);
 }
 
-[[noreturn]] void RunChild(const Suite& suite, const SuiteEpisode& e, int fd) {
+[[noreturn]] void RunChild(const Suite& suite, const SuiteEpisode& e, int fd, pid_t sweep) {
+  // The child ends with the sweep, however the sweep ends (a SIGKILL too): it would otherwise run
+  // its episode on, for nobody, holding the output file's lock (its descriptor is inherited).
+  if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || getppid() != sweep) _exit(kCrashedStatus);
   report_fd = fd;
   std::signal(SIGINT, SIG_IGN);
   std::signal(SIGTERM, SIG_IGN);
@@ -78,6 +82,7 @@ EpisodeProcess::EpisodeProcess(const Suite& suite, const SuiteEpisode& e)
   if (pipe2(ends, O_CLOEXEC) != 0)
     throw std::runtime_error(std::string("cannot make a pipe for an episode: ") +
                              std::strerror(errno));
+  const pid_t sweep = getpid();
   pid_ = fork();
   if (pid_ < 0) {
     const std::string why = std::strerror(errno);
@@ -88,7 +93,7 @@ EpisodeProcess::EpisodeProcess(const Suite& suite, const SuiteEpisode& e)
   }
   if (pid_ == 0) {
     close(ends[0]);
-    RunChild(suite, e, ends[1]);
+    RunChild(suite, e, ends[1], sweep);
   }
   close(ends[1]);
   fd_ = ends[0];
