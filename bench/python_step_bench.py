@@ -102,7 +102,8 @@ def main():
         wall = {}
         for jobs in (1, 2):
             t0 = time.perf_counter()
-            lines = ajar.bench(suite, jobs=jobs, out=pathlib.Path(folder) / "out.jsonl")
+            lines = ajar.bench(suite, jobs=jobs, out=pathlib.Path(folder) / "out.jsonl",
+                               force=True)
             wall[jobs] = time.perf_counter() - t0
         print("sweep, %d kitchen episodes by ajar.bench: %.2f s on 1 job, %.2f s on 2: %.2fx"
               % (len(lines), wall[1], wall[2], wall[1] / wall[2]))

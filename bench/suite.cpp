@@ -29,14 +29,6 @@ constexpr int kMaxRandomMechanisms = 100000;
 constexpr double kMaxPerturb = 0.9;  // a factor stays >= 0.1: a mass never reaches zero
 constexpr double kMaxEpisodes = 1e8;
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, ConfigProblem{"", "", "a readable file", "cannot open file"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // A name that can stand in a file name (the default output is bench-<suite name>.jsonl).
 bool IsPlainName(const std::string& name) {
   for (char c : name)
@@ -114,7 +106,7 @@ config::ParameterFile ParamsWith(const YAML::Node& params_file, const config::Wo
 // The grid's cross product (the last path varies fastest), each point checked.
 std::vector<ParamSetting> ReadGrid(std::optional<YamlValue> grid, const config::WorldSpec& world) {
   if (!grid) return {ParamSetting{{}, world.params}};
-  const YAML::Node params_file = YAML::Load(ReadText(world.params_path));
+  const YAML::Node params_file = YAML::Load(ReadFileBytes(world.params_path));
   std::vector<std::vector<GridValue>> axes;
   YamlMap map = grid->Map();
   for (auto& [path, field] : map.Entries()) {
@@ -357,6 +349,7 @@ SuiteGroup ReadGroup(YamlMap g, const std::string& suite_path,
   }
   files_read->push_back(world->path);
   files_read->push_back(world->params_path);
+  files_read->push_back(world->robot.urdf_path);  // a shipped model's is named by no file
   group.mechanisms = ReadMechanisms(g, world, group.world, suite_path, files_read);
   group.controllers = ReadControllers(g.Find("controllers"), *world);
   if (const std::optional<YamlValue> start = g.Find("start"))
@@ -473,7 +466,9 @@ Suite LoadSuite(const std::string& path) {
   }
   top.Finish();
   std::string canonical = Expand(&suite);
-  for (const std::string& file : files_read) canonical += ReadText(file);
+  canonical += "ajar " AJAR_VERSION " schema " + std::to_string(kEpisodeSchemaVersion) + "\n";
+  suite.inputs = CollectInputFiles(files_read);
+  for (const InputFile& file : suite.inputs) canonical += file.hash + '\n';
   AppendHex(StableHash(canonical), &suite.hash);
   return suite;
 }
@@ -499,7 +494,7 @@ void SetMechanismValues(const MechanismValues& values, config::MechanismSpec* m)
 
 config::ParameterFile ParamsWithOverrides(const config::WorldSpec& world,
                                           const std::vector<ParamOverride>& overrides) {
-  YAML::Node tree = YAML::Load(ReadText(world.params_path));
+  YAML::Node tree = YAML::Load(ReadFileBytes(world.params_path));
   std::string with;
   for (const ParamOverride& o : overrides) {
     std::vector<std::string> parts;
@@ -565,13 +560,20 @@ sim::EpisodeResult RunSuiteEpisode(const Suite& suite, const SuiteEpisode& e) {
   } catch (const std::exception& error) {
     // One episode that cannot run (a perturbed mechanism a URDF or a check rejects, say) is a
     // result of its own: the sweep goes on with the next.
-    sim::EpisodeResult failed;
-    failed.world = world.path;
-    failed.mechanism = world.mechanisms.at(static_cast<std::size_t>(index)).name;
-    failed.controller = EpisodeControllerName(suite, e);
-    failed.reason = std::string("error: ") + error.what();
-    return failed;
+    return FailedEpisodeResult(suite, e, std::string("error: ") + error.what());
   }
+}
+
+sim::EpisodeResult FailedEpisodeResult(const Suite& suite, const SuiteEpisode& e,
+                                       std::string reason) {
+  const SuiteGroup& group = suite.groups.at(static_cast<std::size_t>(e.group));
+  const SuiteMechanism& mech = group.mechanisms.at(static_cast<std::size_t>(e.mechanism));
+  sim::EpisodeResult failed;
+  failed.world = mech.world->path;
+  failed.mechanism = mech.world->mechanisms.at(static_cast<std::size_t>(mech.index)).name;
+  failed.controller = EpisodeControllerName(suite, e);
+  failed.reason = std::move(reason);
+  return failed;
 }
 
 }  // namespace ajar::bench

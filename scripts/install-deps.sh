@@ -11,6 +11,7 @@ packages=(
   python3 python3-matplotlib python3-numpy   # the plots of `ajar plot quality` and `ajar tune-zone`
   python3-dev pybind11-dev python3-pybind11 python3-pytest   # the Python package (python/) and its tests
   chromium                                   # the end-to-end test of `ajar replay` (tests/replay/)
+  slurm-wlm munge                            # the Slurm job array test (scripts/slurm_single_node.sh)
 )
 # `ajar replay`'s viewer is bundled with npm packages (bench/replay/package-lock.json): Node.js and
 # npm, asked for by command, not by package, so that a Node.js from elsewhere (NodeSource's, whose

@@ -235,17 +235,20 @@ class Episode:
                              self._core._traceback() or None)
 
 
-def bench(suite_path, jobs=2, out=None, resume=False, controller=None):
-    """Runs a suite (bench/suites/README.md) as `ajar bench SUITE --out OUT --jobs N [--resume]`
-    and returns the output file's JSON lines as dicts (one per episode, by id order of writing).
+def bench(suite_path, jobs=2, out=None, resume=False, controller=None, force=False):
+    """Runs a suite (bench/suites/README.md) as `ajar bench SUITE --out OUT --jobs N [--resume]
+    [--force]` and returns the output file's JSON lines as dicts (one per episode, by id order of
+    writing).
 
-    out=None writes bench-<suite name>.jsonl in the working folder, as the program does.
+    out=None writes bench-<suite name>.jsonl in the working folder, as the program does. As the
+    program, it locks the file, refuses one that already holds lines (RuntimeError naming
+    --resume and --force) unless `resume` or `force`, and lists the suite's inputs beside it.
     `controller`: an ajar.Controller subclass (or a callable making one) run in place of every
     group's law, as --controller-plugin does. The episodes run on `jobs` threads with the
     interpreter's lock released (a Python controller takes it for each of its calls).
     """
     lines = _ajar._bench(os.fspath(suite_path), int(jobs), "" if out is None else os.fspath(out),
-                         bool(resume), controller)
+                         bool(resume), bool(force), controller)
     return [json.loads(line) for line in lines]
 
 

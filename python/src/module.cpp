@@ -33,6 +33,7 @@
 #include "result_json.h"
 #include "suite.h"
 #include "suite_runner.h"
+#include "sweep_output.h"
 #include "summary.h"
 
 namespace ajar::python {
@@ -403,7 +404,7 @@ class StepEpisode {
 // `ajar bench SUITE --out OUT --jobs N [--resume] --quiet`, its lines returned as JSON texts: the
 // suite runner's pieces as BenchCommand::Run puts them together (no shard, no progress, no table).
 std::vector<std::string> Bench(const std::string& suite_path, int jobs, const std::string& out_arg,
-                               bool resume, const py::object& controller) {
+                               bool resume, bool force, const py::object& controller) {
   if (jobs < 1) throw py::value_error("jobs: expected an integer >= 1");
   bench::Suite suite = bench::LoadSuite(suite_path);
   if (!controller.is_none()) {
@@ -416,21 +417,23 @@ std::vector<std::string> Bench(const std::string& suite_path, int jobs, const st
   const std::string out = out_arg.empty() ? bench::DefaultOutputPath(suite, shard) : out_arg;
   {
     py::gil_scoped_release release;
-    bool cut_torn_line = false;
-    const std::set<long> done =
-        resume ? bench::PrepareResume(out, suite, shard, &cut_torn_line) : std::set<long>{};
+    // As BenchCommand::Run: the output locked, a file with lines refused unless resumed or
+    // forced, the inputs listed beside it. Episodes run in this process's threads (a Python
+    // controller cannot run in a forked child).
+    bench::SweepOutput output(out, resume  ? bench::OutputMode::kResume
+                                   : force ? bench::OutputMode::kForce
+                                           : bench::OutputMode::kNew);
+    const bench::ResumeState resumed =
+        resume ? bench::PrepareResume(&output, suite, shard, /*rerun_crashed=*/false)
+               : bench::ResumeState{};
+    if (output.regular()) bench::WriteInputsFile(out, suite);
     std::vector<long> ids;
     for (const bench::SuiteEpisode& e : suite.episodes)
-      if (done.count(e.id) == 0) ids.push_back(e.id);
-    std::FILE* file = std::fopen(out.c_str(), resume ? "ab" : "wb");
-    if (file == nullptr) throw std::runtime_error(out + ": cannot open for writing");
-    try {
-      bench::RunSweep(suite, ids, jobs, file, nullptr);
-    } catch (...) {
-      std::fclose(file);
-      throw;
-    }
-    std::fclose(file);
+      if (resumed.done.count(e.id) == 0) ids.push_back(e.id);
+    bench::SweepOptions options;
+    options.jobs = jobs;
+    bench::RunSweep(suite, ids, options, output.file(), nullptr);
+    output.Checkpoint();
   }
   std::vector<std::string> lines;
   for (const nlohmann::ordered_json& record : bench::ReadJsonLines(out).records)

@@ -36,6 +36,14 @@ def test_bench_gives_the_programs_lines(tmp_path, root, ajar_program):
     # --resume: nothing left to run, the same lines.
     again = ajar.bench(suite, jobs=2, out=tmp_path / "ours.jsonl", resume=True)
     assert [l["id"] for l in again] == [l["id"] for l in ours]
+    # As the program: a file with lines is not overwritten unless asked.
+    try:
+        ajar.bench(suite, jobs=2, out=tmp_path / "ours.jsonl")
+    except RuntimeError as error:
+        assert "--resume" in str(error) and "--force" in str(error), str(error)
+    else:
+        raise AssertionError("overwrote a sweep's output")
+    assert len(ajar.bench(suite, jobs=2, out=tmp_path / "ours.jsonl", force=True)) == 4
     # The table: `ajar summary --json`'s rows.
     rows = ajar.summary([tmp_path / "ours.jsonl"])
     table = json.loads(subprocess.run(
