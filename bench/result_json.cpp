@@ -14,6 +14,7 @@ nlohmann::json ToJson(const sim::EpisodeResult& r) {
       {"opening_unit", r.opening_unit},
       {"time_s", r.time_s},
       {"peak_force_N", r.peak_force_N},
+      {"start_peak_force_N", r.start_peak_force_N},
       {"perp_force_ratio", r.perp_force_ratio},
       {"p99_force_N", r.p99_force_N},
       {"force_above_limit_share", r.force_above_limit_share
@@ -31,6 +32,8 @@ nlohmann::json ToJson(const sim::EpisodeResult& r) {
       {"sim_time_s", r.sim_time_s},
       {"wall_time_s", r.wall_time_s},
   };
+  // Only when a joint is bounded: the lines of every shipped arm stay as they were.
+  if (!r.stiffness_bound.empty()) j["stiffness_bound"] = r.stiffness_bound;
   if (r.approached) {
     j["plan_time_ms"] = r.plan_time_ms;
     j["approach_time_s"] = r.approach_time_s;

@@ -47,6 +47,7 @@ void PrintSummary(const sim::EpisodeResult& r) {
                 "%.3f m from its critical zone\n",
                 r.base_travel_m, r.base_rotation_deg, r.min_arm_base_distance_m,
                 r.min_arm_zone_distance_m);
+  if (!r.stiffness_bound.empty()) std::printf("  note: %s\n", r.stiffness_bound.c_str());
 }
 
 }  // namespace

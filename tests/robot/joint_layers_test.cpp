@@ -62,7 +62,7 @@ ControllerParams Impedance(double stiffness_Nm_per_rad, double damping_ratio) {
 
 TEST(JointImpedanceLayerTest, SpringDamperAndGravityWorkedOutByHand) {
   const geometry::KinematicChain chain = PlanarArm();
-  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W());
+  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W(), kDt);
   const VectorJ q_d = kQ + Q2(0.01, -0.02), qdot = Q2(0.1, -0.2);
   const VectorJ& tau = layer.Update(kQ, qdot, q_d, Eigen::Isometry3d::Identity());
   const double D1 = 2 * 0.7 * std::sqrt(100 * 1.35), D2 = 2 * 0.7 * std::sqrt(100 * 0.4725 / 1.7);
@@ -76,7 +76,7 @@ TEST(JointImpedanceLayerTest, SpringDamperAndGravityWorkedOutByHand) {
 // W's -y is the base's -x: -|g| (1.5 s1 + 0.5 s12, 0.5 s12) = (-1.5 |g|, 0)).
 TEST(JointImpedanceLayerTest, AtTheSetPointItHoldsGravitySeenFromTheBase) {
   const geometry::KinematicChain chain = PlanarArm();
-  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W());
+  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W(), kDt);
   const VectorJ& tau = layer.Update(kQ, VectorJ::Zero(2), kQ, Eigen::Isometry3d::Identity());
   EXPECT_LT((tau - Eigen::Vector2d(0.5 * kPlanarG, 0.5 * kPlanarG)).norm(), 1e-12);
   const Eigen::Isometry3d X_WB(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
@@ -88,7 +88,7 @@ TEST(JointImpedanceLayerTest, AtTheSetPointItHoldsGravitySeenFromTheBase) {
 // (gravity alone) is not. Both over: both held, each at its own sign.
 TEST(JointImpedanceLayerTest, TheTorqueIsSaturatedAtTheEffortLimits) {
   const geometry::KinematicChain chain = PlanarArm();
-  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W());
+  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W(), kDt);
   const VectorJ& tau = layer.Update(kQ, VectorJ::Zero(2), kQ + Q2(0.3, 0), Eigen::Isometry3d::Identity());
   EXPECT_EQ(tau[0], 30.0);
   EXPECT_NEAR(tau[1], 0.5 * kPlanarG, 1e-12);
@@ -104,7 +104,7 @@ TEST(JointImpedanceLayerTest, TheTorqueIsSaturatedAtTheEffortLimits) {
 TEST(JointImpedanceLayerTest, ParametersItCannotUseAreAConfigErrorNamingTheField) {
   const geometry::KinematicChain chain = PlanarArm();
   try {
-    JointImpedanceLayer layer(chain, Impedance(100, 0), PlanarGravity_W());
+    JointImpedanceLayer layer(chain, Impedance(100, 0), PlanarGravity_W(), kDt);
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.field(), "damping_ratio");
@@ -115,7 +115,7 @@ TEST(JointImpedanceLayerTest, ParametersItCannotUseAreAConfigErrorNamingTheField
 
 TEST(JointImpedanceLayerTest, UpdateDoesNotAllocate) {
   const geometry::KinematicChain chain = PlanarArm();
-  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W());
+  JointImpedanceLayer layer(chain, Impedance(100, 0.7), PlanarGravity_W(), kDt);
   VectorJ q = kQ;
   const VectorJ qdot = Q2(0.1, -0.1);
   test_support::AllocationCounter counter;
@@ -284,6 +284,63 @@ TEST(JointServoTest, UpdateDoesNotAllocate) {
   }
   EXPECT_EQ(counter.Stop(), 0);
   EXPECT_TRUE(std::isfinite(sum));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The stiffness bound (law_params.h's ImpedanceStiffness). h_lim(0.7) = 2 (sqrt(1.49) - 0.7) =
+// 1.0413111231467; h_lim(1) = 2 (sqrt(2) - 1). On the planar arm (M11 = 1.7 + c2,
+// M12 = 0.35 + 0.5 c2, M22 = 0.35) the joint inertias m_11 = M11 - M12^2 / M22 and
+// m_22 = M22 - M12^2 / M11 are smallest with the arm stretched (c2 = 1, the zero configuration):
+// m_11 = 2.7 - 0.7225 / 0.35 = 0.635714..., m_22 = 0.35 - 0.7225 / 2.7 = 0.082407...
+
+TEST(ImpedanceStiffnessTest, TheStabilityLimitWorkedOutByHand) {
+  EXPECT_NEAR(ImpedanceStabilityLimit(0.7), 1.0413111231467, 1e-12);
+  EXPECT_NEAR(ImpedanceStabilityLimit(1.0), 2 * (std::sqrt(2.0) - 1), 1e-12);
+  // At h_lim the step's characteristic polynomial has the root -1: 1 + tr + det = 0.
+  for (const double zeta : {0.1, 0.7, 2.0}) {
+    const double h = ImpedanceStabilityLimit(zeta);
+    EXPECT_NEAR(1 + (2 - 2 * zeta * h - h * h) + (1 - 2 * zeta * h), 0, 1e-12) << zeta;
+  }
+}
+
+TEST(ImpedanceStiffnessTest, EachJointIsBoundedByItsSmallestInertia) {
+  const geometry::KinematicChain chain = PlanarArm();
+  const double m11 = 2.7 - 0.7225 / 0.35, m22 = 0.35 - 0.7225 / 2.7;
+  const double h = kImpedanceStabilityShare * ImpedanceStabilityLimit(0.7);
+  const double scale = h * h / (kDt * kDt);
+  const ImpedanceStiffness stiffness =
+      ImpedanceStiffnessOf(Impedance(1e5, 0.7).impedance, chain, kDt);
+  EXPECT_NEAR(stiffness.min_inertia_kg_m2[0], m11, 1e-12);
+  EXPECT_NEAR(stiffness.min_inertia_kg_m2[1], m22, 1e-12);
+  EXPECT_NEAR(stiffness.limit_Nm_per_rad[0], m11 * scale, 1e-6);  // 387745 N m/rad
+  EXPECT_NEAR(stiffness.limit_Nm_per_rad[1], m22 * scale, 1e-6);  // 50263 N m/rad
+  EXPECT_EQ(stiffness.applied_Nm_per_rad[0], 1e5);                // below its limit
+  EXPECT_NEAR(stiffness.applied_Nm_per_rad[1], m22 * scale, 1e-6);
+  EXPECT_TRUE(stiffness.bounded());
+  EXPECT_EQ(stiffness.Describe(chain, kDt),
+            "joint stiffness bounded by the stability limit at 1000 Hz: j2 100000 -> 5.026e+04 "
+            "N m/rad (8.24e-02 kg m^2)");
+}
+
+TEST(ImpedanceStiffnessTest, BelowTheLimitTheFilesStiffnessIsAppliedAsItIs) {
+  const geometry::KinematicChain chain = PlanarArm();
+  const ImpedanceStiffness stiffness =
+      ImpedanceStiffnessOf(Impedance(100, 0.7).impedance, chain, kDt);
+  EXPECT_FALSE(stiffness.bounded());
+  EXPECT_EQ(stiffness.applied_Nm_per_rad, stiffness.requested_Nm_per_rad);
+  EXPECT_EQ(stiffness.Describe(chain, kDt), "");
+}
+
+TEST(ImpedanceStiffnessTest, TheLayerAppliesTheBoundedStiffnessItReports) {
+  // At rest 0.1 mrad from the set-point on j2: tau_2 = K_2 1e-4 + g_2 (5.0 + 4.9 N m, unsaturated).
+  const geometry::KinematicChain chain = PlanarArm();
+  ControllerParams params = Impedance(1e5, 0.7);
+  JointImpedanceLayer layer(chain, params, PlanarGravity_W(), kDt);
+  const VectorJ q_d = kQ + Q2(0, 1e-4);
+  const VectorJ tau = layer.Update(kQ, VectorJ::Zero(2), q_d, Eigen::Isometry3d::Identity());
+  EXPECT_NEAR(tau[1] - PlanarGravityTorques(kQ)[1],
+              layer.stiffness().applied_Nm_per_rad[1] * 1e-4, 1e-9);
+  EXPECT_LT(layer.stiffness().applied_Nm_per_rad[1], 1e5);
 }
 
 }  // namespace

@@ -234,6 +234,8 @@ void Episode::Impl::Build(const VectorJ& q_start) {
   robot = std::make_unique<SimulatedRobot>(sim.get(), world, spec, chain,
                                            platform ? &*platform : nullptr);
   if (from_home && robot->servo() != nullptr) robot->servo()->Reset(q_start);
+  if (robot->impedance() != nullptr)
+    result.stiffness_bound = robot->impedance()->stiffness().Describe(chain, world.time_step_s);
 }
 
 bool Episode::Impl::MakeController() {

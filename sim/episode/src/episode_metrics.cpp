@@ -126,6 +126,7 @@ void EpisodeMetrics::ObserveHandle(double time_s, const Eigen::Vector3d& p_WH,
   handle_travel_m_ += (p_WH - p_WH_last_).norm();
   p_WH_last_ = p_WH;
   const double force = f_WH.norm();
+  if (time_s <= kForceSettleTime_s) start_peak_force_N_ = std::max(start_peak_force_N_, force);
   if (time_s > kForceSettleTime_s) {
     peak_force_N_ = std::max(peak_force_N_, force);
     const double f_perp_N = (f_WH - f_WH.dot(tangent_W) * tangent_W).norm();
@@ -150,6 +151,7 @@ void EpisodeMetrics::ObserveGraspLoss(const Eigen::Vector3d& f_WH) {
 
 void EpisodeMetrics::WriteTo(EpisodeResult* result) const {
   result->peak_force_N = peak_force_N_;
+  result->start_peak_force_N = start_peak_force_N_;
   result->perp_force_ratio = perp_count_ > 0 ? perp_sum_ / static_cast<double>(perp_count_) : 0.0;
   result->max_estimate_error_deg = max_estimate_error_deg_;
   const long settled = static_cast<long>(settled_forces_N_.size());

@@ -95,6 +95,7 @@ class EpisodeMetrics {
   double min_limit_margin_rad_ = 0;
   std::optional<double> force_limit_N_;
   double peak_force_N_ = 0;
+  double start_peak_force_N_ = 0;  // over the first kForceSettleTime_s
   double perp_sum_ = 0;
   long perp_count_ = 0;
   // Steps after the first 20 ms: their handle force magnitudes (for the 99th percentile), how

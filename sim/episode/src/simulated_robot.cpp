@@ -17,7 +17,8 @@ SimulatedRobot::SimulatedRobot(physics::BulletWorld* sim, const config::WorldSpe
     servo_ = std::make_unique<robot::JointServo>(chain, spec.servo, world.gravity_W,
                                                  world.time_step_s);
   else
-    impedance_ = std::make_unique<robot::JointImpedanceLayer>(chain, world.params, world.gravity_W);
+    impedance_ = std::make_unique<robot::JointImpedanceLayer>(chain, world.params, world.gravity_W,
+                                                             world.time_step_s);
   // Before the first step the arm's layer holds it where it was placed (its set-point its own
   // position), so the torque sensors read that holding torque, g(q) at rest: a zero reading
   // would be a phantom push of the arm's weight on the handle.

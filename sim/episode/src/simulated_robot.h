@@ -45,6 +45,8 @@ class SimulatedRobot {
   const controller::VectorJ& applied_torques_Nm() const { return applied_tau_Nm_; }
   /// A velocity-controlled arm's servo; nullptr for a torque-controlled arm.
   robot::JointServo* servo() { return servo_.get(); }
+  /// A torque-controlled arm's joint impedance; nullptr for a velocity-controlled arm.
+  const robot::JointImpedanceLayer* impedance() const { return impedance_.get(); }
   bool has_platform() const { return platform_ != nullptr; }
   /// Physics steps so far.
   long steps() const { return steps_; }

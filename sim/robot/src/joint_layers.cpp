@@ -9,8 +9,12 @@ namespace ajar::robot {
 
 JointImpedanceLayer::JointImpedanceLayer(const geometry::KinematicChain& chain,
                                          const ControllerParams& params,
-                                         const Eigen::Vector3d& gravity_W)
-    : chain_(chain), gravity_W_(gravity_W), impedance_(ImpedanceLaw(params, chain)), data_(chain) {
+                                         const Eigen::Vector3d& gravity_W, double time_step_s)
+    : chain_(chain),
+      gravity_W_(gravity_W),
+      stiffness_(ImpedanceStiffnessOf(params.impedance, chain, time_step_s)),
+      impedance_(ImpedanceLaw(params, chain, stiffness_)),
+      data_(chain) {
   const int n = chain.num_joints();
   ThrowIfInvalid("JointImpedanceLayer", impedance_.Validate(n));
   g_.resize(n);

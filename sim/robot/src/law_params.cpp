@@ -1,6 +1,12 @@
 #include "ajar/robot/law_params.h"
 
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
 #include <initializer_list>
+#include <limits>
+#include <random>
+#include <sstream>
 #include <string_view>
 #include <utility>
 
@@ -95,13 +101,79 @@ controller::StallMonitorParams GiveUpLaw(const ControllerParams& params) {
 }
 
 controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
-                                              const geometry::KinematicChain& chain) {
+                                              const geometry::KinematicChain& chain,
+                                              double time_step_s) {
+  return ImpedanceLaw(params, chain, ImpedanceStiffnessOf(params.impedance, chain, time_step_s));
+}
+
+controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
+                                              const geometry::KinematicChain& chain,
+                                              const ImpedanceStiffness& stiffness) {
   controller::JointImpedanceParams law;
-  law.stiffness_Nm_per_rad =
-      controller::VectorJ::Constant(chain.num_joints(), params.impedance.stiffness_Nm_per_rad);
+  law.stiffness_Nm_per_rad = stiffness.applied_Nm_per_rad;
   law.damping_ratio = params.impedance.damping_ratio;
   law.torque_limit_Nm = chain.effort_limits();
   return law;
+}
+
+double ImpedanceStabilityLimit(double damping_ratio) {
+  const double zeta = damping_ratio;
+  return 2 * (std::sqrt(zeta * zeta + 1) - zeta);
+}
+
+bool ImpedanceStiffness::bounded() const {
+  return (applied_Nm_per_rad.array() < requested_Nm_per_rad.array()).any();
+}
+
+std::string ImpedanceStiffness::Describe(const geometry::KinematicChain& chain,
+                                         double time_step_s) const {
+  if (!bounded()) return "";
+  std::ostringstream out;
+  out << "joint stiffness bounded by the stability limit at " << std::setprecision(4)
+      << 1 / time_step_s << " Hz:";
+  const char* sep = " ";
+  for (int i = 0; i < applied_Nm_per_rad.size(); ++i) {
+    if (!(applied_Nm_per_rad[i] < requested_Nm_per_rad[i])) continue;
+    out << sep << chain.joints()[static_cast<std::size_t>(i)].name << " "
+        << std::setprecision(6) << requested_Nm_per_rad[i] << " -> " << std::setprecision(4)
+        << applied_Nm_per_rad[i] << " N m/rad (" << std::setprecision(2) << std::scientific
+        << min_inertia_kg_m2[i] << std::defaultfloat << " kg m^2)";
+    sep = ", ";
+  }
+  return out.str();
+}
+
+ImpedanceStiffness ImpedanceStiffnessOf(const ImpedanceParams& impedance,
+                                        const geometry::KinematicChain& chain,
+                                        double time_step_s) {
+  const int n = chain.num_joints();
+  const controller::JointLimits limits = chain.limits();
+  ImpedanceStiffness out;
+  out.requested_Nm_per_rad = controller::VectorJ::Constant(n, impedance.stiffness_Nm_per_rad);
+  out.min_inertia_kg_m2 =
+      controller::VectorJ::Constant(n, std::numeric_limits<double>::infinity());
+  geometry::KinematicsData data(chain);
+  controller::MatrixJ M(n, n);
+  controller::VectorJ q(n);
+  // std::mt19937_64's sequence is fixed by the standard (its distributions are not): the same
+  // configurations, and so the same bound, on every platform.
+  std::mt19937_64 random(0x616a6172);
+  for (int sample = 0; sample <= kImpedanceInertiaSamples; ++sample) {
+    for (int i = 0; i < n; ++i) {
+      const double u = sample == 0 ? 0.5 : static_cast<double>(random() >> 11) * 0x1p-53;
+      q[i] = sample == 0 ? std::clamp(0.0, limits.lower[i], limits.upper[i])
+                         : limits.lower[i] + u * (limits.upper[i] - limits.lower[i]);
+    }
+    geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q, &data);
+    geometry::MassMatrix(chain, data, &M);
+    const controller::MatrixJ M_inv = M.ldlt().solve(controller::MatrixJ::Identity(n, n));
+    for (int i = 0; i < n; ++i)
+      out.min_inertia_kg_m2[i] = std::min(out.min_inertia_kg_m2[i], 1 / M_inv(i, i));
+  }
+  const double h = kImpedanceStabilityShare * ImpedanceStabilityLimit(impedance.damping_ratio);
+  out.limit_Nm_per_rad = out.min_inertia_kg_m2 * (h * h / (time_step_s * time_step_s));
+  out.applied_Nm_per_rad = out.requested_Nm_per_rad.cwiseMin(out.limit_Nm_per_rad);
+  return out;
 }
 
 controller::CartesianSetpointParams MobileCartesianLaw(const MobileControllerParams& mobile,

@@ -3,15 +3,6 @@
 #include "ajar/robot/law_params.h"
 
 namespace ajar::robot {
-namespace {
-
-controller::VectorJ Uniform(int n, double value) {
-  controller::VectorJ v(n);
-  v.setConstant(value);
-  return v;
-}
-
-}  // namespace
 
 SetpointRobotController::SetpointRobotController(ControllerKind kind,
                                                  const ControllerParams& params,
@@ -29,10 +20,12 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind,
       estimator_(params.estimator),
       search_(StartupSearchLaw(params, kind)),
       give_up_(GiveUpLaw(params)),
-      joint_law_(JointLaw(params),
-                 Uniform(chain.num_joints(), params.impedance.stiffness_Nm_per_rad), limits_),
+      // The stiffness the robot's impedance layer applies (bounded at the layer's rate, the
+      // control period here), so the laws' force belief K_q (q_d - q) is the layer's.
+      joint_law_(JointLaw(params), ImpedanceLaw(params, chain, control_period_s).stiffness_Nm_per_rad,
+                 limits_),
       follow_law_(FollowLaw(params),
-                  Uniform(chain.num_joints(), params.impedance.stiffness_Nm_per_rad), limits_),
+                  ImpedanceLaw(params, chain, control_period_s).stiffness_Nm_per_rad, limits_),
       data_(chain),
       data_d_(chain) {
   const int n = chain.num_joints();

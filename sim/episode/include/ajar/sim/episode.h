@@ -39,6 +39,9 @@ struct EpisodeResult {
   /// but the contacts count from the hand-over.
   double time_s = 0;
   double peak_force_N = 0;  ///< largest handle force after the first 20 ms
+  /// Largest handle force in the first 20 ms after the hand-over, which peak_force_N leaves out:
+  /// what the start itself costs (a start the arm cannot hold shows here first).
+  double start_peak_force_N = 0;
   /// Mean share |f_perp| / |f| of the handle force orthogonal to the true motion direction, over
   /// the steps after the first 20 ms with |f| > 1 N.
   double perp_force_ratio = 0;
@@ -61,6 +64,9 @@ struct EpisodeResult {
   double arm_contact_time_s = 0;
   double max_contact_force_N = 0;
   std::string first_contact;  ///< "<body> ~ <body>" of the first contact, empty if none
+  /// The joints whose impedance stiffness the layer's stability limit bounds, and to what
+  /// (robot::ImpedanceStiffness::Describe); empty when none is (every shipped arm).
+  std::string stiffness_bound;
   /// Of arm_contact_time_s, the time during which a mobile robot's platform ("base/...") touched
   /// something, and the first such contact.
   double base_contact_time_s = 0;

@@ -6,7 +6,9 @@
 // JointImpedanceLayer: a torque-controlled arm's joint impedance (the LWR's), taking joint
 // set-points q_d (CommandMode::kJointSetpoint):
 //   tau = K_q (q_d - q) - D_q qdot + g(q), saturated at the effort limits
-// (controller/joint_impedance.h; K_q and zeta from the parameter file's `impedance:`).
+// (controller/joint_impedance.h; K_q and zeta from the parameter file's `impedance:`). The law is
+// explicit in time, so each joint's K_q is bounded by its stability limit at the step
+// (law_params.h's ImpedanceStiffness: a light link, a bare flange, would otherwise diverge).
 //
 // JointServo: the joint servo of a velocity-controlled arm: the robot's own stiff low-level control under
 // whatever commands its joint velocities (an industrial arm's "speedj"). Not the user's controller:
@@ -26,6 +28,7 @@
 #include "ajar/controller/joint_impedance.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/robot/controller_params.h"
+#include "ajar/robot/law_params.h"
 #include "ajar/robot/robot_spec.h"
 
 namespace ajar::robot {
@@ -33,18 +36,24 @@ namespace ajar::robot {
 class JointImpedanceLayer {
  public:
   /// `chain` must outlive the layer; stiffness and damping ratio from `params` (`impedance:`,
-  /// law_params.h's ImpedanceLaw). Throws ConfigError on a law JointImpedanceParams rejects.
+  /// law_params.h's ImpedanceLaw), the stiffness bounded by the layer's stability limit at its
+  /// step `time_step_s` (ImpedanceStiffnessOf). Throws ConfigError on a law JointImpedanceParams
+  /// rejects.
   JointImpedanceLayer(const geometry::KinematicChain& chain, const ControllerParams& params,
-                      const Eigen::Vector3d& gravity_W);
+                      const Eigen::Vector3d& gravity_W, double time_step_s);
   /// Torques (n x 1, N m) for measured q, qdot, the set-point q_d (n x 1) and the arm base's pose.
   const controller::VectorJ& Update(const controller::VectorJ& q, const controller::VectorJ& qdot,
                                     const controller::VectorJ& q_d,
                                     const Eigen::Isometry3d& X_WB) noexcept;
   int saturated_joints() const { return command_.saturated_joints; }
+  /// The stiffness it applies, and what it was asked for (ImpedanceStiffness::Describe says
+  /// which joints the stability limit bounds).
+  const ImpedanceStiffness& stiffness() const { return stiffness_; }
 
  private:
   const geometry::KinematicChain& chain_;
   Eigen::Vector3d gravity_W_;
+  ImpedanceStiffness stiffness_;
   controller::JointImpedanceParams impedance_;
   geometry::KinematicsData data_;
   controller::VectorJ g_;

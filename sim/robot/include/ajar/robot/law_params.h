@@ -13,6 +13,7 @@
 // and names a problem by the file's field: the file reader calls it once, so that nothing it
 // accepts fails first in an episode.
 #include <optional>
+#include <string>
 
 #include "ajar/controller/follow_setpoint.h"
 #include "ajar/controller/joint_impedance.h"
@@ -36,9 +37,58 @@ controller::DirectionSearchParams StartupSearchLaw(const ControllerParams& param
                                                    ControllerKind kind);
 /// The stall monitor: `give_up`, with startup_search.stall_scale.
 controller::StallMonitorParams GiveUpLaw(const ControllerParams& params);
-/// The joint impedance layer of `chain`: `impedance` on every joint, the model's effort limits.
+
+/// The stiffness K_q a joint impedance applies, explicit in time, at a time step dt: the spring-
+/// damper of a joint of inertia m stays stable only while h = sqrt(K / m) dt is below
+/// h_lim(zeta) = 2 (sqrt(zeta^2 + 1) - zeta): the step of m x'' = -K x - D x', D = 2 zeta sqrt(K m),
+/// as the simulator integrates it (semi-implicit Euler) has the characteristic polynomial
+/// z^2 - (2 - 2 zeta h - h^2) z + (1 - 2 zeta h), whose roots leave the unit circle at
+/// 4 - 4 zeta h - h^2 = 0 (the other condition, zeta h < 1, is then met); 1.04 at the shipped
+/// zeta 0.7. A light link (a bare
+/// flange of 1e-3 kg m^2 about its axis) passes it at 1 kHz from about 1000 N m/rad and then
+/// diverges in a few steps. So each joint's K is bounded by
+///   K_max = (kImpedanceStabilityShare h_lim / dt)^2 m_min,
+/// m_min the smallest inertia the joint sees, 1 / (M^-1)_ii, over the zero configuration and
+/// kImpedanceInertiaSamples seeded random ones within the limits. The bound is reported
+/// (Describe), never applied silently.
+struct ImpedanceStiffness {
+  controller::VectorJ requested_Nm_per_rad;  ///< the parameter file's K_q (n x 1)
+  controller::VectorJ limit_Nm_per_rad;      ///< K_max of each joint (n x 1)
+  controller::VectorJ applied_Nm_per_rad;    ///< min(requested, limit) (n x 1)
+  controller::VectorJ min_inertia_kg_m2;     ///< m_min of each joint (n x 1)
+  /// Whether some joint's requested stiffness is above its limit.
+  bool bounded() const;
+  /// "" when nothing is bounded; else one line naming each bounded joint of `chain`: "joint
+  /// stiffness bounded by the stability limit at 1000 Hz: iiwa_joint_7 2000 -> 608 N m/rad
+  /// (1.00e-03 kg m^2)".
+  std::string Describe(const geometry::KinematicChain& chain, double time_step_s) const;
+};
+
+/// Share of the stability limit h_lim that K_max uses (margin for the coupling between joints
+/// and the grasp, which the per-joint analysis leaves out).
+inline constexpr double kImpedanceStabilityShare = 0.75;
+/// Random configurations the smallest joint inertia is looked for in (besides zero).
+inline constexpr int kImpedanceInertiaSamples = 128;
+
+/// The stability limit h_lim(zeta) of ImpedanceStiffness (zeta > 0).
+double ImpedanceStabilityLimit(double damping_ratio);
+
+/// ImpedanceStiffness of `chain` under `impedance` at `time_step_s` (> 0).
+ImpedanceStiffness ImpedanceStiffnessOf(const ImpedanceParams& impedance,
+                                        const geometry::KinematicChain& chain,
+                                        double time_step_s);
+
+/// The joint impedance layer of `chain` stepped every `time_step_s`: `impedance` on every joint,
+/// bounded by the layer's stability limit (ImpedanceStiffnessOf), the model's effort limits.
 controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
-                                              const geometry::KinematicChain& chain);
+                                              const geometry::KinematicChain& chain,
+                                              double time_step_s);
+
+/// The same law with the stiffness `stiffness` (its applied_Nm_per_rad).
+controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
+                                              const geometry::KinematicChain& chain,
+                                              const ImpedanceStiffness& stiffness);
+
 /// The mobile manipulator's eqs. (4)-(5): `mobile.cartesian` with pinv_damping.
 controller::CartesianSetpointParams MobileCartesianLaw(const MobileControllerParams& mobile,
                                                        double pinv_damping);

@@ -1,0 +1,65 @@
+// End-to-end: a robot as users bring it (tests/data/iiwa_spheres: an iiwa 14-class description
+// written the way public ones are, with overlapping collision spheres, a bare 1.2 kg flange of
+// 1e-3 kg m^2 about its axis, package:// meshes, vendor tags) on the default world's mechanisms.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "ajar/config/world_file.h"
+#include "ajar/sim/episode.h"
+#include "test_worlds.h"
+
+namespace ajar::sim {
+namespace {
+
+using config::WorldSpec;
+
+std::string UserRobotWorldPath() {
+  return testing::SourcePath("tests/data/iiwa_spheres/config/world.yaml");
+}
+
+class UserRobotTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    world_ = new WorldSpec(config::LoadWorldFile(UserRobotWorldPath()));
+  }
+  static void TearDownTestSuite() { delete world_; }
+  static WorldSpec* world_;
+};
+WorldSpec* UserRobotTest::world_ = nullptr;
+
+// The explicit joint spring-damper of the bare flange's joint passes its stability limit at 1 kHz
+// from about 1000 N m/rad: at the shipped 500 N m/rad and at 4x it no episode may diverge or push
+// the handle at its start, and at 4x the bound is reported.
+TEST_F(UserRobotTest, TheBareFlangeNeitherDivergesNorKicksAtTheShippedStiffnessOrAt4x) {
+  for (const double scale : {1.0, 4.0}) {
+    WorldSpec world = *world_;
+    world.params.impedance.stiffness_Nm_per_rad *= scale;
+    for (int m = 0; m < static_cast<int>(world.mechanisms.size()); ++m) {
+      config::MechanismSpec& mechanism = world.mechanisms[static_cast<std::size_t>(m)];
+      SCOPED_TRACE(mechanism.name + " at " + std::to_string(scale) + "x");
+      mechanism.time_limit_s = 2.0;  // long enough to diverge, short enough for the suite
+      const EpisodeResult r = RunEpisode(world, m, EpisodeOptions{});
+      EXPECT_EQ(r.reason.rfind("diverged", 0), std::string::npos) << r.reason;
+      EXPECT_LE(r.start_peak_force_N, world.params.force_limit.limit_N);
+      EXPECT_LT(r.max_grasp_error_m, 0.01);
+      if (scale == 1.0) {
+        EXPECT_EQ(r.stiffness_bound, "");
+      } else {
+        EXPECT_NE(r.stiffness_bound.find("iiwa_joint_7 2000 -> "), std::string::npos)
+            << r.stiffness_bound;
+      }
+    }
+  }
+}
+
+TEST_F(UserRobotTest, AtTheShippedStiffnessItOpensTheDefaultWorldsMechanisms) {
+  for (int m = 0; m < static_cast<int>(world_->mechanisms.size()); ++m) {
+    const EpisodeResult r = RunEpisode(*world_, m, EpisodeOptions{});
+    EXPECT_TRUE(r.success) << world_->mechanisms[static_cast<std::size_t>(m)].name << ": "
+                           << r.reason;
+  }
+}
+
+}  // namespace
+}  // namespace ajar::sim
