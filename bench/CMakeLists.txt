@@ -16,13 +16,14 @@ add_subdirectory(replay)
 # The subcommands beyond `run` and `list`, a library so that their pure parts are unit-tested
 # (tests/bench/).
 add_library(ajar_cli_tools STATIC plot_quality.cpp plot_script.cpp tune_zone.cpp
-  plot_trace.cpp plot_deadband.cpp replay.cpp replay_trace.cpp replay_data.cpp)
+  plot_trace.cpp plot_deadband.cpp replay.cpp replay_trace.cpp replay_data.cpp robot_check.cpp)
 target_include_directories(ajar_cli_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # plot_deadband replays the simulated sensors (ajar::physics's FaultySensors) to measure their noise.
 target_link_libraries(ajar_cli_tools PUBLIC ajar::sim ajar::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ajar_cli_tools PRIVATE
   AJAR_DEFAULT_WORLD="${AJAR_DEFAULT_WORLD}"
   AJAR_MOBILE_WORLD="${PROJECT_SOURCE_DIR}/worlds/mobile.yaml"
+  AJAR_DEFAULT_PARAMS="${PROJECT_SOURCE_DIR}/worlds/params/default.yaml"
   AJAR_REALISTIC_FAULTS="${PROJECT_SOURCE_DIR}/worlds/faults/realistic.yaml"
   AJAR_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot"
   AJAR_PYTHON="${AJAR_PYTHON}"

@@ -6,6 +6,7 @@
 //   ajar plot sweep ...     (bench/plot_sweep.h)
 //   ajar replay ...         (bench/replay.h)
 //   ajar tune-zone ...      (bench/tune_zone.h)
+//   ajar robot check ...    (bench/robot_check.h)
 //   ajar bench, ajar summary (bench/bench_command.h)
 // Exit codes (cli_conventions.h): 0 ran (a failed episode is a result, not an error), 1 unusable
 // input file or unwritable output (and any other failure: one message on stderr), 2 bad command
@@ -27,6 +28,7 @@
 #include "plot_sweep.h"
 #include "plot_trace.h"
 #include "replay.h"
+#include "robot_check.h"
 #include "run_command.h"
 #include "tune_zone.h"
 
@@ -42,7 +44,9 @@ int RunParsed(const ajar::bench::RunCommand& run, const ajar::bench::ListCommand
               const ajar::bench::PlotSweepCommand& plot_sweep,
               const ajar::bench::TuneZoneCommand& tune_zone,
               const ajar::bench::ReplayCommand& replay, const ajar::bench::BenchCommand& bench,
-              const ajar::bench::SummaryCommand& summary) {
+              const ajar::bench::SummaryCommand& summary,
+              const ajar::bench::RobotCheckCommand& robot_check) {
+  if (robot_check.parsed()) return robot_check.Run();
   if (plot_quality.parsed()) return plot_quality.Run();
   if (plot_trace.parsed()) return plot_trace.Run();
   if (plot_deadband.parsed()) return plot_deadband.Run();
@@ -70,6 +74,7 @@ int main(int argc, char** argv) {
   const ajar::bench::PlotSweepCommand plot_sweep(&app);
   const ajar::bench::TuneZoneCommand tune_zone(&app);
   const ajar::bench::ReplayCommand replay(&app);
+  const ajar::bench::RobotCheckCommand robot_check(&app);
   // The rerun commands `ajar bench` and `ajar summary` print call this program as it was called.
   const std::string program = argc > 0 ? argv[0] : "ajar";
   const ajar::bench::BenchCommand bench(&app, program);
@@ -85,7 +90,7 @@ int main(int argc, char** argv) {
   int code = kExitInputError;
   try {
     code = RunParsed(run, list, plot_quality, plot_trace, plot_deadband, plot_sweep, tune_zone,
-                     replay, bench, summary);
+                     replay, bench, summary, robot_check);
   } catch (const ajar::ConfigError& e) {  // a URDF's too (geometry::ModelError)
     std::cerr << "ajar: " << e.what() << "\n";
     return kExitInputError;

@@ -38,4 +38,13 @@ if(NOT TARGET ajar_dep::urdfdom)
   target_link_libraries(ajar_dep::urdfdom INTERFACE ${urdfdom_LIBRARIES})
 endif()
 
+# TinyXML (urdfdom's own XML parser, so already there with it): the SRDF reader.
+if(NOT TARGET ajar_dep::tinyxml)
+  find_library(AJAR_TINYXML_LIB NAMES tinyxml REQUIRED)
+  find_path(AJAR_TINYXML_INCLUDE_DIR NAMES tinyxml.h REQUIRED)
+  add_library(ajar_dep::tinyxml INTERFACE IMPORTED)
+  target_include_directories(ajar_dep::tinyxml SYSTEM INTERFACE "${AJAR_TINYXML_INCLUDE_DIR}")
+  target_link_libraries(ajar_dep::tinyxml INTERFACE "${AJAR_TINYXML_LIB}")
+endif()
+
 ajar_find_dependency(yaml-cpp)  # imported target: yaml-cpp

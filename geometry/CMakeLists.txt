@@ -10,10 +10,11 @@ ajar_add_layer(geometry
     src/platform.cpp
     src/base_zone.cpp
     src/arm_collision_checker.cpp
+    src/self_collision.cpp
     src/joint_trajectory.cpp
     src/approach_planner.cpp
     src/ompl_paths.cpp
     src/base_placement.cpp
     src/platform_clearance.cpp
   PUBLIC ajar::controller Eigen3::Eigen
-  PRIVATE ajar_dep::urdfdom fcl ajar_dep::ompl)
+  PRIVATE ajar_dep::urdfdom ajar_dep::tinyxml fcl ajar_dep::ompl)

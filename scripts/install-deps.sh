@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake
-  libbullet-dev libeigen3-dev libfcl-dev libompl-dev liburdfdom-dev
+  libbullet-dev libeigen3-dev libfcl-dev libompl-dev liburdfdom-dev libtinyxml-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy   # the plots of `ajar plot quality` and `ajar tune-zone`

@@ -291,7 +291,9 @@ ApproachPlan PlanApproach(const KinematicChain& chain, const Eigen::Isometry3d& 
     return plan;
   };
 
-  ArmCollisionChecker checker(chain, X_WB, world, options.self_clearance_m);
+  ArmCollisionChecker checker(
+      chain, X_WB, world, options.self_clearance_m,
+      options.self_filter != nullptr ? *options.self_filter : SelfCollisionFilter());
   for (const CarriedObject& carried : request.carried_objects)
     checker.CheckObjectFromLink(carried.object_index, carried.first_link);
   const ClearanceQuery transit_query{options.world_clearance_m, options.self_clearance_m, -1};

@@ -23,19 +23,7 @@ FclShape MakeFclShape(const CollisionShape& shape) {
   return internal::MakeFclShape(shape, "ArmCollisionChecker");
 }
 
-// GJK's distance between two shapes; 0 when they touch or overlap (shapeDistance then reports
-// false and no distance).
-double PairDistance(const fcl::detail::GJKSolver_indep<double>& gjk, const FclShape& a,
-                    const Eigen::Isometry3d& X_WA, const FclShape& b,
-                    const Eigen::Isometry3d& X_WB) {
-  return std::visit(
-      [&](const auto& shape_a, const auto& shape_b) {
-        double d = 0;
-        if (!gjk.shapeDistance(shape_a, X_WA, shape_b, X_WB, &d, nullptr, nullptr)) return 0.0;
-        return std::max(d, 0.0);
-      },
-      a, b);
-}
+using internal::PairDistance;
 
 struct ArmShape {
   int link_index = 0;
@@ -137,6 +125,13 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
                                          const Eigen::Isometry3d& X_WB,
                                          const CollisionWorld& world, double self_clearance_m,
                                          bool aabb_prefilter)
+    : ArmCollisionChecker(chain, X_WB, world, self_clearance_m, SelfCollisionFilter(),
+                          aabb_prefilter) {}
+
+ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
+                                         const Eigen::Isometry3d& X_WB,
+                                         const CollisionWorld& world, double self_clearance_m,
+                                         const SelfCollisionFilter& filter, bool aabb_prefilter)
     : impl_(std::make_unique<Impl>(chain, X_WB)) {
   if (!(std::isfinite(self_clearance_m) && self_clearance_m >= 0))
     throw std::invalid_argument(
@@ -157,7 +152,8 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
   m.X_WS.resize(m.arm.size());
   m.box_W.resize(m.arm.size());
 
-  // Self pairs: links two or more apart, unless the reference posture already joins them.
+  // Self pairs: links two or more apart that the filter checks, unless the reference posture
+  // already joins them.
   const JointLimits limits = chain.limits();
   const VectorJ q_reference =
       VectorJ::Zero(chain.num_joints()).cwiseMax(limits.lower).cwiseMin(limits.upper);
@@ -165,6 +161,7 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
   const int num_links = static_cast<int>(chain.links().size());
   for (int i = 0; i < num_links; ++i) {
     for (int j = i + 2; j < num_links; ++j) {
+      if (!filter.Checked(i, j)) continue;
       std::vector<std::pair<int, int>> shape_pairs;
       bool joined = false;
       for (std::size_t a = 0; a < m.arm.size(); ++a) {

@@ -5,6 +5,10 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/detail/gjk_solver_indep.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
 
 #include <stdexcept>
 #include <string>
@@ -28,6 +32,20 @@ inline FclShape MakeFclShape(const CollisionShape& shape, const std::string& who
       return fcl::Sphered(shape.radius_m);
   }
   throw std::invalid_argument(who + ": unknown collision shape kind");
+}
+
+/// GJK's distance between two shapes; 0 when they touch or overlap (shapeDistance then reports
+/// false and no distance).
+inline double PairDistance(const fcl::detail::GJKSolver_indep<double>& gjk, const FclShape& a,
+                           const Eigen::Isometry3d& X_WA, const FclShape& b,
+                           const Eigen::Isometry3d& X_WB) {
+  return std::visit(
+      [&](const auto& shape_a, const auto& shape_b) {
+        double d = 0;
+        if (!gjk.shapeDistance(shape_a, X_WA, shape_b, X_WB, &d, nullptr, nullptr)) return 0.0;
+        return std::max(d, 0.0);
+      },
+      a, b);
 }
 
 }  // namespace ajar::geometry::internal

@@ -370,5 +370,31 @@ TEST(BulletWorldTest, GraspedHandleOverlappingTheHandIsNoContact) {
   }
 }
 
+// The arm's links collide with each other, the pairs its self-collision filter checks: the
+// folding arm (tests/data/folding_arm.urdf) folded by a torque on joint 2 stops where its two
+// spheres touch (q2 = 2.636 rad) instead of folding on to the joint limit (3.1 rad).
+TEST(BulletWorldTest, TheArmsLinksCollideWithEachOtherAsItsFilterSays) {
+  const geometry::KinematicChain chain = geometry::KinematicChain::FromUrdfFile(
+      sim::testing::SourcePath("tests/data/folding_arm.urdf"), "l0", "ee");
+  VectorJ q0(2);
+  q0 << 0, 2.0;
+  VectorJ tau(2);
+  tau << 0, 2.0;
+  const auto fold = [&](bool self_collision) {
+    BulletWorld sim(Eigen::Vector3d::Zero(), kDt);
+    sim.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+    if (self_collision)
+      sim.SetArmSelfCollision(chain, geometry::SelfCollisionFilter::Compute(chain));
+    for (int k = 0; k < 1500; ++k) {
+      sim.SetArmTorques(tau);
+      sim.Step();
+    }
+    return sim.ReadArm().q[1];
+  };
+  EXPECT_GT(fold(false), 3.0);
+  const double touching = 2 * std::acos(0.25);
+  EXPECT_NEAR(fold(true), touching, 0.03);
+}
+
 }  // namespace
 }  // namespace ajar::physics

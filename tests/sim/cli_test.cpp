@@ -193,6 +193,29 @@ TEST(CliTest, ListNamesTheKitchenCrankContinuous) {
   EXPECT_NE(out.text.find("\ncrank continuous\n"), std::string::npos) << out.text;
 }
 
+TEST(CliTest, RobotCheckReportsTheChainTheFilteredPairsAndTheStiffnessBound) {
+  const std::string data = ajar::sim::testing::SourcePath("tests/data/iiwa_spheres/");
+  Output out = Ajar("robot check --world " + data + "config/world.yaml");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_NE(out.text.find("iiwa_link_0 -> iiwa_link_ee, 7 joints"), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("filtered iiwa_link_5 ~ iiwa_link_7: srdf (User, line 6)"),
+            std::string::npos)
+      << out.text;
+  EXPECT_NE(out.text.find("usable: yes"), std::string::npos) << out.text;
+  // At 4x the shipped stiffness the flange's joint is bounded, and the report says so.
+  out = Ajar("robot check " + data + "urdf/iiwa_spheres.urdf --base-link iiwa_link_0 --ee-link "
+             "iiwa_link_ee --params " + ajar::sim::testing::SourcePath("worlds/params/default.yaml"));
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_NE(out.text.find("filtered iiwa_link_5 ~ iiwa_link_7: default"), std::string::npos)
+      << out.text;  // no SRDF and no home: the pair overlaps at zero, all the check knows
+  // A URDF without its chain's ends is a usage error; a link the URDF lacks, the input's.
+  EXPECT_EQ(Ajar("robot check " + data + "urdf/iiwa_spheres.urdf").exit_code, 2);
+  out = Ajar("robot check " + data + "urdf/iiwa_spheres.urdf --base-link iiwa_link_0 --ee-link "
+             "no_such_link");
+  EXPECT_EQ(out.exit_code, 1) << out.text;
+  EXPECT_NE(out.text.find("no_such_link"), std::string::npos) << out.text;
+}
+
 TEST(CliTest, RunDefaultsToTheKitchensFirstMechanismFromHome) {
   const Output out = Ajar("run --json");
   ASSERT_EQ(out.exit_code, 0) << out.text;

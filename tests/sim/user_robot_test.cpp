@@ -3,6 +3,10 @@
 // 1e-3 kg m^2 about its axis, package:// meshes, vendor tags) on the default world's mechanisms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "ajar/config/world_file.h"
@@ -59,6 +63,54 @@ TEST_F(UserRobotTest, AtTheShippedStiffnessItOpensTheDefaultWorldsMechanisms) {
     EXPECT_TRUE(r.success) << world_->mechanisms[static_cast<std::size_t>(m)].name << ": "
                            << r.reason;
   }
+}
+
+// The test robot's world with its SRDF line taken out and its home straightened at the wrist
+// (J6 0 deg: link 5's cover and the flange overlap, a pair only the SRDF filters).
+std::string WorldWithoutSrdf(const std::string& home) {
+  std::ifstream in(UserRobotWorldPath());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto replace = [&text](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("'" + from + "' is not in the world");
+    text.replace(at, from.size(), to);
+  };
+  const std::string folder = testing::SourcePath("tests/data/iiwa_spheres/config/");
+  replace("urdf: ../", "urdf: " + folder + "../");
+  replace("params: ../", "params: " + folder + "../");
+  const auto srdf = text.find("  srdf:");
+  text.erase(srdf, text.find('\n', srdf) - srdf + 1);
+  replace("home_deg: [0, -30, 0, -90, 0, 30, 0]", "home_deg: " + home);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "ajar_iiwa_without_srdf.yaml").string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(UserRobotWorldTest, AHomeWhereTwoCheckedLinksOverlapIsAnErrorNamingThemAndTheDepth) {
+  // Without the SRDF the wrist pair is checked; at J6 30 deg (the shipped home) it is apart.
+  EXPECT_NO_THROW(config::LoadWorldFile(WorldWithoutSrdf("[0, -30, 0, -90, 0, 30, 0]")));
+  const std::string path = WorldWithoutSrdf("[0, -30, 0, -90, 0, 0, 0]");
+  try {
+    config::LoadWorldFile(path);
+    ADD_FAILURE() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_GT(e.line(), 0);
+    EXPECT_EQ(e.field(), "robot.home_deg");
+    const std::string what = e.what();
+    EXPECT_NE(what.find("links 'iiwa_link_5' and 'iiwa_link_7' overlap by"), std::string::npos)
+        << what;
+  }
+  // With the SRDF the same home loads: the pair is the user's to filter.
+  const config::WorldSpec world = config::LoadWorldFile(UserRobotWorldPath());
+  ASSERT_TRUE(world.robot.self_collision);
+  const auto& filtered = world.robot.self_collision->filtered();
+  EXPECT_EQ(std::count_if(filtered.begin(), filtered.end(),
+                          [](const geometry::FilteredPair& pair) {
+                            return pair.reason == geometry::SelfPairReason::kSrdf;
+                          }),
+            1);
 }
 
 }  // namespace

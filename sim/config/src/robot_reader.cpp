@@ -2,9 +2,12 @@
 // platform and servo, where it stands, checked against its own joints.
 #include <cmath>
 #include <filesystem>
+#include <memory>
+#include <optional>
 
 #include "ajar/config/data_dir.h"
 #include "ajar/geometry/platform.h"
+#include "ajar/geometry/self_collision.h"
 #include "ajar/robot/robot_model.h"
 #include "readers.h"
 
@@ -55,16 +58,48 @@ MobileBaseSpec ReadMobileBase(YamlMap b, const std::string& platform_link,
 constexpr double kServoMaxTimeStep_s = 0.001;  // the servo's bandwidth bound assumes 1 kHz at most
 
 // The seed posture and home against the robot's own joints, here where the file can be named.
-void CheckAgainstChain(YamlMap& r, const RobotSpec& robot) {
+// Checks the robot against its chain and computes its self-collision filter (with the SRDF's
+// pairs), once per world file: every episode's checks use it. Home is a start state, so an
+// unfiltered pair that overlaps there is the home's error, before any episode runs.
+void CheckAgainstChain(YamlMap& r, RobotSpec* robot) {
   ConfigCheck problem;
+  std::optional<geometry::KinematicChain> chain;
   try {
-    const geometry::KinematicChain chain =
-        geometry::KinematicChain::FromUrdfFile(robot.urdf_path, robot.base_link, robot.ee_link);
-    problem = robot::ValidateRobotForChain(robot, chain);
+    chain = geometry::KinematicChain::FromUrdfFile(robot->urdf_path, robot->base_link,
+                                                   robot->ee_link);
+    problem = robot::ValidateRobotForChain(*robot, *chain);
   } catch (const geometry::ModelError& e) {
-    r.Fail(ConfigProblem{robot.model.empty() ? "urdf" : "model", "", e.expected(), e.what()});
+    r.Fail(ConfigProblem{robot->model.empty() ? "urdf" : "model", "", e.expected(), e.what()});
   }
   r.Check(problem);
+  std::vector<geometry::SrdfDisabledPair> srdf;
+  if (!robot->srdf_path.empty()) {
+    try {
+      srdf = geometry::ReadSrdfDisabledCollisions(robot->srdf_path,
+                                                  geometry::UrdfLinkNames(robot->urdf_path));
+    } catch (const geometry::ModelError& e) {
+      r.Fail(ConfigProblem{"srdf", "", "an SRDF whose <disable_collisions> name links of the URDF",
+                           e.what()});
+    }
+  }
+  const auto vector = [n = chain->num_joints()](const std::vector<double>& values) {
+    controller::VectorJ q(n);
+    for (int i = 0; i < n; ++i) q[i] = values[static_cast<std::size_t>(i)];
+    return q;
+  };
+  std::vector<controller::VectorJ> postures{vector(robot->seed_posture_rad)};
+  if (robot->home_rad) postures.push_back(vector(*robot->home_rad));
+  robot->self_collision = std::make_shared<const geometry::SelfCollisionFilter>(
+      geometry::SelfCollisionFilter::Compute(*chain, srdf, postures));
+  if (robot->home_rad) {
+    const controller::VectorJ q_home = vector(*robot->home_rad);
+    if (const auto overlap = geometry::DeepestSelfOverlap(*chain, *robot->self_collision, q_home)) {
+      r.Fail(ConfigProblem{r.Has("home_rad") ? "home_rad" : "home_deg", "", "a home where no checked pair of links overlaps",
+                           "the arm collides with itself at home: " +
+                               geometry::Describe(*chain, *overlap) +
+                               " (a pair no check may see is filtered by robot.srdf)"});
+    }
+  }
 }
 
 }  // namespace
@@ -152,7 +187,8 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
   if (r.Has("home_deg") || r.Has("home_rad") || r.Has("home")) robot.home_rad = r.Angles("home");
   if (r.Has("grasp_max_force_N"))
     robot.grasp_max_force_N = r.Number("grasp_max_force_N", 1e-3, 1e6);
-  CheckAgainstChain(r, robot);
+  if (r.Has("srdf")) robot.srdf_path = ResolvePath(world_path, r.String("srdf"));
+  CheckAgainstChain(r, &robot);
   r.Finish();
   return robot;
 }

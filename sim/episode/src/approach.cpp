@@ -19,6 +19,12 @@ using robot::StartGraspIkOptions;
 using robot::StartGraspSeed;
 using robot::StartGraspTarget;
 
+geometry::ApproachOptions WorldApproachOptions(const WorldSpec& world, std::uint64_t seed) {
+  geometry::ApproachOptions options = StartApproachOptions(WorldApproachParams(world), seed);
+  options.self_filter = world.robot.self_collision.get();
+  return options;
+}
+
 std::uint32_t PlannerSeed(std::uint64_t seed) {
   return static_cast<std::uint32_t>(seed) ^ static_cast<std::uint32_t>(seed >> 32);
 }
@@ -179,7 +185,7 @@ BasePlan PlanBase(const WorldSpec& world, const geometry::KinematicChain& chain,
   const ApproachParams& params = WorldApproachParams(world);
   // The placement's arm check tries the caller's IK seeds only (the start grasp's seed at that
   // base, and home): the arm's plan from the chosen base adds the random ones.
-  geometry::ApproachOptions arm_options = StartApproachOptions(params, seed);
+  geometry::ApproachOptions arm_options = WorldApproachOptions(world, seed);
   arm_options.num_random_ik_seeds = 0;
   const double reach_bound_m = geometry::ArmReachBound(chain);
   const geometry::BaseZone zone(chain, platform, mobile.zone);
@@ -196,7 +202,9 @@ BasePlan PlanBase(const WorldSpec& world, const geometry::KinematicChain& chain,
     const geometry::CollisionWorld here = WorldWithZone(model, zone, pose_W, &zone_object);
     const geometry::ApproachRequest request =
         MobileApproachRequest(world, chain, here, zone_object, mechanism, pose_W, q_home);
-    geometry::ArmCollisionChecker checker(chain, X_WB, here, arm_options.self_clearance_m);
+    geometry::ArmCollisionChecker checker(
+        chain, X_WB, here, arm_options.self_clearance_m,
+        arm_options.self_filter ? *arm_options.self_filter : geometry::SelfCollisionFilter());
     checker.CheckObjectFromLink(zone_object, mobile.zone.first_link);
     if (!checker.IsValid(q_home, {arm_options.world_clearance_m, arm_options.self_clearance_m, -1}))
       return std::nullopt;
@@ -256,7 +264,7 @@ geometry::ApproachPlan PlanMobileArm(const WorldSpec& world, const geometry::Kin
   return geometry::PlanApproach(
       chain, geometry::PlatformPoseFromPlanar(pose_W) * platform.X_PA, here,
       MobileApproachRequest(world, chain, here, zone_object, mechanism, pose_W, q_start),
-      StartApproachOptions(WorldApproachParams(world), seed));
+      WorldApproachOptions(world, seed));
 }
 
 }  // namespace ajar::sim

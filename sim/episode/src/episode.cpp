@@ -9,6 +9,7 @@
 
 #include "ajar/geometry/approach_planner.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/geometry/self_collision.h"
 #include "ajar/physics/bullet_world.h"
 #include "ajar/physics/sensor_faults.h"
 #include "ajar/robot/robot_model.h"
@@ -190,6 +191,14 @@ bool Episode::Impl::Plan(VectorJ* q_start, geometry::ApproachPlan* plan, BasePla
       return false;
     }
     *q_start = start->q;
+    // A start where the arm overlaps itself would fire the simulator's contact impulses on the
+    // first step: the episode ends there, naming the links (home is checked at load).
+    if (spec.self_collision) {
+      if (const auto overlap = geometry::DeepestSelfOverlap(chain, *spec.self_collision, *q_start)) {
+        Finish("start-self-collision: " + geometry::Describe(chain, *overlap));
+        return false;
+      }
+    }
     return true;
   }
   *q_start = RobotHome(world);
@@ -203,7 +212,7 @@ bool Episode::Impl::Plan(VectorJ* q_start, geometry::ApproachPlan* plan, BasePla
   }
   *plan = geometry::PlanApproach(chain, spec.X_WB, *model,
                                  StartApproachRequest(world, chain, *model, mechanism, *q_start),
-                                 StartApproachOptions(WorldApproachParams(world), plan_seed));
+                                 WorldApproachOptions(world, plan_seed));
   result.plan_time_ms = plan->plan_time_ms;
   result.path_clearance_m = plan->path_clearance_m;
   return Solved(plan->status);
@@ -227,6 +236,7 @@ void Episode::Impl::Build(const VectorJ& q_start) {
   } else {
     sim->AddArm(chain, spec.X_WB, q_start);
   }
+  if (spec.self_collision) sim->SetArmSelfCollision(chain, *spec.self_collision);
   if (sensor) sim->AddWristSensor(*sensor);
   for (const auto& furniture : world.furniture) sim->AddFurniture(furniture);
   for (const auto& m : world.mechanisms) sim->AddMechanism(m);

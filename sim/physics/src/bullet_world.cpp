@@ -66,6 +66,27 @@ void BulletWorld::AddArm(const geometry::KinematicChain& chain, const Eigen::Iso
   m.BuildArm(chain, q0, std::move(body));
 }
 
+void BulletWorld::SetArmSelfCollision(const geometry::KinematicChain& chain,
+                                      const geometry::SelfCollisionFilter& filter) {
+  Impl& m = *impl_;
+  m.arm->setHasSelfCollision(true);
+  std::vector<btMultiBodyLinkCollider*> link_collider(chain.links().size(), nullptr);
+  for (std::size_t k = 0; k < chain.links().size(); ++k) {
+    const int link = m.arm_link0 + static_cast<int>(k);
+    btMultiBodyLinkCollider* collider =
+        link < 0 ? m.arm->getBaseCollider() : m.arm->getLink(link).m_collider;
+    if (collider == nullptr) continue;
+    link_collider[k] = collider;
+    m.pair_filter.self_colliders.insert(collider);
+    collider->getBroadphaseHandle()->m_collisionFilterMask |= kGroupArm;
+  }
+  for (const auto& [i, j] : filter.CheckedPairs(chain)) {
+    if (link_collider[static_cast<std::size_t>(i)] && link_collider[static_cast<std::size_t>(j)])
+      m.pair_filter.CheckSelfPair(link_collider[static_cast<std::size_t>(i)],
+                                  link_collider[static_cast<std::size_t>(j)]);
+  }
+}
+
 void BulletWorld::AddMobileArm(const geometry::KinematicChain& chain,
                                const geometry::PlatformModel& platform, const MobileBaseSpec& base,
                                const VectorJ& q0) {

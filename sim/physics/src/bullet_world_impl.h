@@ -23,8 +23,12 @@ namespace internal {
 
 // Broadphase filter: Bullet's group/mask test plus pairs we exclude. (A multibody link collider
 // overrides checkCollideWithOverride and so ignores btCollisionObject::setIgnoreCollisionCheck.)
+// The arm's own links meet only as pairs of `self_checked` (the robot's self-collision filter,
+// geometry/self_collision.h): their colliders are in `self_colliders`.
 struct PairFilter : public btOverlapFilterCallback {
   std::set<std::pair<const void*, const void*>> ignored;
+  std::set<const void*> self_colliders;
+  std::set<std::pair<const void*, const void*>> self_checked;
   bool needBroadphaseCollision(btBroadphaseProxy* proxy0,
                                btBroadphaseProxy* proxy1) const override {
     const bool groups = (proxy0->m_collisionFilterGroup & proxy1->m_collisionFilterMask) != 0 &&
@@ -32,9 +36,15 @@ struct PairFilter : public btOverlapFilterCallback {
     if (!groups) return false;
     const void* a = proxy0->m_clientObject;
     const void* b = proxy1->m_clientObject;
-    return ignored.count({std::min(a, b), std::max(a, b)}) == 0;
+    const std::pair<const void*, const void*> pair{std::min(a, b), std::max(a, b)};
+    if (self_colliders.count(a) != 0 && self_colliders.count(b) != 0)
+      return self_checked.count(pair) != 0;
+    return ignored.count(pair) == 0;
   }
   void Ignore(const void* a, const void* b) { ignored.insert({std::min(a, b), std::max(a, b)}); }
+  void CheckSelfPair(const void* a, const void* b) {
+    self_checked.insert({std::min(a, b), std::max(a, b)});
+  }
 };
 
 }  // namespace internal

@@ -88,6 +88,9 @@ struct ApproachOptions {
   /// that the pre-grasp lies inside the planning space.
   IkOptions ik;
   std::uint32_t seed = 0;  ///< seeds the random IK seeds, OMPL's sampler, planner and simplifier
+  /// The robot's self-collision filter (self_collision.h), which must outlive the plan; nullptr:
+  /// adjacent pairs only.
+  const SelfCollisionFilter* self_filter = nullptr;
   ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 

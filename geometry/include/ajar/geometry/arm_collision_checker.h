@@ -9,7 +9,8 @@
 //   grasp phase); valid when each pair is farther apart than world_clearance_m;
 // - self: the shapes of link pairs (i, j) with j >= i + 2, farther apart than self_clearance_m.
 //   Adjacent links (j = i + 1) share a joint and their shapes meet there by construction, so they
-//   are never checked. Of the others, the pairs that come within self_clearance_m at the chain's
+//   are never checked, nor are the pairs the robot's SelfCollisionFilter leaves out (self_collision.h:
+//   default, always, SRDF). Of the others, the pairs that come within self_clearance_m at the chain's
 //   reference posture (q = 0, clamped into the limits: the links stacked as the URDF builds them)
 //   are left out too, because no configuration could separate what the model joins; self_pairs()
 //   lists the pairs that are checked. On the LWR of worlds/robots/lwr4.urdf at a 0.01 m self
@@ -36,6 +37,7 @@
 
 #include "ajar/geometry/collision_world.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/geometry/self_collision.h"
 
 namespace ajar::geometry {
 
@@ -68,6 +70,10 @@ class ArmCollisionChecker {
   ArmCollisionChecker(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
                       const CollisionWorld& world, double self_clearance_m,
                       bool aabb_prefilter = true);
+  /// The same with the robot's self-collision filter (the constructor above: adjacent pairs only).
+  ArmCollisionChecker(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
+                      const CollisionWorld& world, double self_clearance_m,
+                      const SelfCollisionFilter& filter, bool aabb_prefilter = true);
   ~ArmCollisionChecker();
   ArmCollisionChecker(ArmCollisionChecker&&) noexcept;
   ArmCollisionChecker& operator=(ArmCollisionChecker&&) noexcept;

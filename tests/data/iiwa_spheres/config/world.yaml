@@ -8,6 +8,7 @@ robot:
   base_link: iiwa_link_0
   ee_link: iiwa_link_ee
   actuation: torque
+  srdf: iiwa_spheres.srdf     # MoveIt's: filters the wrist pair (links 5 and 7) that overlaps at rest
   base_pose: {xyz_m: [0, 0, 0], rpy_deg: [0, 0, 0]}
   seed_posture_deg: [0, 40, 0, -70, 0, 40, 0]
   home_deg: [0, -30, 0, -90, 0, 30, 0]

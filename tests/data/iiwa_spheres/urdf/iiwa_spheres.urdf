@@ -2,7 +2,8 @@
 <!-- A test robot written the way public arm descriptions are: an iiwa 14-class arm (KUKA's
      published link lengths and datasheet limits, the community description's masses), several
      overlapping collision spheres per link, a pair of wrist links whose spheres overlap at rest
-     (filtered by a vendor tag here and by the SRDF beside it), no hand (the flange is the
+     (link 5's cover past J6 and the flange, while J6 is within 22 deg of straight; filtered by a
+     vendor tag here and by the SRDF beside it), no hand (the flange is the
      end-effector), visual meshes under package:// and gazebo and transmission tags. -->
 <robot name="iiwa_spheres" xmlns:xacro="http://www.ros.org/wiki/xacro">
   <link name="world"/>
@@ -53,6 +54,7 @@
     <collision><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><sphere radius="0.07"/></geometry></collision>
     <collision><origin xyz="0 0.03 0.11" rpy="0 0 0"/><geometry><sphere radius="0.065"/></geometry></collision>
     <collision><origin xyz="0 0 0.19" rpy="0 0 0"/><geometry><sphere radius="0.07"/></geometry></collision>
+    <collision><origin xyz="0 0 0.2655" rpy="0 0 0"/><geometry><sphere radius="0.018"/></geometry></collision>
   </link>
   <gazebo reference="iiwa_link_5"><material>Gazebo/Orange</material><mu1>0.2</mu1><mu2>0.2</mu2></gazebo>
   <link name="iiwa_link_6">
@@ -65,8 +67,8 @@
   <link name="iiwa_link_7">
     <inertial><origin xyz="0 0 0.02" rpy="0 0 0"/><mass value="1.2"/><inertia ixx="0.0015" ixy="0" ixz="0" iyy="0.0015" iyz="0" izz="0.001"/></inertial>
     <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><mesh filename="package://iiwa_spheres/meshes/link_7.stl"/></geometry><material name="orange"><color rgba="1 0.42 0.04 1"/></material></visual>
-    <collision><origin xyz="0 0 0.015" rpy="0 0 0"/><geometry><sphere radius="0.055"/></geometry></collision>
-    <collision><origin xyz="0 0 0.04" rpy="0 0 0"/><geometry><sphere radius="0.045"/></geometry></collision>
+    <collision><origin xyz="0 0 0.015" rpy="0 0 0"/><geometry><sphere radius="0.035"/></geometry></collision>
+    <collision><origin xyz="0 0 0.04" rpy="0 0 0"/><geometry><sphere radius="0.03"/></geometry></collision>
   </link>
   <gazebo reference="iiwa_link_7"><material>Gazebo/Orange</material><mu1>0.2</mu1><mu2>0.2</mu2></gazebo>
   <joint name="iiwa_joint_1" type="revolute"><parent link="iiwa_link_0"/><child link="iiwa_link_1"/><origin xyz="0 0 0.1575" rpy="0 0 0"/><axis xyz="0 0 1"/><limit lower="-2.9670597" upper="2.9670597" effort="320" velocity="1.4835299"/><safety_controller soft_lower_limit="-2.9321531" soft_upper_limit="2.9321531" k_position="100" k_velocity="2"/><dynamics damping="0.5"/></joint>

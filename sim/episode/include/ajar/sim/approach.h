@@ -38,6 +38,11 @@ std::uint32_t PlannerSeed(std::uint64_t seed);
 /// if it has none (an episode from home needs it).
 const config::ApproachParams& WorldApproachParams(const config::WorldSpec& world);
 
+/// StartApproachOptions of the world's `approach:` section, with its robot's self-collision
+/// filter (robot.self_collision, which `world` keeps alive). Throws as WorldApproachParams.
+geometry::ApproachOptions WorldApproachOptions(const config::WorldSpec& world,
+                                               std::uint64_t seed);
+
 /// The arm's home (n x 1) from robot.home_rad. Throws ConfigError naming the world file if the
 /// world has none.
 controller::VectorJ RobotHome(const config::WorldSpec& world);

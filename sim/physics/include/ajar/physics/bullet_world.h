@@ -14,6 +14,7 @@
 #include "ajar/controller/types.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/platform.h"
+#include "ajar/geometry/self_collision.h"
 
 namespace ajar::physics {
 
@@ -74,6 +75,11 @@ class BulletWorld {
   /// The floor is not simulated: the drives hold the platform level.
   void AddMobileArm(const geometry::KinematicChain& chain, const geometry::PlatformModel& platform,
                     const robot::MobileBaseSpec& base, const VectorJ& q0);
+  /// Lets the arm's links collide with each other, the pairs `filter` checks (the robot's own
+  /// filter: the same pairs its planner checks). Without it the arm passes through itself. Call
+  /// after AddArm or AddMobileArm, once.
+  void SetArmSelfCollision(const geometry::KinematicChain& chain,
+                           const geometry::SelfCollisionFilter& filter);
   /// Gives the arm a wrist force/torque sensor with frame S at payload.X_LS in the last link; the
   /// payload (hand) beyond it is payload.inertial_S. ReadWrench() then reports, each step, the
   /// wrench that holds the payload: grasp force, hand contacts, weight and inertia (linear

@@ -3,11 +3,13 @@
 // joints take commands, its platform and servo, where it stands. Plain structs: ajar::config
 // reads them, the robot side takes them. Units SI; poses of the named thing in W.
 #include <Eigen/Geometry>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "ajar/controller/config_error.h"
+#include "ajar/geometry/self_collision.h"
 
 namespace ajar::robot {
 
@@ -69,6 +71,12 @@ struct RobotSpec {
   /// Where the arm stands when an episode starts from home (n values, rad): the approach is planned
   /// from here (sim/approach.h). Absent: the world has no home start.
   std::optional<std::vector<double>> home_rad;
+  /// The robot's SRDF (absolute), whose <disable_collisions> join self_collision's; empty: none.
+  std::string srdf_path;
+  /// Which link pairs no self-collision check looks at, and why (geometry/self_collision.h),
+  /// computed once when the world file is read; nullptr (a spec built in code): adjacent pairs
+  /// only.
+  std::shared_ptr<const geometry::SelfCollisionFilter> self_collision;
 };
 
 }  // namespace ajar::robot
