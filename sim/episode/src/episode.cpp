@@ -236,7 +236,10 @@ void Episode::Impl::Build(const VectorJ& q_start) {
   } else {
     sim->AddArm(chain, spec.X_WB, q_start);
   }
-  if (spec.self_collision) sim->SetArmSelfCollision(chain, *spec.self_collision);
+  // The arm's links do not collide with each other here (BulletWorld::SetArmSelfCollision would
+  // let them): Bullet builds a compound-compound algorithm on the heap whenever two links' boxes
+  // start to overlap, which breaks the cycle's no-allocation contract. The planner and the start
+  // checks keep the arm clear of itself with the same filter.
   if (sensor) sim->AddWristSensor(*sensor);
   for (const auto& furniture : world.furniture) sim->AddFurniture(furniture);
   for (const auto& m : world.mechanisms) sim->AddMechanism(m);

@@ -77,7 +77,9 @@ class BulletWorld {
                     const robot::MobileBaseSpec& base, const VectorJ& q0);
   /// Lets the arm's links collide with each other, the pairs `filter` checks (the robot's own
   /// filter: the same pairs its planner checks). Without it the arm passes through itself. Call
-  /// after AddArm or AddMobileArm, once.
+  /// after AddArm or AddMobileArm, once. Not for a real-time loop: whenever two links' boxes
+  /// start to overlap, Bullet allocates the pair's compound collision algorithm (the episode
+  /// leaves it off for that reason).
   void SetArmSelfCollision(const geometry::KinematicChain& chain,
                            const geometry::SelfCollisionFilter& filter);
   /// Gives the arm a wrist force/torque sensor with frame S at payload.X_LS in the last link; the
