@@ -77,6 +77,18 @@ Json ShapeJson(const geometry::CollisionShape& shape, const Eigen::Isometry3d& X
     case Kind::kSphere:
       out["kind"] = "sphere";
       out["radius"] = Rounded(shape.radius_m, kLengthDecimals);
+      break;    case Kind::kConvex:
+      // A mesh's convex hull, drawn as it collides: vertices (n x 3, flat, in S) and triangles
+      // (f x 3, flat, counter-clockwise seen from outside).
+      out["kind"] = "convex";
+      out["vertices"] = Json::array();
+      out["triangles"] = Json::array();
+      if (shape.hull) {
+        for (const Eigen::Vector3d& v : shape.hull->vertices)
+          Append(&out["vertices"], v, kLengthDecimals);
+        for (const std::array<int, 3>& t : shape.hull->triangles)
+          for (const int i : t) out["triangles"].push_back(i);
+      }
       break;
   }
   out["p"] = Json::array();

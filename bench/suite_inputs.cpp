@@ -13,6 +13,7 @@
 
 #include "ajar/controller/config_error.h"
 #include "ajar/config/yaml_reader.h"
+#include "ajar/geometry/mesh.h"
 #include "suite.h"
 
 namespace ajar::bench {
@@ -39,19 +40,17 @@ bool IsFile(const std::string& path) {
 }
 
 // The file `name` (as written in `from`) names, if it is an input file that exists. A
-// `package://P/...` name is looked up below each folder from `from`'s up (a package's folder
-// lies above the file that names it).
-std::optional<std::string> Named(const std::string& from, std::string name) {
-  const bool package = name.rfind("package://", 0) == 0;
-  if (package) name = name.substr(10);
-  else if (name.rfind("file://", 0) == 0) name = name.substr(7);
+// `package://` or `file://` name is resolved as the URDF readers resolve it
+// (geometry::ResolveResourceUri: AJAR_PACKAGE_PATH, ROS_PACKAGE_PATH, then the folders above
+// `from`), so the hash covers the very mesh an episode loads.
+std::optional<std::string> Named(const std::string& from, const std::string& name) {
+  const bool uri = name.rfind("package://", 0) == 0 || name.rfind("file://", 0) == 0;
   if (name.empty() || name.size() > 4096 || !IsInputExtension(Extension(name))) return std::nullopt;
-  std::string path = config::ResolvePath(from, name);
-  for (fs::path folder = fs::absolute(from).parent_path(); package && !IsFile(path);) {
-    path = (folder / name).lexically_normal().string();
-    if (folder == folder.root_path()) break;
-    folder = folder.parent_path();
+  if (uri) {
+    std::string why;
+    return geometry::ResolveResourceUri(name, from, &why);
   }
+  const std::string path = config::ResolvePath(from, name);
   if (!IsFile(path)) return std::nullopt;
   return fs::absolute(path).lexically_normal().string();
 }

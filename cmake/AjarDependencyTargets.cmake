@@ -38,4 +38,8 @@ if(NOT TARGET ajar_dep::urdfdom)
   target_link_libraries(ajar_dep::urdfdom INTERFACE ${urdfdom_LIBRARIES})
 endif()
 
+# assimp: the collision meshes' reader (STL, OBJ, DAE), geometry's alone. Its config exports
+# assimp::assimp.
+ajar_find_dependency(assimp CONFIG)
+
 ajar_find_dependency(yaml-cpp)  # imported target: yaml-cpp

@@ -13,6 +13,7 @@ set(AJAR_ONLY_LAYER_OF_ajar_dep::bullet physics)
 set(AJAR_ONLY_LAYER_OF_fcl geometry)
 set(AJAR_ONLY_LAYER_OF_ajar_dep::ompl geometry)
 set(AJAR_ONLY_LAYER_OF_ajar_dep::urdfdom geometry)
+set(AJAR_ONLY_LAYER_OF_assimp::assimp geometry)
 set(AJAR_ONLY_LAYER_OF_yaml-cpp config)
 
 # ajar_add_layer(<layer> SOURCES <files...> [PUBLIC <targets...>] [PRIVATE <targets...>])

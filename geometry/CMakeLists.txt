@@ -1,4 +1,5 @@
-# ajar::geometry: the robot's model of itself and the world (URDF chains, FCL checks, OMPL planning).
+# ajar::geometry: the robot's model of itself and the world (URDF chains, collision meshes, FCL checks,
+# OMPL planning).
 ajar_add_layer(geometry
   SOURCES
     src/kinematic_chain.cpp
@@ -15,5 +16,7 @@ ajar_add_layer(geometry
     src/ompl_paths.cpp
     src/base_placement.cpp
     src/platform_clearance.cpp
+    src/convex_hull.cpp
+    src/mesh.cpp
   PUBLIC ajar::controller Eigen3::Eigen
-  PRIVATE ajar_dep::urdfdom fcl ajar_dep::ompl)
+  PRIVATE ajar_dep::urdfdom fcl ajar_dep::ompl assimp::assimp)

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   libbullet-dev libeigen3-dev libfcl-dev libompl-dev liburdfdom-dev
+  libassimp-dev                              # collision meshes (STL, OBJ, DAE) in URDFs
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy   # the plots of `ajar plot quality` and `ajar tune-zone`

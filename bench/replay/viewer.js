@@ -79,6 +79,15 @@ function shapeGeometry(shape) {
     }
     case 'sphere':
       return new SphereGeometry(shape.radius, 20, 14);
+    case 'convex': {
+      // A mesh's convex hull: flat vertex list (x, y, z per vertex) and triangle indices.
+      const geometry = new BufferGeometry();
+      geometry.setAttribute('position', new Float32BufferAttribute(shape.vertices, 3));
+      geometry.setIndex(shape.triangles);
+      const faceted = geometry.toNonIndexed();  // one normal per face: flat-shaded facets
+      faceted.computeVertexNormals();
+      return faceted;
+    }
     default:
       throw new Error(`ajar replay: unknown shape kind '${shape.kind}'`);
   }

@@ -98,6 +98,27 @@ LinkCapsule EnclosingCapsule(int link_index, const CollisionShape& shape) {
       capsule.length_m = shape.box_size_m[axis];
       break;
     }
+    case CollisionShape::Kind::kConvex: {
+      // The capsule of the hull's bounding box in S: its axis along the box's longest side
+      // through the box's centre, its radius the farthest vertex from that axis.
+      Eigen::AlignedBox3d box;
+      for (const Eigen::Vector3d& v : shape.hull->vertices) box.extend(v);
+      Eigen::Index axis = 0;
+      box.sizes().maxCoeff(&axis);
+      const Eigen::Vector3d centre = box.center();
+      double radius = 0;
+      for (const Eigen::Vector3d& v : shape.hull->vertices) {
+        Eigen::Vector3d off = v - centre;
+        off[axis] = 0;
+        radius = std::max(radius, off.norm());
+      }
+      capsule.X_LC = shape.X_LS * Eigen::Translation3d(centre);
+      if (axis == 0) capsule.X_LC.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()));
+      if (axis == 1) capsule.X_LC.rotate(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()));
+      capsule.radius_m = radius;
+      capsule.length_m = box.sizes()[axis];
+      break;
+    }
   }
   return capsule;
 }

@@ -15,6 +15,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "fcl_shapes.h"
+
 namespace ajar::geometry {
 namespace {
 
@@ -35,6 +37,11 @@ void CheckShape(const CollisionShape& shape, const std::string& what) {
     case CollisionShape::Kind::kSphere:
       positive(shape.radius_m, "radius_m");
       break;
+    case CollisionShape::Kind::kConvex:
+      if (!shape.hull || shape.hull->triangles.empty())
+        throw std::invalid_argument(what + ": a convex shape needs its hull");
+      positive(shape.hull->volume_m3, "hull volume_m3");
+      break;
   }
 }
 
@@ -50,6 +57,8 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeGeometry(const CollisionShape& shap
       return std::make_shared<fcl::Cylinderd>(shape.radius_m, shape.length_m);
     case CollisionShape::Kind::kSphere:
       return std::make_shared<fcl::Sphered>(shape.radius_m);
+    case CollisionShape::Kind::kConvex:
+      return std::make_shared<fcl::Convexd>(internal::MakeFclConvex(*shape.hull));
   }
   throw std::invalid_argument("unknown collision shape kind");
 }

@@ -1,20 +1,32 @@
 #pragma once
-// FCL 0.7 primitives built once from CollisionShapes, for the checkers that call its GJK directly
+// FCL 0.7 shapes (primitives and mesh hulls) built once from CollisionShapes, for the checkers that call its GJK directly
 // on them (arm_collision_checker.cpp, platform_clearance.cpp): fcl::distance() on collision
 // objects would allocate per query. Internal to the geometry library.
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "ajar/geometry/kinematic_chain.h"
 
 namespace ajar::geometry::internal {
 
-using FclShape = std::variant<fcl::Boxd, fcl::Cylinderd, fcl::Sphered>;
+using FclShape = std::variant<fcl::Boxd, fcl::Cylinderd, fcl::Sphered, fcl::Convexd>;
+
+/// FCL's convex polytope of a hull: its vertices and triangles (FCL's face list: 3, i, j, k, ...).
+inline fcl::Convexd MakeFclConvex(const ConvexHull& hull) {
+  auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>(hull.vertices);
+  auto faces = std::make_shared<std::vector<int>>();
+  faces->reserve(4 * hull.triangles.size());
+  for (const std::array<int, 3>& t : hull.triangles) faces->insert(faces->end(), {3, t[0], t[1], t[2]});
+  return fcl::Convexd(vertices, static_cast<int>(hull.triangles.size()), faces);
+}
 
 /// The FCL primitive of `shape`'s kind and size (its pose is the caller's); `who` names the caller
 /// in the error for an unknown kind.
@@ -26,6 +38,9 @@ inline FclShape MakeFclShape(const CollisionShape& shape, const std::string& who
       return fcl::Cylinderd(shape.radius_m, shape.length_m);
     case CollisionShape::Kind::kSphere:
       return fcl::Sphered(shape.radius_m);
+    case CollisionShape::Kind::kConvex:
+      if (!shape.hull) throw std::invalid_argument(who + ": a convex shape without its hull");
+      return MakeFclConvex(*shape.hull);
   }
   throw std::invalid_argument(who + ": unknown collision shape kind");
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Axis-aligned bounding boxes of primitive collision shapes, shared by the FCL users of geometry/
+// Axis-aligned bounding boxes of collision shapes (primitives and mesh hulls), shared by the FCL users of geometry/
 // (base_zone.cpp, approach_planner.cpp). Internal to the geometry library.
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -11,7 +11,7 @@ namespace ajar::geometry::internal {
 
 /// The tightest axis-aligned box, in the frame F that X_FS is given in, of `shape` (kind and size)
 /// with its frame S at X_FS. Exact for boxes, cylinders (their end discs' extent plus half the
-/// axis) and spheres.
+/// axis), spheres and hulls (their vertices' extent).
 inline Eigen::AlignedBox3d BoundingBox(const CollisionShape& shape, const Eigen::Isometry3d& X_FS) {
   const Eigen::Matrix3d& R = X_FS.linear();
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
@@ -29,6 +29,12 @@ inline Eigen::AlignedBox3d BoundingBox(const CollisionShape& shape, const Eigen:
     case CollisionShape::Kind::kSphere:
       half.setConstant(shape.radius_m);
       break;
+    case CollisionShape::Kind::kConvex: {
+      Eigen::AlignedBox3d box;
+      if (shape.hull)
+        for (const Eigen::Vector3d& v : shape.hull->vertices) box.extend(X_FS * v);
+      return box;
+    }
   }
   const Eigen::Vector3d& centre = X_FS.translation();
   return Eigen::AlignedBox3d(centre - half, centre + half);

@@ -6,10 +6,53 @@
 #include <cmath>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
+
+#include "ajar/geometry/mesh.h"
 
 namespace ajar::geometry::internal {
 namespace {
+
+// The 1-based line of the URDF file `source` on which `text` first appears; 0 when `source` is no
+// readable file (a URDF given as text) or holds no such line. urdfdom keeps no line numbers.
+int LineOf(const std::string& source, const std::string& text) {
+  std::ifstream in(source);
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (line.find(text) != std::string::npos) return number;
+  }
+  return 0;
+}
+
+// A <mesh> as the convex hull of its file (see ajar/geometry/mesh.h); every problem with the file
+// fails before any episode, naming the URDF, the line of its filename and what was expected.
+void ReadMesh(const urdf::Mesh& mesh, const std::string& source, const std::string& link_name,
+              CollisionShape* shape) {
+  const auto fail = [&](const std::string& expected, const std::string& what) {
+    throw ModelError(source, LineOf(source, mesh.filename),
+                     ConfigProblem{"link '" + link_name + "' collision mesh filename",
+                                   mesh.filename, expected, what});
+  };
+  const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
+  if (!scale.allFinite() || !(scale.minCoeff() > 0))
+    fail("a finite scale > 0 on every axis",
+         "collision mesh '" + mesh.filename + "' needs a finite positive scale");
+  std::string why;
+  const std::optional<std::string> path = ResolveResourceUri(mesh.filename, source, &why);
+  if (!path)
+    fail("an existing mesh file (package://, file:// or a path relative to the URDF)",
+         "collision mesh '" + mesh.filename + "' not found: " + why);
+  try {
+    shape->hull = LoadMeshHull(*path, scale);
+  } catch (const std::runtime_error& e) {
+    fail("a mesh file assimp reads (STL, OBJ, DAE...) that spans a volume",
+         "collision mesh " + *path + ": " + e.what());
+  }
+  shape->kind = CollisionShape::Kind::kConvex;
+  shape->mesh_file = *path;
+}
 
 class CapturingLogHandler : public console_bridge::OutputHandler {
  public:
@@ -109,8 +152,11 @@ CollisionShape ToCollisionShape(const urdf::Collision& collision, const Eigen::I
         fail("sphere needs a finite positive radius");
       break;
     }
+    case urdf::Geometry::MESH:
+      ReadMesh(static_cast<const urdf::Mesh&>(geometry), source, link_name, &shape);
+      break;
     default:
-      fail("must be a box, cylinder or sphere (meshes are not supported)");
+      fail("must be a box, cylinder, sphere or mesh");
   }
   return shape;
 }

@@ -26,9 +26,11 @@ urdf::ModelInterfaceSharedPtr ParseUrdfOrThrow(const std::string& text, const st
 
 Eigen::Isometry3d ToIsometry(const urdf::Pose& pose);
 
-/// A <collision> as a primitive shape whose pose is X_LF * origin (F the URDF link's frame, L the
-/// frame the shape is expressed in). Throws ModelError for a mesh or a non-positive or non-finite
-/// size: "<source>: link '<link>': collision ...".
+/// A <collision> as a shape whose pose is X_LF * origin (F the URDF link's frame, L the frame the
+/// shape is expressed in): a primitive, or a <mesh> as its file's convex hull (the file resolved
+/// from `source`'s folder, ajar/geometry/mesh.h). Throws ModelError for a non-positive or
+/// non-finite size ("<source>: link '<link>': collision ..."), and for a mesh file that is not
+/// found or not readable, at the line of its filename ("<source>:<line>: field ...").
 CollisionShape ToCollisionShape(const urdf::Collision& collision, const Eigen::Isometry3d& X_LF,
                                 const std::string& source, const std::string& link_name);
 

@@ -161,7 +161,7 @@ TEST(PlatformTest, RejectsBadTextAndBadShapes) {
   ExpectModelError("<robot name=\"x\"><link", "cart", "arm_base", {"not a valid URDF"});
   const std::string mesh =
       ReplaceFirst(kCartUrdf, R"(<sphere radius="0.03"/>)", R"(<mesh filename="c.stl"/>)");
-  ExpectModelError(mesh, "cart", "arm_base", {"link 'camera'", "box, cylinder or sphere"});
+  ExpectModelError(mesh, "cart", "arm_base", {"link 'camera'", "collision mesh 'c.stl' not found"});
   const std::string mass = ReplaceFirst(kCartUrdf, R"(<mass value="2"/>)", R"(<mass value="-2"/>)");
   ExpectModelError(mass, "cart", "arm_base",
                    {"link 'lidar'", "mass must be finite and >= 0, got -2"});

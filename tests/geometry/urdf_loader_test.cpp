@@ -330,10 +330,11 @@ void ExpectModelError(const std::string& urdf, const std::string& base, const st
   }
 }
 
-TEST(UrdfLoaderTest, RejectsMeshCollisionNamingTheLink) {
+// Meshes load as convex hulls (mesh_test.cpp); one that is not there fails naming the link.
+TEST(UrdfLoaderTest, RejectsMissingMeshNamingTheLink) {
   const std::string urdf = ReplaceFirst(kMergeUrdf, R"(<geometry><cylinder radius="0.05" length="0.4"/>)",
                                    R"(<geometry><mesh filename="l1.stl"/>)");
-  ExpectModelError(urdf, "base", "tool", {"link 'l1'", "box, cylinder or sphere"});
+  ExpectModelError(urdf, "base", "tool", {"link 'l1'", "collision mesh 'l1.stl' not found"});
 }
 
 TEST(UrdfLoaderTest, RejectsRevoluteJointWithoutLimit) {

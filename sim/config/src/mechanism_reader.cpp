@@ -78,7 +78,13 @@ double DistanceToShape(const geometry::CollisionShape& shape, const Eigen::Vecto
       return std::hypot(radial, axial);
     }
     case geometry::CollisionShape::Kind::kSphere:
-      return std::max(0.0, p_S.norm() - shape.radius_m);
+      return std::max(0.0, p_S.norm() - shape.radius_m);    case geometry::CollisionShape::Kind::kConvex: {
+      // A lower bound: the distance to the hull's bounding box.
+      Eigen::AlignedBox3d box;
+      if (shape.hull)
+        for (const Eigen::Vector3d& v : shape.hull->vertices) box.extend(v);
+      return box.isEmpty() ? p_S.norm() : std::sqrt(box.squaredExteriorDistance(p_S));
+    }
   }
   return 0;
 }

@@ -8,6 +8,9 @@
 #include "bullet_convert.h"
 
 namespace ajar::physics {
+namespace {
+constexpr double kConvexHullMargin_m = 0.001;
+}  // namespace
 
 using internal::DiagonalInertia;
 using internal::kGroupArm;
@@ -32,6 +35,17 @@ btCollisionShape* BulletWorld::Impl::MakeShape(const geometry::CollisionShape& p
           btVector3(part.radius_m, part.radius_m, part.length_m / 2)));
     case geometry::CollisionShape::Kind::kSphere:
       return Keep(std::make_unique<btSphereShape>(part.radius_m));
+    case geometry::CollisionShape::Kind::kConvex: {
+      // The same hull as the robot's FCL model. Bullet rounds a hull by its margin outwards (a
+      // box keeps its margin inside): 1 mm, not the default 4 cm, so contact starts within 1 mm
+      // of where FCL puts the surface.
+      auto hull = std::make_unique<btConvexHullShape>();
+      if (part.hull)
+        for (const Eigen::Vector3d& v : part.hull->vertices) hull->addPoint(ToBt(v), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(kConvexHullMargin_m);
+      return Keep(std::move(hull));
+    }
   }
   return nullptr;
 }

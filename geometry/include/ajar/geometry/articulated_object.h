@@ -1,7 +1,8 @@
 #pragma once
 // An articulated piece of furniture read from URDF in the PartNet-Mobility style: a fixed base
 // link, exactly one movable joint (revolute, prismatic or continuous) and the moving link it
-// carries, primitive collision shapes, an <inertial> on the moving link. URDF has no springs and
+// carries, primitive collision shapes or meshes (each as its convex hull, ajar/geometry/mesh.h), an
+// <inertial> on the moving link. URDF has no springs and
 // Bullet ignores URDF damping and friction, so a world file adds those (sim/config/src/world_file.cpp).
 #include <Eigen/Geometry>
 #include <string>
@@ -27,7 +28,8 @@ struct ArticulatedObject {
 
 /// Throws ModelError naming the file and what is wrong: not parsable, no movable joint or more
 /// than one, a link that is neither the base nor the moving link, a missing or invalid <inertial>,
-/// a mesh, a limit that does not hold the closed position 0.
+/// a mesh file that is missing or unreadable (at its line), a limit that does not hold the closed
+/// position 0.
 ArticulatedObject ReadArticulatedObjectUrdf(const std::string& path);
 
 }  // namespace ajar::geometry

@@ -22,6 +22,8 @@
 // - a box: the capsule along its longest axis over its length, of the smallest radius that holds
 //   the box (half its cross-section's diagonal; conservative at the ends and along the faces);
 // - a sphere: the sphere (a capsule of length 0).
+// - a mesh hull: the capsule along its bounding box's longest side through the box's centre, of
+//   the radius of the vertex farthest from that axis.
 //
 // Signed distance of a capsule (segment s, radius r) to the zone Z, three cases:
 // - s clear of Z (the link clear of Z, or in it less than r deep): FCL's GJK (GJKSolver_indep::

@@ -55,7 +55,8 @@ struct WorldShape {
   Eigen::Isometry3d X_WS = Eigen::Isometry3d::Identity();  ///< shape frame S in W
 };
 
-/// Static objects in W, each a name and one or more box, cylinder or sphere shapes. Build once,
+/// Static objects in W, each a name and one or more box, cylinder, sphere or convex (mesh hull)
+/// shapes. Build once,
 /// query many times. Movable, not copyable.
 class CollisionWorld {
  public:

@@ -9,6 +9,7 @@
 // collision shapes carried over); so are links fixed to a chain link off the base-tip path.
 // Units SI, conventions in ajar/controller/types.h.
 #include <Eigen/Geometry>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,7 @@
 
 #include "ajar/controller/config_error.h"
 #include "ajar/controller/types.h"
+#include "ajar/geometry/convex_hull.h"
 
 namespace ajar::geometry {
 
@@ -34,14 +36,17 @@ struct Inertial {
   Eigen::Matrix3d I_C_L = Eigen::Matrix3d::Zero();  ///< inertia about C, in L's axes, kg m^2
 };
 
-/// A primitive collision shape attached to a link.
+/// A collision shape attached to a link: a primitive, or the convex hull of a mesh.
 struct CollisionShape {
-  enum class Kind { kBox, kCylinder, kSphere };
+  enum class Kind { kBox, kCylinder, kSphere, kConvex };
   Kind kind = Kind::kBox;
   Eigen::Isometry3d X_LS = Eigen::Isometry3d::Identity();  ///< shape frame S in link frame L
   Eigen::Vector3d box_size_m = Eigen::Vector3d::Zero();     ///< kBox: full edge lengths
   double radius_m = 0;                                      ///< kCylinder, kSphere
   double length_m = 0;                                      ///< kCylinder: along S's z axis
+  /// kConvex: the hull (vertices in S, the URDF's scale applied), shared by every copy.
+  std::shared_ptr<const ConvexHull> hull;
+  std::string mesh_file;  ///< kConvex: the mesh file it is the hull of (absolute path)
 };
 
 struct ChainLink {
@@ -87,7 +92,8 @@ class KinematicChain {
  public:
   /// Reads the chain from `base_link` to `tip_link` of a URDF file. Throws ajar::geometry::
   /// ModelError naming the file and what is wrong (unparsable, missing link, no movable joint,
-  /// more than kMaxJoints movable joints, a continuous joint, a non-primitive collision shape...).
+  /// more than kMaxJoints movable joints, a continuous joint, a mesh file that is missing or
+  /// unreadable...).
   static KinematicChain FromUrdfFile(const std::string& path, const std::string& base_link,
                                      const std::string& tip_link);
   /// The same from URDF text; `source_name` stands for the file in messages.
