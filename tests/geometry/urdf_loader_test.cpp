@@ -1,5 +1,5 @@
 // Reading chains from URDF: fixed-joint merging worked out by hand, every rejection with a message
-// that names the file and the culprit, and the properties the LWR model file must have.
+// that names the file and the culprit, and the properties the LWR and Panda model files must have.
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
@@ -659,6 +659,41 @@ TEST(UrdfUr5ModelTest, TheWristSensorCarriesTheHand) {
   EXPECT_LT(((sensor->X_LS.inverse() * grasp->second).translation() - Eigen::Vector3d(0, 0, 0.14))
                 .norm(),
             1e-15);
+}
+
+// The shipped Panda-class arm (worlds/robots/panda.urdf, written by scripts/make_panda_meshes.py).
+TEST(PandaUrdfTest, KinematicsFollowTheCraigDhTable) {
+  // At q = 0 the Panda stands straight up: J2 at 0.333 m, the elbow offset 0.0825 m out and back,
+  // the wrist 0.088 m out at 0.333 + 0.316 + 0.384 = 1.033 m, the flange 0.107 m below it pointing
+  // down (its x along W's x). The hand's frame: the flange's pitched 45 deg about its y axis, at
+  // (-0.065 / 2 sin 45 deg, 0, 0.02) in it; the grasp point 0.1034 m along the hand's z.
+  const KinematicChain chain = KinematicChain::FromUrdfFile(
+      std::string(AJAR_SOURCE_DIR) + "/worlds/robots/panda.urdf", "panda_link0", "panda_grasp");
+  ASSERT_EQ(chain.num_joints(), 7);
+  KinematicsData data(chain);
+  ForwardKinematics(chain, Eigen::Isometry3d::Identity(), VectorJ::Zero(7), &data);
+  const double s45 = std::sqrt(0.5);
+  const Eigen::Vector3d p_FG(-0.0325 * s45 + 0.1034 * s45, 0, 0.02 + 0.1034 * s45);  // in the flange
+  const Eigen::Vector3d p_WG = Eigen::Vector3d(0.088, 0, 1.033 - 0.107) +
+                               Eigen::Vector3d(p_FG.x(), -p_FG.y(), -p_FG.z());
+  EXPECT_TRUE(data.X_WE.translation().isApprox(p_WG, 1e-6)) << data.X_WE.translation().transpose();
+  EXPECT_TRUE(data.X_WE.linear().col(2).isApprox(Eigen::Vector3d(s45, 0, -s45), 1e-12));
+  EXPECT_TRUE(data.p_WJ[3].isApprox(Eigen::Vector3d(0.0825, 0, 0.649), 1e-12));
+  EXPECT_TRUE(data.p_WJ[4].isApprox(Eigen::Vector3d(0, 0, 1.033), 1e-12));
+  EXPECT_TRUE(data.p_WJ[6].isApprox(Eigen::Vector3d(0.088, 0, 1.033), 1e-12));
+  // Link 7 with the hand stays diagonal in its axes (the simulator takes no other inertia; its
+  // test: off-diagonal norm below 1e-6 of the whole).
+  const Eigen::Matrix3d& I7 = chain.links()[7].inertial.I_C_L;
+  EXPECT_LT((I7 - Eigen::Matrix3d(I7.diagonal().asDiagonal())).norm(), 1e-6 * I7.norm());
+  // Every link a hull; the hand's body and fingers fold into link 7.
+  for (int i = 0; i <= 7; ++i) {
+    ASSERT_FALSE(chain.links()[static_cast<std::size_t>(i)].collisions.empty()) << i;
+    for (const CollisionShape& shape : chain.links()[static_cast<std::size_t>(i)].collisions)
+      EXPECT_EQ(shape.kind, CollisionShape::Kind::kConvex) << i;
+  }
+  EXPECT_EQ(chain.links()[7].collisions.size(), 4u);
+  EXPECT_NEAR(chain.effort_limits()[4], 12, 0);
+  EXPECT_NEAR(chain.limits().upper[3], -0.0698, 0);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/episode/s
 ajar_add_test(episode_tests
   SOURCES episode_test.cpp episode_step_test.cpp startup_search_test.cpp mobile_episode_test.cpp
           robustness_test.cpp approach_episode_test.cpp mobile_approach_episode_test.cpp
+          panda_episode_test.cpp
   LIBS ajar::sim ajar_test_support
   LABELS e2e)
 ajar_add_test(cli_tests

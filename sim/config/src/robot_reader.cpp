@@ -30,6 +30,7 @@ struct ShippedRobot {
 };
 constexpr ShippedRobot kShippedRobots[] = {
     {"lwr4", "lwr4.urdf", "lwr_base", "lwr_ee", Actuation::kTorque, "", ""},
+    {"panda", "panda.urdf", "panda_link0", "panda_grasp", Actuation::kTorque, "", ""},
     {"ur5_mobile", "ur5_mobile.urdf", "base_link", "grasp_point", Actuation::kVelocity, "ft_sensor",
      "mobile_base"},
 };
