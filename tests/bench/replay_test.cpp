@@ -206,6 +206,40 @@ TEST(ReplayTest, TwentySecondsOfTheKitchenDoorAt60HzFitInFiveMegabytes) {
   std::filesystem::remove_all(dir);
 }
 
+// The Panda's links are mesh hulls: each is drawn as its hull's vertices and triangles, to 1 mm.
+TEST(ReplayTest, MeshHullsCarryTheirVerticesAndTriangles) {
+  const std::filesystem::path dir = ScratchDir("panda");
+  const std::string path =
+      WriteTrace(dir / "panda.csv", SourcePath("worlds/kitchen_panda.yaml"), "sash", 0.1);
+  const Trace trace = Read(path);
+  const ReplayWorld world = LoadReplayWorld(trace);
+  const nlohmann::json data = BuildReplayData(trace, world, ReplayOptions{});
+  const geometry::KinematicChain chain = robot::LoadRobotChain(world.world.robot);
+  const geometry::CollisionShape& hand = chain.links()[7].collisions[1];  // the hand's body
+  ASSERT_EQ(hand.kind, geometry::CollisionShape::Kind::kConvex);
+  int convex = 0;
+  bool found_hand = false;
+  for (const nlohmann::json& body : data.at("bodies"))
+    for (const nlohmann::json& shape : body.at("shapes")) {
+      if (shape.at("kind") != "convex") continue;
+      ++convex;
+      const std::size_t n = shape.at("vertices").size() / 3;
+      EXPECT_EQ(shape.at("vertices").size() % 3, 0u);
+      EXPECT_EQ(shape.at("triangles").size() % 3, 0u);
+      for (const nlohmann::json& i : shape.at("triangles")) EXPECT_LT(i.get<std::size_t>(), n);
+      if (n != hand.hull->vertices.size() || shape.at("triangles").size() != 3 * hand.hull->triangles.size())
+        continue;
+      bool same = true;  // the fingers have 8 corners too: the hand is the one at its place
+      for (std::size_t v = 0; v < n; ++v)
+        for (int k = 0; k < 3; ++k)
+          same = same && std::abs(shape.at("vertices")[3 * v + k].get<double>() - hand.hull->vertices[v][k]) <= 5e-4;
+      found_hand = found_hand || same;
+    }
+  EXPECT_EQ(convex, 11);  // links 0-7, the hand and its two fingers
+  EXPECT_TRUE(found_hand);
+  std::filesystem::remove_all(dir);
+}
+
 // The mobile manipulator: the platform is a body posed by the trace's base columns, the arm's
 // base on it at X_PA, the critical zone attached to it.
 TEST(ReplayTest, TheMobileRobotsPlatformCarriesTheArmAndTheZone) {

@@ -108,5 +108,21 @@ TEST(ParserFuzzTest, RobotUrdf) {
   });
 }
 
+// The Panda's URDF: its <mesh> names mutated too (a missing, misnamed or unreadable mesh must fail
+// as a ModelError at the URDF, like any other bad robot description).
+TEST(ParserFuzzTest, PandaUrdfWithMeshes) {
+  Fuzz("worlds/robots/panda.urdf", 8, [](const std::string& path) {
+    const std::string worlds = std::filesystem::path(path).parent_path().parent_path().string();
+    setenv("AJAR_DATA_DIR", worlds.c_str(), 1);
+    try {
+      LoadWorldFile(worlds + "/kitchen_panda.yaml");
+    } catch (...) {
+      unsetenv("AJAR_DATA_DIR");
+      throw;
+    }
+    unsetenv("AJAR_DATA_DIR");
+  });
+}
+
 }  // namespace
 }  // namespace ajar::config
