@@ -420,7 +420,7 @@ TEST(UrdfLoaderTest, ErrorsFromAFileNameThePath) {
 
 // --- the LWR model file ---------------------------------------------------------------------
 
-// Whether p lies inside one of the link's collision shapes (boxes, cylinders, spheres).
+// Whether p lies inside one of the link's collision shapes (boxes, cylinders, spheres, hulls).
 bool InsideSomeShape(const ChainLink& link, const Eigen::Vector3d& p_L) {
   for (const CollisionShape& shape : link.collisions) {
     const Eigen::Vector3d p_S = shape.X_LS.inverse() * p_L;
@@ -436,6 +436,16 @@ bool InsideSomeShape(const ChainLink& link, const Eigen::Vector3d& p_L) {
       case CollisionShape::Kind::kBox:
         if ((p_S.cwiseAbs().array() <= shape.box_size_m.array() / 2).all()) return true;
         break;
+      case CollisionShape::Kind::kConvex: {  // behind every face
+        bool inside = true;
+        for (const auto& t : shape.hull->triangles) {
+          const Eigen::Vector3d& a = shape.hull->vertices[t[0]];
+          const Eigen::Vector3d n = (shape.hull->vertices[t[1]] - a).cross(shape.hull->vertices[t[2]] - a);
+          inside = inside && n.dot(p_S - a) <= 0;
+        }
+        if (inside) return true;
+        break;
+      }
     }
   }
   return false;
