@@ -46,5 +46,8 @@ if(NOT TARGET ajar_dep::tinyxml)
   target_include_directories(ajar_dep::tinyxml SYSTEM INTERFACE "${AJAR_TINYXML_INCLUDE_DIR}")
   target_link_libraries(ajar_dep::tinyxml INTERFACE "${AJAR_TINYXML_LIB}")
 endif()
+# assimp: the collision meshes' reader (STL, OBJ, DAE), geometry's alone. Its config exports
+# assimp::assimp.
+ajar_find_dependency(assimp CONFIG)
 
 ajar_find_dependency(yaml-cpp)  # imported target: yaml-cpp

@@ -1,5 +1,5 @@
 // Reading chains from URDF: fixed-joint merging worked out by hand, every rejection with a message
-// that names the file and the culprit, and the properties the LWR model file must have.
+// that names the file and the culprit, and the properties the LWR and Panda model files must have.
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
@@ -330,10 +330,11 @@ void ExpectModelError(const std::string& urdf, const std::string& base, const st
   }
 }
 
-TEST(UrdfLoaderTest, RejectsMeshCollisionNamingTheLink) {
+// Meshes load as convex hulls (mesh_test.cpp); one that is not there fails naming the link.
+TEST(UrdfLoaderTest, RejectsMissingMeshNamingTheLink) {
   const std::string urdf = ReplaceFirst(kMergeUrdf, R"(<geometry><cylinder radius="0.05" length="0.4"/>)",
                                    R"(<geometry><mesh filename="l1.stl"/>)");
-  ExpectModelError(urdf, "base", "tool", {"link 'l1'", "box, cylinder or sphere"});
+  ExpectModelError(urdf, "base", "tool", {"link 'l1'", "collision mesh 'l1.stl' not found"});
 }
 
 TEST(UrdfLoaderTest, RejectsRevoluteJointWithoutLimit) {
@@ -419,7 +420,7 @@ TEST(UrdfLoaderTest, ErrorsFromAFileNameThePath) {
 
 // --- the LWR model file ---------------------------------------------------------------------
 
-// Whether p lies inside one of the link's collision shapes (boxes, cylinders, spheres).
+// Whether p lies inside one of the link's collision shapes (boxes, cylinders, spheres, hulls).
 bool InsideSomeShape(const ChainLink& link, const Eigen::Vector3d& p_L) {
   for (const CollisionShape& shape : link.collisions) {
     const Eigen::Vector3d p_S = shape.X_LS.inverse() * p_L;
@@ -435,6 +436,16 @@ bool InsideSomeShape(const ChainLink& link, const Eigen::Vector3d& p_L) {
       case CollisionShape::Kind::kBox:
         if ((p_S.cwiseAbs().array() <= shape.box_size_m.array() / 2).all()) return true;
         break;
+      case CollisionShape::Kind::kConvex: {  // behind every face
+        bool inside = true;
+        for (const auto& t : shape.hull->triangles) {
+          const Eigen::Vector3d& a = shape.hull->vertices[t[0]];
+          const Eigen::Vector3d n = (shape.hull->vertices[t[1]] - a).cross(shape.hull->vertices[t[2]] - a);
+          inside = inside && n.dot(p_S - a) <= 0;
+        }
+        if (inside) return true;
+        break;
+      }
     }
   }
   return false;
@@ -658,6 +669,41 @@ TEST(UrdfUr5ModelTest, TheWristSensorCarriesTheHand) {
   EXPECT_LT(((sensor->X_LS.inverse() * grasp->second).translation() - Eigen::Vector3d(0, 0, 0.14))
                 .norm(),
             1e-15);
+}
+
+// The shipped Panda-class arm (worlds/robots/panda.urdf, written by scripts/make_panda_meshes.py).
+TEST(PandaUrdfTest, KinematicsFollowTheCraigDhTable) {
+  // At q = 0 the Panda stands straight up: J2 at 0.333 m, the elbow offset 0.0825 m out and back,
+  // the wrist 0.088 m out at 0.333 + 0.316 + 0.384 = 1.033 m, the flange 0.107 m below it pointing
+  // down (its x along W's x). The hand's frame: the flange's pitched 45 deg about its y axis, at
+  // (-0.065 / 2 sin 45 deg, 0, 0.02) in it; the grasp point 0.1034 m along the hand's z.
+  const KinematicChain chain = KinematicChain::FromUrdfFile(
+      std::string(AJAR_SOURCE_DIR) + "/worlds/robots/panda.urdf", "panda_link0", "panda_grasp");
+  ASSERT_EQ(chain.num_joints(), 7);
+  KinematicsData data(chain);
+  ForwardKinematics(chain, Eigen::Isometry3d::Identity(), VectorJ::Zero(7), &data);
+  const double s45 = std::sqrt(0.5);
+  const Eigen::Vector3d p_FG(-0.0325 * s45 + 0.1034 * s45, 0, 0.02 + 0.1034 * s45);  // in the flange
+  const Eigen::Vector3d p_WG = Eigen::Vector3d(0.088, 0, 1.033 - 0.107) +
+                               Eigen::Vector3d(p_FG.x(), -p_FG.y(), -p_FG.z());
+  EXPECT_TRUE(data.X_WE.translation().isApprox(p_WG, 1e-6)) << data.X_WE.translation().transpose();
+  EXPECT_TRUE(data.X_WE.linear().col(2).isApprox(Eigen::Vector3d(s45, 0, -s45), 1e-12));
+  EXPECT_TRUE(data.p_WJ[3].isApprox(Eigen::Vector3d(0.0825, 0, 0.649), 1e-12));
+  EXPECT_TRUE(data.p_WJ[4].isApprox(Eigen::Vector3d(0, 0, 1.033), 1e-12));
+  EXPECT_TRUE(data.p_WJ[6].isApprox(Eigen::Vector3d(0.088, 0, 1.033), 1e-12));
+  // Link 7 with the hand stays diagonal in its axes (the simulator takes no other inertia; its
+  // test: off-diagonal norm below 1e-6 of the whole).
+  const Eigen::Matrix3d& I7 = chain.links()[7].inertial.I_C_L;
+  EXPECT_LT((I7 - Eigen::Matrix3d(I7.diagonal().asDiagonal())).norm(), 1e-6 * I7.norm());
+  // Every link a hull; the hand's body and fingers fold into link 7.
+  for (int i = 0; i <= 7; ++i) {
+    ASSERT_FALSE(chain.links()[static_cast<std::size_t>(i)].collisions.empty()) << i;
+    for (const CollisionShape& shape : chain.links()[static_cast<std::size_t>(i)].collisions)
+      EXPECT_EQ(shape.kind, CollisionShape::Kind::kConvex) << i;
+  }
+  EXPECT_EQ(chain.links()[7].collisions.size(), 4u);
+  EXPECT_NEAR(chain.effort_limits()[4], 12, 0);
+  EXPECT_NEAR(chain.limits().upper[3], -0.0698, 0);
 }
 
 }  // namespace
