@@ -34,6 +34,65 @@ std::string ShardText(const Shard& s) {
 
 }  // namespace
 
+int RunSuiteSweep(const Suite& suite, const SuiteSweepRequest& r) {
+  const std::string& out_path = r.out_path;
+  const Shard& shard = r.shard;
+  const bool resume = r.mode == OutputMode::kResume;
+  const char* command = r.command.c_str();
+  SweepOutput out(out_path, r.mode);
+  const ResumeState resumed =
+      resume ? PrepareResume(&out, suite, shard, r.rerun_crashed) : ResumeState{};
+  if (out.regular()) WriteInputsFile(out_path, suite);
+  std::vector<long> ids;
+  long in_shard = 0;
+  for (const SuiteEpisode& e : suite.episodes) {
+    if (!shard.Holds(e.id)) continue;
+    ++in_shard;
+    if (resumed.done.count(e.id) == 0) ids.push_back(e.id);
+  }
+  const SweepOptions& options = r.options;
+  for (const std::string& note : resumed.notes) std::cerr << command << ": " << note << "\n";
+  if (!r.quiet) {
+    const int threads =
+        std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(1, ids.size())));
+    std::fprintf(
+        stderr, "%s: suite %s (%s): %ld episodes%s, %zu to run on %d %s%s, to %s\n",
+        command, suite.name.c_str(), suite.path.c_str(), in_shard,
+        shard.count > 1
+            ? (" in shard " + ShardText(shard) + " of " + std::to_string(suite.episodes.size()))
+                  .c_str()
+            : "",
+        ids.size(), threads, options.isolate ? "process" : "job",
+        threads == 1 ? "" : (options.isolate ? "es" : "s"), out_path.c_str());
+    if (resume)
+      std::fprintf(stderr, "%s: resuming: %zu episodes already there\n", command,
+                   resumed.done.size());
+  }
+  Progress progress(in_shard, in_shard - static_cast<long>(ids.size()),
+                    Progress::ModeFor(stderr, r.quiet));
+  InstallStopHandlers();
+  const SweepStats stats = RunSweep(suite, ids, options, out.file(), &progress);
+  if (stats.crashed > 0)
+    std::fprintf(stderr, "%s: %ld episode%s crashed (reason crashed: ...); --resume "
+                 "keeps them, --resume --rerun-crashed runs them again\n",
+                 command, stats.crashed, stats.crashed == 1 ? "" : "s");
+  if (stats.stopped_by != 0) {
+    std::fprintf(stderr,
+                 "%s: stopped by %s: %ld episodes written, %ld running ones dropped; "
+                 "%s holds whole lines: continue with --resume\n",
+                 command, SignalName(stats.stopped_by).c_str(), stats.episodes, stats.dropped,
+                 out_path.c_str());
+    return 128 + stats.stopped_by;
+  }
+  if (!r.quiet && stats.episodes > 0)
+    std::fprintf(stderr,
+                 "%s: %ld episodes in %.1f s (%.2f/s); JSON lines %.2f ms, %.3f%% of the "
+                 "episodes' time\n",
+                 command, stats.episodes, stats.wall_s, stats.episodes / stats.wall_s,
+                 1e3 * stats.writing_s, 100 * stats.writing_s / stats.episodes_s);
+  return 0;
+}
+
 BenchCommand::BenchCommand(CLI::App* app, std::string program)
     : suite_path_(AJAR_DEFAULT_SUITE), jobs_(DefaultJobs()), program_(std::move(program)) {
   command_ = app->add_subcommand(
@@ -103,61 +162,16 @@ int BenchCommand::Run() const {
     }
     if (speedup_) return RunSpeedup(suite);
     const std::string out_path = out_path_.empty() ? DefaultOutputPath(suite, shard) : out_path_;
-    SweepOutput out(out_path, resume_  ? OutputMode::kResume
-                              : force_ ? OutputMode::kForce
-                                       : OutputMode::kNew);
-    const ResumeState resumed =
-        resume_ ? PrepareResume(&out, suite, shard, rerun_crashed_) : ResumeState{};
-    if (out.regular()) WriteInputsFile(out_path, suite);
-    std::vector<long> ids;
-    long in_shard = 0;
-    for (const SuiteEpisode& e : suite.episodes) {
-      if (!shard.Holds(e.id)) continue;
-      ++in_shard;
-      if (resumed.done.count(e.id) == 0) ids.push_back(e.id);
-    }
-    SweepOptions options;
-    options.jobs = jobs_;
-    options.isolate = isolate_ || suite.custom_controller.has_value();
-    for (const std::string& note : resumed.notes) std::cerr << "ajar bench: " << note << "\n";
-    if (!quiet_) {
-      const int threads =
-          std::min<int>(jobs_, static_cast<int>(std::max<std::size_t>(1, ids.size())));
-      std::fprintf(
-          stderr, "ajar bench: suite %s (%s): %ld episodes%s, %zu to run on %d %s%s, to %s\n",
-          suite.name.c_str(), suite.path.c_str(), in_shard,
-          shard.count > 1
-              ? (" in shard " + ShardText(shard) + " of " + std::to_string(suite.episodes.size()))
-                    .c_str()
-              : "",
-          ids.size(), threads, options.isolate ? "process" : "job",
-          threads == 1 ? "" : (options.isolate ? "es" : "s"), out_path.c_str());
-      if (resume_)
-        std::fprintf(stderr, "ajar bench: resuming: %zu episodes already there\n",
-                     resumed.done.size());
-    }
-    Progress progress(in_shard, in_shard - static_cast<long>(ids.size()),
-                      Progress::ModeFor(stderr, quiet_));
-    InstallStopHandlers();
-    const SweepStats stats = RunSweep(suite, ids, options, out.file(), &progress);
-    if (stats.crashed > 0)
-      std::fprintf(stderr, "ajar bench: %ld episode%s crashed (reason crashed: ...); --resume "
-                   "keeps them, --resume --rerun-crashed runs them again\n",
-                   stats.crashed, stats.crashed == 1 ? "" : "s");
-    if (stats.stopped_by != 0) {
-      std::fprintf(stderr,
-                   "ajar bench: stopped by %s: %ld episodes written, %ld running ones dropped; "
-                   "%s holds whole lines: continue with --resume\n",
-                   SignalName(stats.stopped_by).c_str(), stats.episodes, stats.dropped,
-                   out_path.c_str());
-      return 128 + stats.stopped_by;
-    }
-    if (!quiet_ && stats.episodes > 0)
-      std::fprintf(stderr,
-                   "ajar bench: %ld episodes in %.1f s (%.2f/s); JSON lines %.2f ms, %.3f%% of the "
-                   "episodes' time\n",
-                   stats.episodes, stats.wall_s, stats.episodes / stats.wall_s,
-                   1e3 * stats.writing_s, 100 * stats.writing_s / stats.episodes_s);
+    SuiteSweepRequest request;
+    request.command = "ajar bench";
+    request.out_path = out_path;
+    request.mode = resume_ ? OutputMode::kResume : force_ ? OutputMode::kForce : OutputMode::kNew;
+    request.rerun_crashed = rerun_crashed_;
+    request.shard = shard;
+    request.options.jobs = jobs_;
+    request.options.isolate = isolate_ || suite.custom_controller.has_value();
+    request.quiet = quiet_;
+    if (const int stopped = RunSuiteSweep(suite, request); stopped != 0) return stopped;
     std::vector<nlohmann::ordered_json> records =
         ReadSweepRecords({out_path}, "ajar bench", std::cerr);
     if (records.empty()) std::cerr << "ajar bench: no episodes in " << out_path << ": no table\n";

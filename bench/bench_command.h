@@ -22,7 +22,27 @@
 #include <utility>
 #include <vector>
 
+#include "suite_runner.h"
+
 namespace ajar::bench {
+
+/// One sweep of a suite into a JSON-lines file, as `ajar bench` runs it.
+struct SuiteSweepRequest {
+  std::string command = "ajar bench";  ///< names the messages on stderr
+  std::string out_path;
+  OutputMode mode = OutputMode::kNew;  ///< --resume, --force or neither
+  bool rerun_crashed = false;          ///< with kResume
+  Shard shard;
+  SweepOptions options;
+  bool quiet = false;  ///< no progress, no counts on stderr
+};
+
+/// Runs the episodes of `suite` in `request.shard` that the output does not hold yet (kResume)
+/// into `request.out_path` (locked, its inputs file beside it), the progress and counts on stderr.
+/// Returns 0, or 128 + the signal that stopped it (the file is resumable). Throws UsageError (a
+/// file that holds lines without --resume or --force, another suite's file), std::runtime_error
+/// (an output that cannot be written or is locked by another process).
+int RunSuiteSweep(const Suite& suite, const SuiteSweepRequest& request);
 
 class BenchCommand {
  public:
