@@ -15,14 +15,13 @@ add_subdirectory(replay)
 
 # The subcommands beyond `run` and `list`, a library so that their pure parts are unit-tested
 # (tests/bench/).
-add_library(ajar_cli_tools STATIC plot_quality.cpp plot_script.cpp tune_zone.cpp
+add_library(ajar_cli_tools STATIC plot_quality.cpp plot_script.cpp
   plot_trace.cpp plot_deadband.cpp replay.cpp replay_trace.cpp replay_data.cpp)
 target_include_directories(ajar_cli_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # plot_deadband replays the simulated sensors (ajar::physics's FaultySensors) to measure their noise.
 target_link_libraries(ajar_cli_tools PUBLIC ajar::sim ajar::physics CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(ajar_cli_tools PRIVATE
   AJAR_DEFAULT_WORLD="${AJAR_DEFAULT_WORLD}"
-  AJAR_MOBILE_WORLD="${PROJECT_SOURCE_DIR}/worlds/mobile.yaml"
   AJAR_REALISTIC_FAULTS="${PROJECT_SOURCE_DIR}/worlds/faults/realistic.yaml"
   AJAR_PLOT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/plot"
   AJAR_PYTHON="${AJAR_PYTHON}"
@@ -56,13 +55,14 @@ find_package(Threads REQUIRED)
 add_library(ajar_sweep STATIC
   suite.cpp suite_inputs.cpp suite_runner.cpp episode_process.cpp sweep_output.cpp summary.cpp
   progress.cpp bench_command.cpp result_json.cpp
-  plot_sweep.cpp)
+  plot_sweep.cpp tune_zone.cpp)
 target_include_directories(ajar_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ajar_sweep
   PUBLIC ajar::sim ajar_cli_tools CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE yaml-cpp)
 target_compile_definitions(ajar_sweep PRIVATE
   AJAR_DEFAULT_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/suites/default.yaml"
+  AJAR_TUNE_ZONE_SUITE="${CMAKE_CURRENT_SOURCE_DIR}/suites/tune_zone.yaml"
   AJAR_VERSION="${PROJECT_VERSION}")
 # Only this file sees the commit: a new one recompiles it alone.
 set_source_files_properties(suite_runner.cpp PROPERTIES COMPILE_DEFINITIONS AJAR_GIT_COMMIT="${ajar_git_commit}")

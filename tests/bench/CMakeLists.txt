@@ -1,7 +1,7 @@
 # bench/ tests: the pure parts of the user tools (the commands themselves, run as the real binary:
 # tests/sim/cli_test.cpp).
 ajar_add_test(cli_tools_tests
-  SOURCES plot_quality_test.cpp tune_zone_test.cpp replay_test.cpp
+  SOURCES plot_quality_test.cpp replay_test.cpp
   LIBS ajar_cli_tools
   LABELS unit)
 # replay_test.cpp measures the HTML with the real viewer bundle (and says so when it is missing).
@@ -12,7 +12,7 @@ endif()
 # (four short episodes each), and the commands run as the real binary.
 ajar_add_test(sweep_tests
   SOURCES suite_test.cpp summary_test.cpp plot_sweep_test.cpp suite_inputs_test.cpp
-          episode_process_test.cpp input_fuzz_test.cpp
+          episode_process_test.cpp input_fuzz_test.cpp tune_zone_test.cpp
   LIBS ajar_sweep ajar_test_support
   LABELS unit)
 ajar_add_test(sweep_e2e_tests

@@ -1,10 +1,16 @@
-// The pure parts of `ajar tune-zone`: its lists, the summary of a setting and the recommendation.
+// The pure parts of `ajar tune-zone`: its lists, the statistics of a setting, the Pareto front,
+// the recommendation and the suite it writes.
 #include "tune_zone.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
+
+#include "ajar/controller/config_error.h"
 
 namespace ajar::bench {
 namespace {
@@ -58,100 +64,233 @@ TEST(ParseNameListTest, ReadsNamesAndRejectsEmptyOrRepeatedOnes) {
             "--mechanisms: 'door' appears twice in 'door,drawer,door'");
 }
 
-sim::EpisodeResult Episode(const std::string& mechanism, bool success, double time_s, double base_m,
-                           double zone_m, double travel_m, double joint_deg) {
-  sim::EpisodeResult r;
-  r.mechanism = mechanism;
-  r.success = success;
-  r.reason = success ? "target-reached" : "time-limit";
-  r.time_s = time_s;
-  r.has_base = true;
-  r.min_arm_base_distance_m = base_m;
-  r.min_arm_zone_distance_m = zone_m;
-  r.base_travel_m = travel_m;
-  r.min_joint_limit_margin_deg = joint_deg;
-  return r;
+TEST(ParseVaryTest, ReadsAPathAndItsValues) {
+  std::string error;
+  const std::optional<TuneAxis> axis =
+      ParseVary("mobile.base.repulsion.influence_m=0.1, 0.2", &error);
+  ASSERT_TRUE(axis.has_value()) << error;
+  EXPECT_EQ(axis->path, "mobile.base.repulsion.influence_m");
+  EXPECT_EQ(axis->values, (std::vector<std::string>{"0.1", "0.2"}));
+  // Any scalar: the parameter reader checks it when the suite is read.
+  EXPECT_EQ(ParseVary("mobile.zone.shape=box,cylinder", &error)->values,
+            (std::vector<std::string>{"box", "cylinder"}));
 }
 
-TEST(SummarizeTest, MinimaOverTasksMeansOverTasksAndTimeOverSuccessesOnly) {
-  const SettingSummary s =
-      Summarize({0.1, 0.3}, {Episode("door", true, 4.0, 0.30, 0.20, 1.0, 50),
-                             Episode("drawer", false, 30.0, 0.10, -0.01, 2.0, 40),
-                             Episode("sash", true, 6.0, 0.20, 0.05, 0.0, 60)});
-  EXPECT_EQ(s.setting.margin_m, 0.1);
-  EXPECT_EQ(s.setting.gain_m_per_s, 0.3);
-  EXPECT_EQ(s.tasks, 3);
-  EXPECT_EQ(s.successes, 2);
-  EXPECT_DOUBLE_EQ(s.success_rate(), 2.0 / 3.0);
-  EXPECT_EQ(s.min_arm_base_distance_m, 0.10);
-  EXPECT_EQ(s.min_arm_zone_distance_m, -0.01);
-  EXPECT_DOUBLE_EQ(s.mean_base_travel_m, 1.0);  // (1 + 2 + 0) / 3
-  ASSERT_TRUE(s.mean_time_to_open_s.has_value());
-  EXPECT_DOUBLE_EQ(*s.mean_time_to_open_s, 5.0);  // (4 + 6) / 2: the failure's 30 s left out
-  EXPECT_EQ(s.min_joint_limit_margin_deg, 40);
-  EXPECT_EQ(s.failures, "drawer: time-limit");
+TEST(ParseVaryTest, AMalformedAxisIsNamed) {
+  for (const std::string bad : {"mobile.zone.margin_m", "=0.1", ".a=1", "a.=1", "a..b=1",
+                                "a b=1", "a=", "a=1,,2", "a=1,1"}) {
+    std::string error;
+    EXPECT_FALSE(ParseVary(bad, &error).has_value()) << bad;
+    EXPECT_TRUE(Mentions(error, "--vary")) << bad << ": " << error;
+  }
 }
 
-TEST(SummarizeTest, NoSuccessLeavesNoTimeToOpenAndListsEveryFailure) {
-  const SettingSummary s = Summarize({0, 0}, {Episode("door", false, 40, 0.0, -0.1, 0.5, 10),
-                                              Episode("drawer", false, 30, 0.1, 0.0, 0.5, 20)});
-  EXPECT_EQ(s.successes, 0);
-  EXPECT_FALSE(s.mean_time_to_open_s.has_value());
-  EXPECT_EQ(s.failures, "door: time-limit; drawer: time-limit");
+TEST(QuantileTest, InterpolatesBetweenOrderStatistics) {
+  // Sorted 1..5: position 0.05 * 4 = 0.2, so 1 + 0.2 (2 - 1).
+  EXPECT_DOUBLE_EQ(Quantile({5, 3, 1, 4, 2}, 0.05), 1.2);
+  EXPECT_DOUBLE_EQ(Quantile({0.3, 0.1, 0.2}, 0.5), 0.2);
+  EXPECT_DOUBLE_EQ(Quantile({0.3, 0.1, 0.2}, 0.0), 0.1);
+  EXPECT_DOUBLE_EQ(Quantile({0.3, 0.1, 0.2}, 1.0), 0.3);
+  EXPECT_DOUBLE_EQ(Quantile({7}, 0.05), 7);
 }
 
-SettingSummary Setting(int successes, double clearance_m, double time_s) {
-  SettingSummary s;
-  s.tasks = 2;
-  s.successes = successes;
-  s.min_arm_base_distance_m = clearance_m;
-  s.min_arm_zone_distance_m = 0.1;
-  s.min_joint_limit_margin_deg = 30;
-  if (successes > 0) s.mean_time_to_open_s = time_s;
+TuneEpisode Episode(bool success, double time_s, double zone_m, double base_m, double travel_m,
+                    double joint_deg, double peak_N) {
+  TuneEpisode e;
+  e.success = success;
+  e.reason = success ? "target-reached" : "time-limit";
+  e.time_s = time_s;
+  e.min_arm_zone_distance_m = zone_m;
+  e.min_arm_base_distance_m = base_m;
+  e.base_travel_m = travel_m;
+  e.min_joint_limit_margin_deg = joint_deg;
+  e.peak_force_N = peak_N;
+  return e;
+}
+
+TEST(SummarizeTest, SharesDepthsPercentilesAndMediansWorkedByHand) {
+  const SettingStats s =
+      Summarize({"0.1", "0.3"}, {Episode(true, 4.0, 0.20, 0.30, 1.0, 50, 30),
+                                 Episode(false, 30.0, -0.02, 0.10, 2.0, 40, 80),
+                                 Episode(true, 6.0, 0.05, 0.20, 0.0, 60, 20),
+                                 Episode(true, 5.0, -0.06, 0.05, 0.5, 10, 40)});
+  EXPECT_EQ(s.values, (std::vector<std::string>{"0.1", "0.3"}));
+  EXPECT_EQ(s.episodes, 4);
+  EXPECT_EQ(s.successes, 3);
+  EXPECT_DOUBLE_EQ(s.success_rate(), 0.75);
+  EXPECT_DOUBLE_EQ(s.success_ci95.low, WilsonInterval(3, 4).low);
+  EXPECT_EQ(s.entered, 2);
+  EXPECT_DOUBLE_EQ(s.entered_share(), 0.5);
+  EXPECT_DOUBLE_EQ(*s.median_depth_m, 0.04);  // (0.02 + 0.06) / 2
+  EXPECT_DOUBLE_EQ(*s.worst_depth_m, 0.06);
+  // Clearances sorted 0.05, 0.10, 0.20, 0.30: position 0.05 * 3 = 0.15, 0.05 + 0.15 * 0.05.
+  EXPECT_DOUBLE_EQ(s.p5_arm_base_distance_m, 0.0575);
+  EXPECT_EQ(s.min_arm_base_distance_m, 0.05);
+  EXPECT_DOUBLE_EQ(s.median_base_travel_m, 0.75);  // (0.5 + 1.0) / 2
+  EXPECT_DOUBLE_EQ(*s.median_time_to_open_s, 5.0);  // of 4, 5, 6: the failure's 30 s left out
+  EXPECT_DOUBLE_EQ(s.p5_joint_margin_deg, 14.5);    // 10 + 0.15 * (40 - 10)
+  EXPECT_EQ(s.min_joint_margin_deg, 10);
+  EXPECT_DOUBLE_EQ(s.median_peak_force_N, 35);  // (30 + 40) / 2
+  EXPECT_EQ(s.max_peak_force_N, 80);
+  EXPECT_EQ(s.failures, "time-limit x1");
+}
+
+TEST(SummarizeTest, NoEntryLeavesNoDepthAndNoSuccessNoTime) {
+  const SettingStats s = Summarize({}, {Episode(false, 40, 0.1, 0.3, 0.5, 10, 5),
+                                        Episode(false, 30, 0.0, 0.3, 0.5, 20, 5)});
+  EXPECT_EQ(s.entered, 0);  // at 0 the arm touches the zone: not in it
+  EXPECT_FALSE(s.median_depth_m.has_value());
+  EXPECT_FALSE(s.median_time_to_open_s.has_value());
+  EXPECT_EQ(s.failures, "time-limit x2");
+}
+
+SettingStats Setting(double success, double entered, double clearance_m, double time_s) {
+  SettingStats s;
+  s.episodes = 100;
+  s.measured = 100;
+  s.successes = static_cast<int>(success * 100 + 0.5);
+  s.entered = static_cast<int>(entered * 100 + 0.5);
+  s.p5_arm_base_distance_m = clearance_m;
+  s.p5_joint_margin_deg = 30;
+  if (s.successes > 0) s.median_time_to_open_s = time_s;
   return s;
 }
 
-constexpr SafetyBounds kBounds{0.05, 5.0};
-
-TEST(RecommendTest, TheFastestSettingThatOpensEverythingWithinTheBounds) {
-  std::vector<SettingSummary> summaries{
-      Setting(2, 0.20, 5.0),   // within the bounds
-      Setting(2, 0.04, 3.0),   // faster, but the arm came within 4 cm of the platform
-      Setting(1, 0.30, 2.0),   // fastest, but a task failed
-      Setting(2, 0.10, 4.5),   // within, faster than the first
-      Setting(2, 0.05, 4.8),   // exactly at the clearance: within, but slower
-      Setting(2, 0.30, 4.0)};  // the fastest within the clearance, but a joint reached its limit
-  summaries[5].min_joint_limit_margin_deg = -0.1;
-  EXPECT_EQ(Recommend(summaries, kBounds), 3u);
-  // Asking for less clearance admits the 3 s setting; no joint margin, the 4 s one.
-  EXPECT_EQ(Recommend(summaries, {0.04, 5.0}), 1u);
-  EXPECT_EQ(Recommend(summaries, {0.05, -1.0}), 5u);
-  // Asking for more than any setting kept leaves none.
-  EXPECT_FALSE(Recommend(summaries, {0.5, 5.0}).has_value());
-  EXPECT_FALSE(Recommend(summaries, {0.05, 45.0}).has_value());
+TEST(MarkParetoTest, TheSettingsNoneBeatsInClearanceAndTime) {
+  std::vector<SettingStats> s{Setting(1, 0, 0.10, 4.0), Setting(1, 0, 0.20, 5.0),
+                              Setting(1, 0, 0.15, 5.5), Setting(1, 0, 0.05, 4.0),
+                              Setting(0, 0, 0.50, 0)};
+  MarkPareto(&s);
+  EXPECT_TRUE(s[0].pareto);   // the fastest with the most clearance of the fastest
+  EXPECT_TRUE(s[1].pareto);   // the most clearance
+  EXPECT_FALSE(s[2].pareto);  // slower than [1] with less clearance
+  EXPECT_FALSE(s[3].pareto);  // as fast as [0], less clearance
+  EXPECT_FALSE(s[4].pareto);  // opened nothing: no time
 }
 
-TEST(RecommendTest, TiesGoToAZoneKeptThenClearanceThenTheWidestMarginAndStrongestField) {
-  EXPECT_EQ(
-      Recommend({Setting(2, 0.10, 4.0), Setting(2, 0.30, 4.0), Setting(2, 0.20, 4.0)}, kBounds),
-      1u);
-  // Equally fast and clear (the zone never changed the hand's motion): the wider margin, then the
-  // stronger field, unless the arm was inside that zone.
-  std::vector<SettingSummary> same(5, Setting(2, 0.3, 4.0));
-  same[0].setting = {0.05, 0.6};
-  same[1].setting = {0.15, 0.1};
-  same[2].setting = {0.15, 0.3};
-  same[3].setting = {0.10, 0.6};
-  same[4].setting = {0.30, 1.0};
-  same[4].min_arm_zone_distance_m = -0.16;  // the arm starts inside a zone that wide
-  EXPECT_EQ(Recommend(same, kBounds), 2u);
-  // A time shorter by more than kTimeTie_s wins whatever the zone.
-  same[0].mean_time_to_open_s = 4.0 - 1e-3;
-  EXPECT_EQ(Recommend(same, kBounds), 0u);
-  // Exactly equal settings: the earlier.
-  EXPECT_EQ(Recommend({Setting(2, 0.3, 4.0), Setting(2, 0.3, 4.0)}, kBounds), 0u);
+constexpr TuneBounds kBounds{0.99, 0.01, 0.05, 5.0};
+
+TEST(RecommendTest, TheFastestSettingWithinTheBounds) {
+  std::vector<SettingStats> s{
+      Setting(1.00, 0.00, 0.20, 5.0),   // within the bounds
+      Setting(1.00, 0.00, 0.04, 3.0),   // faster, but the arm within 4 cm of the platform
+      Setting(0.98, 0.00, 0.30, 2.0),   // fastest, but 2 % failed
+      Setting(0.99, 0.01, 0.10, 4.5),   // at the bounds: within, faster than the first
+      Setting(1.00, 0.02, 0.30, 4.0),   // faster, but 2 % in the zone
+      Setting(1.00, 0.00, 0.30, 4.2)};  // faster still within the clearance, but a joint limit
+  s[5].p5_joint_margin_deg = 4.9;
+  EXPECT_EQ(Recommend(s, kBounds), 3u);
+  EXPECT_EQ(Recommend(s, {0.99, 0.01, 0.04, 5.0}), 1u);
+  EXPECT_EQ(Recommend(s, {0.98, 0.01, 0.05, 5.0}), 2u);
+  EXPECT_EQ(Recommend(s, {0.99, 0.02, 0.05, 5.0}), 4u);
+  EXPECT_EQ(Recommend(s, {0.99, 0.01, 0.05, 4.0}), 5u);  // a joint margin of 4.9 deg is enough
+  EXPECT_FALSE(Recommend(s, {0.99, 0.01, 0.5, 5.0}).has_value());
   EXPECT_FALSE(Recommend({}, kBounds).has_value());
-  EXPECT_FALSE(Recommend({Setting(0, 0.3, 0)}, kBounds).has_value());
+}
+
+TEST(RecommendTest, TiesGoToFewerEntriesThenClearanceThenSuccessThenTheLater) {
+  const TuneBounds loose{0.9, 0.1, 0.0, 0.0};
+  EXPECT_EQ(Recommend({Setting(1, 0.05, 0.3, 4), Setting(1, 0.0, 0.1, 4)}, loose), 1u);
+  EXPECT_EQ(Recommend({Setting(1, 0, 0.1, 4), Setting(1, 0, 0.3, 4), Setting(1, 0, 0.2, 4)}, loose),
+            1u);
+  EXPECT_EQ(Recommend({Setting(0.95, 0, 0.3, 4), Setting(1, 0, 0.3, 4)}, loose), 1u);
+  EXPECT_EQ(Recommend({Setting(1, 0, 0.3, 4), Setting(1, 0, 0.3, 4)}, loose), 1u);
+  // A time shorter by more than kTimeTie_s wins whatever else.
+  EXPECT_EQ(Recommend({Setting(1, 0, 0.3, 4), Setting(1, 0.05, 0.1, 4 - 1e-3)}, loose), 1u);
+}
+
+std::filesystem::path Scratch(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("ajar_tune_zone_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "suites");
+  std::filesystem::create_directories(dir / "out");
+  return dir;
+}
+
+void Write(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+const char* kTwoGroups =
+    "name: s\n"
+    "groups:\n"
+    "  - name: named\n"
+    "    world: ../worlds/w.yaml\n"
+    "    mechanisms: all\n"
+    "    grid: {joint.kappa_d_N_per_s: [100, 200]}\n"
+    "    seeds: 1\n"
+    "  - name: random\n"
+    "    world: ../worlds/w.yaml\n"
+    "    random_mechanisms: {first_seed: 7, count: 20}\n"
+    "    random_ranges: ../worlds/r.yaml\n"
+    "    seeds: 1\n";
+
+TEST(TuningSuiteYamlTest, EveryGroupCrossedWithTheAxesFirstAndItsPathsRelativeToTheOutput) {
+  const std::filesystem::path dir = Scratch("suite");
+  Write(dir / "suites" / "s.yaml", kTwoGroups);
+  const std::vector<TuneAxis> axes{{"mobile.zone.margin_m", {"0.05", "0.1"}},
+                                   {"mobile.base.repulsion.gain_m_per_s", {"0.3"}}};
+  const YAML::Node out = YAML::Load(TuningSuiteYaml({(dir / "suites" / "s.yaml").string()}, axes,
+                                                    (dir / "out").string(), "tune_zone", 0));
+  EXPECT_EQ(out["name"].as<std::string>(), "tune_zone");
+  ASSERT_EQ(out["groups"].size(), 2u);
+  const YAML::Node named = out["groups"][0];
+  EXPECT_EQ(named["name"].as<std::string>(), "named");
+  EXPECT_EQ(named["world"].as<std::string>(), "../worlds/w.yaml");  // from out/, as from suites/
+  std::vector<std::string> keys;
+  for (const auto& entry : named["grid"]) keys.push_back(entry.first.as<std::string>());
+  EXPECT_EQ(keys, (std::vector<std::string>{"mobile.zone.margin_m",
+                                            "mobile.base.repulsion.gain_m_per_s",
+                                            "joint.kappa_d_N_per_s"}));
+  EXPECT_EQ(named["grid"]["mobile.zone.margin_m"][1].as<std::string>(), "0.1");
+  const YAML::Node random = out["groups"][1];
+  EXPECT_EQ(random["random_ranges"].as<std::string>(), "../worlds/r.yaml");
+  EXPECT_EQ(random["random_mechanisms"]["first_seed"].as<std::string>(), "7");
+  EXPECT_EQ(random["random_mechanisms"]["count"].as<int>(), 20);
+  EXPECT_EQ(random["grid"].size(), 2u);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TuningSuiteYamlTest, TheHeldOutSuiteKeepsTheRandomGroupsOnTheSeedsAfterTheirOwn) {
+  const std::filesystem::path dir = Scratch("held_out");
+  Write(dir / "suites" / "s.yaml", kTwoGroups);
+  const YAML::Node out =
+      YAML::Load(TuningSuiteYaml({(dir / "suites" / "s.yaml").string()},
+                                 {{"mobile.zone.margin_m", {"0.1"}}}, (dir / "out").string(),
+                                 "held", 50));
+  ASSERT_EQ(out["groups"].size(), 1u);
+  const YAML::Node random = out["groups"][0];
+  EXPECT_EQ(random["name"].as<std::string>(), "random");
+  EXPECT_EQ(random["random_mechanisms"]["first_seed"].as<std::string>(), "27");  // 7 + 20
+  EXPECT_EQ(random["random_mechanisms"]["count"].as<int>(), 50);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TuningSuiteYamlTest, SeveralSuitesPrefixTheirGroupsAndAnAxisAGroupVariesIsAnError) {
+  const std::filesystem::path dir = Scratch("several");
+  Write(dir / "suites" / "s.yaml", kTwoGroups);
+  Write(dir / "suites" / "t.yaml", std::string(kTwoGroups).replace(6, 1, "t"));
+  const YAML::Node out = YAML::Load(TuningSuiteYaml(
+      {(dir / "suites" / "s.yaml").string(), (dir / "suites" / "t.yaml").string()},
+      {{"mobile.zone.margin_m", {"0.1"}}}, (dir / "out").string(), "tune_zone", 0));
+  ASSERT_EQ(out["groups"].size(), 4u);
+  EXPECT_EQ(out["groups"][0]["name"].as<std::string>(), "s/named");
+  EXPECT_EQ(out["groups"][3]["name"].as<std::string>(), "t/random");
+  try {
+    TuningSuiteYaml({(dir / "suites" / "s.yaml").string()}, {{"joint.kappa_d_N_per_s", {"1"}}},
+                    (dir / "out").string(), "tune_zone", 0);
+    ADD_FAILURE() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(Mentions(e.what(), "s.yaml")) << e.what();
+    EXPECT_TRUE(Mentions(e.what(), "s.yaml:6")) << e.what();
+    EXPECT_TRUE(Mentions(e.what(), "varies joint.kappa_d_N_per_s itself")) << e.what();
+  }
+  Write(dir / "suites" / "bad.yaml", "name: x\n");
+  EXPECT_THROW(TuningSuiteYaml({(dir / "suites" / "bad.yaml").string()}, {},
+                               (dir / "out").string(), "tune_zone", 0),
+               ConfigError);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -499,21 +499,26 @@ TEST(CliTest, BadPlotQualityArgumentsExit2NamingTheFlag) {
 TEST(CliTest, TuneZoneWritesOneRowPerSettingThatAgreesWithRun) {
   const std::filesystem::path dir = ScratchDir("tune_zone");
   const Output out = Ajar("tune-zone --world " + ajar::sim::testing::MobileWorldPath() +
-                          " --mechanisms drawer --margins 0.1 --gains 0.3,0 --jobs 2 --out-dir " +
-                          dir.string());
+                          " --mechanisms drawer --margins 0.1 --gains 0.3,0 --jobs 2 --quiet "
+                          "--out-dir " + dir.string());
   const Csv csv = ReadCsv(dir / "tune_zone.csv");
+  EXPECT_EQ(csv.meta.at("axes"), "mobile.zone.margin_m,mobile.base.repulsion.gain_m_per_s");
   const std::vector<std::string> columns{
-      "margin_m", "gain_m_per_s", "tasks", "successes", "success_rate", "min_arm_base_distance_m",
-      "min_arm_zone_distance_m", "mean_base_travel_m", "mean_time_to_open_s",
-      "min_joint_limit_margin_deg", "recommended", "failed"};
+      "setting", "mobile.zone.margin_m", "mobile.base.repulsion.gain_m_per_s", "episodes",
+      "measured", "successes", "success_rate", "success_low", "success_high", "entered",
+      "entered_share", "entered_low", "entered_high", "median_depth_m", "worst_depth_m",
+      "p5_arm_base_distance_m", "min_arm_base_distance_m", "median_base_travel_m",
+      "median_time_to_open_s", "p5_joint_margin_deg", "min_joint_margin_deg",
+      "median_peak_force_N", "max_peak_force_N", "pareto", "qualifies", "recommended",
+      "failures"};
   EXPECT_EQ(csv.columns, columns) << out.text;
   ASSERT_EQ(csv.rows.size(), 2u) << out.text;
   // In setting order: the gains as given.
-  EXPECT_EQ(std::stod(csv.rows[0].at("gain_m_per_s")), 0.3);
-  EXPECT_EQ(std::stod(csv.rows[1].at("gain_m_per_s")), 0.0);
+  EXPECT_EQ(csv.rows[0].at("mobile.base.repulsion.gain_m_per_s"), "0.3");
+  EXPECT_EQ(csv.rows[1].at("mobile.base.repulsion.gain_m_per_s"), "0");
   for (const auto& row : csv.rows) {
-    EXPECT_EQ(std::stod(row.at("margin_m")), 0.1);
-    EXPECT_EQ(row.at("tasks"), "1");
+    EXPECT_EQ(row.at("mobile.zone.margin_m"), "0.1");
+    EXPECT_EQ(row.at("episodes"), "1");
   }
   EXPECT_TRUE(out.text.find("Recommended: ") != std::string::npos ||
               out.text.find("No setting qualifies") != std::string::npos)
@@ -526,13 +531,16 @@ TEST(CliTest, TuneZoneWritesOneRowPerSettingThatAgreesWithRun) {
   const std::map<std::string, std::string>& shipped = csv.rows[0];
   EXPECT_EQ(shipped.at("successes"), JsonField(run.text, "success") == "true" ? "1" : "0");
   if (JsonField(run.text, "success") == "true") {
-    EXPECT_NEAR(std::stod(shipped.at("mean_time_to_open_s")),
+    EXPECT_NEAR(std::stod(shipped.at("median_time_to_open_s")),
                 std::stod(JsonField(run.text, "time_s")), 1e-6);
   }
   EXPECT_NEAR(std::stod(shipped.at("min_arm_base_distance_m")),
               std::stod(JsonField(run.text, "min_arm_base_distance_m")), 1e-6);
-  EXPECT_NEAR(std::stod(shipped.at("mean_base_travel_m")),
+  EXPECT_NEAR(std::stod(shipped.at("median_base_travel_m")),
               std::stod(JsonField(run.text, "base_travel_m")), 1e-6);
+  // The sweep's lines are `ajar bench`'s, of the suite it wrote beside them.
+  EXPECT_TRUE(std::filesystem::exists(dir / "tune_zone.suite.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "tune_zone.jsonl.inputs.json"));
 
   if (MatplotlibMissing(out)) GTEST_SKIP() << "matplotlib is missing: " << out.text;
   ASSERT_EQ(out.exit_code, 0) << out.text;
@@ -540,8 +548,65 @@ TEST(CliTest, TuneZoneWritesOneRowPerSettingThatAgreesWithRun) {
   std::filesystem::remove_all(dir);
 }
 
+// A suite of random mechanisms: the held-out check runs the recommendation on the seeds after the
+// training ones; the shards' lines summarized with --lines give the unsharded run's table.
+TEST(CliTest, TuneZoneOverASuiteChecksItsRecommendationOnHeldOutSeedsAndShards) {
+  const std::filesystem::path dir = ScratchDir("tune_zone_suite");
+  const std::string suite = (dir / "s.yaml").string();
+  std::ofstream(suite) << "name: s\ngroups:\n  - name: close\n    world: "
+                       << ajar::sim::testing::MobileWorldPath()
+                       << "\n    random_mechanisms: {first_seed: 0, count: 2}\n"
+                          "    random_ranges: "
+                       << ajar::sim::testing::SourcePath("worlds/random_mechanisms_mobile.yaml")
+                       << "\n    seeds: 1\n";
+  const std::string common = "tune-zone --suite " + suite +
+                             " --margins 0.05 --gains 0.1,0.6 --min-success 0 --max-entered 1 "
+                             "--min-clearance 0 --min-joint-margin -90 --jobs 2 --quiet";
+  const Output out = Ajar(common + " --held-out 2 --out-dir " + (dir / "one").string());
+  EXPECT_NE(out.text.find("Recommended: "), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("held out (random)"), std::string::npos) << out.text;
+  const Csv check = ReadCsv(dir / "one" / "tune_zone_check.csv");
+  ASSERT_EQ(check.rows.size(), 3u) << out.text;
+  EXPECT_EQ(check.rows[0].at("set"), "training (all)");
+  EXPECT_EQ(check.rows[2].at("set"), "held out (random)");
+  EXPECT_EQ(check.rows[2].at("episodes"), "2");
+  // The held-out mechanisms are seeds 2 and 3, neither of the training's.
+  std::ifstream held((dir / "one" / "tune_zone_held_out.jsonl").string());
+  std::string line, names;
+  while (std::getline(held, line)) names += JsonField(line, "mechanism") + " ";
+  EXPECT_NE(names.find("random_2"), std::string::npos) << names;
+  EXPECT_NE(names.find("random_3"), std::string::npos) << names;
+  EXPECT_EQ(names.find("random_0"), std::string::npos) << names;
+
+  const std::string shards = (dir / "shards").string();
+  for (const char* shard : {"0/2", "1/2"}) {
+    const Output part = Ajar(common + " --shard " + shard + " --out-dir " + shards);
+    ASSERT_EQ(part.exit_code, 0) << part.text;
+  }
+  const Output joined = Ajar(common + " --held-out 0 --out-dir " + shards + " --lines " + shards +
+                             "/tune_zone.shard-0-of-2.jsonl --lines " + shards +
+                             "/tune_zone.shard-1-of-2.jsonl");
+  const Csv a = ReadCsv(dir / "one" / "tune_zone.csv");
+  const Csv b = ReadCsv(dir / "shards" / "tune_zone.csv");
+  ASSERT_EQ(a.rows.size(), 2u) << out.text;
+  ASSERT_EQ(b.rows.size(), 2u) << joined.text;
+  EXPECT_EQ(a.columns, b.columns);
+  for (std::size_t i = 0; i < 2; ++i)
+    for (const std::string& column : a.columns)
+      EXPECT_EQ(a.rows[i].at(column), b.rows[i].at(column)) << column;
+  // Lines of another suite are refused.
+  const Output other = Ajar("tune-zone --suite " + suite + " --margins 0.1 --gains 0.1,0.6 "
+                            "--out-dir " + shards + " --lines " + shards +
+                            "/tune_zone.shard-0-of-2.jsonl");
+  EXPECT_EQ(other.exit_code, 2) << other.text;
+  EXPECT_NE(other.text.find("another suite"), std::string::npos) << other.text;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliTest, BadTuneZoneArgumentsExit2NamingTheFlagAndValue) {
-  const std::string mobile = "tune-zone --world " + ajar::sim::testing::MobileWorldPath();
+  const std::filesystem::path dir = ScratchDir("tune_zone_bad");
+  const std::string mobile = "tune-zone --out-dir " + dir.string() + " --world " +
+                             ajar::sim::testing::MobileWorldPath();
   for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
            {mobile + " --margins -0.1", "--margins: expected a comma-separated list of numbers "
                                         "in [0, 2] m, got '-0.1'"},
@@ -559,11 +624,18 @@ TEST(CliTest, BadTuneZoneArgumentsExit2NamingTheFlagAndValue) {
            {mobile + " --mechanisms drawer,oven", "--mechanisms: world "},
            {mobile + " --mechanisms drawer,", "--mechanisms: expected a comma-separated list of "
                                               "names, got an empty entry"},
-           {"tune-zone --world " + ajar::sim::testing::KitchenWorldPath(), "has no mobile base"}}) {
+           {mobile + " --vary mobile.zone.margin_m", "--vary: expected PATH=v1,v2"},
+           {mobile + " --margins 0.1 --vary mobile.zone.margin_m=0.1",
+            "mobile.zone.margin_m is varied twice"},
+           {mobile + " --shard 2/2", "--shard"},
+           {"tune-zone --out-dir " + dir.string() + " --world " +
+                ajar::sim::testing::KitchenWorldPath(),
+            "has no mobile base"}}) {
     const Output out = Ajar(args);
     EXPECT_EQ(out.exit_code, 2) << "ajar " << args << ": " << out.text;
     EXPECT_NE(out.text.find(says), std::string::npos) << "ajar " << args << ": " << out.text;
   }
+  std::filesystem::remove_all(dir);
 }
 
 // `ajar run --trace` then `ajar plot trace`: the trace says what it is of, the four figures.
