@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "ajar/controller/config_error.h"
+#include "suite.h"
+#include "test_worlds.h"
 
 namespace ajar::bench {
 namespace {
@@ -290,6 +292,33 @@ TEST(TuningSuiteYamlTest, SeveralSuitesPrefixTheirGroupsAndAnAxisAGroupVariesIsA
   EXPECT_THROW(TuningSuiteYaml({(dir / "suites" / "bad.yaml").string()}, {},
                                (dir / "out").string(), "tune_zone", 0),
                ConfigError);
+  std::filesystem::remove_all(dir);
+}
+
+// The default tuning: the shipped suite crossed with the 3 x 3 default grid is at least the 200
+// episodes the tuning needs (issue 21), its random mechanisms drawn from the mobile ranges.
+TEST(TuningSuiteYamlTest, TheShippedSuiteWithTheDefaultGridHasAtLeast200Episodes) {
+  const std::filesystem::path dir = Scratch("shipped");
+  const std::string path = (dir / "out" / "tune_zone.suite.yaml").string();
+  std::ofstream(path) << TuningSuiteYaml(
+      {sim::testing::SourcePath("bench/suites/tune_zone.yaml")},
+      {{"mobile.zone.margin_m", {"0.05", "0.1", "0.15"}},
+       {"mobile.base.repulsion.gain_m_per_s", {"0.1", "0.3", "0.6"}}},
+      (dir / "out").string(), "tune_zone", 0);
+  const Suite suite = LoadSuite(path);
+  EXPECT_GE(suite.episodes.size(), 200u);
+  bool random = false;
+  for (const SuiteGroup& g : suite.groups) {
+    EXPECT_EQ(g.settings.size(), 9u) << g.name;
+    for (const SuiteMechanism& m : g.mechanisms) {
+      EXPECT_TRUE(static_cast<bool>(m.world->robot.mobile_base)) << g.name << " " << m.name;
+      if (m.random) {
+        random = true;
+        EXPECT_NE(m.random_ranges_path.find("random_mechanisms_mobile.yaml"), std::string::npos);
+      }
+    }
+  }
+  EXPECT_TRUE(random);
   std::filesystem::remove_all(dir);
 }
 
