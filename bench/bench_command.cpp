@@ -69,7 +69,7 @@ int RunSuiteSweep(const Suite& suite, const SuiteSweepRequest& r) {
                    resumed.done.size());
   }
   Progress progress(in_shard, in_shard - static_cast<long>(ids.size()),
-                    Progress::ModeFor(stderr, r.quiet));
+                    Progress::ModeFor(stderr, r.quiet), stderr, command);
   InstallStopHandlers();
   const SweepStats stats = RunSweep(suite, ids, options, out.file(), &progress);
   if (stats.crashed > 0)

@@ -30,8 +30,14 @@ Progress::Mode Progress::ModeFor(std::FILE* stream, bool quiet) {
   return isatty(fileno(stream)) ? Mode::kBar : Mode::kLines;
 }
 
-Progress::Progress(long total, long already_done, Mode mode, std::FILE* stream)
-    : total_(total), done_(already_done), mode_(mode), stream_(stream), last_reported_done_(already_done) {
+Progress::Progress(long total, long already_done, Mode mode, std::FILE* stream,
+                   const char* command)
+    : total_(total),
+      done_(already_done),
+      mode_(mode),
+      stream_(stream),
+      command_(command),
+      last_reported_done_(already_done) {
   if (mode_ == Mode::kBar) Report(false);
 }
 
@@ -71,7 +77,7 @@ void Progress::Report(bool final_report) {
                  std::string(static_cast<std::size_t>(kBarWidth - filled), '.').c_str(), text);
     if (final_report) std::fputc('\n', stream_);
   } else {
-    std::fprintf(stream_, "ajar bench: %s\n", text);
+    std::fprintf(stream_, "%s: %s\n", command_, text);
   }
   std::fflush(stream_);
   last_report_ = now;

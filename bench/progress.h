@@ -14,8 +14,9 @@ class Progress {
   static Mode ModeFor(std::FILE* stream, bool quiet);
 
   /// `total` episodes to report on, of which `already_done` (resumed) count as done from the
-  /// start but not towards the rate.
-  Progress(long total, long already_done, Mode mode, std::FILE* stream = stderr);
+  /// start but not towards the rate. `command` begins each line of kLines ("ajar bench: 3/10 ...").
+  Progress(long total, long already_done, Mode mode, std::FILE* stream = stderr,
+           const char* command = "ajar bench");
   /// One more episode finished. Not thread-safe: call it under the sweep's lock.
   void EpisodeDone();
   /// The last report (a bar ends its line).
@@ -30,6 +31,7 @@ class Progress {
   long done_here_ = 0;  // in this run
   Mode mode_;
   std::FILE* stream_;
+  const char* command_;
   Clock::time_point start_ = Clock::now();
   Clock::time_point last_report_ = start_;
   long last_reported_done_;
