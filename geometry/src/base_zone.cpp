@@ -7,6 +7,7 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/detail/gjk_solver_indep.h>
 #include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 
@@ -30,7 +31,8 @@ std::string Format(double value) {
   return out.str();
 }
 
-// The zone in P (see the header for the rule).
+// The zone in P (see the header for the rule), for kBox, kCylinder and kCapsule (for kCapsule the
+// enclosed box, EnclosingCapsule makes the capsule).
 CollisionShape ZoneShape(const PlatformModel& platform, const BaseZoneParams& params) {
   Eigen::AlignedBox3d box;  // empty
   for (const CollisionShape& shape : platform.shapes)
@@ -44,7 +46,14 @@ CollisionShape ZoneShape(const PlatformModel& platform, const BaseZoneParams& pa
   const double bottom = std::min(0.0, box.min().z());
   CollisionShape zone;
   zone.X_LS = Eigen::Isometry3d::Identity();
-  if (params.shape == BaseZoneParams::Shape::kBox) {
+  if (params.shape == BaseZoneParams::Shape::kCapsule) {
+    // The shapes' own box (the margin goes on the radius), up to height_m if that is higher.
+    const double capsule_top = params.height_m > 0 ? params.height_m : box.max().z();
+    zone.kind = CollisionShape::Kind::kBox;
+    zone.box_size_m = Eigen::Vector3d(box.sizes().x(), box.sizes().y(), capsule_top - box.min().z());
+    zone.X_LS.translation() = Eigen::Vector3d(box.center().x(), box.center().y(),
+                                              (box.min().z() + capsule_top) / 2);
+  } else if (params.shape == BaseZoneParams::Shape::kBox) {
     const Eigen::Vector2d lo = box.min().head<2>().array() - params.margin_m;
     const Eigen::Vector2d hi = box.max().head<2>().array() + params.margin_m;
     zone.kind = CollisionShape::Kind::kBox;
@@ -65,8 +74,13 @@ CollisionShape ZoneShape(const PlatformModel& platform, const BaseZoneParams& pa
 }  // namespace
 
 ConfigCheck BaseZoneParams::Validate() const {
-  if (shape != Shape::kBox && shape != Shape::kCylinder)
-    return ConfigProblem{"shape", std::to_string(static_cast<int>(shape)), "kBox or kCylinder", ""};
+  if (shape != Shape::kBox && shape != Shape::kCylinder && shape != Shape::kCapsule &&
+      shape != Shape::kPlatform)
+    return ConfigProblem{"shape", std::to_string(static_cast<int>(shape)),
+                         "kBox, kCylinder, kCapsule or kPlatform", ""};
+  if (shape == Shape::kPlatform && height_m != 0)
+    return ConfigProblem{"height_m", Format(height_m),
+                         "0 with shape platform (that zone follows the platform's shapes)", ""};
   return FirstProblem({
       CheckNonNegative("margin_m", margin_m),
       CheckNonNegative("height_m", height_m),
@@ -102,21 +116,38 @@ LinkCapsule EnclosingCapsule(int link_index, const CollisionShape& shape) {
   return capsule;
 }
 
+// One shape of the zone, in FCL, with its pose in P.
+struct ZonePart {
+  CollisionShape::Kind kind = CollisionShape::Kind::kBox;
+  bool capsule = false;  // a capsule (kind unused)
+  fcl::Boxd box{1, 1, 1};
+  fcl::Cylinderd cylinder{1, 1};
+  fcl::Sphered sphere{1};
+  fcl::Capsuled capsule_shape{1, 1};
+  Eigen::Isometry3d X_PZ = Eigen::Isometry3d::Identity();
+};
+
 struct BaseZone::Impl {
   CollisionShape zone_P;
-  fcl::Boxd box{1, 1, 1};         // the zone, if a box
-  fcl::Cylinderd cylinder{1, 1};  // the zone, if a cylinder
+  std::vector<CollisionShape> zone_shapes_P;
+  std::optional<LinkCapsule> capsule_P;
+  std::vector<ZonePart> parts;
+  double inflation_m = 0;               // kPlatform: margin_m, added to every capsule's radius
   std::vector<LinkCapsule> capsules;
   std::vector<fcl::Capsuled> segments;  // each capsule's segment: radius 0
-  std::vector<fcl::Capsuled> solids;    // each capsule itself
+  std::vector<fcl::Capsuled> solids;    // each capsule itself, its radius + inflation_m
   std::vector<int> first_capsule;       // per entry, then one past the last capsule
   fcl::detail::GJKSolver_indep<double> gjk;
   fcl::detail::GJKSolver_libccd<double> signed_gjk;
 
+  // The distance of capsule c at X_WC to the zone shape at X_WZ grown by inflation_m: the raw
+  // shape's distance to the capsule grown by inflation_m (the same number, exact), with the
+  // witness points moved back by inflation_m along the normal onto the capsule and the grown zone.
   template <typename ZoneGeometry>
   ZoneDistance Solve(std::size_t c, const Eigen::Isometry3d& X_WC, const ZoneGeometry& zone,
                      const Eigen::Isometry3d& X_WZ) const {
-    const double r = capsules[c].radius_m;
+    const double radius = capsules[c].radius_m;
+    const double r = radius + inflation_m;
     ZoneDistance out;
     out.link_index = capsules[c].link_index;
     double d_segment = 0;
@@ -125,8 +156,8 @@ struct BaseZone::Impl {
         d_segment > kSegmentContact_m) {
       out.n_W = (p_segment - p_zone) / d_segment;
       out.distance_m = d_segment - r;
-      out.p_W_on_zone = p_zone;
-      out.p_W_on_link = p_segment - r * out.n_W;
+      out.p_W_on_zone = inflation_m > 0 ? Eigen::Vector3d(p_zone + inflation_m * out.n_W) : p_zone;
+      out.p_W_on_link = p_segment - radius * out.n_W;
       return out;
     }
     try {
@@ -136,9 +167,9 @@ struct BaseZone::Impl {
       const Eigen::Vector3d out_of_zone = p_zone - p_link;  // moves the link out
       if (d < 0 && out_of_zone.norm() > 0) {
         out.distance_m = d;
-        out.p_W_on_link = p_link;
-        out.p_W_on_zone = p_zone;
         out.n_W = out_of_zone.normalized();
+        out.p_W_on_link = inflation_m > 0 ? Eigen::Vector3d(p_link + inflation_m * out.n_W) : p_link;
+        out.p_W_on_zone = inflation_m > 0 ? Eigen::Vector3d(p_zone + inflation_m * out.n_W) : p_zone;
         return out;
       }
     } catch (const std::exception&) {  // FCL's "failed at this configuration"; bad_alloc
@@ -150,7 +181,45 @@ struct BaseZone::Impl {
     out.p_W_on_zone = out.p_W_on_link + r * out.n_W;
     return out;
   }
+
+  ZoneDistance SolvePart(std::size_t c, const Eigen::Isometry3d& X_WC, const ZonePart& part,
+                         const Eigen::Isometry3d& X_WZ) const {
+    if (part.capsule) return Solve(c, X_WC, part.capsule_shape, X_WZ);
+    switch (part.kind) {
+      case CollisionShape::Kind::kBox: return Solve(c, X_WC, part.box, X_WZ);
+      case CollisionShape::Kind::kCylinder: return Solve(c, X_WC, part.cylinder, X_WZ);
+      case CollisionShape::Kind::kSphere: return Solve(c, X_WC, part.sphere, X_WZ);
+    }
+    return Solve(c, X_WC, part.box, X_WZ);
+  }
 };
+
+namespace {
+
+ZonePart PartOf(const CollisionShape& shape) {
+  ZonePart part;
+  part.kind = shape.kind;
+  part.X_PZ = shape.X_LS;
+  switch (shape.kind) {
+    case CollisionShape::Kind::kBox: part.box = fcl::Boxd(shape.box_size_m); break;
+    case CollisionShape::Kind::kCylinder:
+      part.cylinder = fcl::Cylinderd(shape.radius_m, shape.length_m);
+      break;
+    case CollisionShape::Kind::kSphere: part.sphere = fcl::Sphered(shape.radius_m); break;
+  }
+  return part;
+}
+
+// A shape grown by margin in every direction, enclosed in a shape of the same kind.
+CollisionShape Grown(CollisionShape shape, double margin) {
+  shape.box_size_m.array() += 2 * margin;
+  shape.radius_m += margin;
+  if (shape.kind == CollisionShape::Kind::kCylinder) shape.length_m += 2 * margin;
+  if (shape.kind != CollisionShape::Kind::kBox) shape.box_size_m.setZero();
+  return shape;
+}
+
+}  // namespace
 
 BaseZone::BaseZone(const KinematicChain& chain, const PlatformModel& platform,
                    const BaseZoneParams& params) {
@@ -165,11 +234,46 @@ BaseZone::BaseZone(const KinematicChain& chain, const PlatformModel& platform,
                                 "' has no collision shape to build the zone from");
   }
   auto impl = std::make_shared<Impl>();
-  impl->zone_P = ZoneShape(platform, params);
-  if (impl->zone_P.kind == CollisionShape::Kind::kBox) {
-    impl->box = fcl::Boxd(impl->zone_P.box_size_m);
-  } else {
-    impl->cylinder = fcl::Cylinderd(impl->zone_P.radius_m, impl->zone_P.length_m);
+  switch (params.shape) {
+    case BaseZoneParams::Shape::kBox:
+    case BaseZoneParams::Shape::kCylinder:
+      impl->zone_P = ZoneShape(platform, params);
+      impl->zone_shapes_P = {impl->zone_P};
+      impl->parts = {PartOf(impl->zone_P)};
+      break;
+    case BaseZoneParams::Shape::kCapsule: {
+      LinkCapsule capsule = EnclosingCapsule(0, ZoneShape(platform, params));
+      capsule.radius_m += params.margin_m;
+      impl->capsule_P = capsule;
+      ZonePart part;
+      part.capsule = true;
+      part.capsule_shape = fcl::Capsuled(capsule.radius_m, capsule.length_m);
+      part.X_PZ = capsule.X_LC;
+      impl->parts = {part};
+      CollisionShape cylinder;
+      cylinder.kind = CollisionShape::Kind::kCylinder;
+      cylinder.radius_m = capsule.radius_m;
+      cylinder.length_m = capsule.length_m;
+      cylinder.X_LS = capsule.X_LC;
+      impl->zone_shapes_P.push_back(cylinder);
+      for (const double end : {-0.5, 0.5}) {
+        CollisionShape sphere;
+        sphere.kind = CollisionShape::Kind::kSphere;
+        sphere.radius_m = capsule.radius_m;
+        sphere.X_LS = capsule.X_LC * Eigen::Translation3d(0, 0, end * capsule.length_m);
+        impl->zone_shapes_P.push_back(sphere);
+      }
+      impl->zone_P = impl->zone_shapes_P.front();
+      break;
+    }
+    case BaseZoneParams::Shape::kPlatform:
+      impl->inflation_m = params.margin_m;
+      for (const CollisionShape& shape : platform.shapes) {
+        impl->parts.push_back(PartOf(shape));
+        impl->zone_shapes_P.push_back(Grown(shape, params.margin_m));
+      }
+      impl->zone_P = impl->zone_shapes_P.front();
+      break;
   }
   for (int i = params.first_link; i <= chain.num_joints(); ++i) {
     const ChainLink& link = chain.links()[static_cast<std::size_t>(i)];
@@ -179,7 +283,7 @@ BaseZone::BaseZone(const KinematicChain& chain, const PlatformModel& platform,
       const LinkCapsule capsule = EnclosingCapsule(i, shape);
       impl->capsules.push_back(capsule);
       impl->segments.emplace_back(0.0, capsule.length_m);
-      impl->solids.emplace_back(capsule.radius_m, capsule.length_m);
+      impl->solids.emplace_back(capsule.radius_m + impl->inflation_m, capsule.length_m);
     }
   }
   if (impl->capsules.empty()) {
@@ -195,14 +299,17 @@ int BaseZone::num_links() const { return static_cast<int>(impl_->first_capsule.s
 
 const CollisionShape& BaseZone::zone_P() const { return impl_->zone_P; }
 
+const std::vector<CollisionShape>& BaseZone::zone_shapes_P() const { return impl_->zone_shapes_P; }
+
+std::optional<LinkCapsule> BaseZone::capsule_P() const { return impl_->capsule_P; }
+
 const std::vector<LinkCapsule>& BaseZone::capsules() const { return impl_->capsules; }
 
 int BaseZone::Distances(const KinematicsData& data, const Eigen::Isometry3d& X_WP,
                         ZoneDistance* out) const {
   const Impl& m = *impl_;
-  const Eigen::Isometry3d X_WZ = X_WP * m.zone_P.X_LS;
-  const bool box = m.zone_P.kind == CollisionShape::Kind::kBox;
   const int n = num_links();
+  const std::size_t num_parts = m.parts.size();
   for (int e = 0; e < n; ++e) {
     const auto begin = static_cast<std::size_t>(m.first_capsule[static_cast<std::size_t>(e)]);
     const auto end = static_cast<std::size_t>(m.first_capsule[static_cast<std::size_t>(e) + 1]);
@@ -212,9 +319,10 @@ int BaseZone::Distances(const KinematicsData& data, const Eigen::Isometry3d& X_W
       const auto link = static_cast<std::size_t>(m.capsules[c].link_index);
       assert(link < data.X_WL.size());
       const Eigen::Isometry3d X_WC = data.X_WL[link] * m.capsules[c].X_LC;
-      const ZoneDistance d =
-          box ? m.Solve(c, X_WC, m.box, X_WZ) : m.Solve(c, X_WC, m.cylinder, X_WZ);
-      if (d.distance_m < nearest.distance_m) nearest = d;
+      for (std::size_t z = 0; z < num_parts; ++z) {
+        const ZoneDistance d = m.SolvePart(c, X_WC, m.parts[z], X_WP * m.parts[z].X_PZ);
+        if (d.distance_m < nearest.distance_m) nearest = d;
+      }
     }
   }
   return n;

@@ -350,6 +350,131 @@ TEST(BaseZoneTest, ZoneMovesWithThePlatform) {
       0.8, {3.8, y, 0.5}, {3.0, y, 0.5}, -Eigen::Vector3d::UnitX(), kTol);
 }
 
+// --- a capsule zone ----------------------------------------------------------------------------
+
+// On BoxPlatform() with margin 0.2: the box (1 x 2 x 0.5 m, centre (0, 0, 0.35)) enclosed along
+// its longest axis, y: the segment from (0, -1, 0.35) to (0, 1, 0.35), radius half the x-z
+// cross-section's diagonal, sqrt(1.25) / 2, plus 0.2.
+BaseZoneParams CapsuleZone() {
+  BaseZoneParams params = BoxZone();
+  params.shape = BaseZoneParams::Shape::kCapsule;
+  return params;
+}
+const double kCapsuleZoneRadius = std::sqrt(1.25) / 2 + 0.2;
+
+TEST(BaseZoneTest, CapsuleZoneEnclosesThePlatformAlongItsLongestAxis) {
+  const BaseZone zone(TestChain({kRod}), BoxPlatform(), CapsuleZone());
+  ASSERT_TRUE(zone.capsule_P().has_value());
+  const LinkCapsule c = *zone.capsule_P();
+  EXPECT_NEAR(c.radius_m, kCapsuleZoneRadius, 1e-15);
+  EXPECT_NEAR(c.length_m, 2, 1e-15);
+  ExpectPoint({0, 0, 0.35}, c.X_LC.translation(), 1e-15, "centre");
+  ExpectPoint(Eigen::Vector3d::UnitY(), c.X_LC.linear().col(2).cwiseAbs(), 1e-15, "axis");
+  // For a collision world: a cylinder over the segment and a sphere at each end.
+  const std::vector<CollisionShape>& shapes = zone.zone_shapes_P();
+  ASSERT_EQ(shapes.size(), 3u);
+  EXPECT_EQ(shapes[0].kind, CollisionShape::Kind::kCylinder);
+  EXPECT_NEAR(shapes[0].radius_m, kCapsuleZoneRadius, 1e-15);
+  EXPECT_NEAR(shapes[0].length_m, 2, 1e-15);
+  for (const int i : {1, 2}) {
+    EXPECT_EQ(shapes[i].kind, CollisionShape::Kind::kSphere);
+    EXPECT_NEAR(shapes[i].radius_m, kCapsuleZoneRadius, 1e-15);
+    EXPECT_NEAR(std::abs(shapes[i].X_LS.translation().y()), 1, 1e-15);
+    EXPECT_NEAR(shapes[i].X_LS.translation().z(), 0.35, 1e-15);
+  }
+  EXPECT_FALSE(BaseZone(TestChain({kRod}), BoxPlatform(), BoxZone()).capsule_P().has_value());
+  // Raised: the box's top at height_m 1.1, so z in [0.1, 1.1]: still along y, its centre 0.6 up,
+  // its radius half of hypot(1, 1) plus the margin.
+  BaseZoneParams high = CapsuleZone();
+  high.height_m = 1.1;
+  const LinkCapsule h = *BaseZone(TestChain({kRod}), BoxPlatform(), high).capsule_P();
+  EXPECT_NEAR(h.radius_m, std::sqrt(2.0) / 2 + 0.2, 1e-15);
+  ExpectPoint({0, 0, 0.6}, h.X_LC.translation(), 1e-15, "centre");
+}
+
+TEST(BaseZoneTest, CapsuleAboveBesideAndOffTheEndOfACapsuleZone) {
+  const BaseZone zone(TestChain({kRod}), BoxPlatform(), CapsuleZone());
+  const double R = kCapsuleZoneRadius;
+  // Upright over the segment at (0, 0.3, 1.5): its lower end (0, 0.3, 1.3) is 0.95 above the
+  // zone's segment; minus the zone's radius and the rod's 0.1.
+  ExpectDistance(RodDistance(zone, At(0, 0.3, 1.5)), 0.95 - R - 0.1, {0, 0.3, 0.35 + R},
+                 {0, 0.3, 1.2}, Eigen::Vector3d::UnitZ(), kTol);
+  // Lying along y beyond the +y end, centre (0, 2.5, 0.35): its segment's near end (0, 2.3, 0.35)
+  // is 1.3 from the zone segment's end (0, 1, 0.35).
+  ExpectDistance(RodDistance(zone, Along({0, 2.5, 0.35}, Eigen::Vector3d::UnitY())), 1.3 - R - 0.1,
+                 {0, 1 + R, 0.35}, {0, 2.2, 0.35}, Eigen::Vector3d::UnitY(), kTol);
+  // Along u = (1, 1, 0) / sqrt(2) out of the +y end: the segment's near end 0.8 from the end, the
+  // round cap's nearest point R along u (a box zone's corner would be elsewhere).
+  const Eigen::Vector3d u = Eigen::Vector3d(1, 1, 0).normalized();
+  const Eigen::Vector3d end(0, 1, 0.35);
+  ExpectDistance(RodDistance(zone, Along(end + 1.0 * u, u)), 0.8 - R - 0.1, end + R * u,
+                 end + 0.7 * u, u, kTol);
+}
+
+// --- a zone from the platform's own shapes -----------------------------------------------------
+
+// On BoxPlatform() with margin 0.2: the box x in [-0.5, 0.5], y in [-1, 1], z in [0.1, 0.6] and
+// every point within 0.2 of it (round edges and corners, no floor).
+BaseZoneParams PlatformZone() {
+  BaseZoneParams params = BoxZone();
+  params.shape = BaseZoneParams::Shape::kPlatform;
+  return params;
+}
+
+TEST(BaseZoneTest, PlatformZoneIsTheShapesGrownByTheMargin) {
+  PlatformModel platform = BoxPlatform();
+  platform.shapes.push_back(test_support::Sphere(0.1));
+  platform.shapes[1].X_LS = At(0, 0, 0.9);
+  const BaseZone zone(TestChain({kRod}), platform, PlatformZone());
+  EXPECT_FALSE(zone.capsule_P().has_value());
+  const std::vector<CollisionShape>& shapes = zone.zone_shapes_P();
+  ASSERT_EQ(shapes.size(), 2u);
+  EXPECT_EQ(shapes[0].kind, CollisionShape::Kind::kBox);
+  ExpectPoint({1.4, 2.4, 0.9}, shapes[0].box_size_m, 1e-15, "grown box");
+  ExpectPoint({0, 0, 0.35}, shapes[0].X_LS.translation(), 1e-15, "box centre");
+  EXPECT_EQ(shapes[1].kind, CollisionShape::Kind::kSphere);
+  EXPECT_NEAR(shapes[1].radius_m, 0.3, 1e-15);
+  ExpectPoint({0, 0, 0.9}, shapes[1].X_LS.translation(), 1e-15, "sphere centre");
+
+  // Upright over the sphere at (0, 0, 1.6): its segment's lower end (0, 0, 1.4) is 0.4 above the
+  // sphere's top (1.0); minus the margin and the rod's radius: 0.1 (the box's top, 0.6, is 0.8
+  // below the segment: farther).
+  ExpectDistance(RodDistance(zone, At(0, 0, 1.6)), 0.1, {0, 0, 1.2}, {0, 0, 1.3},
+                 Eigen::Vector3d::UnitZ(), kTol);
+}
+
+TEST(BaseZoneTest, CapsuleNearAPlatformZone) {
+  const BaseZone zone(TestChain({kRod}), BoxPlatform(), PlatformZone());
+  // Over the top face, as for the box zone (whose top is the shapes' top plus the margin, 0.8):
+  // upright at (0.2, 0.3, 1.2), the segment's lower end 0.4 above the box, 0.1 after the margin
+  // and the radius.
+  ExpectDistance(RodDistance(zone, At(0.2, 0.3, 1.2)), 0.1, {0.2, 0.3, 0.8}, {0.2, 0.3, 0.9},
+                 Eigen::Vector3d::UnitZ(), kTol);
+  // Off the box's top corner (0.5, 1, 0.6) along u = (1, 1, 1) / sqrt(3), the segment's lower
+  // end 0.5 out: 0.5 - 0.2 - 0.1; the grown zone's point 0.2 out along u (rounded, where the box
+  // zone has its corner at (0.7, 1.2, 0.8), 0.2 sqrt(3) out).
+  const Eigen::Vector3d u = Eigen::Vector3d(1, 1, 1).normalized();
+  const Eigen::Vector3d corner(0.5, 1, 0.6);
+  ExpectDistance(RodDistance(zone, Along(corner + 0.7 * u, u)), 0.2, corner + 0.2 * u,
+                 corner + 0.4 * u, u, kTol);
+  // Below the box (no floor in this zone): upright at (0, 0, -0.45), its segment's top end 0.35
+  // under the box's bottom.
+  ExpectDistance(RodDistance(zone, At(0, 0, -0.45)), 0.05,
+                 {0, 0, -0.1}, {0, 0, -0.15}, -Eigen::Vector3d::UnitZ(), kTol);
+  // Shallow: upright at (0.2, 0.3, 0.95), the segment's end 0.15 above the box, the rod 0.15 into
+  // the zone.
+  ExpectDistance(RodDistance(zone, At(0.2, 0.3, 0.95)), -0.15, {0.2, 0.3, 0.8}, {0.2, 0.3, 0.65},
+                 Eigen::Vector3d::UnitZ(), kTol);
+  // Deep, as DeepPenetrationIsMinusTheDepth: upright at (0.2, 0.3, 0.75), the segment into the
+  // box; the rod's bottom (0.45) 0.35 below the grown top (0.8).
+  const ZoneDistance d = RodDistance(zone, At(0.2, 0.3, 0.75));
+  EXPECT_NEAR(d.distance_m, -0.35, kDeepDepthTol);
+  ExpectPoint({0.2, 0.3, 0.8}, d.p_W_on_zone, kDeepPointTol, "on the zone");
+  ExpectPoint({0.2, 0.3, 0.45}, d.p_W_on_link, kDeepPointTol, "on the link");
+  ExpectPoint(Eigen::Vector3d::UnitZ(), d.n_W, 1e-3, "normal");
+  ExpectConsistent(d, kDeepDepthTol);
+}
+
 // --- ur5_mobile.urdf ------------------------------------------------------------------------
 
 const std::string kUr5Path = std::string(AJAR_SOURCE_DIR) + "/worlds/robots/ur5_mobile.urdf";
@@ -472,7 +597,15 @@ TEST(BaseZoneTest, ValidatesItsParameters) {
   EXPECT_EQ(p.Validate(), Problem("first_link", "-1", "an integer >= 0"));
   p = BoxZone();
   p.shape = static_cast<BaseZoneParams::Shape>(7);
-  EXPECT_EQ(p.Validate(), Problem("shape", "7", "kBox or kCylinder"));
+  EXPECT_EQ(p.Validate(), Problem("shape", "7", "kBox, kCylinder, kCapsule or kPlatform"));
+  p = PlatformZone();
+  EXPECT_EQ(p.Validate(), kValid);
+  p.height_m = 0.9;
+  EXPECT_EQ(p.Validate(), Problem("height_m", "0.9",
+                                  "0 with shape platform (that zone follows the platform's shapes)"));
+  p = CapsuleZone();
+  p.height_m = 0.9;  // a capsule zone may be raised
+  EXPECT_EQ(p.Validate(), kValid);
 }
 
 // Expects the constructor to throw (ConfigError for what Validate() rejects, std::invalid_argument
@@ -520,6 +653,16 @@ TEST(BaseZoneTest, DistancesAllocateNothingUnlessASegmentEntersTheZone) {
     return p;
   }());
   const BaseZone rod_zone(TestChain({kRod}), BoxPlatform(), BoxZone());
+  const BaseZone capsule(ur5.chain, ur5.platform, [] {
+    BaseZoneParams p = Ur5Zone(3);
+    p.shape = BaseZoneParams::Shape::kCapsule;
+    return p;
+  }());
+  const BaseZone own(ur5.chain, ur5.platform, [] {
+    BaseZoneParams p = Ur5Zone(3);
+    p.shape = BaseZoneParams::Shape::kPlatform;
+    return p;
+  }());
   const KinematicChain rod = TestChain({kRod});
   const Eigen::Isometry3d X_WP = SomePlatformPose();
   KinematicsData data(ur5.chain);
@@ -534,13 +677,15 @@ TEST(BaseZoneTest, DistancesAllocateNothingUnlessASegmentEntersTheZone) {
     ForwardKinematics(ur5.chain, X_WP * ur5.platform.X_PA, q, &data);
     sum += zone.Distances(data, X_WP, out.data());
     sum += cylinder.Distances(data, X_WP, out.data());
+    sum += capsule.Distances(data, X_WP, out.data());
+    sum += own.Distances(data, X_WP, out.data());
     // A shallow penetration (the capsule 0.05 m in, its segment clear) takes the same path.
     ForwardKinematics(rod, Along({0.1, 0.3, 0.95}, kCos30Sin30), q_rod, &rod_data);
     sum += rod_zone.Distances(rod_data, Eigen::Isometry3d::Identity(), out.data());
     sum += out[0].distance_m;
   }
   EXPECT_EQ(counter.Stop(), 0);
-  EXPECT_NEAR(sum, 10 * (4 + 4 + 1 - 0.05), 1e-6);
+  EXPECT_NEAR(sum, 10 * (4 + 4 + 4 + 4 + 1 - 0.05), 1e-6);
 
   // The segment inside the zone: FCL 0.7's signed distance (libccd) allocates. If this starts to
   // count 0, FCL changed: update base_zone.h.

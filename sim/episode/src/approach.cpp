@@ -151,10 +151,11 @@ geometry::CollisionWorld WorldWithZone(const geometry::CollisionWorld& model,
                                        const geometry::BaseZone& zone,
                                        const Eigen::Vector3d& pose_W, int* zone_object) {
   geometry::CollisionWorld copy = model.Clone();
-  const geometry::CollisionShape& zone_P = zone.zone_P();
-  const int shape = copy.AddShape("robot/critical_zone", zone_P,
-                                  geometry::PlatformPoseFromPlanar(pose_W) * zone_P.X_LS);
-  *zone_object = copy.shape(shape).object_index;
+  const Eigen::Isometry3d X_WP = geometry::PlatformPoseFromPlanar(pose_W);
+  for (const geometry::CollisionShape& zone_P : zone.zone_shapes_P()) {
+    const int shape = copy.AddShape("robot/critical_zone", zone_P, X_WP * zone_P.X_LS);
+    *zone_object = copy.shape(shape).object_index;
+  }
   return copy;
 }
 

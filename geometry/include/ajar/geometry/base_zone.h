@@ -13,6 +13,16 @@
 // - kCylinder: a vertical cylinder about P's z axis whose radius is the distance from the axis to
 //   the bounding box footprint's farthest corner plus margin_m (a base that turns on the spot
 //   sweeps it).
+// - kCapsule: the capsule enclosing the shapes' own bounding box (bottom at the shapes' bottom, not
+//   the floor; top raised to height_m if that is > 0), as an arm link's box is enclosed below
+//   (EnclosingCapsule: along the box's longest axis, of radius half its cross-section's diagonal),
+//   its radius plus margin_m. For ur5_mobile's 0.6 x 0.5 x 0.36 m platform: along x, radius
+//   0.308 m + margin_m.
+// - kPlatform: the platform's own collision shapes (the URDF's), each grown by margin_m in every
+//   direction (the set of points within margin_m of a shape). No bounding box, no floor: height_m
+//   must be 0. A link's distance to it is its distance to the raw shapes minus margin_m, which is
+//   exact for that set; inside two overlapping shapes it is the deeper of the two depths (a lower
+//   bound on the depth in their union).
 //
 // The arm: every collision shape of the checked links (first_link .. num_joints; the base link and
 // the shoulder stand on the platform, always inside) is enclosed in a capsule (a segment swept by
@@ -45,6 +55,7 @@
 // frame (its centre, axes of P), C a capsule's frame (its centre, the segment along its z).
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,12 +65,13 @@
 namespace ajar::geometry {
 
 struct BaseZoneParams {
-  enum class Shape { kBox, kCylinder };
+  enum class Shape { kBox, kCylinder, kCapsule, kPlatform };
   Shape shape = Shape::kBox;
   /// How far the zone reaches beyond the platform's shapes in x and y (and above them when
   /// height_m is 0), m, >= 0.
   double margin_m = 0.1;
-  /// The zone's top above P's z = 0, m; 0: the platform shapes' top + margin_m. >= 0.
+  /// The zone's top above P's z = 0, m; 0: the platform shapes' top + margin_m. >= 0; 0 with
+  /// kPlatform (that zone follows the shapes).
   double height_m = 0;
   /// The first chain link checked (KinematicChain::links() index, >= 0). The links below it
   /// stand on the platform: inside the zone in every posture, they would cost the signed path
@@ -117,9 +129,20 @@ class BaseZone {
   /// 2.8 and 6.2 us (bench/micro_benchmarks.cpp, BM_BaseZoneDistances). The deep path: 20-30 us.
   int Distances(const KinematicsData& data, const Eigen::Isometry3d& X_WP, ZoneDistance* out) const;
 
-  /// The zone in P: kind kBox (box_size_m) or kCylinder (radius_m, length_m along z), its pose in
-  /// P in the field X_LS (X_PZ: the zone's centre, axes of P).
+  /// The zone in P, for kBox and kCylinder zones: kind kBox (box_size_m) or kCylinder (radius_m,
+  /// length_m along z), its pose in P in the field X_LS (X_PZ: the zone's centre, axes of P). For
+  /// the other shapes, the first of zone_shapes_P().
   const CollisionShape& zone_P() const;
+  /// The zone as collision shapes in P (poses in X_LS), for a collision world (CollisionWorld
+  /// has no capsule and does not grow shapes): kBox and kCylinder the zone itself; kCapsule a
+  /// cylinder over the segment and a sphere at each end (exactly the capsule); kPlatform each
+  /// platform shape grown by margin_m, a box by 2 margin_m on each edge and a cylinder by margin_m
+  /// in radius and 2 margin_m in length (both enclose the rounded shape Distances measures; at
+  /// most (sqrt(3) - 1) margin_m beyond it at a box's corner), a sphere by margin_m (exact).
+  const std::vector<CollisionShape>& zone_shapes_P() const;
+  /// kCapsule: the zone's capsule in P (link_index 0, X_LC its pose X_PC, radius with the
+  /// margin); nullopt for the other shapes.
+  std::optional<LinkCapsule> capsule_P() const;
   /// Every capsule, link by link in chain order, each link's in the order of its shapes.
   const std::vector<LinkCapsule>& capsules() const;
 
