@@ -508,6 +508,59 @@ TEST(ParamsFileTest, RejectsAnUnknownFallback) {
   std::filesystem::remove(path);
 }
 
+// mobile.zone.shape: box (the shipped one), cylinder, capsule or platform; anything else, and a
+// platform zone with a height_m (it follows the platform's shapes), names file, line, field,
+// value and what was expected.
+TEST(ParamsFileTest, ReadsTheZoneShapesAndNamesWhatIsWrong) {
+  std::ifstream in(SourcePath("worlds/params/default.yaml"));
+  const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  using Shape = geometry::BaseZoneParams::Shape;
+  ASSERT_TRUE(LoadParamsFromYaml(shipped, "shipped.yaml").mobile.has_value());
+  EXPECT_EQ(LoadParamsFromYaml(shipped, "shipped.yaml").mobile->zone.shape, Shape::kBox);
+  const std::string shape_line = "    shape: box ";
+  ASSERT_NE(shipped.find(shape_line), std::string::npos);
+  const auto with = [&](const std::string& shape, const std::string& height) {
+    std::string text = shipped;
+    text.replace(text.find(shape_line), shape_line.size(), "    shape: " + shape + " ");
+    text.replace(text.find("    height_m: 0 "), 16, "    height_m: " + height + " ");
+    return text;
+  };
+  const auto line_of = [](const std::string& text, const std::string& what) {
+    return 1 + static_cast<int>(
+                   std::count(text.begin(), text.begin() + static_cast<long>(text.find(what)), '\n'));
+  };
+  EXPECT_EQ(LoadParamsFromYaml(with("cylinder", "0"), "p.yaml").mobile->zone.shape, Shape::kCylinder);
+  const ParameterFile capsule = LoadParamsFromYaml(with("capsule", "0.7"), "p.yaml");
+  EXPECT_EQ(capsule.mobile->zone.shape, Shape::kCapsule);
+  EXPECT_DOUBLE_EQ(capsule.mobile->zone.height_m, 0.7);
+  const ParameterFile own = LoadParamsFromYaml(with("platform", "0"), "p.yaml");
+  EXPECT_EQ(own.mobile->zone.shape, Shape::kPlatform);
+  EXPECT_DOUBLE_EQ(own.mobile->zone.margin_m, 0.1);
+
+  const std::string sphere = with("sphere", "0");
+  try {
+    LoadParamsFromYaml(sphere, "bad.yaml");
+    ADD_FAILURE() << "accepted shape: sphere";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "bad.yaml");
+    EXPECT_EQ(e.line(), line_of(sphere, "shape: sphere"));
+    EXPECT_EQ(e.field(), "mobile.zone.shape");
+    EXPECT_EQ(e.value(), "sphere");
+    EXPECT_EQ(e.expected(), "'box', 'cylinder', 'capsule' or 'platform'");
+  }
+  const std::string high = with("platform", "0.5");
+  try {
+    LoadParamsFromYaml(high, "bad.yaml");
+    ADD_FAILURE() << "accepted a platform zone with height_m 0.5";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.file(), "bad.yaml");
+    EXPECT_EQ(e.line(), line_of(high, "height_m: 0.5"));
+    EXPECT_EQ(e.field(), "mobile.zone.height_m");
+    EXPECT_EQ(e.value(), "0.5");
+    EXPECT_EQ(e.expected(), "0 with shape platform (that zone follows the platform's shapes)");
+  }
+}
+
 // ajar's additions to the paper's laws are optional: absent, the paper's law (both false); the
 // shipped file turns them on; anything but true or false names its field.
 TEST(ParamsFileTest, AjarsAdditionsAreOffWhenAbsentAndTrueOrFalse) {

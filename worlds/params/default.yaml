@@ -77,7 +77,7 @@ mobile:                       # the mobile manipulator (Sec. 2.3, 3.1): admittan
       influence_m: 0.15       # (ajar's addition; without it the base backs into the furniture)
       gain_m_per_s: 0.3
   zone:                       # the critical zone around the platform the arm must not enter
-    shape: box                # box | cylinder
+    shape: box                # box | cylinder | capsule | platform (worlds/README.md)
     margin_m: 0.10
     height_m: 0               # 0: the platform's top + margin
     first_link: 3             # links checked from the forearm on (the upper arm starts inside the zone)

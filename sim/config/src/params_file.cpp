@@ -149,11 +149,12 @@ robot::BaseParams ReadBase(YamlMap b) {
 
 geometry::BaseZoneParams ReadZone(YamlMap z) {
   geometry::BaseZoneParams p;
-  p.shape = ReadChoice(
-      z, "shape", {"box", "cylinder"},
-      {geometry::BaseZoneParams::Shape::kBox, geometry::BaseZoneParams::Shape::kCylinder});
+  using Shape = geometry::BaseZoneParams::Shape;
+  p.shape = ReadChoice(z, "shape", {"box", "cylinder", "capsule", "platform"},
+                       {Shape::kBox, Shape::kCylinder, Shape::kCapsule, Shape::kPlatform});
   p.margin_m = z.Number("margin_m", 0, 2);
   p.height_m = z.Number("height_m", 0, 5);
+  if (p.shape == Shape::kPlatform) z.Check(p.Validate());  // height_m must be 0
   p.first_link = z.Integer("first_link", 1, controller::kMaxJoints);
   z.Finish();
   return p;
