@@ -322,5 +322,37 @@ TEST(TuningSuiteYamlTest, TheShippedSuiteWithTheDefaultGridHasAtLeast200Episodes
   std::filesystem::remove_all(dir);
 }
 
+// The zone's shape is a string axis: the suite written reads each value into its setting's
+// parameters, and a value the parameter file rejects is a ConfigError naming the field.
+TEST(TuningSuiteYamlTest, TheZonesShapeIsAnAxisOfNames) {
+  const std::filesystem::path dir = Scratch("shape");
+  const std::string path = (dir / "out" / "tune_zone.suite.yaml").string();
+  std::ofstream(path) << TuningSuiteYaml(
+      {sim::testing::SourcePath("bench/suites/tune_zone.yaml")},
+      {{"mobile.zone.shape", {"box", "capsule", "platform"}}}, (dir / "out").string(), "tune_zone",
+      0);
+  const Suite suite = LoadSuite(path);
+  using Shape = geometry::BaseZoneParams::Shape;
+  for (const SuiteGroup& g : suite.groups) {
+    ASSERT_EQ(g.settings.size(), 3u) << g.name;
+    const Shape expected[] = {Shape::kBox, Shape::kCapsule, Shape::kPlatform};
+    for (std::size_t s = 0; s < 3; ++s) {
+      ASSERT_TRUE(g.settings[s].params.mobile.has_value()) << g.name;
+      EXPECT_EQ(g.settings[s].params.mobile->zone.shape, expected[s]) << g.name << " " << s;
+    }
+  }
+  std::ofstream(path) << TuningSuiteYaml(
+      {sim::testing::SourcePath("bench/suites/tune_zone.yaml")},
+      {{"mobile.zone.shape", {"sphere"}}}, (dir / "out").string(), "tune_zone", 0);
+  try {
+    LoadSuite(path);
+    ADD_FAILURE() << "accepted mobile.zone.shape=sphere";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(Mentions(e.what(), "mobile.zone.shape")) << e.what();
+    EXPECT_TRUE(Mentions(e.what(), "'box', 'cylinder', 'capsule' or 'platform'")) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ajar::bench
