@@ -92,7 +92,9 @@ struct ReplayOptions {
 ///   static [{name, kind: furniture|mechanism, shapes}], every shape
 ///     {kind: box|cylinder|sphere, size [x,y,z] | radius, length, p [3], q [x,y,z,w]} in W;
 ///   bodies [{name, kind: link|platform|mechanism, shapes}], shapes in the body's frame;
-///   zone: {body (index of the platform in bodies), shape in P} or null;
+///   zone: {body (index of the platform in bodies), shape in P (the first of shapes), shapes in P
+///     (BaseZone::zone_shapes_P: a capsule zone's cylinder and spheres, a platform zone's grown
+///     shapes)} or null;
 ///   constraint_W [x,y,z, ...] (points of the handle's true path), handle_closed_W [3];
 ///   frames {count, t [count], opening [count], p_WH [3 count], f_WH [3 count], d_hat_W [3 count],
 ///     estimate_valid [count], X_WB [7 count bodies]: per frame, per body, p [3] then q [4]}.

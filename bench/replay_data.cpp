@@ -226,6 +226,9 @@ Json BodiesJson(const geometry::KinematicChain& chain, const geometry::PlatformM
     const geometry::BaseZone zone(chain, *platform, world.params.mobile->zone);
     (*data)["zone"]["body"] = bodies.size();
     (*data)["zone"]["shape"] = ShapeJson(zone.zone_P(), zone.zone_P().X_LS);
+    (*data)["zone"]["shapes"] = Json::array();  // a capsule or platform zone has several
+    for (const geometry::CollisionShape& shape : zone.zone_shapes_P())
+      (*data)["zone"]["shapes"].push_back(ShapeJson(shape, shape.X_LS));
     bodies.push_back(BodyJson(platform->name, "platform", platform->shapes));
   }
   std::vector<geometry::CollisionShape> moving = mechanism.shapes;

@@ -219,8 +219,8 @@ function main() {
     return group;
   });
   if (data.zone) {
-    bodies[data.zone.body].add(
-      shapeObject(data.zone.shape, COLOURS.zone, { opacity: 0.12 }));
+    for (const shape of data.zone.shapes || [data.zone.shape])
+      bodies[data.zone.body].add(shapeObject(shape, COLOURS.zone, { opacity: 0.12 }));
   }
   const mechanismBody = bodies[data.bodies.findIndex((b) => b.kind === 'mechanism')];
   // A mobile robot's platform: the path of its origin on the floor, so far.

@@ -220,6 +220,10 @@ TEST(ReplayTest, TheMobileRobotsPlatformCarriesTheArmAndTheZone) {
   const std::size_t platform = data.at("zone").at("body");
   ASSERT_LT(platform, bodies.size());
   EXPECT_EQ(bodies[platform].at("kind"), "platform");
+  // The shipped box zone: one shape, the same in both fields.
+  ASSERT_EQ(data.at("zone").at("shapes").size(), 1u);
+  EXPECT_EQ(data.at("zone").at("shapes")[0], data.at("zone").at("shape"));
+  EXPECT_EQ(data.at("zone").at("shape").at("kind"), "box");
   EXPECT_EQ(data.at("frames").at("count"), 21);  // 0.001 .. 1.901 s at 10 Hz, then 2.000
   // Frame 10 (t = 1.001 s): the platform 0.05 m/s x 1.001 s along +x of its start, turned 0.1001 rad.
   const Eigen::Isometry3d X_WP0 = world.world.RobotForTask(world.mechanism_index).mobile_base->X_WP;
