@@ -210,6 +210,7 @@ struct BaseZone::Impl {
       case CollisionShape::Kind::kBox: return Solve(c, X_WC, part.box, X_WZ);
       case CollisionShape::Kind::kCylinder: return Solve(c, X_WC, part.cylinder, X_WZ);
       case CollisionShape::Kind::kSphere: return Solve(c, X_WC, part.sphere, X_WZ);
+      case CollisionShape::Kind::kConvex: break;  // never a part: PartOf boxes a hull
     }
     return Solve(c, X_WC, part.box, X_WZ);
   }
@@ -217,7 +218,20 @@ struct BaseZone::Impl {
 
 namespace {
 
-ZonePart PartOf(const CollisionShape& shape) {
+// A mesh hull of the platform as the box around it in its own frame (a zone a little larger than
+// the hull, never smaller); a primitive as it is.
+CollisionShape AsPrimitive(const CollisionShape& shape) {
+  if (shape.kind != CollisionShape::Kind::kConvex) return shape;
+  const Eigen::AlignedBox3d box_S = internal::BoundingBox(shape, Eigen::Isometry3d::Identity());
+  CollisionShape box;
+  box.kind = CollisionShape::Kind::kBox;
+  box.box_size_m = box_S.sizes();
+  box.X_LS = shape.X_LS * Eigen::Translation3d(box_S.center());
+  return box;
+}
+
+ZonePart PartOf(const CollisionShape& primitive) {
+  const CollisionShape shape = AsPrimitive(primitive);
   ZonePart part;
   part.kind = shape.kind;
   part.X_PZ = shape.X_LS;
@@ -227,6 +241,7 @@ ZonePart PartOf(const CollisionShape& shape) {
       part.cylinder = fcl::Cylinderd(shape.radius_m, shape.length_m);
       break;
     case CollisionShape::Kind::kSphere: part.sphere = fcl::Sphered(shape.radius_m); break;
+    case CollisionShape::Kind::kConvex: break;  // AsPrimitive made it a box
   }
   return part;
 }
@@ -291,7 +306,7 @@ BaseZone::BaseZone(const KinematicChain& chain, const PlatformModel& platform,
       impl->inflation_m = params.margin_m;
       for (const CollisionShape& shape : platform.shapes) {
         impl->parts.push_back(PartOf(shape));
-        impl->zone_shapes_P.push_back(Grown(shape, params.margin_m));
+        impl->zone_shapes_P.push_back(Grown(AsPrimitive(shape), params.margin_m));
       }
       impl->zone_P = impl->zone_shapes_P.front();
       break;

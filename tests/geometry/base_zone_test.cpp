@@ -2,8 +2,11 @@
 // (checked in full, in W: see STYLE.md on FCL issue 171), ur5_mobile.urdf at its ready and a
 // folded-back posture, and the no-allocation contract of BaseZone::Distances.
 #include "ajar/geometry/base_zone.h"
+#include "ajar/geometry/convex_hull.h"
 
 #include <gtest/gtest.h>
+
+#include <memory>
 
 #include "config_problem.h"
 
@@ -441,6 +444,25 @@ TEST(BaseZoneTest, PlatformZoneIsTheShapesGrownByTheMargin) {
   // below the segment: farther).
   ExpectDistance(RodDistance(zone, At(0, 0, 1.6)), 0.1, {0, 0, 1.2}, {0, 0, 1.3},
                  Eigen::Vector3d::UnitZ(), kTol);
+}
+
+// A mesh hull on the platform enters the platform zone as the box around it in its own frame:
+// the hull of a tetrahedron with corners (0, 0, 0), (0.4, 0, 0), (0, 0.2, 0), (0, 0, 0.1),
+// placed at (1, 0, 0), is the box [0, 0.4] x [0, 0.2] x [0, 0.1] there, grown by 0.2.
+TEST(BaseZoneTest, APlatformMeshHullEntersThePlatformZoneAsItsBox) {
+  PlatformModel platform = BoxPlatform();
+  CollisionShape hull;
+  hull.kind = CollisionShape::Kind::kConvex;
+  hull.hull = std::make_shared<const ConvexHull>(ComputeConvexHull(
+      {{0, 0, 0}, {0.4, 0, 0}, {0, 0.2, 0}, {0, 0, 0.1}}));
+  hull.X_LS = At(1, 0, 0);
+  platform.shapes.push_back(hull);
+  const BaseZone zone(TestChain({kRod}), platform, PlatformZone());
+  const std::vector<CollisionShape>& shapes = zone.zone_shapes_P();
+  ASSERT_EQ(shapes.size(), 2u);
+  EXPECT_EQ(shapes[1].kind, CollisionShape::Kind::kBox);
+  ExpectPoint({0.8, 0.6, 0.5}, shapes[1].box_size_m, 1e-12, "grown box");
+  ExpectPoint({1.2, 0.1, 0.05}, shapes[1].X_LS.translation(), 1e-12, "box centre");
 }
 
 TEST(BaseZoneTest, CapsuleNearAPlatformZone) {
