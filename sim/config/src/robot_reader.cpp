@@ -95,7 +95,8 @@ void CheckAgainstChain(YamlMap& r, RobotSpec* robot) {
   if (robot->home_rad) {
     const controller::VectorJ q_home = vector(*robot->home_rad);
     if (const auto overlap = geometry::DeepestSelfOverlap(*chain, *robot->self_collision, q_home)) {
-      r.Fail(ConfigProblem{r.Has("home_rad") ? "home_rad" : "home_deg", "", "a home where no checked pair of links overlaps",
+      r.Fail(ConfigProblem{r.Has("home_rad") ? "home_rad" : "home_deg", "",
+                           "a home where no checked pair of links overlaps",
                            "the arm collides with itself at home: " +
                                geometry::Describe(*chain, *overlap) +
                                " (a pair no check may see is filtered by robot.srdf)"});
