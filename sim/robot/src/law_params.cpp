@@ -102,12 +102,6 @@ controller::StallMonitorParams GiveUpLaw(const ControllerParams& params) {
 
 controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
                                               const geometry::KinematicChain& chain,
-                                              double time_step_s) {
-  return ImpedanceLaw(params, chain, ImpedanceStiffnessOf(params.impedance, chain, time_step_s));
-}
-
-controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
-                                              const geometry::KinematicChain& chain,
                                               const ImpedanceStiffness& stiffness) {
   controller::JointImpedanceParams law;
   law.stiffness_Nm_per_rad = stiffness.applied_Nm_per_rad;

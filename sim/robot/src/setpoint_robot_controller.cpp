@@ -22,10 +22,10 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind,
       give_up_(GiveUpLaw(params)),
       // The stiffness the robot's impedance layer applies (bounded at the layer's rate, the
       // control period here), so the laws' force belief K_q (q_d - q) is the layer's.
-      joint_law_(JointLaw(params), ImpedanceLaw(params, chain, control_period_s).stiffness_Nm_per_rad,
-                 limits_),
-      follow_law_(FollowLaw(params),
-                  ImpedanceLaw(params, chain, control_period_s).stiffness_Nm_per_rad, limits_),
+      stiffness_Nm_per_rad_(
+          ImpedanceStiffnessOf(params.impedance, chain, control_period_s).applied_Nm_per_rad),
+      joint_law_(JointLaw(params), stiffness_Nm_per_rad_, limits_),
+      follow_law_(FollowLaw(params), stiffness_Nm_per_rad_, limits_),
       data_(chain),
       data_d_(chain) {
   const int n = chain.num_joints();

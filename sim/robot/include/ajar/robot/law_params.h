@@ -78,13 +78,9 @@ ImpedanceStiffness ImpedanceStiffnessOf(const ImpedanceParams& impedance,
                                         const geometry::KinematicChain& chain,
                                         double time_step_s);
 
-/// The joint impedance layer of `chain` stepped every `time_step_s`: `impedance` on every joint,
-/// bounded by the layer's stability limit (ImpedanceStiffnessOf), the model's effort limits.
-controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
-                                              const geometry::KinematicChain& chain,
-                                              double time_step_s);
-
-/// The same law with the stiffness `stiffness` (its applied_Nm_per_rad).
+/// The joint impedance layer of `chain`: `impedance`'s damping ratio, the stiffness `stiffness`
+/// applies (ImpedanceStiffnessOf: bounded by the layer's stability limit), the model's effort
+/// limits.
 controller::JointImpedanceParams ImpedanceLaw(const ControllerParams& params,
                                               const geometry::KinematicChain& chain,
                                               const ImpedanceStiffness& stiffness);

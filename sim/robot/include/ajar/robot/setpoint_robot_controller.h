@@ -47,6 +47,9 @@ class SetpointRobotController final : public RobotController {
   controller::ConstraintEstimator estimator_;
   controller::DirectionSearch search_;
   controller::StallMonitor give_up_;
+  // K_q as the robot's impedance layer applies it (bounded at the control period), computed once
+  // for both laws.
+  controller::VectorJ stiffness_Nm_per_rad_;
   controller::JointSetpointController joint_law_;
   controller::FollowSetpointController follow_law_;
   // Workspaces, allocated once.
