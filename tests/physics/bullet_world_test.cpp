@@ -239,6 +239,33 @@ TEST(BulletWorldTest, ReportsArmContactWithFurniture) {
   }
 }
 
+// A door its own loads hold closed sleeps from the start; the arm falling onto it must still
+// wake it and push it open (the same lean as above, the panel's front face at x = 0.45).
+TEST(BulletWorldTest, ArmFallingOntoAClosedDoorPushesItOpen) {
+  const geometry::KinematicChain chain = LoadLwr();
+  VectorJ q0 = VectorJ::Zero(7);
+  q0[1] = 0.3;
+  MechanismSpec door;
+  door.name = "door";
+  door.type = MechanismSpec::Type::kRevolute;
+  door.p_WA = Eigen::Vector3d(0.45, -0.5, 0.5);
+  door.axis_W = -Eigen::Vector3d::UnitZ();  // opening swings the panel towards +x, away
+  door.p_WH = Eigen::Vector3d(0.45, 0.3, 0.5);
+  door.SetBox(Eigen::Vector3d(0.02, 1.0, 1.0),
+              Eigen::Isometry3d(Eigen::Translation3d(0.46, 0.0, 0.5)), 2.0);
+  door.lower = 0;
+  door.upper = 1.5;
+  door.target = 1;
+  door.time_limit_s = 1;
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+  const int index = world.AddMechanism(door);
+  for (int step = 0; step < 20; ++step) world.Step();
+  EXPECT_EQ(world.ReadMechanism(index).q, 0.0);  // untouched, it has not moved at all
+  for (int step = 0; step < 1500; ++step) world.Step();
+  EXPECT_GT(world.ReadMechanism(index).q, 0.05);
+}
+
 // A crank: a balanced 2 kg disc (radius 0.15 m) on a continuous joint about a horizontal axis,
 // driven by a constant 0.1 N m (a negative preload) against 0.05 N m s/rad of damping. With
 // I = m r^2 / 2 = 0.0225 kg m^2 the angle is q(t) = (tau/c) (t - (I/c)(1 - exp(-c t / I))): it

@@ -24,6 +24,23 @@ using internal::ToBtTransform;
 using internal::ToEigen;
 using robot::MobileBaseSpec;
 
+namespace {
+
+// Whether a mechanism left alone in its closed pose stays there: the joint force of gravity and
+// the spring's preload (N m or N, opening positive) is held by static friction, or pushes it into
+// a stop it sits on.
+bool RestsWhenClosed(const MechanismSpec& spec, const Eigen::Vector3d& gravity_W) {
+  const Eigen::Vector3d weight_W = spec.inertial.mass_kg * gravity_W;
+  const Eigen::Vector3d p_WC = spec.X_WM * spec.inertial.p_LC;
+  const double gravity = spec.rotates() ? spec.axis_W.dot((p_WC - spec.p_WA).cross(weight_W))
+                                        : spec.axis_W.dot(weight_W);
+  const double load = gravity - spec.spring_preload;
+  if (std::abs(load) < spec.friction || load == 0) return true;
+  return (load < 0 && spec.lower == 0) || (load > 0 && spec.upper == 0);
+}
+
+}  // namespace
+
 BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -195,8 +212,17 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
   body->setJointVel(0, 0);
   std::vector<geometry::CollisionShape> parts = spec.shapes;
   if (spec.handle_shape) parts.push_back(*spec.handle_shape);
-  m.AddCollider(body.get(), 0, m.MakeCompound(parts, X_MP.inverse()), kGroupMechanism, kGroupArm,
-                0.5, "mechanism/" + spec.name);
+  btMultiBodyLinkCollider* collider =
+      m.AddCollider(body.get(), 0, m.MakeCompound(parts, X_MP.inverse()), kGroupMechanism,
+                    kGroupArm, 0.5, "mechanism/" + spec.name);
+  // One its own loads hold closed sleeps from the start rather than after Bullet's 2 s at rest:
+  // a kitchen's idle mechanisms cost 20% of the door episode's instructions in those 2 s.
+  // Anything that touches it (its bounding box overlapping the arm's puts it in the arm's island)
+  // or a grasp wakes it.
+  if (RestsWhenClosed(spec, m.gravity_W)) {
+    body->goToSleep();
+    collider->setActivationState(ISLAND_SLEEPING);
+  }
 
   if (spec.type != MechanismSpec::Type::kContinuous) {  // a crank turns without end
     m.constraints.push_back(
@@ -242,6 +268,7 @@ void BulletWorld::Grasp(int mechanism_index) {
   m.grasped = mechanism_index;
   mech.body->setCanSleep(false);
   mech.body->wakeUp();
+  mech.body->getLinkCollider(0)->setActivationState(ACTIVE_TAG);
   m.world->addMultiBodyConstraint(p2p.get());
   m.constraints.push_back(std::move(p2p));
   // The hand holds the handle: its last two links would otherwise touch the body it grasps.
