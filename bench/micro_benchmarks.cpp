@@ -22,6 +22,7 @@
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/platform.h"
 #include "ajar/physics/bullet_world.h"
+#include "ajar/physics/reference_scene.h"
 #include "ajar/robot/law_params.h"
 #include "ajar/robot/mobile_robot_controller.h"
 #include "ajar/robot/robot_model.h"
@@ -45,6 +46,12 @@ const ajar::geometry::KinematicChain& Chain() {
   static const ajar::geometry::KinematicChain chain = ajar::geometry::KinematicChain::FromUrdfFile(
       World().robot.urdf_path, World().robot.base_link, World().robot.ee_link);
   return chain;
+}
+
+const ajar::config::WorldSpec& Kitchen() {
+  static const ajar::config::WorldSpec world =
+      ajar::config::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml");
+  return world;
 }
 
 VectorJ SomePosture() {
@@ -129,6 +136,34 @@ void BM_BulletStepLwrAndDoor(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BulletStepLwrAndDoor);
+
+// Plain Bullet's step of an arm holding a door (physics::ReferenceArmAndDoor: Bullet's defaults,
+// contacts on, none of ajar's scene): the kitchen's LWR at its grasped start on cupboard_left,
+// gravity torques applied. bench/perf_table.py divides ajar's per-step figures by this one.
+void BM_RawBulletArmAndDoorStep(benchmark::State& state) {
+  const ajar::config::WorldSpec& kitchen = Kitchen();
+  const ajar::geometry::KinematicChain chain = ajar::robot::LoadRobotChain(kitchen.robot);
+  const auto& door =
+      kitchen.mechanisms.at(static_cast<std::size_t>(*kitchen.FindMechanism("cupboard_left")));
+  const VectorJ seed = ajar::robot::StartGraspSeed(chain, kitchen.robot, door.p_WH);
+  const auto start = ajar::robot::SolveStartGrasp(chain, kitchen.robot, door.p_WH, seed);
+  if (!start) {
+    state.SkipWithError("no start grasp on cupboard_left");
+    return;
+  }
+  ajar::physics::ReferenceArmAndDoor scene(chain, kitchen.robot.X_WB, start->q, door,
+                                           kitchen.gravity_W, kitchen.time_step_s);
+  ajar::geometry::KinematicsData data(chain);
+  ajar::geometry::ForwardKinematics(chain, kitchen.robot.X_WB, start->q, &data);
+  VectorJ g(chain.num_joints());
+  ajar::geometry::GravityTorques(chain, data, kitchen.gravity_W, &g);
+  for (auto _ : state) {
+    scene.SetArmTorques(g);
+    scene.Step();
+  }
+  benchmark::DoNotOptimize(scene.door_angle_rad());
+}
+BENCHMARK(BM_RawBulletArmAndDoorStep);
 
 // Runs mechanism `index` of `world` once per iteration (set-up, IK, the 1 kHz loop to the target)
 // and reports the real-time factor (counter "real_time_factor") and the simulated time.
@@ -288,12 +323,6 @@ void BM_BaseZoneDistances(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BaseZoneDistances)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-
-const ajar::config::WorldSpec& Kitchen() {
-  static const ajar::config::WorldSpec world =
-      ajar::config::LoadWorldFile(std::string(AJAR_SOURCE_DIR) + "/worlds/kitchen.yaml");
-  return world;
-}
 
 // One state validity check of the approach planner (ArmCollisionChecker::IsValid: forward
 // kinematics, the LWR's 9 link shapes against the kitchen's 27 with a 2 cm clearance, its 21

@@ -7,6 +7,7 @@ ajar_add_layer(physics
     src/bullet_world.cpp
     src/bullet_world_impl.cpp
     src/mechanism_joint_limit.cpp
+    src/reference_scene.cpp
     src/sensor_faults.cpp
   PUBLIC ajar::config ajar::scenario ajar::robot ajar::geometry ajar::controller
   PRIVATE ajar_dep::bullet)
