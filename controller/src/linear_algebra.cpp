@@ -9,16 +9,28 @@ namespace ajar::controller {
 // because with lambda = 0 and a rank-deficient J the matrix is only semi-definite: Eigen's LDLT
 // then treats the zero pivots as a pseudo-inverse would, where LLT fails outright.
 
-VectorJ DampedPseudoInverseTimes(const Jacobian6& J, const Eigen::Matrix<double, 6, 1>& x,
-                                 double lambda) {
+namespace {
+Eigen::Matrix<double, 6, 6> DampedGram(const Jacobian6& J, double lambda) {
   Eigen::Matrix<double, 6, 6> JJt;
   JJt.noalias() = J * J.transpose();
   JJt.diagonal().array() += lambda * lambda;
-  const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(JJt);
-  const Eigen::Matrix<double, 6, 1> y = ldlt.solve(x);
-  VectorJ result(J.cols());
-  result.noalias() = J.transpose() * y;
+  return JJt;
+}
+}  // namespace
+
+DampedPseudoInverse6::DampedPseudoInverse6(const Jacobian6& J, double lambda) noexcept
+    : J_(J), ldlt_(DampedGram(J, lambda)) {}
+
+VectorJ DampedPseudoInverse6::Times(const Eigen::Matrix<double, 6, 1>& x) const noexcept {
+  const Eigen::Matrix<double, 6, 1> y = ldlt_.solve(x);
+  VectorJ result(J_.cols());
+  result.noalias() = J_.transpose() * y;
   return result;
+}
+
+VectorJ DampedPseudoInverseTimes(const Jacobian6& J, const Eigen::Matrix<double, 6, 1>& x,
+                                 double lambda) {
+  return DampedPseudoInverse6(J, lambda).Times(x);
 }
 
 VectorJ DampedPseudoInverseTimes(const Jacobian3& J, const Eigen::Vector3d& x, double lambda) {

@@ -53,9 +53,8 @@ Twist6 CompensatedArmTwist(const Twist6& twist_W_desired, const BaseJacobian& J_
 BaseToJoint CompensatingJointMotion(const Jacobian6& J_arm_WE, const BaseJacobian& J_bE,
                                     double pinv_damping) noexcept {
   BaseToJoint dq_db(J_arm_WE.cols(), 3);
-  for (int k = 0; k < 3; ++k) {
-    dq_db.col(k) = -DampedPseudoInverseTimes(J_arm_WE, Twist6(J_bE.col(k)), pinv_damping);
-  }
+  const DampedPseudoInverse6 J_arm_pinv(J_arm_WE, pinv_damping);
+  for (int k = 0; k < 3; ++k) dq_db.col(k) = -J_arm_pinv.Times(Twist6(J_bE.col(k)));
   return dq_db;
 }
 

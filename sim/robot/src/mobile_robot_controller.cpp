@@ -161,10 +161,10 @@ bool MobileRobotController::MoveCompliantFrame(const RobotState& state, const Ei
 
 void MobileRobotController::StepBase(const RobotState& state, const Eigen::Isometry3d& X_WP,
                                      const Eigen::Vector3d& p_WE) noexcept {
-  telemetry_.quality = controller::JointLimitQuality(state.q, limits_);
-  telemetry_.min_zone_distance_m = 0;
-  telemetry_.zone_active_links = 0;
   if (!mobile_.base.enabled) {
+    telemetry_.quality = controller::JointLimitQuality(state.q, limits_);
+    telemetry_.min_zone_distance_m = 0;
+    telemetry_.zone_active_links = 0;
     b_dot_W_.setZero();
     return;
   }

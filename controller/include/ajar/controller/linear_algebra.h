@@ -1,5 +1,7 @@
 #pragma once
 // Small allocation-free linear-algebra helpers the control laws share.
+#include <Eigen/Cholesky>
+
 #include "ajar/controller/types.h"
 
 namespace ajar::controller {
@@ -9,6 +11,19 @@ namespace ajar::controller {
 /// pseudo-inverse of a full-row-rank J.
 VectorJ DampedPseudoInverseTimes(const Jacobian6& J, const Eigen::Matrix<double, 6, 1>& x,
                                  double lambda);
+
+/// The same pseudo-inverse applied to several vectors: J J^T + lambda^2 I is factored once. Holds
+/// a reference to J, which must outlive it and stay unchanged.
+class DampedPseudoInverse6 {
+ public:
+  DampedPseudoInverse6(const Jacobian6& J, double lambda) noexcept;
+  /// J^# x, bit for bit what DampedPseudoInverseTimes(J, x, lambda) returns.
+  VectorJ Times(const Eigen::Matrix<double, 6, 1>& x) const noexcept;
+
+ private:
+  const Jacobian6& J_;
+  Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt_;
+};
 
 /// The same for a 3 x n translational Jacobian.
 VectorJ DampedPseudoInverseTimes(const Jacobian3& J, const Eigen::Vector3d& x, double lambda);
