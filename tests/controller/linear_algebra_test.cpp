@@ -60,6 +60,27 @@ TEST(DampedPseudoInverseTest, SixDimensionalDamped) {
   EXPECT_TRUE(NearEach(u, Vec({1, 2, 3, 4, 5, 6}), 1e-15));
 }
 
+TEST(DampedPseudoInverseTest, OneFactorisationServesSeveralVectors) {
+  // J = [I_6 | e_1], lambda = 0 as above: J^# e_1 = (1/2, 0, 0, 0, 0, 0, 1/2) and J^# e_4 = e_4;
+  // each is bit for bit the one-shot function's.
+  Jacobian6 J = Jacobian6::Zero(6, 7);
+  J.leftCols<6>().setIdentity();
+  J(0, 6) = 1;
+  const DampedPseudoInverse6 J_pinv(J, 0.0);
+  const Vector6d e1 = Vector6d::Unit(0), e4 = Vector6d::Unit(3);
+  EXPECT_TRUE(NearEach(J_pinv.Times(e1), Vec({0.5, 0, 0, 0, 0, 0, 0.5}), 1e-15));
+  EXPECT_TRUE(NearEach(J_pinv.Times(e4), Vec({0, 0, 0, 1, 0, 0, 0}), 1e-15));
+  Jacobian6 K(6, 7);
+  K << 0.3, -0.2, 0.5, 0.1, 0.9, -0.4, 0.2, 0.7, 0.1, -0.3, 0.8, 0.2, 0.5, -0.6, 0.2, 0.4, 0.6,
+      -0.1, 0.3, 0.9, 0.1, -0.5, 0.3, 0.2, 0.7, -0.8, 0.1, 0.4, 0.1, 0.6, -0.7, 0.3, 0.5, 0.2,
+      0.8, 0.9, -0.2, 0.4, 0.6, -0.3, 0.1, 0.5;
+  const DampedPseudoInverse6 K_pinv(K, 0.05);
+  for (const Vector6d& x : {e1, e4, Vector6d(Vector6d::Constant(0.3))}) {
+    const VectorJ once = K_pinv.Times(x), alone = DampedPseudoInverseTimes(K, x, 0.05);
+    for (int i = 0; i < 7; ++i) EXPECT_EQ(once[i], alone[i]);
+  }
+}
+
 TEST(DampedPseudoInverseTest, SingularUndampedStaysFinite) {
   // J = diag(1, 0, 2) (3 x 3) is singular; with lambda = 0 the zero pivot is dropped as in the
   // Moore-Penrose pseudo-inverse: J^+ (1, 1, 1) = (1, 0, 1/2).
