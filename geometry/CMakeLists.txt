@@ -10,6 +10,7 @@ ajar_add_layer(geometry
     src/collision_world.cpp
     src/platform.cpp
     src/base_zone.cpp
+    src/segment_box.cpp
     src/arm_collision_checker.cpp
     src/self_collision.cpp
     src/joint_trajectory.cpp

@@ -2,6 +2,7 @@
 // on collision objects would allocate its request, result and GJK objects on every query.
 #include "ajar/geometry/base_zone.h"
 
+#include "ajar/geometry/segment_box.h"
 #include "shape_bounds.h"
 
 #include <fcl/geometry/shape/box.h>
@@ -18,6 +19,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace ajar::geometry {
 namespace {
@@ -173,7 +175,7 @@ struct BaseZone::Impl {
     out.link_index = capsules[c].link_index;
     double d_segment = 0;
     Eigen::Vector3d p_segment, p_zone;
-    if (gjk.shapeDistance(segments[c], X_WC, zone, X_WZ, &d_segment, &p_segment, &p_zone) &&
+    if (SegmentDistance(c, X_WC, zone, X_WZ, &d_segment, &p_segment, &p_zone) &&
         d_segment > kSegmentContact_m) {
       out.n_W = (p_segment - p_zone) / d_segment;
       out.distance_m = d_segment - r;
@@ -201,6 +203,26 @@ struct BaseZone::Impl {
     out.p_W_on_link = X_WC.translation();
     out.p_W_on_zone = out.p_W_on_link + r * out.n_W;
     return out;
+  }
+
+  // The distance of capsule c's segment to the raw zone shape and the nearest points, in W: a
+  // box's in closed form (ClosestSegmentBox), other shapes' by GJK.
+  template <typename ZoneGeometry>
+  bool SegmentDistance(std::size_t c, const Eigen::Isometry3d& X_WC, const ZoneGeometry& zone,
+                       const Eigen::Isometry3d& X_WZ, double* distance_m, Eigen::Vector3d* p_W_segment,
+                       Eigen::Vector3d* p_W_zone) const {
+    if constexpr (std::is_same_v<ZoneGeometry, fcl::Boxd>) {
+      const Eigen::Isometry3d X_ZC = X_WZ.inverse() * X_WC;
+      const Eigen::Vector3d half_length_C(0, 0, 0.5 * capsules[c].length_m);
+      const SegmentBoxClosest closest =
+          ClosestSegmentBox(X_ZC * -half_length_C, X_ZC * half_length_C, 0.5 * zone.side);
+      *distance_m = closest.distance_m;
+      *p_W_segment = X_WZ * closest.p_B_on_segment;
+      *p_W_zone = X_WZ * closest.p_B_on_box;
+      return true;
+    } else {
+      return gjk.shapeDistance(segments[c], X_WC, zone, X_WZ, distance_m, p_W_segment, p_W_zone);
+    }
   }
 
   ZoneDistance SolvePart(std::size_t c, const Eigen::Isometry3d& X_WC, const ZonePart& part,
