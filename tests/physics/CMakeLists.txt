@@ -2,5 +2,6 @@
 # sensor faults.
 ajar_add_test(physics_tests
   SOURCES bullet_world_test.cpp sensor_faults_test.cpp mobile_arm_test.cpp
+          reference_scene_test.cpp
   LIBS ajar::physics ajar::config
   LABELS unit)

@@ -52,15 +52,18 @@ struct ReferenceArmAndDoor::Impl {
     return shapes.back().get();
   }
 
+  // Collision groups: the arm's links meet the door, except the hand's last two, which hold it.
+  static constexpr int kArm = 1 << 6, kHand = 1 << 7, kDoor = 1 << 8;
+
   void Collider(btMultiBody* body, int link, const std::vector<geometry::CollisionShape>& parts,
-                const Eigen::Isometry3d& X_CL) {
+                const Eigen::Isometry3d& X_CL, int group, int mask) {
     auto compound = std::make_unique<btCompoundShape>();
     for (const auto& part : parts) compound->addChildShape(ToBtTransform(X_CL * part.X_LS), Shape(part));
     shapes.push_back(std::move(compound));
     colliders.push_back(std::make_unique<btMultiBodyLinkCollider>(body, link));
     btMultiBodyLinkCollider* col = colliders.back().get();
     col->setCollisionShape(shapes.back().get());
-    world.addCollisionObject(col);
+    world.addCollisionObject(col, group, mask);
     if (link < 0) body->setBaseCollider(col);
     else body->getLink(link).m_collider = col;
   }
@@ -104,8 +107,10 @@ ReferenceArmAndDoor::ReferenceArmAndDoor(const geometry::KinematicChain& chain,
   for (int i = 0; i < n; ++i) m.arm->setJointPos(i, q0[i]);
   for (int k = 0; k <= n; ++k) {
     if (links[k].collisions.empty()) continue;
+    const bool hand = k >= n - 1;
     m.Collider(m.arm.get(), k - 1, links[k].collisions,
-               Eigen::Isometry3d(Eigen::Translation3d(-links[k].inertial.p_LC)));
+               Eigen::Isometry3d(Eigen::Translation3d(-links[k].inertial.p_LC)),
+               hand ? Impl::kHand : Impl::kArm, hand ? 0 : Impl::kDoor);
   }
   for (int i = 0; i < n; ++i)
     m.AddConstraint(std::make_unique<btMultiBodyJointLimitConstraint>(m.arm.get(), i,
@@ -127,7 +132,9 @@ ReferenceArmAndDoor::ReferenceArmAndDoor(const geometry::KinematicChain& chain,
                         ToBt(Eigen::Vector3d(R_PW * (X_WP.translation() - door.p_WA))), true);
   m.door->finalizeMultiDof();
   m.world.addMultiBody(m.door.get());
-  m.Collider(m.door.get(), 0, door.shapes, X_MP.inverse());
+  std::vector<geometry::CollisionShape> parts = door.shapes;
+  if (door.handle_shape) parts.push_back(*door.handle_shape);
+  m.Collider(m.door.get(), 0, parts, X_MP.inverse(), Impl::kDoor, Impl::kArm);
   m.AddConstraint(
       std::make_unique<btMultiBodyJointLimitConstraint>(m.door.get(), 0, door.lower, door.upper));
 
