@@ -46,7 +46,13 @@ BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s)
   Impl& m = *impl_;
   m.dt = time_step_s;
   m.gravity_W = gravity_W;
-  m.config = std::make_unique<btDefaultCollisionConfiguration>();
+  // Bullet's default pools hold 4096 contact manifolds and 4096 pair algorithms, and setting them
+  // up was a tenth of a short episode's set-up. 512 cover every arm link against 60 objects at
+  // once; past that Bullet takes more from the heap.
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = 512;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = 512;
+  m.config = std::make_unique<btDefaultCollisionConfiguration>(pools);
   m.dispatcher = std::make_unique<btCollisionDispatcher>(m.config.get());
   m.broadphase = std::make_unique<btDbvtBroadphase>();
   m.solver = std::make_unique<btMultiBodyConstraintSolver>();
