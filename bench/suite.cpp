@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "ajar/config/world_file.h"
 #include "ajar/config/yaml_reader.h"
@@ -188,20 +190,36 @@ std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldS
   if (first > std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(count - 1))
     r.Fail(ConfigProblem{"first_seed", "", "first_seed + count - 1 at most 2^64 - 1",
                          "first_seed + count - 1 is beyond 2^64 - 1"});
-  std::vector<SuiteMechanism> out;
-  for (int k = 0; k < count; ++k) {
-    const std::uint64_t seed = first + static_cast<std::uint64_t>(k);
-    try {
-      auto drawn = std::make_shared<const scenario::RandomMechanism>(
-          scenario::DrawRandomMechanism(seed, ranges, world));
-      out.push_back(
-          {drawn->spec.name,
-           std::make_shared<const config::WorldSpec>(scenario::RandomMechanismWorld(world, *drawn)),
-           0, drawn, ranges_path});
-    } catch (const std::exception& e) {  // ConfigError: nothing drawn passes (or the model's)
-      r.FailHere("random mechanism of seed " + std::to_string(seed) + ": " + e.what());
+  // Each seed's draw stands alone, and its reach checks (IK) are most of loading a suite of many
+  // (12.5 s for 1000 on one core): they are drawn on every core, kept in seed order, and the
+  // first seed that fails is the one reported, as drawn one by one.
+  const auto size = static_cast<std::size_t>(count);
+  std::vector<SuiteMechanism> out(size);
+  std::vector<std::string> failure(size);
+  std::atomic<std::size_t> next{0};
+  const auto draw = [&] {
+    for (std::size_t k = next++; k < size; k = next++) {
+      try {
+        auto drawn = std::make_shared<const scenario::RandomMechanism>(
+            scenario::DrawRandomMechanism(first + k, ranges, world));
+        out[k] = {drawn->spec.name,
+                  std::make_shared<const config::WorldSpec>(
+                      scenario::RandomMechanismWorld(world, *drawn)),
+                  0, drawn, ranges_path};
+      } catch (const std::exception& e) {  // ConfigError: nothing drawn passes (or the model's)
+        failure[k] = e.what();
+      }
     }
-  }
+  };
+  const std::size_t threads =
+      std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, size);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(draw);
+  draw();
+  for (std::thread& t : pool) t.join();
+  for (std::size_t k = 0; k < size; ++k)
+    if (!out[k].random)
+      r.FailHere("random mechanism of seed " + std::to_string(first + k) + ": " + failure[k]);
   return out;
 }
 

@@ -173,6 +173,38 @@ TEST(SuiteTest, RandomMechanismsAreDrawnOnceBySeedIntoWorldsOfTheirOwn) {
   EXPECT_EQ(suite.episodes.size(), 2u);
 }
 
+// The draws run on several threads: each is the one DrawRandomMechanism gives its seed, in seed
+// order; when none can be drawn, the first seed is the one named.
+TEST(SuiteTest, RandomMechanismsDrawnInParallelAreTheDrawsOfTheirSeedsInOrder) {
+  const std::string text =
+      "name: random\ngroups:\n  - name: unknown\n    world: ../../../../WORLD\n"
+      "    random_mechanisms: {first_seed: 40, count: 6}\n    seeds: 1\n";
+  const Suite suite = LoadSuite(Write(text));
+  const config::WorldSpec world = config::LoadWorldFile(SourcePath("worlds/default.yaml"));
+  ASSERT_EQ(suite.groups[0].mechanisms.size(), 6u);
+  for (int k = 0; k < 6; ++k) {
+    const scenario::RandomMechanism alone = scenario::DrawRandomMechanism(
+        40 + k, scenario::ShippedRandomMechanismRanges(), world);
+    const SuiteMechanism& m = suite.groups[0].mechanisms[static_cast<std::size_t>(k)];
+    EXPECT_EQ(m.name, alone.spec.name);
+    EXPECT_EQ(m.random->attempt, alone.attempt) << m.name;
+    EXPECT_EQ(m.random->spec.p_WH, alone.spec.p_WH) << m.name;
+  }
+  // Handles out of any reach, one draw allowed: every seed fails, and seed 40 is named.
+  std::string ranges = testing::ReadFile(SourcePath("worlds/random_mechanisms.yaml"));
+  ranges = ReplaceFirst(ranges, "handle_distance_m: [0.45, 0.75]", "handle_distance_m: [5, 6]");
+  ranges = ReplaceFirst(ranges, "max_attempts: 200", "max_attempts: 1");
+  const std::string path =
+      Write(ReplaceFirst(text, "    seeds: 1\n", "    random_ranges: far.yaml\n    seeds: 1\n"));
+  WriteFile(std::filesystem::path(path).parent_path() / "far.yaml", ranges);
+  try {
+    LoadSuite(path);
+    ADD_FAILURE() << "unreachable handles were drawn";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(Contains(e.what(), "random mechanism of seed 40: ")) << e.what();
+  }
+}
+
 // A group's random_ranges file (relative to the suite) is what its mechanisms are drawn from, and its
 // text, like the shipped file's for a group without one, is in the hash.
 TEST(SuiteTest, RandomMechanismsAreDrawnFromTheGroupsRangesFileWhoseTextIsInTheHash) {
