@@ -322,6 +322,31 @@ TEST(ImpedanceStiffnessTest, EachJointIsBoundedByItsSmallestInertia) {
             "N m/rad (8.24e-02 kg m^2)");
 }
 
+TEST(ImpedanceStiffnessTest, AHeavierArmIsBoundedByItsOwnInertiaNotOneSeenBefore) {
+  // The sampled inertias are remembered per chain for the episodes of one robot; twice the
+  // masses and inertias make every effective inertia twice, and the memo must not answer for it.
+  const geometry::KinematicChain chain = PlanarArm();
+  std::string heavy_urdf = test_support::kPlanarArmUrdf;
+  const auto replace_all = [&heavy_urdf](const std::string& from, const std::string& to) {
+    for (std::size_t at = 0; (at = heavy_urdf.find(from, at)) != std::string::npos; at += to.size())
+      heavy_urdf.replace(at, from.size(), to);
+  };
+  replace_all("<mass value=\"1\"/>", "<mass value=\"2\"/>");
+  replace_all("ixx=\"0.01\"", "ixx=\"0.02\"");
+  replace_all("iyy=\"0.01\"", "iyy=\"0.02\"");
+  replace_all("izz=\"0.1\"", "izz=\"0.2\"");
+  const geometry::KinematicChain heavy =
+      geometry::KinematicChain::FromUrdfString(heavy_urdf, "base", "tip", "heavy.urdf");
+  const ImpedanceParams impedance = Impedance(1e5, 0.7).impedance;
+  const ImpedanceStiffness light = ImpedanceStiffnessOf(impedance, chain, kDt);
+  const ImpedanceStiffness doubled = ImpedanceStiffnessOf(impedance, heavy, kDt);
+  const ImpedanceStiffness again = ImpedanceStiffnessOf(impedance, chain, kDt);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(doubled.min_inertia_kg_m2[i], 2 * light.min_inertia_kg_m2[i], 1e-12) << i;
+    EXPECT_EQ(again.min_inertia_kg_m2[i], light.min_inertia_kg_m2[i]) << i;
+  }
+}
+
 TEST(ImpedanceStiffnessTest, BelowTheLimitTheFilesStiffnessIsAppliedAsItIs) {
   const geometry::KinematicChain chain = PlanarArm();
   const ImpedanceStiffness stiffness =

@@ -5,6 +5,8 @@
 #include <iomanip>
 #include <initializer_list>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <random>
 #include <sstream>
 #include <string_view>
@@ -137,14 +139,13 @@ std::string ImpedanceStiffness::Describe(const geometry::KinematicChain& chain,
   return out.str();
 }
 
-ImpedanceStiffness ImpedanceStiffnessOf(const ImpedanceParams& impedance,
-                                        const geometry::KinematicChain& chain,
-                                        double time_step_s) {
+namespace {
+
+// The smallest effective inertia of each joint over kImpedanceInertiaSamples configurations.
+controller::VectorJ SampledMinInertia(const geometry::KinematicChain& chain) {
   const int n = chain.num_joints();
   const controller::JointLimits limits = chain.limits();
-  ImpedanceStiffness out;
-  out.requested_Nm_per_rad = controller::VectorJ::Constant(n, impedance.stiffness_Nm_per_rad);
-  out.min_inertia_kg_m2 =
+  controller::VectorJ min_inertia =
       controller::VectorJ::Constant(n, std::numeric_limits<double>::infinity());
   geometry::KinematicsData data(chain);
   controller::MatrixJ M(n, n);
@@ -161,9 +162,60 @@ ImpedanceStiffness ImpedanceStiffnessOf(const ImpedanceParams& impedance,
     geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q, &data);
     geometry::MassMatrix(chain, data, &M);
     const controller::MatrixJ M_inv = M.ldlt().solve(controller::MatrixJ::Identity(n, n));
-    for (int i = 0; i < n; ++i)
-      out.min_inertia_kg_m2[i] = std::min(out.min_inertia_kg_m2[i], 1 / M_inv(i, i));
+    for (int i = 0; i < n; ++i) min_inertia[i] = std::min(min_inertia[i], 1 / M_inv(i, i));
   }
+  return min_inertia;
+}
+
+// Everything SampledMinInertia reads of a chain, byte for byte: its joints' frames, axes, types
+// and limits and its links' inertials.
+std::string DynamicsKey(const geometry::KinematicChain& chain) {
+  std::string key;
+  const auto put = [&key](const double* values, std::size_t count) {
+    key.append(reinterpret_cast<const char*>(values), count * sizeof(double));
+  };
+  for (const geometry::ChainJoint& joint : chain.joints()) {
+    put(joint.X_PJ.matrix().data(), 16);
+    put(joint.axis_J.data(), 3);
+    const double rest[3] = {static_cast<double>(joint.type), joint.lower, joint.upper};
+    put(rest, 3);
+  }
+  for (const geometry::ChainLink& link : chain.links()) {
+    put(&link.inertial.mass_kg, 1);
+    put(link.inertial.p_LC.data(), 3);
+    put(link.inertial.I_C_L.data(), 9);
+  }
+  return key;
+}
+
+// The sampled inertia of the chains seen in this process: the layer and the law of every
+// episode of one robot need it (257 mass matrices, about 1 ms each time). A sweep that perturbs
+// the robot's masses makes a new chain per episode: the memo then starts again past a bound.
+controller::VectorJ MinInertia(const geometry::KinematicChain& chain) {
+  static std::mutex mutex;
+  static std::map<std::string, controller::VectorJ> memo;
+  constexpr std::size_t kMaxChains = 64;
+  std::string key = DynamicsKey(chain);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto found = memo.find(key); found != memo.end()) return found->second;
+  }
+  controller::VectorJ min_inertia = SampledMinInertia(chain);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (memo.size() >= kMaxChains) memo.clear();
+  memo.emplace(std::move(key), min_inertia);
+  return min_inertia;
+}
+
+}  // namespace
+
+ImpedanceStiffness ImpedanceStiffnessOf(const ImpedanceParams& impedance,
+                                        const geometry::KinematicChain& chain,
+                                        double time_step_s) {
+  const int n = chain.num_joints();
+  ImpedanceStiffness out;
+  out.requested_Nm_per_rad = controller::VectorJ::Constant(n, impedance.stiffness_Nm_per_rad);
+  out.min_inertia_kg_m2 = MinInertia(chain);
   const double h = kImpedanceStabilityShare * ImpedanceStabilityLimit(impedance.damping_ratio);
   out.limit_Nm_per_rad = out.min_inertia_kg_m2 * (h * h / (time_step_s * time_step_s));
   out.applied_Nm_per_rad = out.requested_Nm_per_rad.cwiseMin(out.limit_Nm_per_rad);
