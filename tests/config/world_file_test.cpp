@@ -184,6 +184,18 @@ TEST_F(BadWorldTest, NotANumber) {
   ExpectMessage(msg, path_, LineOf(".nan"), "time_step_s", "finite");
 }
 
+TEST_F(BadWorldTest, SolverIterationsAreOptionalAndCounted) {
+  EXPECT_EQ(LoadWorldFile(DefaultWorldPath()).solver_iterations, 10);  // not given: Bullet's 10
+  EXPECT_EQ(LoadWith("time_step_s: 0.001", "time_step_s: 0.001\nsolver_iterations: 20"), "");
+  EXPECT_EQ(LoadWorldFile(path_).solver_iterations, 20);
+  const std::string zero =
+      LoadWith("time_step_s: 0.001", "time_step_s: 0.001\nsolver_iterations: 0");
+  ExpectMessage(zero, path_, LineOf("solver_iterations"), "solver_iterations", "out of range");
+  const std::string half =
+      LoadWith("time_step_s: 0.001", "time_step_s: 0.001\nsolver_iterations: 2.5");
+  EXPECT_NE(half.find("field 'solver_iterations'"), std::string::npos) << half;
+}
+
 TEST_F(BadWorldTest, InfiniteValue) {
   const std::string msg = LoadWith("time_step_s: 0.001", "time_step_s: .inf");
   ExpectMessage(msg, path_, LineOf(".inf"), "time_step_s", "finite");

@@ -71,6 +71,7 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
   w.path = path;
   w.gravity_W = top.Vector3("gravity_m_per_s2", -100, 100);
   w.time_step_s = top.Number("time_step_s", 1e-5, 0.01);
+  if (top.Has("solver_iterations")) w.solver_iterations = top.Integer("solver_iterations", 1, 1000);
   w.params_path = params_override_path.empty() ? ResolvePath(path, top.String("params"))
                                                : params_override_path;
   if (!params_override_path.empty() && top.Has("params")) top.String("params");  // read: known

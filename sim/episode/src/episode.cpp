@@ -230,7 +230,7 @@ bool Episode::Impl::Solved(ApproachStatus status) {
 // The simulated world with the robot at q_start (n x 1), holding the handle unless it starts
 // from home.
 void Episode::Impl::Build(const VectorJ& q_start) {
-  sim = std::make_unique<BulletWorld>(world.gravity_W, world.time_step_s);
+  sim = std::make_unique<BulletWorld>(world.gravity_W, world.time_step_s, world.solver_iterations);
   if (platform) {
     sim->AddMobileArm(chain, *platform, *spec.mobile_base, q_start);
   } else {

@@ -41,7 +41,8 @@ bool RestsWhenClosed(const MechanismSpec& spec, const Eigen::Vector3d& gravity_W
 
 }  // namespace
 
-BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s)
+BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s,
+                         int solver_iterations)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.dt = time_step_s;
@@ -61,7 +62,7 @@ BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s)
   m.world->setGravity(ToBt(gravity_W));
   m.world->getPairCache()->setOverlapFilterCallback(&m.pair_filter);
   btContactSolverInfo& info = m.world->getSolverInfo();
-  info.m_numIterations = 10;
+  info.m_numIterations = solver_iterations;
   // Deterministic: no randomised constraint order.
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
 }

@@ -143,6 +143,9 @@ struct WorldSpec {
   std::string path;  ///< the file it was read from
   Eigen::Vector3d gravity_W = Eigen::Vector3d(0, 0, -9.81);
   double time_step_s = 0;
+  static constexpr int kDefaultSolverIterations = 10;
+  /// Gauss-Seidel sweeps of the simulator's constraint solver a step (the grasp, stops, contacts).
+  int solver_iterations = kDefaultSolverIterations;
   robot::RobotSpec robot;
   std::vector<FurnitureSpec> furniture;
   std::vector<MechanismSpec> mechanisms;

@@ -58,7 +58,9 @@ struct MechanismState {
 
 class BulletWorld {
  public:
-  BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s);
+  // solver_iterations: the constraint solver's sweeps a step (config::WorldSpec's).
+  BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s,
+              int solver_iterations = config::WorldSpec::kDefaultSolverIterations);
   ~BulletWorld();
   BulletWorld(const BulletWorld&) = delete;
   BulletWorld& operator=(const BulletWorld&) = delete;
