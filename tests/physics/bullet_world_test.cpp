@@ -360,6 +360,63 @@ TEST(BulletWorldTest, NonDiagonalInertiaMovesLikeTheSameBodyInItsPrincipalFrame)
   EXPECT_LT((sa.p_WH - sb.p_WH).norm(), 1e-9);
 }
 
+// A 3-joint arm as real robot descriptions give them: <inertial> origins turned and full tensors
+// (ixy, ixz, iyz), so no link's inertia is diagonal in its frame. Bullet holds each link on its
+// principal axes: the link poses must still be the model's, and from rest a torque must give the
+// model's acceleration M(q)^-1 tau (the chain's M uses the full tensors as written).
+constexpr char kTurnedInertiaArmUrdf[] = R"(<robot name="turned">
+  <link name="base"><inertial><origin xyz="0 0 0.05" rpy="0.2 0 0"/><mass value="4"/>
+    <inertia ixx="0.02" ixy="0.003" ixz="0" iyy="0.03" iyz="0.001" izz="0.025"/></inertial>
+    <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="100" velocity="3"/></joint>
+  <link name="l1"><inertial><origin xyz="0.02 0.01 0.15" rpy="0.4 -0.3 0.7"/><mass value="3"/>
+    <inertia ixx="0.05" ixy="0.004" ixz="-0.006" iyy="0.04" iyz="0.002" izz="0.01"/></inertial>
+    <collision><origin xyz="0 0 0.15"/><geometry><cylinder radius="0.04" length="0.3"/></geometry></collision></link>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0 0 0.3" rpy="0 0.3 0"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="100" velocity="3"/></joint>
+  <link name="l2"><inertial><origin xyz="0.12 0 0.02" rpy="-0.5 0.2 0.1"/><mass value="2"/>
+    <inertia ixx="0.004" ixy="-0.001" ixz="0.0005" iyy="0.03" iyz="0.0008" izz="0.028"/></inertial>
+    <collision><origin xyz="0.12 0 0"/><geometry><box size="0.24 0.05 0.05"/></geometry></collision></link>
+  <joint name="j3" type="revolute"><parent link="l2"/><child link="l3"/>
+    <origin xyz="0.25 0 0"/><axis xyz="1 0 0"/><limit lower="-3" upper="3" effort="100" velocity="3"/></joint>
+  <link name="l3"><inertial><origin xyz="0.04 0.01 -0.01" rpy="1.0 0.5 -0.4"/><mass value="0.8"/>
+    <inertia ixx="0.001" ixy="0.0002" ixz="0.0001" iyy="0.002" iyz="-0.0003" izz="0.0025"/></inertial>
+    <collision><origin xyz="0.04 0 0"/><geometry><sphere radius="0.03"/></geometry></collision></link>
+  <joint name="tool" type="fixed"><parent link="l3"/><child link="tip"/><origin xyz="0.08 0 0"/></joint>
+  <link name="tip"/>
+</robot>)";
+
+TEST(BulletWorldTest, AnArmWithTurnedFullInertiasMovesAsItsModel) {
+  const geometry::KinematicChain chain =
+      geometry::KinematicChain::FromUrdfString(kTurnedInertiaArmUrdf, "base", "tip", "turned.urdf");
+  for (int k = 0; k <= 3; ++k) {
+    const Eigen::Matrix3d& I = chain.links()[static_cast<std::size_t>(k)].inertial.I_C_L;
+    ASSERT_GT(std::abs(I(0, 1)) + std::abs(I(0, 2)) + std::abs(I(1, 2)), 1e-4) << k;
+  }
+  const Eigen::Isometry3d X_WB = SomeBasePose();
+  VectorJ q(3);
+  q << 0.4, -0.7, 1.1;
+  BulletWorld world(Eigen::Vector3d::Zero(), kDt);
+  world.AddArm(chain, X_WB, q);
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, X_WB, q, &data);
+  for (int k = 0; k <= 3; ++k) {
+    const Eigen::Isometry3d X = world.ArmLinkPose(k);
+    EXPECT_LT((X.translation() - data.X_WL[static_cast<std::size_t>(k)].translation()).norm(), 1e-12) << k;
+    EXPECT_LT((X.linear() - data.X_WL[static_cast<std::size_t>(k)].linear()).norm(), 1e-12) << k;
+  }
+  controller::MatrixJ M(3, 3);
+  geometry::MassMatrix(chain, data, &M);
+  VectorJ tau(3);
+  tau << 0.5, -0.3, 0.05;
+  const VectorJ qddot = M.ldlt().solve(tau);
+  world.SetArmTorques(tau);
+  world.Step();
+  const VectorJ measured = world.ReadArm().qdot / kDt;
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(measured[i], qddot[i], 1e-6 * qddot.norm()) << i;
+}
+
 // A handle shape that overlaps the hand when the scene is built: the grasp must still exempt the
 // hand from touching the body it holds (the broadphase pairs overlapping objects on insertion).
 TEST(BulletWorldTest, GraspedHandleOverlappingTheHandIsNoContact) {

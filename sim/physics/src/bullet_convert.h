@@ -3,6 +3,7 @@
 // types and Bullet's, the collision groups, and the link inertia Bullet can take.
 #include <btBulletDynamicsCommon.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 
@@ -34,15 +35,30 @@ inline Eigen::Isometry3d ToEigen(const btTransform& X) {
   return out;
 }
 
-// Bullet wants a link's inertia diagonal in its frame; the chain gives it about the COM in link axes.
-inline btVector3 DiagonalInertia(const geometry::ChainLink& link) {
-  const Eigen::Matrix3d& I = link.inertial.I_C_L;
+// Bullet puts a link's frame B at its centre of mass on the principal axes of its inertia. For a
+// chain link (frame L): X_LB and the principal moments. An inertia diagonal in L (to 1e-6 of
+// its size) keeps L's axes, its diagonal taken as it is; any other is turned onto its
+// eigenvectors, right-handed (a URDF's rotated <inertial> origin, off-diagonal products).
+struct BulletLinkFrame {
+  Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();
+  btVector3 inertia{0, 0, 0};  // about B's axes, kg m^2
+};
+
+inline BulletLinkFrame PrincipalFrame(const geometry::Inertial& inertial) {
+  const Eigen::Matrix3d& I = inertial.I_C_L;
+  BulletLinkFrame out;
+  out.X_LB.translation() = inertial.p_LC;
   const double off = I(0, 1) * I(0, 1) + I(0, 2) * I(0, 2) + I(1, 2) * I(1, 2);
-  if (off > 1e-12 * std::max(1e-12, I.squaredNorm()))
-    throw geometry::ModelError(
-        "link '" + link.name +
-        "': the simulator needs an inertia tensor diagonal in the link frame");
-  return btVector3(I(0, 0), I(1, 1), I(2, 2));
+  if (off <= 1e-12 * std::max(1e-12, I.squaredNorm())) {
+    out.inertia = btVector3(I(0, 0), I(1, 1), I(2, 2));
+    return out;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(I);
+  Eigen::Matrix3d R_LB = principal.eigenvectors();
+  if (R_LB.determinant() < 0) R_LB.col(2) *= -1.0;
+  out.X_LB.linear() = R_LB;
+  out.inertia = ToBt(Eigen::Vector3d(principal.eigenvalues()));
+  return out;
 }
 
 }  // namespace ajar::physics::internal

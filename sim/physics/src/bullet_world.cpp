@@ -13,7 +13,7 @@ namespace ajar::physics {
 
 using config::FurnitureSpec;
 using config::MechanismSpec;
-using internal::DiagonalInertia;
+using internal::PrincipalFrame;
 using internal::kGroupArm;
 using internal::kGroupFurniture;
 using internal::kGroupMechanism;
@@ -80,12 +80,10 @@ void BulletWorld::AddArm(const geometry::KinematicChain& chain, const Eigen::Iso
                          const VectorJ& q0) {
   Impl& m = *impl_;
   const auto& links = chain.links();
+  const internal::BulletLinkFrame base = PrincipalFrame(links[0].inertial);
   auto body = std::make_unique<btMultiBody>(chain.num_joints(), links[0].inertial.mass_kg,
-                                            DiagonalInertia(links[0]), /*fixedBase=*/true,
-                                            /*canSleep=*/false);
-  Eigen::Isometry3d X_WBc = X_WB;  // base COM frame
-  X_WBc.translation() += X_WB.linear() * links[0].inertial.p_LC;
-  body->setBaseWorldTransform(ToBtTransform(X_WBc));
+                                            base.inertia, /*fixedBase=*/true, /*canSleep=*/false);
+  body->setBaseWorldTransform(ToBtTransform(X_WB * base.X_LB));  // the base link's frame B
   m.arm_link0 = -1;  // the arm's base is the multibody's base
   m.BuildArm(chain, q0, std::move(body));
 }
@@ -129,15 +127,21 @@ void BulletWorld::AddMobileArm(const geometry::KinematicChain& chain,
                        btVector3(0, 0, 0), btVector3(0, 0, 0), true);
   body->setupPrismatic(1, kCarriageMass_kg, carriage_inertia, 0, none, btVector3(0, 1, 0),
                        btVector3(0, 0, 0), btVector3(0, 0, 0), true);
-  const geometry::ChainLink platform_link{platform.name, platform.inertial, platform.shapes};
+  // The platform's and the arm base's Bullet frames: their principal frames (bullet_convert.h).
+  const internal::BulletLinkFrame platform_frame = PrincipalFrame(platform.inertial);
+  const internal::BulletLinkFrame base_frame = PrincipalFrame(links[0].inertial);
+  const Eigen::Matrix3d& R_PB = platform_frame.X_LB.linear();
+  const Eigen::Matrix3d& R_AB = base_frame.X_LB.linear();
   const Eigen::Vector3d& p_PC = platform.inertial.p_LC;
-  body->setupRevolute(2, platform.inertial.mass_kg, DiagonalInertia(platform_link), 1, none,
-                      btVector3(0, 0, 1), btVector3(0, 0, 0), ToBt(p_PC), true);
+  body->setupRevolute(2, platform.inertial.mass_kg, platform_frame.inertia, 1,
+                      ToBtQuat(Eigen::Matrix3d(R_PB.transpose())),
+                      ToBt(Eigen::Vector3d(R_PB.transpose() * Eigen::Vector3d::UnitZ())),
+                      btVector3(0, 0, 0), ToBt(Eigen::Vector3d(R_PB.transpose() * p_PC)), true);
   const Eigen::Isometry3d& X_PA = platform.X_PA;
-  body->setupFixed(3, links[0].inertial.mass_kg, DiagonalInertia(links[0]), 2,
-                   ToBtQuat(Eigen::Matrix3d(X_PA.linear().transpose())),
-                   ToBt(Eigen::Vector3d(X_PA.translation() - p_PC)), ToBt(links[0].inertial.p_LC),
-                   true);
+  body->setupFixed(3, links[0].inertial.mass_kg, base_frame.inertia, 2,
+                   ToBtQuat(Eigen::Matrix3d(R_AB.transpose() * X_PA.linear().transpose() * R_PB)),
+                   ToBt(Eigen::Vector3d(R_PB.transpose() * (X_PA.translation() - p_PC))),
+                   ToBt(Eigen::Vector3d(R_AB.transpose() * links[0].inertial.p_LC)), true);
   m.arm_link0 = 3;
   btMultiBody* raw = body.get();
   m.BuildArm(chain, q0, std::move(body));
@@ -149,8 +153,7 @@ void BulletWorld::AddMobileArm(const geometry::KinematicChain& chain,
   raw->setJointPos(2, std::atan2(x_W.y(), x_W.x()));
   for (int axis = 0; axis < 3; ++axis) raw->setJointVel(axis, 0);
   if (!platform.shapes.empty()) {
-    const Eigen::Isometry3d X_CP(Eigen::Translation3d(-p_PC));
-    m.AddCollider(raw, 2, m.MakeCompound(platform.shapes, X_CP), kGroupArm,
+    m.AddCollider(raw, 2, m.MakeCompound(platform.shapes, platform_frame.X_LB.inverse()), kGroupArm,
                   kGroupMechanism | kGroupFurniture, 0.5, "base/" + platform.name);
   }
   // Bullet solves a joint motor only in the island of its link's own collider: the carriages get
@@ -440,9 +443,7 @@ Eigen::Isometry3d BulletWorld::ArmLinkPose(int index) const {
     const btMatrix3x3 R = m.arm->localFrameToWorld(link, btMatrix3x3::getIdentity());
     X_WC = btTransform(R, origin);
   }
-  Eigen::Isometry3d X = ToEigen(X_WC);
-  X.translation() -= X.linear() * m.arm_p_LC.at(index);
-  return X;
+  return ToEigen(X_WC) * m.arm_X_LB.at(static_cast<std::size_t>(index)).inverse();
 }
 
 }  // namespace ajar::physics

@@ -12,7 +12,7 @@ namespace {
 constexpr double kConvexHullMargin_m = 0.001;
 }  // namespace
 
-using internal::DiagonalInertia;
+using internal::PrincipalFrame;
 using internal::kGroupArm;
 using internal::kGroupFurniture;
 using internal::kGroupMechanism;
@@ -85,9 +85,8 @@ void BulletWorld::Impl::UpdateWrench() {
   const Eigen::Isometry3d X_WL =
       ToEigen(btTransform(arm->localFrameToWorld(last, btMatrix3x3::getIdentity()),
                           arm->localPosToWorld(last, btVector3(0, 0, 0))));
-  // Bullet's link frame is the link's COM frame: shift to the chain link frame L.
-  Eigen::Isometry3d X_WLchain = X_WL;
-  X_WLchain.translation() -= X_WL.linear() * arm_p_LC.back();
+  // Bullet's link frame is the link's principal frame B: back to the chain link frame L.
+  const Eigen::Isometry3d X_WLchain = X_WL * arm_X_LB.back().inverse();
   const Eigen::Isometry3d X_WS = X_WLchain * sensor->X_LS;
   const Eigen::Vector3d p_WS = X_WS.translation();
   const Eigen::Vector3d p_WC = X_WS * sensor->inertial_S.p_LC;
@@ -135,25 +134,33 @@ void BulletWorld::Impl::BuildArm(const geometry::KinematicChain& chain, const Ve
   const int n = chain.num_joints();
   const auto& links = chain.links();
   const auto& joints = chain.joints();
-  arm_p_LC.clear();
-  for (const auto& link : links) arm_p_LC.push_back(link.inertial.p_LC);
+  arm_X_LB.clear();
+  std::vector<btVector3> inertia;
+  for (const auto& link : links) {
+    const internal::BulletLinkFrame frame = PrincipalFrame(link.inertial);
+    arm_X_LB.push_back(frame.X_LB);
+    inertia.push_back(frame.inertia);
+  }
   for (int i = 0; i < n; ++i) {
     const geometry::ChainJoint& joint = joints[i];
-    const Eigen::Vector3d& c_parent = links[i].inertial.p_LC;
-    const Eigen::Vector3d& c_child = links[i + 1].inertial.p_LC;
+    // Parent's frame B_p and this link's B_c: each its chain link's frame turned by R_LB.
+    const Eigen::Matrix3d& R_LBp = arm_X_LB[i].linear();
+    const Eigen::Matrix3d& R_LBc = arm_X_LB[i + 1].linear();
     const btQuaternion rot_parent_to_this =
-        ToBtQuat(Eigen::Matrix3d(joint.X_PJ.linear().transpose()));
-    const btVector3 parent_com_to_pivot =
-        ToBt(Eigen::Vector3d(joint.X_PJ.translation() - c_parent));
-    const btVector3 pivot_to_com = ToBt(c_child);
+        ToBtQuat(Eigen::Matrix3d(R_LBc.transpose() * joint.X_PJ.linear().transpose() * R_LBp));
+    const btVector3 parent_com_to_pivot = ToBt(Eigen::Vector3d(
+        R_LBp.transpose() * (joint.X_PJ.translation() - links[i].inertial.p_LC)));
+    const btVector3 pivot_to_com =
+        ToBt(Eigen::Vector3d(R_LBc.transpose() * links[i + 1].inertial.p_LC));
+    const btVector3 axis = ToBt(Eigen::Vector3d(R_LBc.transpose() * joint.axis_J));
     const double mass = links[i + 1].inertial.mass_kg;
     const int link = arm_link0 + 1 + i;
     if (joint.type == geometry::JointType::kRevolute) {
-      body->setupRevolute(link, mass, DiagonalInertia(links[i + 1]), link - 1, rot_parent_to_this,
-                          ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
+      body->setupRevolute(link, mass, inertia[i + 1], link - 1, rot_parent_to_this, axis,
+                          parent_com_to_pivot, pivot_to_com, true);
     } else {
-      body->setupPrismatic(link, mass, DiagonalInertia(links[i + 1]), link - 1, rot_parent_to_this,
-                           ToBt(joint.axis_J), parent_com_to_pivot, pivot_to_com, true);
+      body->setupPrismatic(link, mass, inertia[i + 1], link - 1, rot_parent_to_this, axis,
+                           parent_com_to_pivot, pivot_to_com, true);
     }
   }
   body->finalizeMultiDof();
@@ -165,16 +172,15 @@ void BulletWorld::Impl::BuildArm(const geometry::KinematicChain& chain, const Ve
   }
   for (int k = 0; k <= n; ++k) {
     if (links[k].collisions.empty()) continue;
-    const Eigen::Isometry3d X_CL(Eigen::Translation3d(-links[k].inertial.p_LC));  // same axes
-    AddCollider(body.get(), arm_link0 + k, MakeCompound(links[k].collisions, X_CL), kGroupArm,
-                kGroupMechanism | kGroupFurniture, 0.5, "arm/" + links[k].name);
+    AddCollider(body.get(), arm_link0 + k, MakeCompound(links[k].collisions, arm_X_LB[k].inverse()),
+                kGroupArm, kGroupMechanism | kGroupFurniture, 0.5, "arm/" + links[k].name);
   }
   for (int i = 0; i < n; ++i) {
     constraints.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(
         body.get(), arm_link0 + 1 + i, joints[i].lower, joints[i].upper));
     world->addMultiBodyConstraint(constraints.back().get());
   }
-  arm_pivot_in_last = ToBt(Eigen::Vector3d(chain.X_LE().translation() - links[n].inertial.p_LC));
+  arm_pivot_in_last = ToBt(Eigen::Vector3d(arm_X_LB[n].inverse() * chain.X_LE().translation()));
   arm = body.get();
   arm_dofs = n;
   SyncTransforms(arm);

@@ -80,8 +80,8 @@ struct BulletWorld::Impl {
   Eigen::Vector3d sensor_p_WC[3];  // [0] now, [1] one step ago, [2] two steps ago
   int sensor_history = 0;          // valid entries of sensor_p_WC
   WrenchReading wrench;
-  std::vector<Eigen::Vector3d> arm_p_LC;  // COM of each link in its URDF frame (base first)
-  btVector3 arm_pivot_in_last;            // end-effector point in the last link's COM frame
+  std::vector<Eigen::Isometry3d> arm_X_LB;  // each link's Bullet frame B in its chain frame L
+  btVector3 arm_pivot_in_last;              // end-effector point in the last link's frame B
 
   struct Mechanism {
     config::MechanismSpec spec;

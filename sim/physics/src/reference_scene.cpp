@@ -14,10 +14,17 @@
 
 namespace ajar::physics {
 
-using internal::DiagonalInertia;
 using internal::ToBt;
 using internal::ToBtQuat;
 using internal::ToBtTransform;
+
+namespace {
+// The yardstick's arm is the LWR, whose inertias are diagonal in its link frames.
+btVector3 Diagonal(const geometry::ChainLink& link) {
+  const Eigen::Matrix3d& I = link.inertial.I_C_L;
+  return btVector3(I(0, 0), I(1, 1), I(2, 2));
+}
+}  // namespace
 
 struct ReferenceArmAndDoor::Impl {
   btDefaultCollisionConfiguration config;
@@ -88,7 +95,7 @@ ReferenceArmAndDoor::ReferenceArmAndDoor(const geometry::KinematicChain& chain,
   const auto& links = chain.links();
   const auto& joints = chain.joints();
   const int n = chain.num_joints();
-  m.arm = std::make_unique<btMultiBody>(n, links[0].inertial.mass_kg, DiagonalInertia(links[0]),
+  m.arm = std::make_unique<btMultiBody>(n, links[0].inertial.mass_kg, Diagonal(links[0]),
                                         true, false);
   Eigen::Isometry3d X_WBc = X_WB;
   X_WBc.translation() += X_WB.linear() * links[0].inertial.p_LC;
@@ -98,7 +105,7 @@ ReferenceArmAndDoor::ReferenceArmAndDoor(const geometry::KinematicChain& chain,
     const btQuaternion rot = ToBtQuat(Eigen::Matrix3d(joint.X_PJ.linear().transpose()));
     const btVector3 to_pivot =
         ToBt(Eigen::Vector3d(joint.X_PJ.translation() - links[i].inertial.p_LC));
-    m.arm->setupRevolute(i, links[i + 1].inertial.mass_kg, DiagonalInertia(links[i + 1]), i - 1,
+    m.arm->setupRevolute(i, links[i + 1].inertial.mass_kg, Diagonal(links[i + 1]), i - 1,
                          rot, ToBt(joint.axis_J), to_pivot, ToBt(links[i + 1].inertial.p_LC),
                          true);
   }
