@@ -244,7 +244,12 @@ std::optional<PreGrasp> PreGraspIk(const KinematicChain& chain, const Eigen::Iso
   for (int s = 0; s < static_cast<int>(seeds.size()); ++s) {
     const std::optional<IkResult> pre =
         SolveIk(chain, X_WB, target, seeds[static_cast<std::size_t>(s)], options.ik);
-    if (!pre || !checker->IsValid(pre->q, transit_query)) continue;
+    if (!pre) continue;
+    // The line starts at the pre-grasp, so each joint's margin over the line is at most its
+    // margin there, and FartherFromLimits only grows with its first argument: a pre-grasp that
+    // does not beat the best cannot give a line that does, and its line need not be built.
+    if (best && !FartherFromLimits(SortedLimitMargins(limits, {pre->q}), best_margins)) continue;
+    if (!checker->IsValid(pre->q, transit_query)) continue;
     std::optional<GraspLine> line =
         BuildGraspLine(chain, X_WB, checker, request, options, pre->q, &data);
     if (!line) continue;
