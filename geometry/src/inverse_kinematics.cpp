@@ -45,35 +45,46 @@ Eigen::Vector3d Perpendicular(const Eigen::Vector3d& a) {
   return a.cross(helper).normalized();
 }
 
+// The matrices and decompositions of the iterations, sized on the first one and reused after
+// (the same Eigen types and expressions as temporaries would be, so the same arithmetic).
+struct StepWorkspace {
+  Eigen::MatrixXd A_free;  // the task Jacobian with the locked joints' columns zeroed
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  Eigen::VectorXd y;  // (A A^T + lambda^2 I)^-1 e
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  Eigen::VectorXd free_pull;
+};
+
 // One damped least-squares step for the task A dq = e (rows x n), with a posture pull projected
-// into the task's null space: dq = A# e + N k pull, A# = A^T (A A^T + lambda^2 I)^-1.
+// into the task's null space: dq = A# e + N k pull, A# = A^T (A A^T + lambda^2 I)^-1, into *dq.
 // N is the exact projector onto null(A) (from the SVD), not I - A# A: the damped one leaks the
-// posture pull into the task and leaves a steady-state error of the order of lambda^2.
+// posture pull into the task and leaves a steady-state error of the order of lambda^2. The thin
+// V suffices: the projection uses only the columns of nonzero singular values.
 // Locked joints get no posture pull (their columns of A are already zero).
-Eigen::VectorXd DampedStep(const Eigen::MatrixXd& A, const Eigen::VectorXd& e,
-                           const Eigen::VectorXd& pull, double lambda2, double posture_gain,
-                           const std::vector<bool>& locked) {
+void DampedStep(const Eigen::MatrixXd& A, const Eigen::VectorXd& e, const VectorJ& pull,
+                double lambda2, double posture_gain, const std::vector<bool>& locked,
+                StepWorkspace* ws, Eigen::VectorXd* dq) {
   const Eigen::Index rows = A.rows(), n = A.cols();
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(A * A.transpose() +
-                                          lambda2 * Eigen::MatrixXd::Identity(rows, rows));
-  Eigen::VectorXd dq = A.transpose() * ldlt.solve(e);
+  ws->ldlt.compute(A * A.transpose() + lambda2 * Eigen::MatrixXd::Identity(rows, rows));
+  ws->y = ws->ldlt.solve(e);
+  dq->noalias() = A.transpose() * ws->y;
   if (posture_gain > 0) {
-    Eigen::VectorXd free_pull = posture_gain * pull;
+    Eigen::VectorXd& free_pull = ws->free_pull;
+    free_pull = posture_gain * pull;
     for (Eigen::Index i = 0; i < n; ++i) {
       if (locked[static_cast<std::size_t>(i)]) free_pull(i) = 0;
     }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullV);
-    const Eigen::VectorXd& sigma = svd.singularValues();
+    ws->svd.compute(A, Eigen::ComputeThinV);
+    const Eigen::VectorXd& sigma = ws->svd.singularValues();
     // Remove the components along the row space of A (singular values above a relative floor).
     const double floor = 1e-9 * std::max(1.0, sigma.size() > 0 ? sigma(0) : 0.0);
     for (Eigen::Index k = 0; k < sigma.size(); ++k) {
       if (sigma(k) <= floor) break;
-      const auto v_k = svd.matrixV().col(k);
+      const auto v_k = ws->svd.matrixV().col(k);
       free_pull -= v_k * v_k.dot(free_pull);
     }
-    dq += free_pull;
+    *dq += free_pull;
   }
-  return dq;
 }
 
 // The angle from axis_W to direction_W (both unit), and in *e_d the rotation vector that turns
@@ -94,22 +105,23 @@ double DirectionError(const Eigen::Vector3d& axis_W, const Eigen::Vector3d& dire
 // bound that the step would push further out is locked for this iteration (its column removed)
 // and the step solved again; otherwise clamping would undo the same part of every step and the
 // solver would stall against the limit. *locked is the workspace of the locks (n entries).
-Eigen::VectorXd StepWithinLimits(const Eigen::MatrixXd& A, const Eigen::VectorXd& e,
-                                 const VectorJ& q, const VectorJ& q_rest, const VectorJ& lower,
-                                 const VectorJ& upper, double lambda2, double posture_gain,
-                                 std::vector<bool>* locked) {
+void StepWithinLimits(const Eigen::MatrixXd& A, const Eigen::VectorXd& e, const VectorJ& q,
+                      const VectorJ& q_rest, const VectorJ& lower, const VectorJ& upper,
+                      double lambda2, double posture_gain, std::vector<bool>* locked,
+                      StepWorkspace* ws, Eigen::VectorXd* dq) {
   const int n = static_cast<int>(q.size());
-  Eigen::VectorXd dq(n);
   std::fill(locked->begin(), locked->end(), false);
+  const VectorJ pull = q_rest - q;
   for (int pass = 0; pass <= n; ++pass) {
-    Eigen::MatrixXd A_free = A;
+    ws->A_free = A;
     for (int i = 0; i < n; ++i) {
-      if ((*locked)[static_cast<std::size_t>(i)]) A_free.col(i).setZero();
+      if ((*locked)[static_cast<std::size_t>(i)]) ws->A_free.col(i).setZero();
     }
-    dq = DampedStep(A_free, e, q_rest - q, lambda2, posture_gain, *locked);
+    DampedStep(ws->A_free, e, pull, lambda2, posture_gain, *locked, ws, dq);
     bool changed = false;
     for (int i = 0; i < n; ++i) {
-      const bool pushes_out = (q(i) <= lower(i) && dq(i) < 0) || (q(i) >= upper(i) && dq(i) > 0);
+      const bool pushes_out =
+          (q(i) <= lower(i) && (*dq)(i) < 0) || (q(i) >= upper(i) && (*dq)(i) > 0);
       if (pushes_out && !(*locked)[static_cast<std::size_t>(i)]) {
         (*locked)[static_cast<std::size_t>(i)] = true;
         changed = true;
@@ -117,7 +129,6 @@ Eigen::VectorXd StepWithinLimits(const Eigen::MatrixXd& A, const Eigen::VectorXd
     }
     if (!changed) break;
   }
-  return dq;
 }
 
 }  // namespace
@@ -148,6 +159,7 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
   const double lambda2 = options.damping * options.damping;
   std::vector<bool> locked(static_cast<std::size_t>(n), false);  // joints held at a bound
   Eigen::VectorXd dq(n);
+  StepWorkspace workspace;
 
   for (int iteration = 0;; ++iteration) {
     ForwardKinematics(chain, X_WB, q, &data);
@@ -178,7 +190,8 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
       e(3) = u1.dot(e_d);
       e(4) = u2.dot(e_d);
     }
-    dq = StepWithinLimits(A, e, q, q_rest, lower, upper, lambda2, options.posture_gain, &locked);
+    StepWithinLimits(A, e, q, q_rest, lower, upper, lambda2, options.posture_gain, &locked,
+                     &workspace, &dq);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > kMaxStep) dq *= kMaxStep / largest;
     q = (q + dq).cwiseMax(lower).cwiseMin(upper);
