@@ -25,6 +25,10 @@ FclShape MakeFclShape(const CollisionShape& shape) {
 
 using internal::PairDistance;
 
+// What the motion bound keeps in hand, m: FCL's GJK stops within 1e-6 of the distance (relative),
+// so a distance it returns may exceed the true one by that much; this is a hundred times more.
+constexpr double kMotionSlack_m = 1e-4;
+
 struct ArmShape {
   int link_index = 0;
   CollisionShape shape;  // its X_LS places it in the link frame
@@ -45,6 +49,49 @@ int SegmentSteps(double distance_rad, double resolution_rad) {
   return std::max(1, static_cast<int>(std::ceil(distance_rad / resolution_rad)));
 }
 
+double BoundingRadius(const CollisionShape& shape) {
+  switch (shape.kind) {
+    case CollisionShape::Kind::kBox:
+      return shape.box_size_m.norm() / 2;
+    case CollisionShape::Kind::kCylinder:
+      return std::hypot(shape.radius_m, shape.length_m / 2);
+    case CollisionShape::Kind::kSphere:
+      return shape.radius_m;
+    case CollisionShape::Kind::kConvex: {
+      double radius_m = 0;
+      if (shape.hull)
+        for (const Eigen::Vector3d& v : shape.hull->vertices)
+          radius_m = std::max(radius_m, v.norm());
+      return radius_m;
+    }
+  }
+  return 0;
+}
+
+VectorJ ShapeMotionLevers(const KinematicChain& chain, int link_index,
+                          const CollisionShape& shape) {
+  const int n = chain.num_joints();
+  if (link_index < 0 || link_index > n)
+    throw std::invalid_argument("ShapeMotionLevers: no link " + std::to_string(link_index) +
+                                " in a chain of " + std::to_string(n) + " joints");
+  VectorJ levers = VectorJ::Zero(n);
+  // A bound on the distance from joint j's origin to any point of the shape, walked from the
+  // shape's link back to the base: link j + 1's origin is joint j's (moved along the axis by up to
+  // the joint's range if it is prismatic), and joint j's origin lies |X_PJ| from link j's.
+  double reach_m = shape.X_LS.translation().norm() + BoundingRadius(shape);
+  for (int j = link_index - 1; j >= 0; --j) {
+    const ChainJoint& joint = chain.joints()[static_cast<std::size_t>(j)];
+    if (joint.type == JointType::kPrismatic) {
+      levers[j] = 1;
+      reach_m += std::max(std::abs(joint.lower), std::abs(joint.upper));
+    } else {
+      levers[j] = reach_m;
+    }
+    reach_m += joint.X_PJ.translation().norm();
+  }
+  return levers;
+}
+
 struct ArmCollisionChecker::Impl {
   const KinematicChain* chain = nullptr;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
@@ -56,10 +103,21 @@ struct ArmCollisionChecker::Impl {
   std::vector<std::pair<int, int>> self_shape_pairs;  // arm shape index pairs of those links
   fcl::detail::GJKSolver_indep<double> gjk;
 
+  std::vector<VectorJ> levers;  // per arm shape: ShapeMotionLevers
+
   // Workspace of one check.
   KinematicsData data;
   std::vector<Eigen::Isometry3d> X_WS;    // per arm shape
   std::vector<Eigen::AlignedBox3d> box_W;  // per arm shape
+
+  // Workspace of one CheckSegment: consecutive states are close, so a pair's distance at one
+  // state bounds it from below at the next ones, less how far the shapes can have moved. Each
+  // pair keeps reach = (a lower bound on its distance at some state k) + k * step_m (its shapes'
+  // largest relative motion from one state to the next): at state k' its distance is at least
+  // reach - k' * step_m. Per arm shape x world shape (world) and per self shape pair (self).
+  std::vector<double> world_step_m, self_step_m;  // per arm shape, per self shape pair
+  std::vector<double> world_reach_m, self_reach_m;
+  int state = 0;  // the state of the segment being checked
 
   Impl(const KinematicChain& c, const Eigen::Isometry3d& X_WB_in) : chain(&c), X_WB(X_WB_in), data(c) {}
 
@@ -88,18 +146,12 @@ struct ArmCollisionChecker::Impl {
         if (WorldPairTooClose(s, w, query.world_clearance_m)) return false;
       }
     }
-    return SelfValid(query.self_clearance_m);
-  }
-
-  double WorldDistance(const ClearanceQuery& query, double best) const {
-    for (std::size_t s = 0; s < arm.size(); ++s) {
-      for (const WorldEntry& w : world) {
-        if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
-        if (aabb_prefilter && internal::BoxDistance(box_W[s], w.box_W) >= best) continue;
-        best = std::min(best, PairDistance(gjk, arm[s].fcl_shape, X_WS[s], w.fcl_shape, w.X_WS));
-      }
+    for (const auto& [a, b] : self_shape_pairs) {
+      if (SelfPairTooClose(static_cast<std::size_t>(a), static_cast<std::size_t>(b),
+                           query.self_clearance_m))
+        return false;
     }
-    return best;
+    return true;
   }
 
   double SelfDistance(double best) const {
@@ -112,12 +164,74 @@ struct ArmCollisionChecker::Impl {
     return best;
   }
 
-  bool SelfValid(double margin) const {
-    for (const auto& [a, b] : self_shape_pairs) {
-      if (SelfPairTooClose(static_cast<std::size_t>(a), static_cast<std::size_t>(b), margin))
-        return false;
+  // The smallest world distance below `best` at the placed state, else best: pairs whose boxes,
+  // or (along a segment) whose motion bound, keep them at least that far are skipped. A skip by
+  // the motion bound keeps kMotionSlack_m in hand for GJK's tolerance, so it drops only pairs
+  // whose distance could not have lowered best: the result is the one without it.
+  double WorldDistance(const ClearanceQuery& query, double best, bool along_segment) {
+    const std::size_t num_world = world.size();
+    for (std::size_t s = 0; s < arm.size(); ++s) {
+      const double travel_m = along_segment ? state * world_step_m[s] : 0.0;
+      for (std::size_t i = 0; i < num_world; ++i) {
+        const WorldEntry& w = world[i];
+        if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
+        double* reach_m =
+            along_segment && aabb_prefilter ? &world_reach_m[s * num_world + i] : nullptr;
+        if (reach_m && *reach_m - travel_m - kMotionSlack_m >= best) continue;
+        if (aabb_prefilter) {
+          const double box_m = internal::BoxDistance(box_W[s], w.box_W);
+          if (box_m >= best) {
+            if (reach_m) *reach_m = std::max(*reach_m, box_m + travel_m);
+            continue;
+          }
+        }
+        const double d_m = PairDistance(gjk, arm[s].fcl_shape, X_WS[s], w.fcl_shape, w.X_WS);
+        if (reach_m) *reach_m = d_m + travel_m;
+        best = std::min(best, d_m);
+      }
+    }
+    return best;
+  }
+
+  // Whether every self pair is farther apart than margin at the placed state of the segment
+  // (skipped by the motion bound as WorldDistance does).
+  bool SelfValidAlongSegment(double margin) {
+    for (std::size_t p = 0; p < self_shape_pairs.size(); ++p) {
+      const auto a = static_cast<std::size_t>(self_shape_pairs[p].first);
+      const auto b = static_cast<std::size_t>(self_shape_pairs[p].second);
+      const double travel_m = state * self_step_m[p];
+      double& reach_m = self_reach_m[p];
+      if (aabb_prefilter) {
+        if (reach_m - travel_m - kMotionSlack_m > margin) continue;
+        const double box_m = internal::BoxDistance(box_W[a], box_W[b]);
+        if (box_m > margin) {
+          reach_m = std::max(reach_m, box_m + travel_m);
+          continue;
+        }
+      }
+      const double d_m = PairDistance(gjk, arm[a].fcl_shape, X_WS[a], arm[b].fcl_shape, X_WS[b]);
+      reach_m = d_m + travel_m;
+      if (d_m <= margin) return false;
     }
     return true;
+  }
+
+  // Sets up the motion bounds of the segment q_a -> q_b in `steps` equal steps. The bounds are in
+  // use only with the prefilter: without it every pair is solved at every state.
+  void StartSegment(const VectorJ& q_a, const VectorJ& q_b, int steps) {
+    const VectorJ dq_step = (q_b - q_a).cwiseAbs() / steps;
+    const double unknown = -std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < arm.size(); ++s) world_step_m[s] = levers[s].dot(dq_step);
+    // Relative motion of a self pair: only the joints between its two links move one against the
+    // other (links i < j: joints i .. j - 1).
+    for (std::size_t p = 0; p < self_shape_pairs.size(); ++p) {
+      const auto a = static_cast<std::size_t>(self_shape_pairs[p].first);
+      const auto b = static_cast<std::size_t>(self_shape_pairs[p].second);
+      const int first = arm[a].link_index, count = arm[b].link_index - arm[a].link_index;
+      self_step_m[p] = levers[b].segment(first, count).dot(dq_step.segment(first, count));
+    }
+    std::fill(world_reach_m.begin(), world_reach_m.end(), unknown);
+    std::fill(self_reach_m.begin(), self_reach_m.end(), unknown);
   }
 };
 
@@ -151,6 +265,10 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
   m.num_objects = world.num_objects();
   m.X_WS.resize(m.arm.size());
   m.box_W.resize(m.arm.size());
+  for (const ArmShape& shape : m.arm)
+    m.levers.push_back(ShapeMotionLevers(chain, shape.link_index, shape.shape));
+  m.world_step_m.resize(m.arm.size());
+  m.world_reach_m.resize(m.arm.size() * m.world.size());
 
   // Self pairs: links two or more apart that the filter checks, unless the reference posture
   // already joins them.
@@ -177,6 +295,8 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
       m.self_shape_pairs.insert(m.self_shape_pairs.end(), shape_pairs.begin(), shape_pairs.end());
     }
   }
+  m.self_step_m.resize(m.self_shape_pairs.size());
+  m.self_reach_m.resize(m.self_shape_pairs.size());
 }
 
 ArmCollisionChecker::~ArmCollisionChecker() = default;
@@ -209,7 +329,7 @@ bool ArmCollisionChecker::IsValid(const VectorJ& q, const ClearanceQuery& query)
 ArmDistances ArmCollisionChecker::Distances(const VectorJ& q, const ClearanceQuery& query,
                                             const ArmDistances& bounds) {
   impl_->Place(q);
-  return {impl_->WorldDistance(query, bounds.world_m), impl_->SelfDistance(bounds.self_m)};
+  return {impl_->WorldDistance(query, bounds.world_m, false), impl_->SelfDistance(bounds.self_m)};
 }
 
 SegmentCheck ArmCollisionChecker::CheckSegment(const VectorJ& q_a, const VectorJ& q_b,
@@ -222,13 +342,15 @@ SegmentCheck ArmCollisionChecker::CheckSegment(const VectorJ& q_a, const VectorJ
   const int steps = SegmentSteps((q_b - q_a).norm(), resolution_rad);
   SegmentCheck check;
   check.min_world_distance_m = std::numeric_limits<double>::infinity();
+  impl_->StartSegment(q_a, q_b, steps);
   for (int k = 0; k <= steps; ++k) {
     const double s = static_cast<double>(k) / steps;
     impl_->Place(q_a + s * (q_b - q_a));
+    impl_->state = k;
     ++check.states_checked;
-    check.min_world_distance_m = impl_->WorldDistance(query, check.min_world_distance_m);
+    check.min_world_distance_m = impl_->WorldDistance(query, check.min_world_distance_m, true);
     if (!(check.min_world_distance_m > query.world_clearance_m) ||
-        !impl_->SelfValid(query.self_clearance_m))
+        !impl_->SelfValidAlongSegment(query.self_clearance_m))
       return check;  // valid stays false
   }
   check.valid = true;

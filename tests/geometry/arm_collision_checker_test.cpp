@@ -1,6 +1,6 @@
 // ArmCollisionChecker on the LWR: its distances agree with CollisionWorld's (a separate FCL path)
-// pair by pair, the prefilter changes no answer, the self pairs are the ones the model allows, and
-// a check allocates nothing.
+// pair by pair, the prefilter (the boxes, and along a segment the motion bound) changes no answer,
+// the self pairs are the ones the model allows, and a check allocates nothing.
 #include "ajar/geometry/arm_collision_checker.h"
 
 #include <gtest/gtest.h>
@@ -19,6 +19,8 @@ namespace {
 
 using test_support::At;
 using test_support::Box;
+using test_support::Cylinder;
+using test_support::Sphere;
 
 const std::string kLwrPath = std::string(AJAR_SOURCE_DIR) + "/worlds/robots/lwr4.urdf";
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -173,6 +175,121 @@ TEST(ArmCollisionCheckerTest, SegmentCheckStopsAtTheFirstStateTooClose) {
   EXPECT_NEAR(back.min_world_distance_m, 0.1, 1e-6);  // at q = 0
 }
 
+TEST(ArmCollisionCheckerTest, SegmentChecksAreTheSameWithAndWithoutPrefilter) {
+  // The motion bound and the boxes skip only pairs that could not change an answer: every result
+  // is the one of solving every pair at every state, to the bit.
+  const KinematicChain chain = Lwr();
+  const CollisionWorld world = Clutter();
+  ArmCollisionChecker fast(chain, Eigen::Isometry3d::Identity(), world, 0.01, true);
+  ArmCollisionChecker slow(chain, Eigen::Isometry3d::Identity(), world, 0.01, false);
+  std::mt19937 rng(11);
+  int valid = 0, invalid = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const VectorJ q_a = RandomConfiguration(chain, &rng);
+    const VectorJ q_b = q_a + 0.2 * (RandomConfiguration(chain, &rng) - q_a);
+    const int ignored = trial % 3 == 0 ? *world.FindObject("front") : -1;
+    const ClearanceQuery query{trial % 2 == 0 ? 0.02 : 0.0, 0.01, ignored};
+    const SegmentCheck a = fast.CheckSegment(q_a, q_b, 0.002, query);
+    const SegmentCheck b = slow.CheckSegment(q_a, q_b, 0.002, query);
+    EXPECT_EQ(a.valid, b.valid) << "trial " << trial;
+    EXPECT_EQ(a.states_checked, b.states_checked) << "trial " << trial;
+    EXPECT_EQ(a.min_world_distance_m, b.min_world_distance_m) << "trial " << trial;
+    (a.valid ? valid : invalid) += 1;
+  }
+  EXPECT_GT(valid, 5);
+  EXPECT_GT(invalid, 5);
+}
+
+// base -> j0 (revolute, z) -> l1 -> j1 (prismatic, x, 0.4 m out, -0.1 .. 0.3 m) -> l2
+// -> j2 (revolute, y, 0.25 m up) -> l3.
+constexpr char kMixedArm[] = R"(<robot name="mixed">
+  <link name="base"/>
+  <joint name="j0" type="revolute">
+    <parent link="base"/><child link="l1"/>
+    <origin xyz="0 0 0.5" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/>
+  </joint>
+  <link name="l1"/>
+  <joint name="j1" type="prismatic">
+    <parent link="l1"/><child link="l2"/>
+    <origin xyz="0.4 0 0" rpy="0 0 0"/><axis xyz="1 0 0"/>
+    <limit lower="-0.1" upper="0.3" effort="10" velocity="1"/>
+  </joint>
+  <link name="l2"/>
+  <joint name="j2" type="revolute">
+    <parent link="l2"/><child link="l3"/>
+    <origin xyz="0 0 0.25" rpy="0 0 0"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="10" velocity="1"/>
+  </joint>
+  <link name="l3"/>
+</robot>)";
+
+TEST(ShapeMotionLeversTest, BoundingRadiiAreHandWorked) {
+  EXPECT_DOUBLE_EQ(BoundingRadius(Box(2, 3, 6)), 3.5);        // sqrt(1 + 2.25 + 9)
+  EXPECT_DOUBLE_EQ(BoundingRadius(Cylinder(0.3, 0.8)), 0.5);  // hypot(0.3, 0.4)
+  EXPECT_DOUBLE_EQ(BoundingRadius(Sphere(0.07)), 0.07);
+}
+
+TEST(ShapeMotionLeversTest, LeversAreHandWorkedOnAMixedChain) {
+  const KinematicChain chain =
+      KinematicChain::FromUrdfString(kMixedArm, "base", "l3", "mixed.urdf");
+  CollisionShape box = Box(0.2, 0.2, 0.2);
+  box.X_LS = At(0.3, 0, 0.4);  // 0.5 m from the link origin
+  const double r = std::sqrt(0.12) / 2;
+  // On l3: j2 swings it about l3's origin (0.5 + r); j1 slides it (1); j0 swings it about an
+  // axis 0.25 m below l3's origin and 0.4 m plus up to 0.3 m of slide in from there.
+  const VectorJ on_l3 = ShapeMotionLevers(chain, 3, box);
+  ASSERT_EQ(on_l3.size(), 3);
+  EXPECT_DOUBLE_EQ(on_l3[2], 0.5 + r);
+  EXPECT_DOUBLE_EQ(on_l3[1], 1.0);
+  EXPECT_DOUBLE_EQ(on_l3[0], 0.5 + r + 0.25 + 0.3 + 0.4);
+  // On l1 only j0 moves it; on the base nothing does.
+  const VectorJ on_l1 = ShapeMotionLevers(chain, 1, box);
+  EXPECT_DOUBLE_EQ(on_l1[0], 0.5 + r);
+  EXPECT_EQ(on_l1[1], 0.0);
+  EXPECT_EQ(on_l1[2], 0.0);
+  EXPECT_TRUE(ShapeMotionLevers(chain, 0, box).isZero());
+  EXPECT_THROW(ShapeMotionLevers(chain, 4, box), std::invalid_argument);
+}
+
+TEST(ShapeMotionLeversTest, NoPointOfAnLwrShapeMovesFartherThanItsLevers) {
+  // Points on every link shape's surface, moved between random configurations: the distance each
+  // travels never exceeds sum_j levers_j |dq_j| (the chord is no longer than the path).
+  const KinematicChain chain = Lwr();
+  KinematicsData a(chain), b(chain);
+  std::mt19937 rng(3);
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const VectorJ q_a = RandomConfiguration(chain, &rng);
+    const VectorJ q_b =
+        q_a + (trial % 2 == 0 ? 0.01 : 1.0) * (RandomConfiguration(chain, &rng) - q_a);
+    ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q_a, &a);
+    ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q_b, &b);
+    for (int link = 0; link <= chain.num_joints(); ++link) {
+      for (const CollisionShape& shape : chain.links()[static_cast<std::size_t>(link)].collisions) {
+        const double bound_m = ShapeMotionLevers(chain, link, shape).dot((q_b - q_a).cwiseAbs());
+        // The cylinders' rims and the spheres' poles and equator, in S.
+        const double radius = shape.radius_m, half = shape.kind == CollisionShape::Kind::kCylinder
+                                                         ? shape.length_m / 2
+                                                         : 0.0;
+        for (int k = 0; k < 8; ++k) {
+          const double angle = k * M_PI / 4;
+          for (const double z : {-half, half, radius, -radius}) {
+            const Eigen::Vector3d p_S(radius * std::cos(angle), radius * std::sin(angle), z);
+            const Eigen::Vector3d p_L = shape.X_LS * p_S;
+            const double moved_m = (b.X_WL[static_cast<std::size_t>(link)] * p_L -
+                                    a.X_WL[static_cast<std::size_t>(link)] * p_L)
+                                       .norm();
+            EXPECT_LE(moved_m, bound_m + 1e-12) << "trial " << trial << " link " << link;
+            ++checked;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 10000);
+}
+
 TEST(ArmCollisionCheckerTest, ChecksAllocateNothing) {
   const KinematicChain chain = Lwr();
   const CollisionWorld world = Clutter();
@@ -183,6 +300,7 @@ TEST(ArmCollisionCheckerTest, ChecksAllocateNothing) {
   test_support::AllocationCounter counter;
   checker.IsValid(q, {0.02, 0.01, -1});
   checker.Distances(q, {0.02, 0.01, -1}, {kInf, kInf});
+  checker.CheckSegment(q, VectorJ::Zero(7), 0.002, {0.02, 0.01, -1});
   EXPECT_EQ(counter.Stop(), 0);
 }
 

@@ -27,6 +27,13 @@
 // makes a check cost about a microsecond instead of tens (bench/micro_benchmarks.cpp,
 // BM_ArmValidityCheck); the option to turn it off exists for that comparison.
 //
+// CheckSegment's motion bound (with the prefilter): from one state of a segment to the next no
+// point of a link shape moves farther than ShapeMotionLevers' bound, so a pair's distance at one
+// state, less the motion since, bounds it from below at the next states, and the pair is not
+// solved again until that bound could matter (with 1e-4 m kept in hand for GJK's tolerance). The
+// answers are the ones without it; along the kitchen's approach segments it leaves a fraction of
+// the GJK solves (bench/micro_benchmarks.cpp, BM_PlanKitchenApproach).
+//
 // Frames: W world, B the arm's base (X_WB), L a link, S a shape. Units SI.
 // Not thread-safe: a check writes the checker's workspace. Use one checker per thread; build it
 // from a chain and a world that outlive it (it keeps references to both).
@@ -117,5 +124,20 @@ class ArmCollisionChecker {
 /// The number of equal steps CheckSegment divides a segment of joint-space length distance_rad
 /// into: ceil(distance_rad / resolution_rad), at least 1.
 int SegmentSteps(double distance_rad, double resolution_rad);
+
+/// The radius of a sphere about the shape's frame origin S that holds the whole shape (kind and
+/// size; X_LS not used), m: the half diagonal of a box, sqrt(r^2 + (length/2)^2) for a cylinder,
+/// a sphere's radius, a hull's farthest vertex.
+double BoundingRadius(const CollisionShape& shape);
+
+/// Per joint j, how far at most any point of `shape` (at its X_LS on link link_index, 0 .. n)
+/// moves per unit of joint j's motion, whatever the configuration: for a revolute joint a bound
+/// on the point's distance from the joint's origin (the link offsets |X_PJ| out to the shape's
+/// link, plus |X_LS| and BoundingRadius; a prismatic joint between adds its largest |q|), 1 for
+/// a prismatic joint, 0 for the joints from link_index on. So along a straight joint-space move
+/// by dq no point of the shape travels farther than sum_j levers_j |dq_j| (m), which is how far
+/// CheckSegment lets a pair's distance drop from one state to the next. Throws
+/// std::invalid_argument for a link the chain does not have.
+VectorJ ShapeMotionLevers(const KinematicChain& chain, int link_index, const CollisionShape& shape);
 
 }  // namespace ajar::geometry
