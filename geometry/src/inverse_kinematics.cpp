@@ -6,8 +6,11 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace ajar::geometry {
@@ -87,6 +90,36 @@ void DampedStep(const Eigen::MatrixXd& A, const Eigen::VectorXd& e, const Vector
   }
 }
 
+// The configurations a solve has passed through, bit for bit. An iteration is a function of q
+// alone (the target, the rest posture and the limits are fixed; the locks are found afresh), so
+// once a configuration comes round again the solve cycles through configurations that have all
+// missed the tolerances, and it never converges.
+class VisitedConfigurations {
+ public:
+  explicit VisitedConfigurations(int capacity) {
+    visited_.reserve(static_cast<std::size_t>(capacity));
+    by_hash_.reserve(static_cast<std::size_t>(capacity));
+  }
+  // Whether q has been visited before; records it if not.
+  bool Revisited(const VectorJ& q) {
+    const std::size_t bytes = static_cast<std::size_t>(q.size()) * sizeof(double);
+    std::uint64_t hash = 1469598103934665603ull;  // FNV-1a over q's bytes
+    const auto* data = reinterpret_cast<const unsigned char*>(q.data());
+    for (std::size_t i = 0; i < bytes; ++i) hash = (hash ^ data[i]) * 1099511628211ull;
+    const auto [first, last] = by_hash_.equal_range(hash);
+    for (auto it = first; it != last; ++it) {
+      if (std::memcmp(visited_[it->second].data(), q.data(), bytes) == 0) return true;
+    }
+    by_hash_.emplace(hash, visited_.size());
+    visited_.push_back(q);
+    return false;
+  }
+
+ private:
+  std::vector<VectorJ> visited_;
+  std::unordered_multimap<std::uint64_t, std::size_t> by_hash_;
+};
+
 // The angle from axis_W to direction_W (both unit), and in *e_d the rotation vector that turns
 // the one onto the other.
 double DirectionError(const Eigen::Vector3d& axis_W, const Eigen::Vector3d& direction_W,
@@ -160,6 +193,7 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
   std::vector<bool> locked(static_cast<std::size_t>(n), false);  // joints held at a bound
   Eigen::VectorXd dq(n);
   StepWorkspace workspace;
+  VisitedConfigurations visited(options.max_iterations + 1);
 
   for (int iteration = 0;; ++iteration) {
     ForwardKinematics(chain, X_WB, q, &data);
@@ -176,6 +210,9 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
       return IkResult{q, e_p.norm(), direction_error_rad, iteration};
     }
     if (iteration == options.max_iterations) return std::nullopt;
+    // A solve stuck against the limits often ends in a cycle (of 2 to 128 iterations in the
+    // kitchen's failed pre-grasp seeds): the answer is already known to be none.
+    if (visited.Revisited(q)) return std::nullopt;
 
     EndEffectorJacobian(chain, data, &J);
     A.topRows(3) = J.topRows(3);
