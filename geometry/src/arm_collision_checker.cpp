@@ -29,6 +29,10 @@ using internal::PairDistance;
 // so a distance it returns may exceed the true one by that much; this is a hundred times more.
 constexpr double kMotionSlack_m = 1e-4;
 
+// How close two distances (a pair's, a box's) must come, m, to count as equal but for rounding:
+// GJK's witness points and the boxes are within some 1e-15 m of the shapes here.
+constexpr double kTieBand_m = 1e-12;
+
 struct ArmShape {
   int link_index = 0;
   CollisionShape shape;  // its X_LS places it in the link frame
@@ -117,7 +121,6 @@ struct ArmCollisionChecker::Impl {
   // reach - k' * step_m. Per arm shape x world shape (world) and per self shape pair (self).
   std::vector<double> world_step_m, self_step_m;  // per arm shape, per self shape pair
   std::vector<double> world_reach_m, self_reach_m;
-  int state = 0;  // the state of the segment being checked
 
   Impl(const KinematicChain& c, const Eigen::Isometry3d& X_WB_in) : chain(&c), X_WB(X_WB_in), data(c) {}
 
@@ -146,12 +149,7 @@ struct ArmCollisionChecker::Impl {
         if (WorldPairTooClose(s, w, query.world_clearance_m)) return false;
       }
     }
-    for (const auto& [a, b] : self_shape_pairs) {
-      if (SelfPairTooClose(static_cast<std::size_t>(a), static_cast<std::size_t>(b),
-                           query.self_clearance_m))
-        return false;
-    }
-    return true;
+    return SelfValid(query.self_clearance_m);
   }
 
   double SelfDistance(double best) const {
@@ -164,63 +162,50 @@ struct ArmCollisionChecker::Impl {
     return best;
   }
 
-  // The smallest world distance below `best` at the placed state, else best: pairs whose boxes,
-  // or (along a segment) whose motion bound, keep them at least that far are skipped. A skip by
-  // the motion bound keeps kMotionSlack_m in hand for GJK's tolerance, so it drops only pairs
-  // whose distance could not have lowered best: the result is the one without it.
-  double WorldDistance(const ClearanceQuery& query, double best, bool along_segment) {
-    const std::size_t num_world = world.size();
+  // The smallest world distance below `best` at the placed state, else best (pairs whose boxes
+  // keep them at least that far are skipped).
+  double WorldDistance(const ClearanceQuery& query, double best) const {
     for (std::size_t s = 0; s < arm.size(); ++s) {
-      const double travel_m = along_segment ? state * world_step_m[s] : 0.0;
-      for (std::size_t i = 0; i < num_world; ++i) {
-        const WorldEntry& w = world[i];
+      for (const WorldEntry& w : world) {
         if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
-        double* reach_m =
-            along_segment && aabb_prefilter ? &world_reach_m[s * num_world + i] : nullptr;
-        if (reach_m && *reach_m - travel_m - kMotionSlack_m >= best) continue;
-        if (aabb_prefilter) {
-          const double box_m = internal::BoxDistance(box_W[s], w.box_W);
-          if (box_m >= best) {
-            if (reach_m) *reach_m = std::max(*reach_m, box_m + travel_m);
-            continue;
-          }
-        }
-        const double d_m = PairDistance(gjk, arm[s].fcl_shape, X_WS[s], w.fcl_shape, w.X_WS);
-        if (reach_m) *reach_m = d_m + travel_m;
-        best = std::min(best, d_m);
+        if (aabb_prefilter && internal::BoxDistance(box_W[s], w.box_W) >= best) continue;
+        best = std::min(best, PairDistance(gjk, arm[s].fcl_shape, X_WS[s], w.fcl_shape, w.X_WS));
       }
     }
     return best;
   }
 
-  // Whether every self pair is farther apart than margin at the placed state of the segment
-  // (skipped by the motion bound as WorldDistance does).
-  bool SelfValidAlongSegment(double margin) {
-    for (std::size_t p = 0; p < self_shape_pairs.size(); ++p) {
-      const auto a = static_cast<std::size_t>(self_shape_pairs[p].first);
-      const auto b = static_cast<std::size_t>(self_shape_pairs[p].second);
-      const double travel_m = state * self_step_m[p];
-      double& reach_m = self_reach_m[p];
-      if (aabb_prefilter) {
-        if (reach_m - travel_m - kMotionSlack_m > margin) continue;
-        const double box_m = internal::BoxDistance(box_W[a], box_W[b]);
-        if (box_m > margin) {
-          reach_m = std::max(reach_m, box_m + travel_m);
-          continue;
-        }
-      }
-      const double d_m = PairDistance(gjk, arm[a].fcl_shape, X_WS[a], arm[b].fcl_shape, X_WS[b]);
-      reach_m = d_m + travel_m;
-      if (d_m <= margin) return false;
+  bool SelfValid(double margin) const {
+    for (const auto& [a, b] : self_shape_pairs) {
+      if (SelfPairTooClose(static_cast<std::size_t>(a), static_cast<std::size_t>(b), margin))
+        return false;
     }
     return true;
   }
 
-  // Sets up the motion bounds of the segment q_a -> q_b in `steps` equal steps. The bounds are in
-  // use only with the prefilter: without it every pair is solved at every state.
+  // The segment being checked with the motion bound. Its states are placed only when some pair
+  // needs its box or its distance there.
+  struct Segment {
+    VectorJ q_a, q_b;
+    int steps = 1;
+    int placed = -1;  // the state placed now, -1 none
+  };
+  Segment segment;
+
+  void PlaceState(int k) {
+    if (segment.placed == k) return;
+    const double s = static_cast<double>(k) / segment.steps;
+    Place(segment.q_a + s * (segment.q_b - segment.q_a));
+    segment.placed = k;
+  }
+
+  // Sets up the motion bounds of the segment q_a -> q_b in `steps` equal steps.
   void StartSegment(const VectorJ& q_a, const VectorJ& q_b, int steps) {
+    segment.q_a = q_a;
+    segment.q_b = q_b;
+    segment.steps = steps;
+    segment.placed = -1;
     const VectorJ dq_step = (q_b - q_a).cwiseAbs() / steps;
-    const double unknown = -std::numeric_limits<double>::infinity();
     for (std::size_t s = 0; s < arm.size(); ++s) world_step_m[s] = levers[s].dot(dq_step);
     // Relative motion of a self pair: only the joints between its two links move one against the
     // other (links i < j: joints i .. j - 1).
@@ -230,8 +215,149 @@ struct ArmCollisionChecker::Impl {
       const int first = arm[a].link_index, count = arm[b].link_index - arm[a].link_index;
       self_step_m[p] = levers[b].segment(first, count).dot(dq_step.segment(first, count));
     }
-    std::fill(world_reach_m.begin(), world_reach_m.end(), unknown);
-    std::fill(self_reach_m.begin(), self_reach_m.end(), unknown);
+    ForgetBounds();
+  }
+
+  // The bounds hold for the states after the one each was found at, so a walk that starts over
+  // starts without them.
+  void ForgetBounds() {
+    std::fill(world_reach_m.begin(), world_reach_m.end(), -std::numeric_limits<double>::infinity());
+    std::fill(self_reach_m.begin(), self_reach_m.end(), -std::numeric_limits<double>::infinity());
+  }
+
+  // WorldDistance at state k of the segment, with the motion bound: a pair whose bound, less
+  // kMotionSlack_m, is at least `best` is not solved (its distance could not lower best). If
+  // second_m is given, it keeps the smallest of the distances solved other than the one best
+  // ends at, and of the box distances of the pairs the boxes skipped: how near a runner-up
+  // comes to the minimum.
+  double WorldDistanceAt(const ClearanceQuery& query, int k, double best, double* second_m) {
+    const std::size_t num_world = world.size();
+    for (std::size_t s = 0; s < arm.size(); ++s) {
+      const double travel_m = k * world_step_m[s];
+      for (std::size_t i = 0; i < num_world; ++i) {
+        const WorldEntry& w = world[i];
+        if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
+        double& reach_m = world_reach_m[s * num_world + i];
+        if (reach_m - travel_m - kMotionSlack_m >= best) continue;
+        PlaceState(k);
+        const double box_m = internal::BoxDistance(box_W[s], w.box_W);
+        if (box_m >= best) {
+          reach_m = std::max(reach_m, box_m + travel_m);
+          if (second_m) *second_m = std::min(*second_m, box_m);
+          continue;
+        }
+        const double d_m = PairDistance(gjk, arm[s].fcl_shape, X_WS[s], w.fcl_shape, w.X_WS);
+        reach_m = d_m + travel_m;
+        if (second_m) *second_m = std::min(*second_m, std::max(best, d_m));
+        best = std::min(best, d_m);
+      }
+    }
+    return best;
+  }
+
+  // Whether every world pair is farther apart than the clearance at state k, with the motion
+  // bound. Sets *tie if a pair whose box is beyond the clearance came out within it (rounding, at
+  // the clearance): whether a single walk solves that pair depends on its running minimum.
+  bool WorldValidAt(const ClearanceQuery& query, int k, bool* tie) {
+    const double clearance_m = query.world_clearance_m;
+    const std::size_t num_world = world.size();
+    for (std::size_t s = 0; s < arm.size(); ++s) {
+      const double travel_m = k * world_step_m[s];
+      for (std::size_t i = 0; i < num_world; ++i) {
+        const WorldEntry& w = world[i];
+        if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
+        double& reach_m = world_reach_m[s * num_world + i];
+        if (reach_m - travel_m - kMotionSlack_m > clearance_m) continue;
+        PlaceState(k);
+        const double box_m = internal::BoxDistance(box_W[s], w.box_W);
+        if (box_m > clearance_m + kTieBand_m) {
+          reach_m = std::max(reach_m, box_m + travel_m);
+          continue;
+        }
+        const double d_m = PairDistance(gjk, arm[s].fcl_shape, X_WS[s], w.fcl_shape, w.X_WS);
+        reach_m = d_m + travel_m;
+        if (d_m <= clearance_m) {
+          *tie = box_m > clearance_m;
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
+  // SelfValid at state k of the segment, with the motion bound.
+  bool SelfValidAt(double margin, int k) {
+    for (std::size_t p = 0; p < self_shape_pairs.size(); ++p) {
+      const auto a = static_cast<std::size_t>(self_shape_pairs[p].first);
+      const auto b = static_cast<std::size_t>(self_shape_pairs[p].second);
+      const double travel_m = k * self_step_m[p];
+      double& reach_m = self_reach_m[p];
+      if (reach_m - travel_m - kMotionSlack_m > margin) continue;
+      PlaceState(k);
+      const double box_m = internal::BoxDistance(box_W[a], box_W[b]);
+      if (box_m > margin) {
+        reach_m = std::max(reach_m, box_m + travel_m);
+        continue;
+      }
+      const double d_m = PairDistance(gjk, arm[a].fcl_shape, X_WS[a], arm[b].fcl_shape, X_WS[b]);
+      reach_m = d_m + travel_m;
+      if (d_m <= margin) return false;
+    }
+    return true;
+  }
+
+  // The single walk of the definition (states in order, the running minimum as the world pairs'
+  // bound), with the motion bound.
+  SegmentCheck CheckSegmentInOrder(const VectorJ& q_a, const VectorJ& q_b, int steps,
+                                   const ClearanceQuery& query) {
+    StartSegment(q_a, q_b, steps);
+    SegmentCheck check;
+    check.min_world_distance_m = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= steps; ++k) {
+      ++check.states_checked;
+      check.min_world_distance_m = WorldDistanceAt(query, k, check.min_world_distance_m, nullptr);
+      if (!(check.min_world_distance_m > query.world_clearance_m) ||
+          !SelfValidAt(query.self_clearance_m, k))
+        return check;  // valid stays false
+    }
+    check.valid = true;
+    return check;
+  }
+
+  // The same answer in two walks. The first finds the first state that is not valid (the world
+  // pairs against the clearance, not against a running minimum). The second finds the smallest
+  // world distance over the checked states, starting from the last one: a path's distance mostly
+  // falls towards its end (the pre-grasp, the grasp), where the single walk solves the nearest
+  // pair at every state to follow its minimum down. The minimum over the same distances is the
+  // same whatever the order, but a pair whose boxes' gap is its shapes' (an upright link before
+  // a cupboard's front) can come out below its box distance by rounding, and whether a walk
+  // solves or skips it then depends on its running minimum. That matters only where two
+  // candidates tie to rounding, at the clearance or at the minimum (a runner-up within
+  // kTieBand_m of it); there the answer is the single walk's.
+  SegmentCheck CheckSegmentWithBounds(const VectorJ& q_a, const VectorJ& q_b, int steps,
+                                      const ClearanceQuery& query) {
+    StartSegment(q_a, q_b, steps);
+    SegmentCheck check;
+    check.valid = true;
+    int last = steps;
+    bool tie = false;
+    for (int k = 0; k <= steps; ++k) {
+      if (!WorldValidAt(query, k, &tie) || !SelfValidAt(query.self_clearance_m, k)) {
+        check.valid = false;
+        last = k;
+        break;
+      }
+    }
+    if (tie) return CheckSegmentInOrder(q_a, q_b, steps, query);
+    check.states_checked = last + 1;
+    ForgetBounds();
+    double second_m = std::numeric_limits<double>::infinity();
+    double best = WorldDistanceAt(query, last, std::numeric_limits<double>::infinity(), &second_m);
+    ForgetBounds();
+    for (int k = 0; k < last; ++k) best = WorldDistanceAt(query, k, best, &second_m);
+    if (second_m <= best + kTieBand_m) return CheckSegmentInOrder(q_a, q_b, steps, query);
+    check.min_world_distance_m = best;
+    return check;
   }
 };
 
@@ -329,7 +455,7 @@ bool ArmCollisionChecker::IsValid(const VectorJ& q, const ClearanceQuery& query)
 ArmDistances ArmCollisionChecker::Distances(const VectorJ& q, const ClearanceQuery& query,
                                             const ArmDistances& bounds) {
   impl_->Place(q);
-  return {impl_->WorldDistance(query, bounds.world_m, false), impl_->SelfDistance(bounds.self_m)};
+  return {impl_->WorldDistance(query, bounds.world_m), impl_->SelfDistance(bounds.self_m)};
 }
 
 SegmentCheck ArmCollisionChecker::CheckSegment(const VectorJ& q_a, const VectorJ& q_b,
@@ -340,17 +466,17 @@ SegmentCheck ArmCollisionChecker::CheckSegment(const VectorJ& q_a, const VectorJ
         "ArmCollisionChecker::CheckSegment: resolution_rad must be positive and finite, got " +
         std::to_string(resolution_rad));
   const int steps = SegmentSteps((q_b - q_a).norm(), resolution_rad);
+  if (impl_->aabb_prefilter) return impl_->CheckSegmentWithBounds(q_a, q_b, steps, query);
+  // Every pair at every state: what the bounds must answer the same as.
   SegmentCheck check;
   check.min_world_distance_m = std::numeric_limits<double>::infinity();
-  impl_->StartSegment(q_a, q_b, steps);
   for (int k = 0; k <= steps; ++k) {
     const double s = static_cast<double>(k) / steps;
     impl_->Place(q_a + s * (q_b - q_a));
-    impl_->state = k;
     ++check.states_checked;
-    check.min_world_distance_m = impl_->WorldDistance(query, check.min_world_distance_m, true);
+    check.min_world_distance_m = impl_->WorldDistance(query, check.min_world_distance_m);
     if (!(check.min_world_distance_m > query.world_clearance_m) ||
-        !impl_->SelfValidAlongSegment(query.self_clearance_m))
+        !impl_->SelfValid(query.self_clearance_m))
       return check;  // valid stays false
   }
   check.valid = true;

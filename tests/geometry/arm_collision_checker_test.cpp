@@ -200,6 +200,50 @@ TEST(ArmCollisionCheckerTest, SegmentChecksAreTheSameWithAndWithoutPrefilter) {
   EXPECT_GT(invalid, 5);
 }
 
+// CheckSegment's answer is the single walk's of its definition: the states in order, each
+// world pair solved unless its boxes are at least the running minimum away (Distances with that
+// minimum as the bound). Also where the nearest pair's boxes' gap is its shapes' (the shoulder
+// cylinder, upright, turning about its own axis before a door's face), so that its distances at
+// the states tie to rounding.
+TEST(ArmCollisionCheckerTest, SegmentCheckIsTheSingleWalksAnswer) {
+  const KinematicChain chain = Lwr();
+  const CollisionWorld clutter = Clutter();
+  CollisionWorld door;
+  door.AddShape("door", Box(0.02, 0.5, 0.6), At(0.82, 0.2, 0.55));  // x face at 0.81
+  ArmCollisionChecker cluttered(chain, Eigen::Isometry3d::Identity(), clutter, 0.01);
+  ArmCollisionChecker before_door(chain, Eigen::Isometry3d::Identity(), door, 0.01);
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 24; ++trial) {
+    const bool tie = trial % 2 == 0;
+    ArmCollisionChecker& checker = tie ? before_door : cluttered;
+    VectorJ q_a = RandomConfiguration(chain, &rng);
+    VectorJ q_b = q_a + 0.2 * (RandomConfiguration(chain, &rng) - q_a);
+    if (tie) {  // leaning back, turning about the base's axis only: the shoulder is nearest
+      q_a << 0.05 * trial, -1.0, 0, 0, 0, 0, 0;
+      q_b = q_a;
+      q_b[0] -= 0.3;
+    }
+    const ClearanceQuery query{0.02, 0.01, -1};
+    const int steps = SegmentSteps((q_b - q_a).norm(), 0.002);
+    double running = kInf;
+    int states = 0;
+    bool valid = true;
+    for (int k = 0; k <= steps && valid; ++k) {
+      const VectorJ q = q_a + (static_cast<double>(k) / steps) * (q_b - q_a);
+      ++states;
+      running = checker.Distances(q, query, {running, kInf}).world_m;
+      valid = running > query.world_clearance_m && checker.IsValid(q, {0, 0.01, -1});
+    }
+    if (tie) {
+      EXPECT_NEAR(running, 0.81 - 0.065, 1e-9);
+    }
+    const SegmentCheck check = checker.CheckSegment(q_a, q_b, 0.002, query);
+    EXPECT_EQ(check.valid, valid) << "trial " << trial;
+    EXPECT_EQ(check.states_checked, states) << "trial " << trial;
+    EXPECT_EQ(check.min_world_distance_m, running) << "trial " << trial;
+  }
+}
+
 // base -> j0 (revolute, z) -> l1 -> j1 (prismatic, x, 0.4 m out, -0.1 .. 0.3 m) -> l2
 // -> j2 (revolute, y, 0.25 m up) -> l3.
 constexpr char kMixedArm[] = R"(<robot name="mixed">

@@ -30,7 +30,10 @@
 // CheckSegment's motion bound (with the prefilter): from one state of a segment to the next no
 // point of a link shape moves farther than ShapeMotionLevers' bound, so a pair's distance at one
 // state, less the motion since, bounds it from below at the next states, and the pair is not
-// solved again until that bound could matter (with 1e-4 m kept in hand for GJK's tolerance). The
+// solved again until that bound could matter (with 1e-4 m kept in hand for GJK's tolerance). It
+// checks the states against the clearances first, then looks for the smallest world distance
+// from the last checked state back, where an approach's distance mostly is smallest; where two
+// candidate distances tie to rounding it walks the states in order once more, as defined. The
 // answers are the ones without it; along the kitchen's approach segments it leaves a fraction of
 // the GJK solves (bench/micro_benchmarks.cpp, BM_PlanKitchenApproach).
 //
