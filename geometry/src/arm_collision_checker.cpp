@@ -33,6 +33,19 @@ constexpr double kMotionSlack_m = 1e-4;
 // GJK's witness points and the boxes are within some 1e-15 m of the shapes here.
 constexpr double kTieBand_m = 1e-12;
 
+// Folds a pair's reach into its row's minimum when the pair's turn ends (whichever way it ends).
+class RowMinimum {
+ public:
+  RowMinimum(double* row_m, const double* reach_m) : row_m_(row_m), reach_m_(reach_m) {}
+  ~RowMinimum() { *row_m_ = std::min(*row_m_, *reach_m_); }
+  RowMinimum(const RowMinimum&) = delete;
+  RowMinimum& operator=(const RowMinimum&) = delete;
+
+ private:
+  double* row_m_;
+  const double* reach_m_;
+};
+
 struct ArmShape {
   int link_index = 0;
   CollisionShape shape;  // its X_LS places it in the link frame
@@ -121,6 +134,9 @@ struct ArmCollisionChecker::Impl {
   // reach - k' * step_m. Per arm shape x world shape (world) and per self shape pair (self).
   std::vector<double> world_step_m, self_step_m;  // per arm shape, per self shape pair
   std::vector<double> world_reach_m, self_reach_m;
+  // Per arm shape, the smallest reach of its world pairs: while even that one's bound passes, the
+  // shape's whole row is passed without looking at its pairs.
+  std::vector<double> row_reach_m;
 
   Impl(const KinematicChain& c, const Eigen::Isometry3d& X_WB_in) : chain(&c), X_WB(X_WB_in), data(c) {}
 
@@ -222,6 +238,7 @@ struct ArmCollisionChecker::Impl {
   // starts without them.
   void ForgetBounds() {
     std::fill(world_reach_m.begin(), world_reach_m.end(), -std::numeric_limits<double>::infinity());
+    std::fill(row_reach_m.begin(), row_reach_m.end(), -std::numeric_limits<double>::infinity());
     std::fill(self_reach_m.begin(), self_reach_m.end(), -std::numeric_limits<double>::infinity());
   }
 
@@ -234,10 +251,13 @@ struct ArmCollisionChecker::Impl {
     const std::size_t num_world = world.size();
     for (std::size_t s = 0; s < arm.size(); ++s) {
       const double travel_m = k * world_step_m[s];
+      if (row_reach_m[s] - travel_m - kMotionSlack_m >= best) continue;
+      double row_m = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < num_world; ++i) {
         const WorldEntry& w = world[i];
         if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
         double& reach_m = world_reach_m[s * num_world + i];
+        RowMinimum row(&row_m, &reach_m);
         if (reach_m - travel_m - kMotionSlack_m >= best) continue;
         PlaceState(k);
         const double box_m = internal::BoxDistance(box_W[s], w.box_W);
@@ -251,6 +271,7 @@ struct ArmCollisionChecker::Impl {
         if (second_m) *second_m = std::min(*second_m, std::max(best, d_m));
         best = std::min(best, d_m);
       }
+      row_reach_m[s] = row_m;
     }
     return best;
   }
@@ -263,10 +284,13 @@ struct ArmCollisionChecker::Impl {
     const std::size_t num_world = world.size();
     for (std::size_t s = 0; s < arm.size(); ++s) {
       const double travel_m = k * world_step_m[s];
+      if (row_reach_m[s] - travel_m - kMotionSlack_m > clearance_m) continue;
+      double row_m = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < num_world; ++i) {
         const WorldEntry& w = world[i];
         if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
         double& reach_m = world_reach_m[s * num_world + i];
+        RowMinimum row(&row_m, &reach_m);
         if (reach_m - travel_m - kMotionSlack_m > clearance_m) continue;
         PlaceState(k);
         const double box_m = internal::BoxDistance(box_W[s], w.box_W);
@@ -278,9 +302,11 @@ struct ArmCollisionChecker::Impl {
         reach_m = d_m + travel_m;
         if (d_m <= clearance_m) {
           *tie = box_m > clearance_m;
+          row_reach_m[s] = -std::numeric_limits<double>::infinity();  // the row was cut short
           return false;
         }
       }
+      row_reach_m[s] = row_m;
     }
     return true;
   }
@@ -395,6 +421,7 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
     m.levers.push_back(ShapeMotionLevers(chain, shape.link_index, shape.shape));
   m.world_step_m.resize(m.arm.size());
   m.world_reach_m.resize(m.arm.size() * m.world.size());
+  m.row_reach_m.resize(m.arm.size());
 
   // Self pairs: links two or more apart that the filter checks, unless the reference posture
   // already joins them.
