@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -126,6 +127,8 @@ struct ArmCollisionChecker::Impl {
   KinematicsData data;
   std::vector<Eigen::Isometry3d> X_WS;    // per arm shape
   std::vector<Eigen::AlignedBox3d> box_W;  // per arm shape
+  std::uint64_t links_placed = 0;          // PlaceLinks calls so far
+  std::vector<std::uint64_t> shape_placed;  // per arm shape: links_placed when it was placed
 
   // Workspace of one CheckSegment: consecutive states are close, so a pair's distance at one
   // state bounds it from below at the next ones, less how far the shapes can have moved. Each
@@ -140,12 +143,21 @@ struct ArmCollisionChecker::Impl {
 
   Impl(const KinematicChain& c, const Eigen::Isometry3d& X_WB_in) : chain(&c), X_WB(X_WB_in), data(c) {}
 
-  void Place(const VectorJ& q) {
+  // The links at q; each shape's pose and box follow on demand (PlaceShape), as a segment's
+  // states mostly need a few of them.
+  void PlaceLinks(const VectorJ& q) {
     ForwardKinematics(*chain, X_WB, q, &data);
-    for (std::size_t s = 0; s < arm.size(); ++s) {
-      X_WS[s] = data.X_WL[static_cast<std::size_t>(arm[s].link_index)] * arm[s].shape.X_LS;
-      box_W[s] = internal::BoundingBox(arm[s].shape, X_WS[s]);
-    }
+    ++links_placed;
+  }
+  void PlaceShape(std::size_t s) {
+    if (shape_placed[s] == links_placed) return;
+    X_WS[s] = data.X_WL[static_cast<std::size_t>(arm[s].link_index)] * arm[s].shape.X_LS;
+    box_W[s] = internal::BoundingBox(arm[s].shape, X_WS[s]);
+    shape_placed[s] = links_placed;
+  }
+  void Place(const VectorJ& q) {
+    PlaceLinks(q);
+    for (std::size_t s = 0; s < arm.size(); ++s) PlaceShape(s);
   }
 
   // Whether pair (a, b) is within `margin` (prefiltered by their boxes).
@@ -211,7 +223,7 @@ struct ArmCollisionChecker::Impl {
   void PlaceState(int k) {
     if (segment.placed == k) return;
     const double s = static_cast<double>(k) / segment.steps;
-    Place(segment.q_a + s * (segment.q_b - segment.q_a));
+    PlaceLinks(segment.q_a + s * (segment.q_b - segment.q_a));
     segment.placed = k;
   }
 
@@ -260,6 +272,7 @@ struct ArmCollisionChecker::Impl {
         RowMinimum row(&row_m, &reach_m);
         if (reach_m - travel_m - kMotionSlack_m >= best) continue;
         PlaceState(k);
+        PlaceShape(s);
         const double box_m = internal::BoxDistance(box_W[s], w.box_W);
         if (box_m >= best) {
           reach_m = std::max(reach_m, box_m + travel_m);
@@ -293,6 +306,7 @@ struct ArmCollisionChecker::Impl {
         RowMinimum row(&row_m, &reach_m);
         if (reach_m - travel_m - kMotionSlack_m > clearance_m) continue;
         PlaceState(k);
+        PlaceShape(s);
         const double box_m = internal::BoxDistance(box_W[s], w.box_W);
         if (box_m > clearance_m + kTieBand_m) {
           reach_m = std::max(reach_m, box_m + travel_m);
@@ -320,6 +334,8 @@ struct ArmCollisionChecker::Impl {
       double& reach_m = self_reach_m[p];
       if (reach_m - travel_m - kMotionSlack_m > margin) continue;
       PlaceState(k);
+      PlaceShape(a);
+      PlaceShape(b);
       const double box_m = internal::BoxDistance(box_W[a], box_W[b]);
       if (box_m > margin) {
         reach_m = std::max(reach_m, box_m + travel_m);
@@ -417,6 +433,7 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
   m.num_objects = world.num_objects();
   m.X_WS.resize(m.arm.size());
   m.box_W.resize(m.arm.size());
+  m.shape_placed.assign(m.arm.size(), 0);
   for (const ArmShape& shape : m.arm)
     m.levers.push_back(ShapeMotionLevers(chain, shape.link_index, shape.shape));
   m.world_step_m.resize(m.arm.size());
