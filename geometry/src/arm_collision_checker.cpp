@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -24,6 +25,27 @@ FclShape MakeFclShape(const CollisionShape& shape) {
 }
 
 using internal::PairDistance;
+
+// What the motion bound keeps in hand, m: FCL's GJK stops within 1e-6 of the distance (relative),
+// so a distance it returns may exceed the true one by that much; this is a hundred times more.
+constexpr double kMotionSlack_m = 1e-4;
+
+// How close two distances (a pair's, a box's) must come, m, to count as equal but for rounding:
+// GJK's witness points and the boxes are within some 1e-15 m of the shapes here.
+constexpr double kTieBand_m = 1e-12;
+
+// Folds a pair's reach into its row's minimum when the pair's turn ends (whichever way it ends).
+class RowMinimum {
+ public:
+  RowMinimum(double* row_m, const double* reach_m) : row_m_(row_m), reach_m_(reach_m) {}
+  ~RowMinimum() { *row_m_ = std::min(*row_m_, *reach_m_); }
+  RowMinimum(const RowMinimum&) = delete;
+  RowMinimum& operator=(const RowMinimum&) = delete;
+
+ private:
+  double* row_m_;
+  const double* reach_m_;
+};
 
 struct ArmShape {
   int link_index = 0;
@@ -45,6 +67,49 @@ int SegmentSteps(double distance_rad, double resolution_rad) {
   return std::max(1, static_cast<int>(std::ceil(distance_rad / resolution_rad)));
 }
 
+double BoundingRadius(const CollisionShape& shape) {
+  switch (shape.kind) {
+    case CollisionShape::Kind::kBox:
+      return shape.box_size_m.norm() / 2;
+    case CollisionShape::Kind::kCylinder:
+      return std::hypot(shape.radius_m, shape.length_m / 2);
+    case CollisionShape::Kind::kSphere:
+      return shape.radius_m;
+    case CollisionShape::Kind::kConvex: {
+      double radius_m = 0;
+      if (shape.hull)
+        for (const Eigen::Vector3d& v : shape.hull->vertices)
+          radius_m = std::max(radius_m, v.norm());
+      return radius_m;
+    }
+  }
+  return 0;
+}
+
+VectorJ ShapeMotionLevers(const KinematicChain& chain, int link_index,
+                          const CollisionShape& shape) {
+  const int n = chain.num_joints();
+  if (link_index < 0 || link_index > n)
+    throw std::invalid_argument("ShapeMotionLevers: no link " + std::to_string(link_index) +
+                                " in a chain of " + std::to_string(n) + " joints");
+  VectorJ levers = VectorJ::Zero(n);
+  // A bound on the distance from joint j's origin to any point of the shape, walked from the
+  // shape's link back to the base: link j + 1's origin is joint j's (moved along the axis by up to
+  // the joint's range if it is prismatic), and joint j's origin lies |X_PJ| from link j's.
+  double reach_m = shape.X_LS.translation().norm() + BoundingRadius(shape);
+  for (int j = link_index - 1; j >= 0; --j) {
+    const ChainJoint& joint = chain.joints()[static_cast<std::size_t>(j)];
+    if (joint.type == JointType::kPrismatic) {
+      levers[j] = 1;
+      reach_m += std::max(std::abs(joint.lower), std::abs(joint.upper));
+    } else {
+      levers[j] = reach_m;
+    }
+    reach_m += joint.X_PJ.translation().norm();
+  }
+  return levers;
+}
+
 struct ArmCollisionChecker::Impl {
   const KinematicChain* chain = nullptr;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
@@ -56,19 +121,43 @@ struct ArmCollisionChecker::Impl {
   std::vector<std::pair<int, int>> self_shape_pairs;  // arm shape index pairs of those links
   fcl::detail::GJKSolver_indep<double> gjk;
 
+  std::vector<VectorJ> levers;  // per arm shape: ShapeMotionLevers
+
   // Workspace of one check.
   KinematicsData data;
   std::vector<Eigen::Isometry3d> X_WS;    // per arm shape
   std::vector<Eigen::AlignedBox3d> box_W;  // per arm shape
+  std::uint64_t links_placed = 0;          // PlaceLinks calls so far
+  std::vector<std::uint64_t> shape_placed;  // per arm shape: links_placed when it was placed
+
+  // Workspace of one CheckSegment: consecutive states are close, so a pair's distance at one
+  // state bounds it from below at the next ones, less how far the shapes can have moved. Each
+  // pair keeps reach = (a lower bound on its distance at some state k) + k * step_m (its shapes'
+  // largest relative motion from one state to the next): at state k' its distance is at least
+  // reach - k' * step_m. Per arm shape x world shape (world) and per self shape pair (self).
+  std::vector<double> world_step_m, self_step_m;  // per arm shape, per self shape pair
+  std::vector<double> world_reach_m, self_reach_m;
+  // Per arm shape, the smallest reach of its world pairs: while even that one's bound passes, the
+  // shape's whole row is passed without looking at its pairs.
+  std::vector<double> row_reach_m;
 
   Impl(const KinematicChain& c, const Eigen::Isometry3d& X_WB_in) : chain(&c), X_WB(X_WB_in), data(c) {}
 
-  void Place(const VectorJ& q) {
+  // The links at q; each shape's pose and box follow on demand (PlaceShape), as a segment's
+  // states mostly need a few of them.
+  void PlaceLinks(const VectorJ& q) {
     ForwardKinematics(*chain, X_WB, q, &data);
-    for (std::size_t s = 0; s < arm.size(); ++s) {
-      X_WS[s] = data.X_WL[static_cast<std::size_t>(arm[s].link_index)] * arm[s].shape.X_LS;
-      box_W[s] = internal::BoundingBox(arm[s].shape, X_WS[s]);
-    }
+    ++links_placed;
+  }
+  void PlaceShape(std::size_t s) {
+    if (shape_placed[s] == links_placed) return;
+    X_WS[s] = data.X_WL[static_cast<std::size_t>(arm[s].link_index)] * arm[s].shape.X_LS;
+    box_W[s] = internal::BoundingBox(arm[s].shape, X_WS[s]);
+    shape_placed[s] = links_placed;
+  }
+  void Place(const VectorJ& q) {
+    PlaceLinks(q);
+    for (std::size_t s = 0; s < arm.size(); ++s) PlaceShape(s);
   }
 
   // Whether pair (a, b) is within `margin` (prefiltered by their boxes).
@@ -91,6 +180,18 @@ struct ArmCollisionChecker::Impl {
     return SelfValid(query.self_clearance_m);
   }
 
+  double SelfDistance(double best) const {
+    for (const auto& [a, b] : self_shape_pairs) {
+      const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
+      if (aabb_prefilter && internal::BoxDistance(box_W[ia], box_W[ib]) >= best) continue;
+      best = std::min(
+          best, PairDistance(gjk, arm[ia].fcl_shape, X_WS[ia], arm[ib].fcl_shape, X_WS[ib]));
+    }
+    return best;
+  }
+
+  // The smallest world distance below `best` at the placed state, else best (pairs whose boxes
+  // keep them at least that far are skipped).
   double WorldDistance(const ClearanceQuery& query, double best) const {
     for (std::size_t s = 0; s < arm.size(); ++s) {
       for (const WorldEntry& w : world) {
@@ -102,22 +203,203 @@ struct ArmCollisionChecker::Impl {
     return best;
   }
 
-  double SelfDistance(double best) const {
-    for (const auto& [a, b] : self_shape_pairs) {
-      const auto ia = static_cast<std::size_t>(a), ib = static_cast<std::size_t>(b);
-      if (aabb_prefilter && internal::BoxDistance(box_W[ia], box_W[ib]) >= best) continue;
-      best = std::min(
-          best, PairDistance(gjk, arm[ia].fcl_shape, X_WS[ia], arm[ib].fcl_shape, X_WS[ib]));
-    }
-    return best;
-  }
-
   bool SelfValid(double margin) const {
     for (const auto& [a, b] : self_shape_pairs) {
       if (SelfPairTooClose(static_cast<std::size_t>(a), static_cast<std::size_t>(b), margin))
         return false;
     }
     return true;
+  }
+
+  // The segment being checked with the motion bound. Its states are placed only when some pair
+  // needs its box or its distance there.
+  struct Segment {
+    VectorJ q_a, q_b;
+    int steps = 1;
+    int placed = -1;  // the state placed now, -1 none
+  };
+  Segment segment;
+
+  void PlaceState(int k) {
+    if (segment.placed == k) return;
+    const double s = static_cast<double>(k) / segment.steps;
+    PlaceLinks(segment.q_a + s * (segment.q_b - segment.q_a));
+    segment.placed = k;
+  }
+
+  // Sets up the motion bounds of the segment q_a -> q_b in `steps` equal steps.
+  void StartSegment(const VectorJ& q_a, const VectorJ& q_b, int steps) {
+    segment.q_a = q_a;
+    segment.q_b = q_b;
+    segment.steps = steps;
+    segment.placed = -1;
+    const VectorJ dq_step = (q_b - q_a).cwiseAbs() / steps;
+    for (std::size_t s = 0; s < arm.size(); ++s) world_step_m[s] = levers[s].dot(dq_step);
+    // Relative motion of a self pair: only the joints between its two links move one against the
+    // other (links i < j: joints i .. j - 1).
+    for (std::size_t p = 0; p < self_shape_pairs.size(); ++p) {
+      const auto a = static_cast<std::size_t>(self_shape_pairs[p].first);
+      const auto b = static_cast<std::size_t>(self_shape_pairs[p].second);
+      const int first = arm[a].link_index, count = arm[b].link_index - arm[a].link_index;
+      self_step_m[p] = levers[b].segment(first, count).dot(dq_step.segment(first, count));
+    }
+    ForgetBounds();
+  }
+
+  // The bounds hold for the states after the one each was found at, so a walk that starts over
+  // starts without them.
+  void ForgetBounds() {
+    std::fill(world_reach_m.begin(), world_reach_m.end(), -std::numeric_limits<double>::infinity());
+    std::fill(row_reach_m.begin(), row_reach_m.end(), -std::numeric_limits<double>::infinity());
+    std::fill(self_reach_m.begin(), self_reach_m.end(), -std::numeric_limits<double>::infinity());
+  }
+
+  // WorldDistance at state k of the segment, with the motion bound: a pair whose bound, less
+  // kMotionSlack_m, is at least `best` is not solved (its distance could not lower best). If
+  // second_m is given, it keeps the smallest of the distances solved other than the one best
+  // ends at, and of the box distances of the pairs the boxes skipped: how near a runner-up
+  // comes to the minimum.
+  double WorldDistanceAt(const ClearanceQuery& query, int k, double best, double* second_m) {
+    const std::size_t num_world = world.size();
+    for (std::size_t s = 0; s < arm.size(); ++s) {
+      const double travel_m = k * world_step_m[s];
+      if (row_reach_m[s] - travel_m - kMotionSlack_m >= best) continue;
+      double row_m = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < num_world; ++i) {
+        const WorldEntry& w = world[i];
+        if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
+        double& reach_m = world_reach_m[s * num_world + i];
+        RowMinimum row(&row_m, &reach_m);
+        if (reach_m - travel_m - kMotionSlack_m >= best) continue;
+        PlaceState(k);
+        PlaceShape(s);
+        const double box_m = internal::BoxDistance(box_W[s], w.box_W);
+        if (box_m >= best) {
+          reach_m = std::max(reach_m, box_m + travel_m);
+          if (second_m) *second_m = std::min(*second_m, box_m);
+          continue;
+        }
+        const double d_m = PairDistance(gjk, arm[s].fcl_shape, X_WS[s], w.fcl_shape, w.X_WS);
+        reach_m = d_m + travel_m;
+        if (second_m) *second_m = std::min(*second_m, std::max(best, d_m));
+        best = std::min(best, d_m);
+      }
+      row_reach_m[s] = row_m;
+    }
+    return best;
+  }
+
+  // Whether every world pair is farther apart than the clearance at state k, with the motion
+  // bound. Sets *tie if a pair whose box is beyond the clearance came out within it (rounding, at
+  // the clearance): whether a single walk solves that pair depends on its running minimum.
+  bool WorldValidAt(const ClearanceQuery& query, int k, bool* tie) {
+    const double clearance_m = query.world_clearance_m;
+    const std::size_t num_world = world.size();
+    for (std::size_t s = 0; s < arm.size(); ++s) {
+      const double travel_m = k * world_step_m[s];
+      if (row_reach_m[s] - travel_m - kMotionSlack_m > clearance_m) continue;
+      double row_m = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < num_world; ++i) {
+        const WorldEntry& w = world[i];
+        if (w.object_index == query.ignored_object || arm[s].link_index < w.first_link) continue;
+        double& reach_m = world_reach_m[s * num_world + i];
+        RowMinimum row(&row_m, &reach_m);
+        if (reach_m - travel_m - kMotionSlack_m > clearance_m) continue;
+        PlaceState(k);
+        PlaceShape(s);
+        const double box_m = internal::BoxDistance(box_W[s], w.box_W);
+        if (box_m > clearance_m + kTieBand_m) {
+          reach_m = std::max(reach_m, box_m + travel_m);
+          continue;
+        }
+        const double d_m = PairDistance(gjk, arm[s].fcl_shape, X_WS[s], w.fcl_shape, w.X_WS);
+        reach_m = d_m + travel_m;
+        if (d_m <= clearance_m) {
+          *tie = box_m > clearance_m;
+          row_reach_m[s] = -std::numeric_limits<double>::infinity();  // the row was cut short
+          return false;
+        }
+      }
+      row_reach_m[s] = row_m;
+    }
+    return true;
+  }
+
+  // SelfValid at state k of the segment, with the motion bound.
+  bool SelfValidAt(double margin, int k) {
+    for (std::size_t p = 0; p < self_shape_pairs.size(); ++p) {
+      const auto a = static_cast<std::size_t>(self_shape_pairs[p].first);
+      const auto b = static_cast<std::size_t>(self_shape_pairs[p].second);
+      const double travel_m = k * self_step_m[p];
+      double& reach_m = self_reach_m[p];
+      if (reach_m - travel_m - kMotionSlack_m > margin) continue;
+      PlaceState(k);
+      PlaceShape(a);
+      PlaceShape(b);
+      const double box_m = internal::BoxDistance(box_W[a], box_W[b]);
+      if (box_m > margin) {
+        reach_m = std::max(reach_m, box_m + travel_m);
+        continue;
+      }
+      const double d_m = PairDistance(gjk, arm[a].fcl_shape, X_WS[a], arm[b].fcl_shape, X_WS[b]);
+      reach_m = d_m + travel_m;
+      if (d_m <= margin) return false;
+    }
+    return true;
+  }
+
+  // The single walk of the definition (states in order, the running minimum as the world pairs'
+  // bound), with the motion bound.
+  SegmentCheck CheckSegmentInOrder(const VectorJ& q_a, const VectorJ& q_b, int steps,
+                                   const ClearanceQuery& query) {
+    StartSegment(q_a, q_b, steps);
+    SegmentCheck check;
+    check.min_world_distance_m = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= steps; ++k) {
+      ++check.states_checked;
+      check.min_world_distance_m = WorldDistanceAt(query, k, check.min_world_distance_m, nullptr);
+      if (!(check.min_world_distance_m > query.world_clearance_m) ||
+          !SelfValidAt(query.self_clearance_m, k))
+        return check;  // valid stays false
+    }
+    check.valid = true;
+    return check;
+  }
+
+  // The same answer in two walks. The first finds the first state that is not valid (the world
+  // pairs against the clearance, not against a running minimum). The second finds the smallest
+  // world distance over the checked states, starting from the last one: a path's distance mostly
+  // falls towards its end (the pre-grasp, the grasp), where the single walk solves the nearest
+  // pair at every state to follow its minimum down. The minimum over the same distances is the
+  // same whatever the order, but a pair whose boxes' gap is its shapes' (an upright link before
+  // a cupboard's front) can come out below its box distance by rounding, and whether a walk
+  // solves or skips it then depends on its running minimum. That matters only where two
+  // candidates tie to rounding, at the clearance or at the minimum (a runner-up within
+  // kTieBand_m of it); there the answer is the single walk's.
+  SegmentCheck CheckSegmentWithBounds(const VectorJ& q_a, const VectorJ& q_b, int steps,
+                                      const ClearanceQuery& query) {
+    StartSegment(q_a, q_b, steps);
+    SegmentCheck check;
+    check.valid = true;
+    int last = steps;
+    bool tie = false;
+    for (int k = 0; k <= steps; ++k) {
+      if (!WorldValidAt(query, k, &tie) || !SelfValidAt(query.self_clearance_m, k)) {
+        check.valid = false;
+        last = k;
+        break;
+      }
+    }
+    if (tie) return CheckSegmentInOrder(q_a, q_b, steps, query);
+    check.states_checked = last + 1;
+    ForgetBounds();
+    double second_m = std::numeric_limits<double>::infinity();
+    double best = WorldDistanceAt(query, last, std::numeric_limits<double>::infinity(), &second_m);
+    ForgetBounds();
+    for (int k = 0; k < last; ++k) best = WorldDistanceAt(query, k, best, &second_m);
+    if (second_m <= best + kTieBand_m) return CheckSegmentInOrder(q_a, q_b, steps, query);
+    check.min_world_distance_m = best;
+    return check;
   }
 };
 
@@ -151,6 +433,12 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
   m.num_objects = world.num_objects();
   m.X_WS.resize(m.arm.size());
   m.box_W.resize(m.arm.size());
+  m.shape_placed.assign(m.arm.size(), 0);
+  for (const ArmShape& shape : m.arm)
+    m.levers.push_back(ShapeMotionLevers(chain, shape.link_index, shape.shape));
+  m.world_step_m.resize(m.arm.size());
+  m.world_reach_m.resize(m.arm.size() * m.world.size());
+  m.row_reach_m.resize(m.arm.size());
 
   // Self pairs: links two or more apart that the filter checks, unless the reference posture
   // already joins them.
@@ -177,6 +465,8 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
       m.self_shape_pairs.insert(m.self_shape_pairs.end(), shape_pairs.begin(), shape_pairs.end());
     }
   }
+  m.self_step_m.resize(m.self_shape_pairs.size());
+  m.self_reach_m.resize(m.self_shape_pairs.size());
 }
 
 ArmCollisionChecker::~ArmCollisionChecker() = default;
@@ -220,6 +510,8 @@ SegmentCheck ArmCollisionChecker::CheckSegment(const VectorJ& q_a, const VectorJ
         "ArmCollisionChecker::CheckSegment: resolution_rad must be positive and finite, got " +
         std::to_string(resolution_rad));
   const int steps = SegmentSteps((q_b - q_a).norm(), resolution_rad);
+  if (impl_->aabb_prefilter) return impl_->CheckSegmentWithBounds(q_a, q_b, steps, query);
+  // Every pair at every state: what the bounds must answer the same as.
   SegmentCheck check;
   check.min_world_distance_m = std::numeric_limits<double>::infinity();
   for (int k = 0; k <= steps; ++k) {
