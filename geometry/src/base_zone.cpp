@@ -209,8 +209,8 @@ struct BaseZone::Impl {
   // box's in closed form (ClosestSegmentBox), other shapes' by GJK.
   template <typename ZoneGeometry>
   bool SegmentDistance(std::size_t c, const Eigen::Isometry3d& X_WC, const ZoneGeometry& zone,
-                       const Eigen::Isometry3d& X_WZ, double* distance_m, Eigen::Vector3d* p_W_segment,
-                       Eigen::Vector3d* p_W_zone) const {
+                       const Eigen::Isometry3d& X_WZ, double* distance_m,
+                       Eigen::Vector3d* p_W_segment, Eigen::Vector3d* p_W_zone) const {
     if constexpr (std::is_same_v<ZoneGeometry, fcl::Boxd>) {
       const Eigen::Isometry3d X_ZC = X_WZ.inverse() * X_WC;
       const Eigen::Vector3d half_length_C(0, 0, 0.5 * capsules[c].length_m);

@@ -42,8 +42,8 @@ TEST(ClosestSegmentBoxTest, AnEndNearestACornerAndAPointSegment) {
       ClosestSegmentBox(Eigen::Vector3d(3, 3, 0), Eigen::Vector3d(3, 5, 0), kUnitHalf);
   EXPECT_NEAR(c.distance_m, std::sqrt(8.0), 1e-15);
   EXPECT_TRUE(c.p_B_on_box.isApprox(Eigen::Vector3d(1, 1, 0), 1e-15));
-  const SegmentBoxClosest p =
-      ClosestSegmentBox(Eigen::Vector3d(0, 0, 3), Eigen::Vector3d(0, 0, 3), Eigen::Vector3d(1, 2, 0.5));
+  const Eigen::Vector3d point(0, 0, 3);
+  const SegmentBoxClosest p = ClosestSegmentBox(point, point, Eigen::Vector3d(1, 2, 0.5));
   EXPECT_DOUBLE_EQ(p.distance_m, 2.5);
   EXPECT_TRUE(p.p_B_on_box.isApprox(Eigen::Vector3d(0, 0, 0.5), 1e-15));
 }

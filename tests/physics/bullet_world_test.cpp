@@ -388,8 +388,8 @@ constexpr char kTurnedInertiaArmUrdf[] = R"(<robot name="turned">
 </robot>)";
 
 TEST(BulletWorldTest, AnArmWithTurnedFullInertiasMovesAsItsModel) {
-  const geometry::KinematicChain chain =
-      geometry::KinematicChain::FromUrdfString(kTurnedInertiaArmUrdf, "base", "tip", "turned.urdf");
+  const geometry::KinematicChain chain = geometry::KinematicChain::FromUrdfString(
+      kTurnedInertiaArmUrdf, "base", "tip", "turned.urdf");
   for (int k = 0; k <= 3; ++k) {
     const Eigen::Matrix3d& I = chain.links()[static_cast<std::size_t>(k)].inertial.I_C_L;
     ASSERT_GT(std::abs(I(0, 1)) + std::abs(I(0, 2)) + std::abs(I(1, 2)), 1e-4) << k;
@@ -403,8 +403,9 @@ TEST(BulletWorldTest, AnArmWithTurnedFullInertiasMovesAsItsModel) {
   geometry::ForwardKinematics(chain, X_WB, q, &data);
   for (int k = 0; k <= 3; ++k) {
     const Eigen::Isometry3d X = world.ArmLinkPose(k);
-    EXPECT_LT((X.translation() - data.X_WL[static_cast<std::size_t>(k)].translation()).norm(), 1e-12) << k;
-    EXPECT_LT((X.linear() - data.X_WL[static_cast<std::size_t>(k)].linear()).norm(), 1e-12) << k;
+    const Eigen::Isometry3d& X_model = data.X_WL[static_cast<std::size_t>(k)];
+    EXPECT_LT((X.translation() - X_model.translation()).norm(), 1e-12) << k;
+    EXPECT_LT((X.linear() - X_model.linear()).norm(), 1e-12) << k;
   }
   controller::MatrixJ M(3, 3);
   geometry::MassMatrix(chain, data, &M);

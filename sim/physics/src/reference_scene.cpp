@@ -65,7 +65,8 @@ struct ReferenceArmAndDoor::Impl {
   void Collider(btMultiBody* body, int link, const std::vector<geometry::CollisionShape>& parts,
                 const Eigen::Isometry3d& X_CL, int group, int mask) {
     auto compound = std::make_unique<btCompoundShape>();
-    for (const auto& part : parts) compound->addChildShape(ToBtTransform(X_CL * part.X_LS), Shape(part));
+    for (const auto& part : parts)
+      compound->addChildShape(ToBtTransform(X_CL * part.X_LS), Shape(part));
     shapes.push_back(std::move(compound));
     colliders.push_back(std::make_unique<btMultiBodyLinkCollider>(body, link));
     btMultiBodyLinkCollider* col = colliders.back().get();
