@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "ajar/config/world_file.h"
@@ -214,7 +215,10 @@ std::vector<SuiteMechanism> ReadRandomMechanisms(YamlMap r, const config::WorldS
   const std::size_t threads =
       std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, size);
   std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(draw);
+  try {
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(draw);
+  } catch (const std::system_error&) {  // no more threads to be had: the others draw the rest
+  }
   draw();
   for (std::thread& t : pool) t.join();
   for (std::size_t k = 0; k < size; ++k)
