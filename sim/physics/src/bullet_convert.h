@@ -35,29 +35,34 @@ inline Eigen::Isometry3d ToEigen(const btTransform& X) {
   return out;
 }
 
-// Bullet puts a link's frame B at its centre of mass on the principal axes of its inertia. For a
-// chain link (frame L): X_LB and the principal moments. An inertia diagonal in L (to 1e-6 of
-// its size) keeps L's axes, its diagonal taken as it is; any other is turned onto its
-// eigenvectors, right-handed (a URDF's rotated <inertial> origin, off-diagonal products).
+// Bullet puts a link's frame B at its centre of mass on the principal axes of its inertia.
 struct BulletLinkFrame {
   Eigen::Isometry3d X_LB = Eigen::Isometry3d::Identity();
   btVector3 inertia{0, 0, 0};  // about B's axes, kg m^2
 };
 
+// B on the eigenvectors of the inertia about the centre of mass, right-handed, whatever the
+// tensor (a mechanism's body: its frame M is the file's, its inertia anything).
+inline BulletLinkFrame EigenFrame(const geometry::Inertial& inertial) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(inertial.I_C_L);
+  BulletLinkFrame out;
+  out.X_LB.linear() = principal.eigenvectors();
+  if (out.X_LB.linear().determinant() < 0) out.X_LB.linear().col(2) *= -1.0;
+  out.X_LB.translation() = inertial.p_LC;
+  out.inertia = ToBt(Eigen::Vector3d(principal.eigenvalues()));
+  return out;
+}
+
+// B for a chain link (frame L): an inertia diagonal in L (to 1e-6 of its size) keeps L's axes,
+// its diagonal taken as it is; any other is EigenFrame (a URDF's rotated <inertial> origin,
+// off-diagonal products).
 inline BulletLinkFrame PrincipalFrame(const geometry::Inertial& inertial) {
   const Eigen::Matrix3d& I = inertial.I_C_L;
+  const double off = I(0, 1) * I(0, 1) + I(0, 2) * I(0, 2) + I(1, 2) * I(1, 2);
+  if (off > 1e-12 * std::max(1e-12, I.squaredNorm())) return EigenFrame(inertial);
   BulletLinkFrame out;
   out.X_LB.translation() = inertial.p_LC;
-  const double off = I(0, 1) * I(0, 1) + I(0, 2) * I(0, 2) + I(1, 2) * I(1, 2);
-  if (off <= 1e-12 * std::max(1e-12, I.squaredNorm())) {
-    out.inertia = btVector3(I(0, 0), I(1, 1), I(2, 2));
-    return out;
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(I);
-  Eigen::Matrix3d R_LB = principal.eigenvectors();
-  if (R_LB.determinant() < 0) R_LB.col(2) *= -1.0;
-  out.X_LB.linear() = R_LB;
-  out.inertia = ToBt(Eigen::Vector3d(principal.eigenvalues()));
+  out.inertia = btVector3(I(0, 0), I(1, 1), I(2, 2));
   return out;
 }
 

@@ -1,6 +1,5 @@
 #include "ajar/physics/bullet_world.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -187,15 +186,12 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
   // A fixed, massless base at the world origin and one moving link. Bullet puts a link's frame at
   // its centre of mass with a diagonal inertia: the principal frame P of the body's inertia,
   // right-handed. Shapes, handle and axis are re-expressed in P.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(spec.inertial.I_C_L);
-  Eigen::Isometry3d X_MP = Eigen::Isometry3d::Identity();
-  X_MP.linear() = principal.eigenvectors();
-  if (X_MP.linear().determinant() < 0) X_MP.linear().col(2) *= -1.0;
-  X_MP.translation() = spec.inertial.p_LC;
+  const internal::BulletLinkFrame principal = internal::EigenFrame(spec.inertial);
+  const Eigen::Isometry3d& X_MP = principal.X_LB;
   const Eigen::Isometry3d X_WP = spec.X_WM * X_MP;
   const Eigen::Matrix3d R_PW = X_WP.linear().transpose();
   const Eigen::Vector3d p_WP = X_WP.translation();
-  const btVector3 inertia = ToBt(Eigen::Vector3d(principal.eigenvalues()));
+  const btVector3 inertia = principal.inertia;
   const double mass = spec.inertial.mass_kg;
 
   auto body = std::make_unique<btMultiBody>(1, 0.0, btVector3(0, 0, 0), true, false);

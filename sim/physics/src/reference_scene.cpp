@@ -7,7 +7,6 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletDynamics/Featherstone/btMultiBodyPoint2Point.h>
 
-#include <Eigen/Eigenvalues>
 #include <vector>
 
 #include "bullet_convert.h"
@@ -126,17 +125,13 @@ ReferenceArmAndDoor::ReferenceArmAndDoor(const geometry::KinematicChain& chain,
                                                                       joints[i].upper));
 
   // The door: one revolute link in the principal frame P of its inertia.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(door.inertial.I_C_L);
-  Eigen::Isometry3d X_MP = Eigen::Isometry3d::Identity();
-  X_MP.linear() = principal.eigenvectors();
-  if (X_MP.linear().determinant() < 0) X_MP.linear().col(2) *= -1.0;
-  X_MP.translation() = door.inertial.p_LC;
+  const internal::BulletLinkFrame principal = internal::EigenFrame(door.inertial);
+  const Eigen::Isometry3d& X_MP = principal.X_LB;
   const Eigen::Isometry3d X_WP = door.X_WM * X_MP;
   const Eigen::Matrix3d R_PW = X_WP.linear().transpose();
   m.door = std::make_unique<btMultiBody>(1, 0.0, btVector3(0, 0, 0), true, false);
-  m.door->setupRevolute(0, door.inertial.mass_kg, ToBt(Eigen::Vector3d(principal.eigenvalues())),
-                        -1, ToBtQuat(R_PW), ToBt(Eigen::Vector3d(R_PW * door.axis_W)),
-                        ToBt(door.p_WA),
+  m.door->setupRevolute(0, door.inertial.mass_kg, principal.inertia, -1, ToBtQuat(R_PW),
+                        ToBt(Eigen::Vector3d(R_PW * door.axis_W)), ToBt(door.p_WA),
                         ToBt(Eigen::Vector3d(R_PW * (X_WP.translation() - door.p_WA))), true);
   m.door->finalizeMultiDof();
   m.world.addMultiBody(m.door.get());
