@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "ajar/config/world_file.h"
@@ -22,6 +23,7 @@ constexpr double kDeg = 180.0 / M_PI;
 // Everything the report needs, from either form of the command.
 struct CheckedRobot {
   std::string urdf_path, base_link, ee_link, srdf_path;
+  std::optional<robot::ToolSpec> tool;
   geometry::KinematicChain chain;
   std::shared_ptr<const geometry::SelfCollisionFilter> filter;
   robot::ImpedanceParams impedance;
@@ -136,6 +138,7 @@ int RobotCheckCommand::Run() const {
     r.base_link = world.robot.base_link;
     r.ee_link = world.robot.ee_link;
     r.srdf_path = world.robot.srdf_path;
+    r.tool = world.robot.tool;
     r.chain = robot::LoadRobotChain(world.robot);
     r.filter = world.robot.self_collision;
     r.impedance = world.params.impedance;
@@ -164,6 +167,13 @@ int RobotCheckCommand::Run() const {
   }
   std::printf("%s: %s -> %s, %d joints\n", r.urdf_path.c_str(), r.base_link.c_str(),
               r.ee_link.c_str(), r.chain.num_joints());
+  if (r.tool) {
+    std::printf("tool: %s on %s, its grasp link %s the end-effector (in place of the links the "
+                "URDF fixes below %s)\n",
+                r.tool->model.empty() ? r.tool->mount.urdf_path.c_str() : r.tool->model.c_str(),
+                r.tool->mount_link.c_str(), r.tool->mount.grasp_link.c_str(),
+                r.tool->mount_link.c_str());
+  }
   PrintLinks(r);
   PrintJoints(r);
   PrintSelfCollision(r);

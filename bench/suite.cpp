@@ -372,6 +372,7 @@ SuiteGroup ReadGroup(YamlMap g, const std::string& suite_path,
   files_read->push_back(world->path);
   files_read->push_back(world->params_path);
   files_read->push_back(world->robot.urdf_path);  // a shipped model's is named by no file
+  if (world->robot.tool) files_read->push_back(world->robot.tool->mount.urdf_path);  // nor a tool's
   group.mechanisms = ReadMechanisms(g, world, group.world, suite_path, files_read);
   group.controllers = ReadControllers(g.Find("controllers"), *world);
   if (const std::optional<YamlValue> start = g.Find("start"))

@@ -7,3 +7,10 @@ groups:
     world: ../../tests/data/iiwa_spheres/config/world.yaml
     random_mechanisms: {first_seed: 810000, count: 300}
     seeds: 1
+  # The test robot wearing ajar's shipped parallel-jaw hand on its bare flange (robot.tool), the
+  # handles 0.1 m further out for the longer hand (the ranges file says why).
+  - name: random_hand
+    world: ../../tests/data/iiwa_spheres/config/world_hand.yaml
+    random_mechanisms: {first_seed: 810000, count: 300}
+    random_ranges: ../../tests/data/iiwa_spheres/config/random_ranges_hand.yaml
+    seeds: 1

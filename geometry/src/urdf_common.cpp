@@ -248,4 +248,18 @@ void RigidBodyReader::MergeFixedSideBranches(const urdf::Link& link, int link_me
   }
 }
 
+void RigidBodyReader::MergeRigidSubtree(const urdf::Link& link, int link_merged,
+                                        const Eigen::Isometry3d& X_LF, const Body& body) const {
+  for (const urdf::JointSharedPtr& joint : link.child_joints) {
+    if (!joint) continue;
+    if (joint->type == urdf::Joint::FLOATING || joint->type == urdf::Joint::PLANAR)
+      Fail("joint '" + joint->name + "': a tool's joints are held at zero, which a floating or "
+           "planar joint has not; expected fixed, revolute, continuous or prismatic");
+    const urdf::LinkConstSharedPtr child = FindLink(joint->child_link_name, "child");
+    const Eigen::Isometry3d X_LC = X_LF * ToIsometry(joint->parent_to_joint_origin_transform);
+    const int child_merged = MergeLink(*child, X_LC, link_merged, body);
+    MergeRigidSubtree(*child, child_merged, X_LC, body);
+  }
+}
+
 }  // namespace ajar::geometry::internal

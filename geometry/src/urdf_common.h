@@ -78,6 +78,12 @@ class RigidBodyReader {
                               const Eigen::Isometry3d& X_LF, const std::string& on_path_child,
                               const Body& body) const;
 
+  /// Merges every link below `link` (merged at index `link_merged`, frame at X_LF), each joint
+  /// held at its zero: a tool is one rigid body in ajar (its grasp is a constraint, not fingers).
+  /// Fails for a floating or planar joint, which has no zero to hold.
+  void MergeRigidSubtree(const urdf::Link& link, int link_merged, const Eigen::Isometry3d& X_LF,
+                         const Body& body) const;
+
  private:
   const urdf::ModelInterface& model_;
   std::string source_;

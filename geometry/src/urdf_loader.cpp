@@ -52,6 +52,22 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_text,
                                               const std::string& base_link,
                                               const std::string& tip_link,
                                               const std::string& source_name) {
+  return Read(urdf_text, base_link, tip_link, source_name, /*merge_below_tip=*/true);
+}
+
+KinematicChain KinematicChain::FromUrdfFileWithTool(const std::string& path,
+                                                    const std::string& base_link,
+                                                    const std::string& mount_link,
+                                                    const ToolMount& tool) {
+  KinematicChain chain =
+      Read(internal::ReadUrdfFile(path), base_link, mount_link, path, /*merge_below_tip=*/false);
+  chain.AttachTool(tool);
+  return chain;
+}
+
+KinematicChain KinematicChain::Read(const std::string& urdf_text, const std::string& base_link,
+                                    const std::string& tip_link, const std::string& source_name,
+                                    bool merge_below_tip) {
   const urdf::ModelInterfaceSharedPtr model = internal::ParseUrdfOrThrow(urdf_text, source_name);
   const RigidBodyReader reader(*model, source_name);
   const urdf::LinkConstSharedPtr base = reader.FindLink(base_link, "base");
@@ -117,7 +133,8 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_text,
                     "joints are not supported)");
     }
     merged = reader.MergeLink(*child, X_LF, parent, body());
-    reader.MergeFixedSideBranches(*child, merged, X_LF, next_on_path(i + 1), body());
+    if (merge_below_tip || i + 1 < forward.size())
+      reader.MergeFixedSideBranches(*child, merged, X_LF, next_on_path(i + 1), body());
   }
   if (chain.joints_.empty()) {
     reader.Fail("no movable joint between base link '" + base_link + "' and tip link '" +
@@ -125,6 +142,31 @@ KinematicChain KinematicChain::FromUrdfString(const std::string& urdf_text,
   }
   chain.X_LE_ = X_LF;
   return chain;
+}
+
+void KinematicChain::AttachTool(const ToolMount& tool) {
+  const urdf::ModelInterfaceSharedPtr model =
+      internal::ParseUrdfOrThrow(internal::ReadUrdfFile(tool.urdf_path), tool.urdf_path);
+  const RigidBodyReader reader(*model, tool.urdf_path);
+  const urdf::LinkConstSharedPtr root = model->getRoot();
+  if (!root) reader.Fail("a tool needs a root link");
+  for (const auto& [name, link] : model->links_) {
+    if (FindFrame(name))
+      reader.Fail("link '" + name + "' has the name of a link of the robot it is mounted on");
+  }
+  // The tip's URDF link is the last one on the way from the base, and the last merged so far
+  // (the links fixed below it were left out for the tool).
+  const int mount = static_cast<int>(merged_.size()) - 1;
+  const RigidBodyReader::Body body{&links_.back(), static_cast<int>(links_.size()) - 1, &merged_};
+  const Eigen::Isometry3d X_LT = X_LE_ * tool.X_MT;
+  const int root_merged = reader.MergeLink(*root, X_LT, mount, body);
+  reader.MergeRigidSubtree(*root, root_merged, X_LT, body);
+  for (std::size_t i = static_cast<std::size_t>(root_merged); i < merged_.size(); ++i) {
+    if (merged_[i].name != tool.grasp_link) continue;
+    X_LE_ = merged_[i].X_LF;
+    return;
+  }
+  reader.Fail("grasp link '" + tool.grasp_link + "' is not a link of the tool");
 }
 
 std::optional<std::pair<int, Eigen::Isometry3d>> KinematicChain::FindFrame(

@@ -9,6 +9,7 @@
 #include <regex>
 #include <type_traits>
 
+#include "ajar/robot/robot_model.h"
 #include "test_worlds.h"
 
 namespace ajar::config {
@@ -315,6 +316,61 @@ TEST_F(BadWorldTest, UnknownRobotModel) {
 TEST_F(BadWorldTest, RobotModelAndUrdfTogether) {
   const std::string msg = LoadWith("  urdf: robots/lwr4.urdf\n", "  urdf: robots/lwr4.urdf\n  model: lwr4\n");
   ExpectMessage(msg, path_, LineOf("urdf: "), "robot.urdf", "give 'model' (a shipped robot) or 'urdf'");
+}
+
+// robot.tool: the shipped hand on the LWR's flange, in place of the LWR's own hand (lwr_ee).
+TEST_F(BadWorldTest, AShippedToolGoesOnAShippedArmsFlange) {
+  ASSERT_EQ(LoadWith("model: lwr4\n", "model: lwr4\n  tool: parallel_jaw\n",
+                     sim::testing::KitchenWorldPath()),
+            "");
+  const WorldSpec world = LoadWorldFile(path_);
+  ASSERT_TRUE(world.robot.tool);
+  EXPECT_EQ(world.robot.tool->model, "parallel_jaw");
+  EXPECT_EQ(world.robot.tool->mount_link, "lwr_link7");
+  EXPECT_EQ(world.robot.tool->mount.grasp_link, "parallel_jaw_tcp");
+  EXPECT_EQ(world.robot.tool->mount.urdf_path,
+            std::filesystem::path(SourcePath("worlds/robots/tools/parallel_jaw.urdf"))
+                .lexically_normal()
+                .string());
+  const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
+  // The flange face 0.078 m out on link 7, the grasp point 0.095 m beyond it.
+  EXPECT_LT((chain.X_LE().translation() - Eigen::Vector3d(0, 0, 0.173)).norm(), 1e-15);
+  EXPECT_TRUE(chain.X_LE().linear().isIdentity(1e-15));
+  // Link 7's own 0.25 kg and the hand's 0.80 kg; the LWR's own 0.9 kg hand is gone.
+  EXPECT_NEAR(chain.links().back().inertial.mass_kg, 1.05, 1e-12);
+  EXPECT_FALSE(chain.FindFrame("lwr_ee"));
+  // A user's URDF for the same hand, mounted where the user says.
+  ASSERT_EQ(LoadWith("model: lwr4\n",
+                     "model: lwr4\n  tool: {urdf: robots/tools/parallel_jaw.urdf, grasp_link: "
+                     "parallel_jaw_left_finger, mount_link: lwr_link7}\n",
+                     sim::testing::KitchenWorldPath()),
+            "");
+  const geometry::KinematicChain user = robot::LoadRobotChain(LoadWorldFile(path_).robot);
+  EXPECT_LT((user.X_LE().translation() - Eigen::Vector3d(0.03, 0, 0.085)).norm(), 1e-15);
+}
+
+TEST_F(BadWorldTest, AToolItCannotMountIsAnErrorAtItsField) {
+  const std::string kitchen = sim::testing::KitchenWorldPath();
+  const std::string unknown = LoadWith("model: lwr4\n", "model: lwr4\n  tool: claw\n", kitchen);
+  ExpectMessage(unknown, path_, LineOf("tool: claw"), "robot.tool",
+                "unknown tool 'claw', expected one of 'parallel_jaw'");
+  const std::string mount = LoadWith(
+      "model: lwr4\n", "model: lwr4\n  tool: {model: parallel_jaw, mount_link: flange}\n", kitchen);
+  ExpectMessage(mount, path_, LineOf("tool: {"), "robot.tool.mount_link",
+                "link 'flange' is not in ");
+  const std::string both = LoadWith(
+      "model: lwr4\n",
+      "model: lwr4\n  tool: {model: parallel_jaw, urdf: robots/tools/parallel_jaw.urdf}\n",
+      kitchen);
+  ExpectMessage(both, path_, LineOf("tool: {"), "robot.tool", "give 'model' (a shipped tool) or");
+  const std::string no_grasp = LoadWith(
+      "model: lwr4\n", "model: lwr4\n  tool: {urdf: robots/tools/parallel_jaw.urdf}\n", kitchen);
+  ExpectMessage(no_grasp, path_, LineOf("tool: {"), "robot.tool.grasp_link", "missing");
+  const std::string grasp = LoadWith(
+      "model: lwr4\n",
+      "model: lwr4\n  tool: {urdf: robots/tools/parallel_jaw.urdf, grasp_link: tcp}\n", kitchen);
+  ExpectMessage(grasp, path_, LineOf("tool: {"), "robot.tool",
+                "parallel_jaw.urdf: grasp link 'tcp' is not a link of the tool");
 }
 
 TEST_F(BadWorldTest, NaNInASideField) {

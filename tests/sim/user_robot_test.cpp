@@ -8,8 +8,10 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "ajar/config/world_file.h"
+#include "ajar/robot/robot_model.h"
 #include "ajar/sim/episode.h"
 #include "test_worlds.h"
 
@@ -111,6 +113,62 @@ TEST(UserRobotWorldTest, AHomeWhereTwoCheckedLinksOverlapIsAnErrorNamingThemAndT
                             return pair.reason == geometry::SelfPairReason::kSrdf;
                           }),
             1);
+}
+
+// The shipped parallel-jaw hand on the test robot's bare flange (world_hand.yaml, robot.tool): the
+// wrist, 0.095 m further from the handle, stays clear of the panel.
+TEST(UserRobotHandTest, WearingTheShippedHandItOpensTheDefaultWorldsMechanismsWithoutArmContact) {
+  const WorldSpec world = config::LoadWorldFile(
+      testing::SourcePath("tests/data/iiwa_spheres/config/world_hand.yaml"));
+  ASSERT_TRUE(world.robot.tool);
+  for (int m = 0; m < static_cast<int>(world.mechanisms.size()); ++m) {
+    const EpisodeResult r = RunEpisode(world, m, EpisodeOptions{});
+    const std::string& name = world.mechanisms[static_cast<std::size_t>(m)].name;
+    EXPECT_TRUE(r.success) << name << ": " << r.reason;
+    EXPECT_EQ(r.first_contact, "") << name;
+    EXPECT_LE(r.start_peak_force_N, world.params.force_limit.limit_N) << name;
+  }
+}
+
+// Every shipped arm wears the shipped hand on its flange, in place of its own hand: the LWR in the
+// kitchen, the Panda-class arm on the 45 deg adapter its own hand sits on (an axial hand cannot
+// reach the kitchen's low handles within J6's range), the UR5-class arm on its wrist sensor,
+// which then carries the hand.
+TEST(UserRobotHandTest, EveryShippedArmWearsTheShippedHand) {
+  struct Case {
+    const char* world;
+    const char* model;
+    const char* tool;
+    std::vector<const char*> mechanisms;
+  };
+  const std::vector<Case> cases = {
+      {"worlds/kitchen.yaml", "lwr4", "parallel_jaw", {"cupboard_left", "sash", "crank"}},
+      {"worlds/kitchen_panda.yaml", "panda",
+       "{model: parallel_jaw, mount_link: panda_link8, mount_pose: {xyz_m: [-0.0229809703886, 0, "
+       "0.02], rpy_deg: [0, 45, 0]}}",
+       {"cupboard_left", "sash", "crank"}},
+      {"worlds/mobile.yaml", "ur5_mobile", "parallel_jaw", {"cupboard_door", "drawer"}},
+  };
+  for (const Case& c : cases) {
+    const std::string model = std::string("  model: ") + c.model + "\n";
+    const std::string path = testing::WriteWorldWith(
+        testing::SourcePath(c.world), model, std::string("  tool: ") + c.tool + "\n",
+        std::string("ajar_hand_") + c.model + ".yaml");
+    const WorldSpec world = config::LoadWorldFile(path);
+    ASSERT_TRUE(world.robot.tool) << c.model;
+    const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
+    EXPECT_TRUE(chain.FindFrame("parallel_jaw_tcp")) << c.model;
+    if (!world.robot.ft_sensor_link.empty()) {
+      // The wrist sensor carries the hand alone: 0.80 kg.
+      EXPECT_NEAR(robot::LoadWristSensor(world.robot, chain).inertial_S.mass_kg, 0.80, 1e-12);
+    }
+    for (const char* name : c.mechanisms) {
+      const EpisodeResult r = RunEpisode(world, *world.FindMechanism(name), EpisodeOptions{});
+      EXPECT_TRUE(r.success) << c.model << " " << name << ": " << r.reason;
+      EXPECT_EQ(r.first_contact, "") << c.model << " " << name;
+      EXPECT_LE(r.peak_force_N, 1.1 * world.params.force_limit.limit_N) << c.model << " " << name;
+    }
+  }
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ inline std::string MobileWorldPath() { return SourcePath("worlds/mobile.yaml"); 
 
 /// Writes the shipped world `source` with `text` inserted after its first occurrence of `after`
 /// (e.g. "furniture:\n") to `file_name` in the temporary directory, its relative paths (urdf,
-/// params, side) made absolute, and returns the new file's path. Throws std::runtime_error if
+/// params, side, scene) made absolute, and returns the new file's path. Throws std::runtime_error if
 /// `after` is not in the world.
 inline std::string WriteWorldWith(const std::string& source, const std::string& after,
                                   const std::string& text, const std::string& file_name) {
@@ -26,7 +26,7 @@ inline std::string WriteWorldWith(const std::string& source, const std::string& 
   const auto at = world.find(after);
   if (at == std::string::npos) throw std::runtime_error("'" + after + "' is not in " + source);
   world.insert(at + after.size(), text);
-  for (const std::string key : {"urdf: ", "params: ", "side: "}) {
+  for (const std::string key : {"urdf: ", "params: ", "side: ", "scene: "}) {
     for (auto k = world.find(key); k != std::string::npos; k = world.find(key, k + key.size()))
       if (world[k + key.size()] != '/') world.insert(k + key.size(), SourcePath("worlds") + "/");
   }

@@ -1,5 +1,6 @@
 // Reading a world file's robot (`robot:`, worlds/README.md): a shipped model or a URDF, its
 // platform and servo, where it stands, checked against its own joints.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -30,13 +31,83 @@ struct ShippedRobot {
   Actuation actuation;
   const char* ft_sensor_link;  // "" for none
   const char* platform_link;   // "" for a stationary arm
+  // Where a tool goes (robot.tool): the flange's link, and the flange face's offset along that
+  // link's z axis. A tool takes the place of the hand the model carries below it.
+  const char* flange_link;
+  double flange_z_m;
 };
 constexpr ShippedRobot kShippedRobots[] = {
-    {"lwr4", "lwr4.urdf", "lwr_base", "lwr_ee", Actuation::kTorque, "", ""},
-    {"panda", "panda.urdf", "panda_link0", "panda_grasp", Actuation::kTorque, "", ""},
+    {"lwr4", "lwr4.urdf", "lwr_base", "lwr_ee", Actuation::kTorque, "", "", "lwr_link7", 0.078},
+    {"panda", "panda.urdf", "panda_link0", "panda_grasp", Actuation::kTorque, "", "",
+     "panda_link8", 0},
     {"ur5_mobile", "ur5_mobile.urdf", "base_link", "grasp_point", Actuation::kVelocity, "ft_sensor",
-     "mobile_base"},
+     "mobile_base", "ft_sensor", 0},
 };
+
+// Tools shipped in worlds/robots/tools, by name: their URDF and grasp link.
+struct ShippedTool {
+  const char* name;
+  const char* urdf;
+  const char* grasp_link;
+};
+constexpr ShippedTool kShippedTools[] = {
+    {"parallel_jaw", "parallel_jaw.urdf", "parallel_jaw_tcp"},
+};
+
+// `robot.tool`: a shipped tool's name, or a map with `model` or `urdf` (and `grasp_link`), and
+// where it goes, `mount_link` and `mount_pose` (by default the shipped arm's flange, or a URDF
+// robot's ee_link).
+robot::ToolSpec ReadTool(YamlValue value, const RobotSpec& robot, const ShippedRobot* shipped,
+                         const std::string& world_path) {
+  robot::ToolSpec tool;
+  const auto shipped_tool = [&](const YamlValue& name_value, const std::string& name) {
+    std::string known;
+    for (const ShippedTool& t : kShippedTools) {
+      known += (known.empty() ? "'" : ", '") + std::string(t.name) + "'";
+      if (name != t.name) continue;
+      tool.model = name;
+      tool.mount.urdf_path =
+          (fs::path(DataDir()) / "robots" / "tools" / t.urdf).lexically_normal().string();
+      tool.mount.grasp_link = t.grasp_link;
+      return;
+    }
+    name_value.Fail(ConfigProblem{"", name, "one of " + known,
+                                  "unknown tool '" + name + "', expected one of " + known +
+                                      " (or give 'urdf' and 'grasp_link')"});
+  };
+  tool.mount_link = shipped ? shipped->flange_link : robot.ee_link;
+  if (shipped) tool.mount.X_MT.translation() = Eigen::Vector3d(0, 0, shipped->flange_z_m);
+  if (value.IsScalar()) {
+    shipped_tool(value, value.String());
+    return tool;
+  }
+  YamlMap t = value.Map();
+  if (t.Has("model") == t.Has("urdf"))
+    t.Fail(ConfigProblem{"", "", "'model' or 'urdf'",
+                         "give 'model' (a shipped tool) or 'urdf' with 'grasp_link', one of them"});
+  if (t.Has("model")) {
+    shipped_tool(t.Value("model"), t.String("model"));
+  } else {
+    tool.mount.urdf_path = ResolvePath(world_path, t.String("urdf"));
+    tool.mount.grasp_link = t.String("grasp_link");
+  }
+  if (t.Has("mount_link")) {
+    tool.mount_link = t.String("mount_link");
+    tool.mount.X_MT = Eigen::Isometry3d::Identity();  // the flange's offset is the flange's only
+    std::vector<std::string> links;
+    try {
+      links = geometry::UrdfLinkNames(robot.urdf_path);
+    } catch (const geometry::ModelError&) {
+      // the robot's URDF is unusable: CheckAgainstChain says why
+    }
+    if (!links.empty() && std::find(links.begin(), links.end(), tool.mount_link) == links.end())
+      t.Fail(ConfigProblem{"mount_link", tool.mount_link, "a link of " + robot.urdf_path,
+                           "link '" + tool.mount_link + "' is not in " + robot.urdf_path});
+  }
+  if (t.Has("mount_pose")) tool.mount.X_MT = t.Pose("mount_pose");
+  t.Finish();
+  return tool;
+}
 
 // The platform's drives and their limits (`mobile_base:`); X_WP from the robot's base_pose.
 MobileBaseSpec ReadMobileBase(YamlMap b, const std::string& platform_link,
@@ -66,18 +137,24 @@ void CheckAgainstChain(YamlMap& r, RobotSpec* robot) {
   ConfigCheck problem;
   std::optional<geometry::KinematicChain> chain;
   try {
-    chain = geometry::KinematicChain::FromUrdfFile(robot->urdf_path, robot->base_link,
-                                                   robot->ee_link);
+    chain = robot::ReadRobotChain(*robot);
     problem = robot::ValidateRobotForChain(*robot, *chain);
   } catch (const geometry::ModelError& e) {
-    r.Fail(ConfigProblem{robot->model.empty() ? "urdf" : "model", "", e.expected(), e.what()});
+    const bool tools = robot->tool && e.file() == robot->tool->mount.urdf_path;
+    r.Fail(ConfigProblem{tools ? "tool" : robot->model.empty() ? "urdf" : "model", "",
+                         e.expected(), e.what()});
   }
   r.Check(problem);
   std::vector<geometry::SrdfDisabledPair> srdf;
   if (!robot->srdf_path.empty()) {
     try {
-      srdf = geometry::ReadSrdfDisabledCollisions(robot->srdf_path,
-                                                  geometry::UrdfLinkNames(robot->urdf_path));
+      std::vector<std::string> links = geometry::UrdfLinkNames(robot->urdf_path);
+      if (robot->tool) {
+        const std::vector<std::string> tool_links =
+            geometry::UrdfLinkNames(robot->tool->mount.urdf_path);
+        links.insert(links.end(), tool_links.begin(), tool_links.end());
+      }
+      srdf = geometry::ReadSrdfDisabledCollisions(robot->srdf_path, links);
     } catch (const geometry::ModelError& e) {
       r.Fail(ConfigProblem{"srdf", "", "an SRDF whose <disable_collisions> name links of the URDF",
                            e.what()});
@@ -120,6 +197,7 @@ const char* const kNotOnTheFloor =
 RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
   RobotSpec robot;
   std::string platform_link;
+  const ShippedRobot* shipped_robot = nullptr;
   if (r.Has("model")) {
     robot.model = r.String("model");
     for (const char* key :
@@ -132,6 +210,7 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
     for (const ShippedRobot& shipped : kShippedRobots) {
       known += (known.empty() ? "'" : ", '") + std::string(shipped.name) + "'";
       if (robot.model != shipped.name) continue;
+      shipped_robot = &shipped;
       robot.urdf_path = (fs::path(DataDir()) / "robots" / shipped.urdf).lexically_normal().string();
       robot.base_link = shipped.base_link;
       robot.ee_link = shipped.ee_link;
@@ -190,6 +269,7 @@ RobotSpec ReadRobot(YamlMap r, const std::string& world_path) {
   if (r.Has("grasp_max_force_N"))
     robot.grasp_max_force_N = r.Number("grasp_max_force_N", 1e-3, 1e6);
   if (r.Has("srdf")) robot.srdf_path = ResolvePath(world_path, r.String("srdf"));
+  if (r.Has("tool")) robot.tool = ReadTool(r.Value("tool"), robot, shipped_robot, world_path);
   CheckAgainstChain(r, &robot);
   r.Finish();
   return robot;

@@ -45,9 +45,15 @@ ConfigCheck JointServoSpec::Validate() const {
   });
 }
 
+geometry::KinematicChain ReadRobotChain(const RobotSpec& robot) {
+  if (!robot.tool)
+    return geometry::KinematicChain::FromUrdfFile(robot.urdf_path, robot.base_link, robot.ee_link);
+  return geometry::KinematicChain::FromUrdfFileWithTool(robot.urdf_path, robot.base_link,
+                                                        robot.tool->mount_link, robot.tool->mount);
+}
+
 geometry::KinematicChain LoadRobotChain(const RobotSpec& robot) {
-  geometry::KinematicChain chain =
-      geometry::KinematicChain::FromUrdfFile(robot.urdf_path, robot.base_link, robot.ee_link);
+  geometry::KinematicChain chain = ReadRobotChain(robot);
   // The world file writes angles with their unit; a description made in code names it _deg.
   if (ConfigCheck problem = ValidateRobotForChain(robot, chain)) {
     problem->field = "robot." + problem->field.replace(problem->field.find("_rad"), 4, "_deg");

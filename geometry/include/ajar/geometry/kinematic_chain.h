@@ -88,6 +88,16 @@ struct Payload {
   Inertial inertial_S;
 };
 
+/// A tool fixed to a chain's tip link M (a world file's robot.tool): the root link T of its URDF sits
+/// at X_MT in M's frame, its links join the chain's last link, and the frame of its link
+/// `grasp_link` is the end-effector E. A tool is rigid: joints inside it (fingers) are held at
+/// their zero.
+struct ToolMount {
+  std::string urdf_path;
+  Eigen::Isometry3d X_MT = Eigen::Isometry3d::Identity();
+  std::string grasp_link;
+};
+
 class KinematicChain {
  public:
   /// Reads the chain from `base_link` to `tip_link` of a URDF file. Throws ajar::geometry::
@@ -100,6 +110,12 @@ class KinematicChain {
   static KinematicChain FromUrdfString(const std::string& urdf, const std::string& base_link,
                                        const std::string& tip_link,
                                        const std::string& source_name);
+  /// The chain from `base_link` to `mount_link` of the URDF at `path`, wearing `tool`: the tool
+  /// takes the place of every link the URDF fixes below mount_link (the hand a description
+  /// carries). Throws ModelError naming the robot's or the tool's file (a tool link named as a
+  /// robot link, a grasp link not in the tool, a floating or planar joint in it...).
+  static KinematicChain FromUrdfFileWithTool(const std::string& path, const std::string& base_link,
+                                             const std::string& mount_link, const ToolMount& tool);
 
   int num_joints() const { return static_cast<int>(joints_.size()); }
   const std::vector<ChainJoint>& joints() const { return joints_; }
@@ -125,6 +141,13 @@ class KinematicChain {
   std::optional<Payload> PayloadBeyond(const std::string& urdf_link) const;
 
  private:
+  // FromUrdfString; with `merge_below_tip` false, the links fixed below the tip are left out.
+  static KinematicChain Read(const std::string& urdf, const std::string& base_link,
+                             const std::string& tip_link, const std::string& source_name,
+                             bool merge_below_tip);
+  // Fixes `tool` to the last link at the tip's frame (X_LE) and makes its grasp link E.
+  void AttachTool(const ToolMount& tool);
+
   std::vector<ChainJoint> joints_;
   std::vector<ChainLink> links_;
   Eigen::Isometry3d X_LE_ = Eigen::Isometry3d::Identity();

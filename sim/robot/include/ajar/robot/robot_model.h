@@ -17,7 +17,12 @@ namespace ajar::robot {
 /// too, each inside its joint's limits by kStartGraspLimitMargin_rad (the approach plans there).
 ConfigCheck ValidateRobotForChain(const RobotSpec& robot, const geometry::KinematicChain& chain);
 
-/// The robot's chain from base_link to ee_link of its URDF. Throws geometry::ModelError for a URDF
+/// The robot's chain as its URDF and tool describe it: from base_link to ee_link, or to the tool's
+/// grasp link. Throws geometry::ModelError (naming the robot's or the tool's file) for a model it
+/// cannot use; not checked against the seed and home (LoadRobotChain is).
+geometry::KinematicChain ReadRobotChain(const RobotSpec& robot);
+
+/// The robot's chain (ReadRobotChain), checked against its seed and home. Throws geometry::ModelError for a URDF
 /// it cannot use, ConfigError with ValidateRobotForChain's problem ("field 'robot.home_deg': ...").
 geometry::KinematicChain LoadRobotChain(const RobotSpec& robot);
 

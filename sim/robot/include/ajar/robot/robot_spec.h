@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ajar/controller/config_error.h"
+#include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/self_collision.h"
 
 namespace ajar::robot {
@@ -50,12 +51,24 @@ struct JointServoSpec {
   ConfigCheck Validate() const;  ///< nothing when usable (every field finite and > 0)
 };
 
+/// A tool fixed to the arm (`robot.tool`, worlds/README.md): a hand the user brings or a shipped
+/// one. It takes the place of every link the robot's URDF fixes below mount_link (the hand a
+/// description may carry); its grasp link is the end-effector, and the hand the grasp spares.
+struct ToolSpec {
+  std::string model;       ///< the shipped tool's name ("parallel_jaw"), or empty for a URDF
+  std::string mount_link;  ///< the robot's URDF link it is fixed to
+  /// Its URDF (absolute), its root link's pose X_MT in mount_link's frame, its grasp link.
+  geometry::ToolMount mount;
+};
+
 /// A robot: its model file and where it stands.
 struct RobotSpec {
   std::string model;      ///< the shipped model's name ("lwr4"), or empty for a URDF path
   std::string urdf_path;  ///< absolute, resolved against the world file (or the shipped model's)
   std::string base_link;
   std::string ee_link;
+  /// A tool on the arm; then the chain ends at tool->mount_link, and the tool's grasp link is E.
+  std::optional<ToolSpec> tool;
   Actuation actuation = Actuation::kTorque;
   /// The URDF link whose frame is the wrist force/torque sensor's S; empty: no sensor.
   std::string ft_sensor_link;
