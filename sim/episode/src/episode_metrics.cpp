@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 namespace ajar::sim {
 
@@ -18,7 +19,15 @@ geometry::BaseZoneParams BodyOnly(geometry::BaseZoneParams zone) {
   return zone;
 }
 
-bool IsBase(const std::string& body) { return body.rfind("base/", 0) == 0; }
+// Room for "<a> ~ <b>" of two long body names (a longer pair allocates once, when first seen).
+constexpr std::size_t kContactNameRoom = 256;
+
+bool IsBase(std::string_view body) { return body.substr(0, 5) == "base/"; }
+
+// "<a> ~ <b>" into `out`, in the room it has (EpisodeMetrics makes it).
+void Name(const physics::ContactReport& contact, std::string* out) {
+  out->assign(contact.body_a).append(" ~ ").append(contact.body_b);
+}
 
 }  // namespace
 
@@ -71,6 +80,9 @@ EpisodeMetrics::EpisodeMetrics(const controller::JointLimits& limits, long max_c
                                std::optional<double> force_limit_N)
     : limits_(limits), force_limit_N_(force_limit_N) {
   settled_forces_N_.reserve(static_cast<std::size_t>(std::max(max_control_steps, 0L)) + 1);
+  // The first contacts' names are written in a step: room for two long body names.
+  first_contact_.reserve(kContactNameRoom);
+  first_base_contact_.reserve(kContactNameRoom);
 }
 
 void EpisodeMetrics::MeasureBase(const geometry::KinematicChain& chain,
@@ -84,13 +96,13 @@ bool EpisodeMetrics::RecordContacts(const std::vector<physics::ContactReport>& c
   if (contacts.empty()) return false;
   arm_contact_time_s_ += dt_s;
   if (first_contact_.empty())
-    first_contact_ = contacts.front().body_a + " ~ " + contacts.front().body_b;
+    Name(contacts.front(), &first_contact_);
   bool base_touched = false;
   for (const physics::ContactReport& contact : contacts) {
     max_contact_force_N_ = std::max(max_contact_force_N_, contact.normal_force_N);
     const bool base = IsBase(contact.body_a) || IsBase(contact.body_b);
     if (base && first_base_contact_.empty())
-      first_base_contact_ = contact.body_a + " ~ " + contact.body_b;
+      Name(contact, &first_base_contact_);
     base_touched = base_touched || base;
   }
   if (base_touched) base_contact_time_s_ += dt_s;

@@ -50,8 +50,9 @@ BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s,
   // up was a tenth of a short episode's set-up. 512 cover every arm link against 60 objects at
   // once; past that Bullet takes more from the heap.
   btDefaultCollisionConstructionInfo pools;
-  pools.m_defaultMaxPersistentManifoldPoolSize = 512;
-  pools.m_defaultMaxCollisionAlgorithmPoolSize = 512;
+  constexpr int kPool = 512;
+  pools.m_defaultMaxPersistentManifoldPoolSize = kPool;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = kPool;
   m.config = std::make_unique<btDefaultCollisionConfiguration>(pools);
   m.dispatcher = std::make_unique<btCollisionDispatcher>(m.config.get());
   m.broadphase = std::make_unique<btDbvtBroadphase>();
@@ -64,6 +65,7 @@ BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s,
   info.m_numIterations = solver_iterations;
   // Deterministic: no randomised constraint order.
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+  m.contacts.reserve(kPool);  // a report per manifold at most
 }
 
 BulletWorld::~BulletWorld() {
@@ -404,9 +406,10 @@ double BulletWorld::GraspError_m() const {
   return (p_hand - p_handle).length();
 }
 
-std::vector<ContactReport> BulletWorld::Contacts() const {
+const std::vector<ContactReport>& BulletWorld::Contacts() const {
   const Impl& m = *impl_;
-  std::vector<ContactReport> reports;
+  std::vector<ContactReport>& reports = m.contacts;
+  reports.clear();
   btDispatcher* dispatcher = m.world->getDispatcher();
   for (int i = 0; i < dispatcher->getNumManifolds(); ++i) {
     const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(i);
@@ -419,9 +422,9 @@ std::vector<ContactReport> BulletWorld::Contacts() const {
       force += point.getAppliedImpulse() / m.dt;
     }
     if (touching == 0) continue;
-    const auto name = [&](const btCollisionObject* object) {
+    const auto name = [&](const btCollisionObject* object) -> std::string_view {
       const auto it = m.names.find(object);
-      return it == m.names.end() ? std::string("?") : it->second;
+      return it == m.names.end() ? std::string_view("?") : std::string_view(it->second);
     };
     reports.push_back({name(manifold->getBody0()), name(manifold->getBody1()), force});
   }

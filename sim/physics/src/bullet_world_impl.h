@@ -91,6 +91,7 @@ struct BulletWorld::Impl {
   std::vector<Mechanism> mechanisms;
 
   std::unordered_map<const btCollisionObject*, std::string> names;  // for contact reports
+  mutable std::vector<ContactReport> contacts;  // Contacts()'s list, its room made once
 
   btMultiBodyPoint2Point* grasp = nullptr;
   int grasped = -1;

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ajar/config/world_spec.h"
@@ -41,8 +42,10 @@ struct BaseReading {
 
 /// A touching pair of bodies in the last step.
 struct ContactReport {
-  std::string body_a, body_b;  ///< "arm/<link>", "mechanism/<name>", "furniture/<name>"
-  double normal_force_N = 0;   ///< summed over the pair's contact points
+  /// "arm/<link>", "base/<name>", "mechanism/<name>", "furniture/<name>": the world's own names,
+  /// valid while it lives.
+  std::string_view body_a, body_b;
+  double normal_force_N = 0;  ///< summed over the pair's contact points
 };
 
 /// Ground truth of one mechanism.
@@ -127,8 +130,10 @@ class BulletWorld {
   Eigen::Vector3d GraspForce_W() const;
   /// Distance between the end-effector point and the handle point, m (the grasp's violation).
   double GraspError_m() const;
-  /// Every pair of bodies in contact after the last step (the grasp is not a contact).
-  std::vector<ContactReport> Contacts() const;
+  /// Every pair of bodies in contact after the last step (the grasp is not a contact). The list
+  /// is the world's, refilled by each call (room for as many pairs as Bullet's manifold pool
+  /// holds is made once: a step's call allocates nothing).
+  const std::vector<ContactReport>& Contacts() const;
   /// Pose of arm link `index` (0 = base, as in the chain) as Bullet reports it.
   Eigen::Isometry3d ArmLinkPose(int index) const;
 
