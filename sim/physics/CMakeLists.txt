@@ -4,9 +4,11 @@
 # of the interface.
 ajar_add_layer(physics
   SOURCES
+    src/arm_self_collision.cpp
     src/bullet_world.cpp
     src/bullet_world_impl.cpp
     src/mechanism_joint_limit.cpp
+    src/preallocated_bullet.cpp
     src/reference_scene.cpp
     src/sensor_faults.cpp
   PUBLIC ajar::config ajar::scenario ajar::robot ajar::geometry ajar::controller

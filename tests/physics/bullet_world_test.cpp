@@ -2,12 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 
 #include "ajar/config/world_file.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/robot/robot_model.h"
+#include "allocation_counter.h"
 #include "test_worlds.h"
 
 namespace ajar::physics {
@@ -479,6 +484,136 @@ TEST(BulletWorldTest, TheArmsLinksCollideWithEachOtherAsItsFilterSays) {
   EXPECT_GT(fold(false), 3.0);
   const double touching = 2 * std::acos(0.25);
   EXPECT_NEAR(fold(true), touching, 0.03);
+}
+
+// The folding arm with several shapes of each kind on its two folding links: a box, a sphere and
+// a cylinder on the base, a convex hull, a sphere and a box on link 2. Folded by the torque they
+// meet, whichever shapes touch first.
+const char* const kFoldingArmOfManyShapes = R"(<?xml version="1.0"?>
+<robot name="many_shapes">
+  <link name="l0">
+    <inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    <collision><geometry><box size="0.08 0.08 0.08"/></geometry></collision>
+    <collision><origin xyz="0 0.06 0"/><geometry><sphere radius="0.04"/></geometry></collision>
+    <collision><origin xyz="0 -0.06 0"/><geometry><cylinder radius="0.03" length="0.1"/></geometry></collision>
+  </link>
+  <joint name="j1" type="revolute"><parent link="l0"/><child link="l1"/><axis xyz="0 0 1"/>
+    <limit lower="-3.1" upper="3.1" effort="10" velocity="5"/></joint>
+  <link name="l1">
+    <inertial><origin xyz="0.1 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+  </link>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0.2 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3.1" upper="3.1" effort="10" velocity="5"/></joint>
+  <link name="l2">
+    <inertial><origin xyz="0.2 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <collision><origin xyz="0.2 0 0"/><geometry><mesh filename="tetra.obj"/></geometry></collision>
+    <collision><origin xyz="0.2 0.05 0"/><geometry><sphere radius="0.03"/></geometry></collision>
+    <collision><origin xyz="0.2 -0.05 0"/><geometry><box size="0.05 0.05 0.05"/></geometry></collision>
+  </link>
+  <joint name="tip" type="fixed"><parent link="l2"/><child link="ee"/><origin xyz="0.2 0 0"/></joint>
+  <link name="ee"/>
+</robot>)";
+
+// The steps in which two checked links come near each other, touch and press on take nothing
+// from the heap (the control cycle's contract): the folding arm's spheres from 0.22 m apart to
+// touching and held together by the torque, then the same with several shapes on each link.
+TEST(BulletWorldTest, LinksComingNearAndTouchingAllocateNothing) {
+  if (!test_support::CountsAllocations()) GTEST_SKIP() << "allocations are not counted here";
+  const auto fold = [](const geometry::KinematicChain& chain, const std::string& tip) {
+    VectorJ q0(2);
+    q0 << 0, 2.0;
+    VectorJ tau(2);
+    tau << 0, 2.0;
+    BulletWorld sim(Eigen::Vector3d::Zero(), kDt);
+    sim.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+    sim.SetArmSelfCollision(chain, geometry::SelfCollisionFilter::Compute(chain));
+    sim.SetArmTorques(tau);
+    sim.Step();
+    long touching_steps = 0;
+    test_support::AllocationCounter counter;
+    for (int k = 0; k < 1500; ++k) {
+      sim.SetArmTorques(tau);
+      sim.Step();
+      for (const ContactReport& c : sim.Contacts())
+        touching_steps += c.body_a == "arm/l0" && c.body_b == tip ? 1 : 0;
+    }
+    const long allocations = counter.Stop();
+    EXPECT_GT(touching_steps, 500);
+    EXPECT_LT(sim.ReadArm().q[1], 2.9);  // held by the contact, short of the joint limit
+    EXPECT_EQ(allocations, 0);
+  };
+  {
+    SCOPED_TRACE("one sphere a link");
+    fold(geometry::KinematicChain::FromUrdfFile(
+             sim::testing::SourcePath("tests/data/folding_arm.urdf"), "l0", "ee"),
+         "arm/l2");
+  }
+  {
+    SCOPED_TRACE("three shapes a link");
+    const auto folder = std::filesystem::temp_directory_path() / "ajar_many_shapes";
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder / "tetra.obj") << "v 0.04 0 -0.04\nv -0.04 0.04 -0.04\nv -0.04 -0.04 -0.04\n"
+                                           "v 0 0 0.05\nf 1 2 3\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+    const std::string urdf = (folder / "many_shapes.urdf").string();
+    std::ofstream(urdf) << kFoldingArmOfManyShapes;
+    const geometry::KinematicChain chain = geometry::KinematicChain::FromUrdfFile(urdf, "l0", "ee");
+    ASSERT_EQ(chain.links()[2].collisions.size(), 3u);
+    fold(chain, "arm/l2");
+  }
+}
+
+// The test robot (tests/data/iiwa_spheres) with its wrist straight (J6 0): link 5's cover and
+// the flange overlap, a pair only the robot's SRDF filters. Filtered, the overlap gets no contact
+// and the arm held by its gravity torques moves exactly as with no self-collision at all;
+// checked (the filter the robot would have without its SRDF), Bullet pushes on the pair.
+TEST(BulletWorldTest, AFilteredPairOverlappingAtRestGetsNoImpulseACheckedOneDoes) {
+  const config::WorldSpec world = config::LoadWorldFile(
+      sim::testing::SourcePath("tests/data/iiwa_spheres/config/world.yaml"));
+  const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
+  ASSERT_TRUE(world.robot.self_collision);
+  const double deg = M_PI / 180;
+  VectorJ q0(7);
+  q0 << 0, -30 * deg, 0, -90 * deg, 0, 0, 0;
+  const int link_5 = 5, link_7 = 7;  // chain links iiwa_link_5, iiwa_link_7
+  ASSERT_EQ(chain.links()[link_5].name, "iiwa_link_5");
+  ASSERT_EQ(chain.links()[link_7].name, "iiwa_link_7");
+  ASSERT_FALSE(world.robot.self_collision->Checked(link_5, link_7));
+  const geometry::SelfCollisionFilter without_srdf = geometry::SelfCollisionFilter::Compute(
+      chain, {},
+      {Eigen::Map<const VectorJ>(world.robot.seed_posture_rad.data(), 7),
+       Eigen::Map<const VectorJ>(world.robot.home_rad->data(), 7)});
+  ASSERT_TRUE(without_srdf.Checked(link_5, link_7));
+  struct Run {
+    VectorJ q;
+    double wrist_force_N = 0;  // the largest contact force between links 5 and 7
+  };
+  const auto hold = [&](const geometry::SelfCollisionFilter* filter) {
+    BulletWorld sim(kGravity, kDt);
+    sim.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
+    if (filter != nullptr) sim.SetArmSelfCollision(chain, *filter);
+    geometry::KinematicsData data(chain);
+    VectorJ g(7);
+    Run run;
+    for (int k = 0; k < 200; ++k) {
+      geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), sim.ReadArm().q, &data);
+      geometry::GravityTorques(chain, data, kGravity, &g);
+      sim.SetArmTorques(g);
+      sim.Step();
+      for (const ContactReport& c : sim.Contacts())
+        if (c.body_a == "arm/iiwa_link_5" && c.body_b == "arm/iiwa_link_7")
+          run.wrist_force_N = std::max(run.wrist_force_N, c.normal_force_N);
+    }
+    run.q = sim.ReadArm().q;
+    return run;
+  };
+  const Run off = hold(nullptr);
+  const Run filtered = hold(world.robot.self_collision.get());
+  const Run checked = hold(&without_srdf);
+  EXPECT_EQ(filtered.wrist_force_N, 0.0);
+  EXPECT_EQ((filtered.q - off.q).cwiseAbs().maxCoeff(), 0.0);
+  // Checked, the 7 mm overlap is a contact the solver pushes on as hard as it can: its normal
+  // runs through joint 6's axis, so no joint motion separates the two.
+  EXPECT_GT(checked.wrist_force_N, 1000.0);
 }
 
 }  // namespace

@@ -46,31 +46,28 @@ BulletWorld::BulletWorld(const Eigen::Vector3d& gravity_W, double time_step_s,
   Impl& m = *impl_;
   m.dt = time_step_s;
   m.gravity_W = gravity_W;
-  // Bullet's default pools hold 4096 contact manifolds and 4096 pair algorithms, and setting them
-  // up was a tenth of a short episode's set-up. 512 cover every arm link against 60 objects at
-  // once; past that Bullet takes more from the heap.
   btDefaultCollisionConstructionInfo pools;
-  constexpr int kPool = 512;
-  pools.m_defaultMaxPersistentManifoldPoolSize = kPool;
-  pools.m_defaultMaxCollisionAlgorithmPoolSize = kPool;
+  pools.m_defaultMaxPersistentManifoldPoolSize = Impl::kPool;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = Impl::kPool;
   m.config = std::make_unique<btDefaultCollisionConfiguration>(pools);
-  m.dispatcher = std::make_unique<btCollisionDispatcher>(m.config.get());
+  m.dispatcher = std::make_unique<internal::ArmDispatcher>(m.config.get(), Impl::kPool);
   m.broadphase = std::make_unique<btDbvtBroadphase>();
-  m.solver = std::make_unique<btMultiBodyConstraintSolver>();
-  m.world = std::make_unique<btMultiBodyDynamicsWorld>(m.dispatcher.get(), m.broadphase.get(),
-                                                       m.solver.get(), m.config.get());
+  m.solver = std::make_unique<internal::PreallocatedSolver>();
+  m.world = std::make_unique<internal::PreallocatedWorld>(m.dispatcher.get(), m.broadphase.get(),
+                                                          m.solver.get(), m.config.get());
   m.world->setGravity(ToBt(gravity_W));
   m.world->getPairCache()->setOverlapFilterCallback(&m.pair_filter);
   btContactSolverInfo& info = m.world->getSolverInfo();
   info.m_numIterations = solver_iterations;
   // Deterministic: no randomised constraint order.
   info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
-  m.contacts.reserve(kPool);  // a report per manifold at most
+  m.contacts.reserve(Impl::kPool);  // a report per manifold at most
 }
 
 BulletWorld::~BulletWorld() {
   Impl& m = *impl_;
   if (!m.world) return;
+  m.dispatcher->self().Clear(m.dispatcher.get());
   for (auto& c : m.constraints) m.world->removeMultiBodyConstraint(c.get());
   for (auto& c : m.colliders) m.world->removeCollisionObject(c.get());
   for (auto& s : m.statics) m.world->removeCollisionObject(s.get());
@@ -92,21 +89,19 @@ void BulletWorld::AddArm(const geometry::KinematicChain& chain, const Eigen::Iso
 void BulletWorld::SetArmSelfCollision(const geometry::KinematicChain& chain,
                                       const geometry::SelfCollisionFilter& filter) {
   Impl& m = *impl_;
+  internal::ArmSelfCollision& self = m.dispatcher->self();
+  self.Clear(m.dispatcher.get());
+  // Bullet's link colliders collide with their own multibody's only with this set (and then with
+  // every link, parent or not: the filter decides which pairs meet).
   m.arm->setHasSelfCollision(true);
-  std::vector<btMultiBodyLinkCollider*> link_collider(chain.links().size(), nullptr);
-  for (std::size_t k = 0; k < chain.links().size(); ++k) {
-    const int link = m.arm_link0 + static_cast<int>(k);
-    btMultiBodyLinkCollider* collider =
-        link < 0 ? m.arm->getBaseCollider() : m.arm->getLink(link).m_collider;
-    if (collider == nullptr) continue;
-    link_collider[k] = collider;
-    m.pair_filter.self_colliders.insert(collider);
-    collider->getBroadphaseHandle()->m_collisionFilterMask |= kGroupArm;
-  }
+  const auto collider = [&](int k) -> const btCollisionObject* {
+    const int link = m.arm_link0 + k;
+    return link < 0 ? m.arm->getBaseCollider() : m.arm->getLink(link).m_collider;
+  };
   for (const auto& [i, j] : filter.CheckedPairs(chain)) {
-    if (link_collider[static_cast<std::size_t>(i)] && link_collider[static_cast<std::size_t>(j)])
-      m.pair_filter.CheckSelfPair(link_collider[static_cast<std::size_t>(i)],
-                                  link_collider[static_cast<std::size_t>(j)]);
+    const btCollisionObject* a = collider(i);
+    const btCollisionObject* b = collider(j);
+    if (a != nullptr && b != nullptr) self.AddPair(a, b, m.dispatcher->getDispatcherFlags());
   }
 }
 
@@ -175,6 +170,7 @@ void BulletWorld::AddMobileArm(const geometry::KinematicChain& chain,
     m.constraints.push_back(std::move(motor));
   }
   m.SyncTransforms(raw);
+  m.Reserve();  // the drives' rows
 }
 
 void BulletWorld::AddWristSensor(const geometry::Payload& payload) {
@@ -251,6 +247,7 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
   m.SyncTransforms(body.get());
   m.bodies.push_back(std::move(body));
   m.mechanisms.push_back(mech);
+  m.Reserve();
   return static_cast<int>(m.mechanisms.size()) - 1;
 }
 
@@ -279,6 +276,7 @@ void BulletWorld::Grasp(int mechanism_index) {
   mech.body->getLinkCollider(0)->setActivationState(ACTIVE_TAG);
   m.world->addMultiBodyConstraint(p2p.get());
   m.constraints.push_back(std::move(p2p));
+  m.Reserve();
   // The hand holds the handle: its last two links would otherwise touch the body it grasps.
   OpenHandAround(mechanism_index);
 }

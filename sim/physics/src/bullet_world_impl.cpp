@@ -185,6 +185,28 @@ void BulletWorld::Impl::BuildArm(const geometry::KinematicChain& chain, const Ve
   arm_dofs = n;
   SyncTransforms(arm);
   bodies.push_back(std::move(body));
+  // The island lists' room, grown with empty manifolds of a moving link's collider.
+  for (int k = 1; k <= n; ++k) {
+    if (const btCollisionObject* moving = arm->getLinkCollider(arm_link0 + k)) {
+      world->ReserveIslands(dispatcher.get(), moving, kPool);
+      break;
+    }
+  }
+  Reserve();
+}
+
+void BulletWorld::Impl::Reserve() {
+  int max_body_dofs = 0, delta_velocities = 0, max_links = 0, rows = 0;
+  for (int i = 0; i < world->getNumMultibodies(); ++i) {
+    const btMultiBody* body = world->getMultiBody(i);
+    max_body_dofs = std::max(max_body_dofs, body->getNumDofs() + 6);
+    delta_velocities += body->getNumDofs() + 6;
+    max_links = std::max(max_links, body->getNumLinks());
+  }
+  for (int i = 0; i < world->getNumMultiBodyConstraints(); ++i)
+    rows += world->getMultiBodyConstraint(i)->getNumRows();
+  solver->Reserve(internal::kContactPointsPerManifold * kPool, rows, max_body_dofs,
+                  delta_velocities, max_links);
 }
 
 void BulletWorld::Impl::Configure(btMultiBody* body) {

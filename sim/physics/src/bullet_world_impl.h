@@ -17,18 +17,18 @@
 #include <vector>
 
 #include "ajar/physics/bullet_world.h"
+#include "arm_self_collision.h"
+#include "preallocated_bullet.h"
 
 namespace ajar::physics {
 namespace internal {
 
 // Broadphase filter: Bullet's group/mask test plus pairs we exclude. (A multibody link collider
 // overrides checkCollideWithOverride and so ignores btCollisionObject::setIgnoreCollisionCheck.)
-// The arm's own links meet only as pairs of `self_checked` (the robot's self-collision filter,
-// geometry/self_collision.h): their colliders are in `self_colliders`.
+// The arm's own links never meet here (kGroupArm is not in their masks): ArmSelfCollision pairs
+// them (arm_self_collision.h).
 struct PairFilter : public btOverlapFilterCallback {
   std::set<std::pair<const void*, const void*>> ignored;
-  std::set<const void*> self_colliders;
-  std::set<std::pair<const void*, const void*>> self_checked;
   bool needBroadphaseCollision(btBroadphaseProxy* proxy0,
                                btBroadphaseProxy* proxy1) const override {
     const bool groups = (proxy0->m_collisionFilterGroup & proxy1->m_collisionFilterMask) != 0 &&
@@ -36,29 +36,28 @@ struct PairFilter : public btOverlapFilterCallback {
     if (!groups) return false;
     const void* a = proxy0->m_clientObject;
     const void* b = proxy1->m_clientObject;
-    const std::pair<const void*, const void*> pair{std::min(a, b), std::max(a, b)};
-    if (self_colliders.count(a) != 0 && self_colliders.count(b) != 0)
-      return self_checked.count(pair) != 0;
-    return ignored.count(pair) == 0;
+    return ignored.count({std::min(a, b), std::max(a, b)}) == 0;
   }
   void Ignore(const void* a, const void* b) { ignored.insert({std::min(a, b), std::max(a, b)}); }
-  void CheckSelfPair(const void* a, const void* b) {
-    self_checked.insert({std::min(a, b), std::max(a, b)});
-  }
 };
 
 }  // namespace internal
 
 struct BulletWorld::Impl {
+  // Bullet's default pools hold 4096 contact manifolds and 4096 pair algorithms, and setting them
+  // up was a tenth of a short episode's set-up. 512 cover every arm link against 60 objects at
+  // once; past that Bullet takes more from the heap. The solver and the island lists have room
+  // for as many manifolds (Reserve).
+  static constexpr int kPool = 512;
   double dt = 0;
   double time = 0;
   Eigen::Vector3d gravity_W = Eigen::Vector3d::Zero();
   // Declaration order is destruction order reversed: the world goes before what it points to.
   std::unique_ptr<btDefaultCollisionConfiguration> config;
-  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<internal::ArmDispatcher> dispatcher;  // the arm's own pairs too
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
+  std::unique_ptr<internal::PreallocatedSolver> solver;
+  std::unique_ptr<internal::PreallocatedWorld> world;
   internal::PairFilter pair_filter;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
@@ -118,6 +117,9 @@ struct BulletWorld::Impl {
                 std::unique_ptr<btMultiBody> body);
   // No hidden damping or speed clamp, gyroscopic terms on, awake.
   void Configure(btMultiBody* body);
+  // The solver's room for the bodies and constraints in the world now and kPool full manifolds
+  // of contacts (preallocated_bullet.h): after adding a body or a constraint.
+  void Reserve();
 };
 
 }  // namespace ajar::physics

@@ -81,10 +81,10 @@ class BulletWorld {
   void AddMobileArm(const geometry::KinematicChain& chain, const geometry::PlatformModel& platform,
                     const robot::MobileBaseSpec& base, const VectorJ& q0);
   /// Lets the arm's links collide with each other, the pairs `filter` checks (the robot's own
-  /// filter: the same pairs its planner checks). Without it the arm passes through itself. Call
-  /// after AddArm or AddMobileArm, once. Not for a real-time loop: whenever two links' boxes
-  /// start to overlap, Bullet allocates the pair's compound collision algorithm (the episode
-  /// leaves it off for that reason).
+  /// filter: the same pairs its planner checks; the others pass through each other). Without it
+  /// the arm passes through itself. Call after AddArm or AddMobileArm (again: replaces the pairs).
+  /// Allocates the pairs' storage here: a step in which two of them come near or touch takes
+  /// nothing from the heap (while Bullet's pools of 512 manifolds and algorithms last).
   void SetArmSelfCollision(const geometry::KinematicChain& chain,
                            const geometry::SelfCollisionFilter& filter);
   /// Gives the arm a wrist force/torque sensor with frame S at payload.X_LS in the last link; the
@@ -130,9 +130,9 @@ class BulletWorld {
   Eigen::Vector3d GraspForce_W() const;
   /// Distance between the end-effector point and the handle point, m (the grasp's violation).
   double GraspError_m() const;
-  /// Every pair of bodies in contact after the last step (the grasp is not a contact). The list
-  /// is the world's, refilled by each call (room for as many pairs as Bullet's manifold pool
-  /// holds is made once: a step's call allocates nothing).
+  /// Every pair of bodies in contact after the last step (the grasp is not a contact), two links
+  /// of the arm too. The list is the world's, refilled by each call (room for as many pairs as
+  /// Bullet's manifold pool holds is made once: a step's call allocates nothing).
   const std::vector<ContactReport>& Contacts() const;
   /// Pose of arm link `index` (0 = base, as in the chain) as Bullet reports it.
   Eigen::Isometry3d ArmLinkPose(int index) const;
