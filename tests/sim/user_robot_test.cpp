@@ -65,9 +65,10 @@ TEST_F(UserRobotTest, AtTheShippedStiffnessItOpensTheDefaultWorldsMechanisms) {
   }
 }
 
-// The test robot's world with its SRDF line taken out and its home straightened at the wrist
-// (J6 0 deg: link 5's cover and the flange overlap, a pair only the SRDF filters).
-std::string WorldWithoutSrdf(const std::string& home) {
+// The test robot's world with the home `home`, its SRDF line taken out unless `srdf` (a home
+// straightened at the wrist, J6 0 deg: link 5's cover and the flange overlap, a pair only the
+// SRDF filters).
+std::string WorldWithHome(const std::string& home, bool srdf) {
   std::ifstream in(UserRobotWorldPath());
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto replace = [&text](const std::string& from, const std::string& to) {
@@ -78,19 +79,24 @@ std::string WorldWithoutSrdf(const std::string& home) {
   const std::string folder = testing::SourcePath("tests/data/iiwa_spheres/config/");
   replace("urdf: ../", "urdf: " + folder + "../");
   replace("params: ../", "params: " + folder + "../");
-  const auto srdf = text.find("  srdf:");
-  text.erase(srdf, text.find('\n', srdf) - srdf + 1);
+  if (srdf) {
+    replace("srdf: ", "srdf: " + folder);
+  } else {
+    const auto line = text.find("  srdf:");
+    text.erase(line, text.find('\n', line) - line + 1);
+  }
   replace("home_deg: [0, -30, 0, -90, 0, 30, 0]", "home_deg: " + home);
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "ajar_iiwa_without_srdf.yaml").string();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            (srdf ? "ajar_iiwa_home.yaml" : "ajar_iiwa_without_srdf.yaml"))
+                               .string();
   std::ofstream(path) << text;
   return path;
 }
 
 TEST(UserRobotWorldTest, AHomeWhereTwoCheckedLinksOverlapIsAnErrorNamingThemAndTheDepth) {
   // Without the SRDF the wrist pair is checked; at J6 30 deg (the shipped home) it is apart.
-  EXPECT_NO_THROW(config::LoadWorldFile(WorldWithoutSrdf("[0, -30, 0, -90, 0, 30, 0]")));
-  const std::string path = WorldWithoutSrdf("[0, -30, 0, -90, 0, 0, 0]");
+  EXPECT_NO_THROW(config::LoadWorldFile(WorldWithHome("[0, -30, 0, -90, 0, 30, 0]", false)));
+  const std::string path = WorldWithHome("[0, -30, 0, -90, 0, 0, 0]", false);
   try {
     config::LoadWorldFile(path);
     ADD_FAILURE() << "expected a ConfigError";
@@ -111,6 +117,27 @@ TEST(UserRobotWorldTest, AHomeWhereTwoCheckedLinksOverlapIsAnErrorNamingThemAndT
                             return pair.reason == geometry::SelfPairReason::kSrdf;
                           }),
             1);
+}
+
+// In the episode the arm's links collide with each other, the pairs the robot's filter checks.
+// The pair its SRDF filters overlaps at the straightened home, and gets no contact: from there the
+// approach, which ends at the first contact, reaches each handle, and no episode diverges.
+TEST(UserRobotWorldTest, FromAHomeWhereTheFilteredWristPairOverlapsNoEpisodeDiverges) {
+  WorldSpec world = config::LoadWorldFile(WorldWithHome("[0, -30, 0, -90, 0, 0, 0]", true));
+  ASSERT_TRUE(world.robot.self_collision);
+  EpisodeOptions options;
+  options.start = EpisodeStart::kHome;
+  for (int m = 0; m < static_cast<int>(world.mechanisms.size()); ++m) {
+    config::MechanismSpec& mechanism = world.mechanisms[static_cast<std::size_t>(m)];
+    SCOPED_TRACE(mechanism.name);
+    mechanism.time_limit_s = 2.0;  // the approach and a start of the opening
+    const EpisodeResult r = RunEpisode(world, m, options);
+    // Handed over: the approach ran to the handle without a contact.
+    EXPECT_GT(r.time_s, 0) << r.reason << " (first contact '" << r.first_contact << "')";
+    EXPECT_EQ(r.reason.rfind("diverged", 0), std::string::npos) << r.reason;
+    EXPECT_EQ(r.first_contact.find("arm/iiwa_link_5 ~ arm/iiwa_link_7"), std::string::npos);
+    EXPECT_LT(r.max_grasp_error_m, 0.01);
+  }
 }
 
 }  // namespace

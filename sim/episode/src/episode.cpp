@@ -236,10 +236,11 @@ void Episode::Impl::Build(const VectorJ& q_start) {
   } else {
     sim->AddArm(chain, spec.X_WB, q_start);
   }
-  // The arm's links do not collide with each other here (BulletWorld::SetArmSelfCollision would
-  // let them): Bullet builds a compound-compound algorithm on the heap whenever two links' boxes
-  // start to overlap, which breaks the cycle's no-allocation contract. The planner and the start
-  // checks keep the arm clear of itself with the same filter.
+  // The arm's links collide with each other, the pairs the robot's filter checks (the planner's
+  // and the start checks' pairs; without a filter, all but adjacent links). Their storage is made
+  // here, so a step in which two links come near or touch allocates nothing.
+  sim->SetArmSelfCollision(chain, spec.self_collision ? *spec.self_collision
+                                                      : geometry::SelfCollisionFilter());
   if (sensor) sim->AddWristSensor(*sensor);
   for (const auto& furniture : world.furniture) sim->AddFurniture(furniture);
   for (const auto& m : world.mechanisms) sim->AddMechanism(m);

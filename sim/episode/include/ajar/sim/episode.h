@@ -59,8 +59,9 @@ struct EpisodeResult {
   double max_grasp_error_m = 0;  ///< largest gap the grasp constraint let open (solver accuracy)
   /// Smallest distance of any arm joint from either of its limits over the episode, deg.
   double min_joint_limit_margin_deg = 0;
-  /// Simulated time during which the arm touched anything (furniture, a mechanism's body) other
-  /// than through the grasp, and the largest such contact force.
+  /// Simulated time during which the arm touched anything (furniture, a mechanism's body, itself:
+  /// two links its self-collision filter checks) other than through the grasp, and the largest
+  /// such contact force.
   double arm_contact_time_s = 0;
   double max_contact_force_N = 0;
   std::string first_contact;  ///< "<body> ~ <body>" of the first contact, empty if none
