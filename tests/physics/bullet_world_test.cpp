@@ -552,8 +552,9 @@ TEST(BulletWorldTest, LinksComingNearAndTouchingAllocateNothing) {
     SCOPED_TRACE("three shapes a link");
     const auto folder = std::filesystem::temp_directory_path() / "ajar_many_shapes";
     std::filesystem::create_directories(folder);
-    std::ofstream(folder / "tetra.obj") << "v 0.04 0 -0.04\nv -0.04 0.04 -0.04\nv -0.04 -0.04 -0.04\n"
-                                           "v 0 0 0.05\nf 1 2 3\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+    std::ofstream(folder / "tetra.obj")
+        << "v 0.04 0 -0.04\nv -0.04 0.04 -0.04\nv -0.04 -0.04 -0.04\nv 0 0 0.05\n"
+           "f 1 2 3\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
     const std::string urdf = (folder / "many_shapes.urdf").string();
     std::ofstream(urdf) << kFoldingArmOfManyShapes;
     const geometry::KinematicChain chain = geometry::KinematicChain::FromUrdfFile(urdf, "l0", "ee");
