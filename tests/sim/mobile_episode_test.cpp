@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "ajar/config/world_file.h"
 #include "ajar/sim/episode.h"
@@ -107,6 +110,52 @@ TEST_F(MobileEpisodeTest, RunsAreBitIdentical) {
 //   force stands the base, and the crank turns once. The impact of that moment stays (one step at
 //   241 N, 99th percentile 128 N: asserted as it is so that a change shows). The 5 kg sash, which
 //   the commanded force held at 60 N too slowly, opens.
+// The UR5-class arm's servo is model-based (computed torque, w dt <= 0.1), so a light link's
+// inertia does not enter its stability: with its hand replaced by a bare 1.2 kg flange of
+// `inertia` kg m^2 about its axis (robot.tool; the grasp point on the flange's face), at the
+// shipped bandwidth and at the highest the reader takes at 1 kHz, no episode diverges, kicks the
+// handle at its start or loses the grasp.
+TEST(MobileServoTest, ABareLightFlangeNeitherDivergesNorKicksAtAnyBandwidth) {
+  for (const double inertia : {1e-3, 1e-5}) {
+    const std::string flange =
+        (std::filesystem::temp_directory_path() / "ajar_light_flange.urdf").string();
+    const double side = 0.5 * inertia;  // about the two axes across the flange
+    std::ofstream(flange) << "<robot name=\"light_flange\">\n"
+                             "  <link name=\"flange_plate\"><inertial><origin xyz=\"0 0 0.01\"/>"
+                             "<mass value=\"1.2\"/><inertia ixx=\""
+                          << side << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << side
+                          << "\" iyz=\"0\" izz=\"" << inertia
+                          << "\"/></inertial></link>\n"
+                             "  <joint name=\"face_joint\" type=\"fixed\"><parent link=\"flange_plate\"/>"
+                             "<child link=\"flange_face\"/><origin xyz=\"0 0 0.02\"/></joint>\n"
+                             "  <link name=\"flange_face\"/>\n</robot>\n";
+    const std::string path = testing::WriteWorldWith(
+        testing::MobileWorldPath(), "  model: ur5_mobile\n",
+        "  tool: {urdf: " + flange + ", grasp_link: flange_face}\n", "ajar_light_flange.yaml");
+    const WorldSpec shipped = LoadWorldFile(path);
+    ASSERT_TRUE(shipped.robot.tool);
+    for (const double bandwidth_hz :
+         {shipped.robot.servo.bandwidth_hz, 0.1 / (2 * M_PI * shipped.time_step_s)}) {
+      WorldSpec world = shipped;
+      world.robot.servo.bandwidth_hz = bandwidth_hz;
+      // (The microwave's handle is out of reach of the hand 0.14 m shorter from its task's base
+      // pose: the start's IK fails, no-ik.)
+      for (const char* name : {"cupboard_door", "drawer"}) {
+        const int m = *world.FindMechanism(name);
+        config::MechanismSpec& mechanism = world.mechanisms[static_cast<std::size_t>(m)];
+        SCOPED_TRACE(mechanism.name + ", " + std::to_string(inertia) + " kg m^2 at " +
+                     std::to_string(bandwidth_hz) + " Hz");
+        mechanism.time_limit_s = 2.0;  // long enough to diverge, short enough for the suite
+        const EpisodeResult r = RunEpisode(world, m, EpisodeOptions{});
+        EXPECT_EQ(r.reason.rfind("diverged", 0), std::string::npos) << r.reason;
+        EXPECT_GT(r.time_s, 1.0) << r.reason;
+        EXPECT_LE(r.start_peak_force_N, world.params.force_limit.limit_N);
+        EXPECT_LT(r.max_grasp_error_m, 0.01);
+      }
+    }
+  }
+}
+
 TEST(MobileKitchenTest, FromTheHandleEveryMechanismOpens) {
   const WorldSpec kitchen = LoadWorldFile(testing::SourcePath("worlds/kitchen_mobile.yaml"));
   for (std::size_t i = 0; i < kitchen.mechanisms.size(); ++i) {
