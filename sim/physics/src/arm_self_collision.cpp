@@ -52,15 +52,17 @@ void ArmSelfCollision::AddPair(const btCollisionObject* a, const btCollisionObje
   links_.push_back(link);
 }
 
-void ArmSelfCollision::Release(btCollisionDispatcher* dispatcher, ShapePair* pair) {
+void ArmSelfCollision::Release(btCollisionDispatcher* dispatcher, LinkPair* link,
+                               ShapePair* pair) {
   if (pair->algorithm == nullptr) return;
   pair->algorithm->~btCollisionAlgorithm();  // releases the manifold it made
   dispatcher->freeCollisionAlgorithm(pair->algorithm);
   pair->algorithm = nullptr;
+  --link->live;
 }
 
 void ArmSelfCollision::Dispatch(btCollisionDispatcher* dispatcher, const btDispatcherInfo& info) {
-  for (const LinkPair& link : links_) {
+  for (LinkPair& link : links_) {
     const btBroadphaseProxy* proxy_a = link.a->getBroadphaseHandle();
     const btBroadphaseProxy* proxy_b = link.b->getBroadphaseHandle();
     // The broadphase's boxes (this step's, grown by Bullet's contact threshold) first.
@@ -68,6 +70,7 @@ void ArmSelfCollision::Dispatch(btCollisionDispatcher* dispatcher, const btDispa
                       TestAabbAgainstAabb2(proxy_a->m_aabbMin, proxy_a->m_aabbMax,
                                            proxy_b->m_aabbMin, proxy_b->m_aabbMax) &&
                       dispatcher->needsCollision(link.a, link.b);
+    if (!near && link.live == 0) continue;  // apart, and nothing to release
     const btCollisionShape* shape_a = link.a->getCollisionShape();
     const btCollisionShape* shape_b = link.b->getCollisionShape();
     const btTransform& X_WA = link.a->getWorldTransform();
@@ -76,7 +79,7 @@ void ArmSelfCollision::Dispatch(btCollisionDispatcher* dispatcher, const btDispa
     for (int k = link.first; k < link.first + link.count; ++k) {
       ShapePair& pair = shapes_[static_cast<std::size_t>(k)];
       if (!near) {
-        Release(dispatcher, &pair);
+        Release(dispatcher, &link, &pair);
         continue;
       }
       btTransform X_AS, X_BT;
@@ -88,7 +91,7 @@ void ArmSelfCollision::Dispatch(btCollisionDispatcher* dispatcher, const btDispa
       child_a->getAabb(X_WS, min_a, max_a);
       child_b->getAabb(X_WT, min_b, max_b);
       if (!TestAabbAgainstAabb2(min_a - grow, max_a + grow, min_b, max_b)) {
-        Release(dispatcher, &pair);
+        Release(dispatcher, &link, &pair);
         continue;
       }
       // The wrappers as btCompoundCompoundCollisionAlgorithm makes them: the child's shape and
@@ -97,10 +100,12 @@ void ArmSelfCollision::Dispatch(btCollisionDispatcher* dispatcher, const btDispa
       const btCollisionObjectWrapper top_b(nullptr, shape_b, link.b, X_WB, -1, -1);
       const btCollisionObjectWrapper wrap_a(&top_a, child_a, link.a, X_WS, -1, pair.child_a);
       const btCollisionObjectWrapper wrap_b(&top_b, child_b, link.b, X_WT, -1, pair.child_b);
-      if (pair.algorithm == nullptr)
+      if (pair.algorithm == nullptr) {
         pair.algorithm =
             dispatcher->findAlgorithm(&wrap_a, &wrap_b, nullptr, BT_CONTACT_POINT_ALGORITHMS);
-      if (pair.algorithm == nullptr) continue;
+        if (pair.algorithm == nullptr) continue;
+        ++link.live;
+      }
       btManifoldResult result(&wrap_a, &wrap_b);
       result.setShapeIdentifiersA(-1, pair.child_a);
       result.setShapeIdentifiersB(-1, pair.child_b);
@@ -110,7 +115,10 @@ void ArmSelfCollision::Dispatch(btCollisionDispatcher* dispatcher, const btDispa
 }
 
 void ArmSelfCollision::Clear(btCollisionDispatcher* dispatcher) {
-  for (ShapePair& pair : shapes_) Release(dispatcher, &pair);
+  for (LinkPair& link : links_) {
+    for (int k = link.first; k < link.first + link.count; ++k)
+      Release(dispatcher, &link, &shapes_[static_cast<std::size_t>(k)]);
+  }
   shapes_.clear();
   links_.clear();
 }

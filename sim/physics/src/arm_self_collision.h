@@ -44,8 +44,9 @@ class ArmSelfCollision {
     const btCollisionObject* b = nullptr;
     btScalar threshold = 0;  // contact breaking threshold, as the dispatcher gives its manifolds
     int first = 0, count = 0;  // its shape pairs in shapes_
+    int live = 0;              // of them, those with an algorithm
   };
-  void Release(btCollisionDispatcher* dispatcher, ShapePair* pair);
+  void Release(btCollisionDispatcher* dispatcher, LinkPair* link, ShapePair* pair);
   std::vector<LinkPair> links_;
   std::vector<ShapePair> shapes_;
 };
