@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "ajar/config/world_file.h"
@@ -119,12 +120,23 @@ RobotCheckCommand::RobotCheckCommand(CLI::App* app) : world_path_(AJAR_DEFAULT_W
       check_->add_option("--ee-link", ee_link_, "With a URDF: the end-effector link (the grasp point)");
   check_->add_option("--srdf", srdf_path_, "With a URDF: its SRDF (MoveIt's disable_collisions)")
       ->check(CLI::ExistingFile);
+  CLI::Option* tool = check_->add_option(
+      "--tool", tool_,
+      "With a URDF: a tool on it (robot.tool, worlds/README.md): a shipped tool's name "
+      "(parallel_jaw) or a tool's URDF, in place of the links fixed below its mount");
+  check_->add_option("--tool-grasp-link", tool_grasp_link_,
+                     "With a tool's URDF: its link whose frame is the grasp point")
+      ->needs(tool);
+  check_->add_option("--mount-link", mount_link_,
+                     "With --tool: the robot's link the tool is fixed to (default: --ee-link)")
+      ->needs(tool);
   check_->add_option("--params", params_path_,
                      "With a URDF: the parameter file whose impedance is checked (default: the "
                      "shipped worlds/params/default.yaml)")
       ->check(CLI::ExistingFile);
   check_->add_option("--time-step", time_step_s_, "With a URDF: the world's time step, s")
       ->check(CLI::Range(1e-5, 0.1));
+  tool->needs("urdf");
   world->excludes("urdf");
   base->needs("urdf");
   ee->needs("urdf");
@@ -154,10 +166,31 @@ int RobotCheckCommand::Run() const {
     r.base_link = base_link_;
     r.ee_link = ee_link_;
     r.srdf_path = srdf_path_;
-    r.chain = geometry::KinematicChain::FromUrdfFile(urdf_path_, base_link_, ee_link_);
+    std::vector<std::string> links = geometry::UrdfLinkNames(urdf_path_);
+    if (tool_.empty()) {
+      r.chain = geometry::KinematicChain::FromUrdfFile(urdf_path_, base_link_, ee_link_);
+    } else {
+      r.tool = config::ShippedTool(tool_);
+      if (!r.tool) {
+        if (tool_grasp_link_.empty()) {
+          std::fprintf(stderr,
+                       "ajar robot check: --tool '%s' is not a shipped tool (%s); a tool's URDF "
+                       "needs --tool-grasp-link\n",
+                       tool_.c_str(), config::ShippedToolNames().c_str());
+          return kExitUsage;
+        }
+        r.tool = robot::ToolSpec{};
+        r.tool->mount.urdf_path = tool_;
+        r.tool->mount.grasp_link = tool_grasp_link_;
+      }
+      r.tool->mount_link = mount_link_.empty() ? ee_link_ : mount_link_;
+      r.chain = geometry::KinematicChain::FromUrdfFileWithTool(urdf_path_, base_link_,
+                                                               r.tool->mount_link, r.tool->mount);
+      const std::vector<std::string> tool_links = geometry::UrdfLinkNames(r.tool->mount.urdf_path);
+      links.insert(links.end(), tool_links.begin(), tool_links.end());
+    }
     std::vector<geometry::SrdfDisabledPair> srdf;
-    if (!srdf_path_.empty())
-      srdf = geometry::ReadSrdfDisabledCollisions(srdf_path_, geometry::UrdfLinkNames(urdf_path_));
+    if (!srdf_path_.empty()) srdf = geometry::ReadSrdfDisabledCollisions(srdf_path_, links);
     r.filter = std::make_shared<const geometry::SelfCollisionFilter>(
         geometry::SelfCollisionFilter::Compute(r.chain, srdf));
     const std::string params =

@@ -4,7 +4,7 @@
 //
 //   ajar robot check [--world FILE]                   the world's robot (default: the kitchen's)
 //   ajar robot check ROBOT.urdf --base-link B --ee-link E [--srdf FILE] [--params FILE]
-//                    [--time-step S]
+//                    [--time-step S] [--tool NAME_OR_URDF [--tool-grasp-link G] [--mount-link M]]
 //
 // Prints the chain (base to end-effector, the URDF links merged into each moving link), each
 // joint's type, limits, speed and effort, its smallest inertia 1/(M^-1)_ii and the joint
@@ -41,6 +41,9 @@ class RobotCheckCommand {
   std::string base_link_;
   std::string ee_link_;
   std::string srdf_path_;
+  std::string tool_;             // a shipped tool's name or a tool's URDF
+  std::string tool_grasp_link_;  // with a tool's URDF
+  std::string mount_link_;       // default: the end-effector link
   std::string params_path_;
   double time_step_s_ = 0.001;
 };

@@ -216,6 +216,32 @@ TEST(CliTest, RobotCheckReportsTheChainTheFilteredPairsAndTheStiffnessBound) {
   EXPECT_NE(out.text.find("no_such_link"), std::string::npos) << out.text;
 }
 
+TEST(CliTest, RobotCheckShowsATool) {
+  const std::string data = ajar::sim::testing::SourcePath("tests/data/iiwa_spheres/");
+  const std::string urdf = "robot check " + data + "urdf/iiwa_spheres.urdf --base-link iiwa_link_0 "
+                           "--ee-link iiwa_link_ee ";
+  Output out = Ajar(urdf + "--tool parallel_jaw");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_NE(out.text.find("tool: parallel_jaw on iiwa_link_ee"), std::string::npos) << out.text;
+  EXPECT_NE(out.text.find("with iiwa_link_ee, parallel_jaw_base, parallel_jaw_left_finger, "
+                          "parallel_jaw_right_finger, parallel_jaw_tcp"),
+            std::string::npos)
+      << out.text;
+  // The world form shows the world's tool.
+  out = Ajar("robot check --world " + data + "config/world_hand.yaml");
+  ASSERT_EQ(out.exit_code, 0) << out.text;
+  EXPECT_NE(out.text.find("tool: parallel_jaw on iiwa_link_ee"), std::string::npos) << out.text;
+  // A name ajar does not ship, without a grasp link, is a usage error; a grasp link the tool's
+  // URDF lacks, the input's.
+  EXPECT_EQ(Ajar(urdf + "--tool claw").exit_code, 2);
+  out = Ajar(urdf + "--tool " +
+             ajar::sim::testing::SourcePath("worlds/robots/tools/parallel_jaw.urdf") +
+             " --tool-grasp-link nope");
+  EXPECT_EQ(out.exit_code, 1) << out.text;
+  EXPECT_NE(out.text.find("grasp link 'nope' is not a link of the tool"), std::string::npos)
+      << out.text;
+}
+
 TEST(CliTest, RunDefaultsToTheKitchensFirstMechanismFromHome) {
   const Output out = Ajar("run --json");
   ASSERT_EQ(out.exit_code, 0) << out.text;

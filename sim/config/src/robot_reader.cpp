@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "ajar/config/data_dir.h"
+#include "ajar/config/world_file.h"
 #include "ajar/geometry/platform.h"
 #include "ajar/geometry/self_collision.h"
 #include "ajar/robot/robot_model.h"
@@ -44,16 +45,6 @@ constexpr ShippedRobot kShippedRobots[] = {
      "mobile_base", "ft_sensor", 0},
 };
 
-// Tools shipped in worlds/robots/tools, by name: their URDF and grasp link.
-struct ShippedTool {
-  const char* name;
-  const char* urdf;
-  const char* grasp_link;
-};
-constexpr ShippedTool kShippedTools[] = {
-    {"parallel_jaw", "parallel_jaw.urdf", "parallel_jaw_tcp"},
-};
-
 // `robot.tool`: a shipped tool's name, or a map with `model` or `urdf` (and `grasp_link`), and
 // where it goes, `mount_link` and `mount_pose` (by default the shipped arm's flange, or a URDF
 // robot's ee_link).
@@ -61,19 +52,16 @@ robot::ToolSpec ReadTool(YamlValue value, const RobotSpec& robot, const ShippedR
                          const std::string& world_path) {
   robot::ToolSpec tool;
   const auto shipped_tool = [&](const YamlValue& name_value, const std::string& name) {
-    std::string known;
-    for (const ShippedTool& t : kShippedTools) {
-      known += (known.empty() ? "'" : ", '") + std::string(t.name) + "'";
-      if (name != t.name) continue;
-      tool.model = name;
-      tool.mount.urdf_path =
-          (fs::path(DataDir()) / "robots" / "tools" / t.urdf).lexically_normal().string();
-      tool.mount.grasp_link = t.grasp_link;
-      return;
+    const std::optional<robot::ToolSpec> found = ShippedTool(name);
+    if (!found) {
+      const std::string known = ShippedToolNames();
+      name_value.Fail(ConfigProblem{"", name, "one of " + known,
+                                    "unknown tool '" + name + "', expected one of " + known +
+                                        " (or give 'urdf' and 'grasp_link')"});
     }
-    name_value.Fail(ConfigProblem{"", name, "one of " + known,
-                                  "unknown tool '" + name + "', expected one of " + known +
-                                      " (or give 'urdf' and 'grasp_link')"});
+    tool.model = found->model;
+    tool.mount.urdf_path = found->mount.urdf_path;
+    tool.mount.grasp_link = found->mount.grasp_link;
   };
   tool.mount_link = shipped ? shipped->flange_link : robot.ee_link;
   if (shipped) tool.mount.X_MT.translation() = Eigen::Vector3d(0, 0, shipped->flange_z_m);

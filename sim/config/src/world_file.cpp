@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "ajar/config/data_dir.h"
 #include "readers.h"
 
 namespace ajar::config {
@@ -99,6 +100,40 @@ WorldSpec LoadWorldFile(const std::string& path, const std::string& params_overr
   // Checked at the world's time step, which is the controllers' control period.
   w.params = LoadParamsFile(w.params_path, w.time_step_s);
   return w;
+}
+
+namespace {
+
+// Tools shipped in worlds/robots/tools, by name: their URDF and grasp link.
+struct ShippedToolFile {
+  const char* name;
+  const char* urdf;
+  const char* grasp_link;
+};
+constexpr ShippedToolFile kShippedTools[] = {
+    {"parallel_jaw", "parallel_jaw.urdf", "parallel_jaw_tcp"},
+};
+
+}  // namespace
+
+std::optional<robot::ToolSpec> ShippedTool(const std::string& name) {
+  for (const ShippedToolFile& t : kShippedTools) {
+    if (name != t.name) continue;
+    robot::ToolSpec tool;
+    tool.model = name;
+    tool.mount.urdf_path =
+        (fs::path(DataDir()) / "robots" / "tools" / t.urdf).lexically_normal().string();
+    tool.mount.grasp_link = t.grasp_link;
+    return tool;
+  }
+  return std::nullopt;
+}
+
+std::string ShippedToolNames() {
+  std::string known;
+  for (const ShippedToolFile& t : kShippedTools)
+    known += (known.empty() ? "'" : ", '") + std::string(t.name) + "'";
+  return known;
 }
 
 }  // namespace ajar::config

@@ -28,6 +28,13 @@ ParameterFile LoadParamsFile(const std::string& path,
 ParameterFile LoadParamsFromYaml(const std::string& yaml_text, const std::string& source_name,
                                  std::optional<double> control_period_s = std::nullopt);
 
+/// The tool ajar ships as `name` (robot.tool: worlds/robots/tools/, worlds/README.md): its model
+/// name, URDF (absolute) and grasp link, its mount left to the caller; nullopt for another name.
+std::optional<robot::ToolSpec> ShippedTool(const std::string& name);
+
+/// The names of the shipped tools, "'a', 'b'" (for messages).
+std::string ShippedToolNames();
+
 /// Reads a file holding only a `faults:` section (worlds/faults/*.yaml), for `ajar run --faults`.
 SensorFaults LoadFaultsFile(const std::string& path);
 
