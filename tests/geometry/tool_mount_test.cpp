@@ -87,7 +87,8 @@ ToolMount Mount(const std::string& tool_path, const std::string& grasp_link = "t
 TEST(ToolMountTest, TheToolTakesThePlaceOfTheHandBelowTheMount) {
   const std::string arm = WriteFile("ajar_tool_arm.urdf", kArmUrdf);
   const std::string tool = WriteFile("ajar_tool_tool.urdf", kToolUrdf);
-  const KinematicChain chain = KinematicChain::FromUrdfFileWithTool(arm, "base", "flange", Mount(tool));
+  const KinematicChain chain =
+      KinematicChain::FromUrdfFileWithTool(arm, "base", "flange", Mount(tool));
   ASSERT_EQ(chain.num_joints(), 1);
   const ChainLink& last = chain.links()[1];
   // link1 1 kg + t_base 0.6 kg + t_finger 0.1 kg; old_hand is gone.
@@ -145,7 +146,8 @@ TEST(ToolMountTest, RejectsToolsItCannotMountNamingTheToolsFile) {
                   "link 'link1' has the name of a link of the robot it is mounted on");
   std::string floating = kToolUrdf;
   floating.replace(floating.find("type=\"prismatic\""), 16, "type=\"floating\"");
-  ExpectToolError(arm, floating, "t_tcp", "joint 't_finger_joint': a tool's joints are held at zero");
+  ExpectToolError(arm, floating, "t_tcp",
+                  "joint 't_finger_joint': a tool's joints are held at zero");
 }
 
 }  // namespace

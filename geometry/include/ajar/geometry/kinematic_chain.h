@@ -88,8 +88,8 @@ struct Payload {
   Inertial inertial_S;
 };
 
-/// A tool fixed to a chain's tip link M (a world file's robot.tool): the root link T of its URDF sits
-/// at X_MT in M's frame, its links join the chain's last link, and the frame of its link
+/// A tool fixed to a chain's tip link M (a world file's robot.tool): the root link T of its URDF
+/// sits at X_MT in M's frame, its links join the chain's last link, and the frame of its link
 /// `grasp_link` is the end-effector E. A tool is rigid: joints inside it (fingers) are held at
 /// their zero.
 struct ToolMount {

@@ -22,8 +22,9 @@ ConfigCheck ValidateRobotForChain(const RobotSpec& robot, const geometry::Kinema
 /// cannot use; not checked against the seed and home (LoadRobotChain is).
 geometry::KinematicChain ReadRobotChain(const RobotSpec& robot);
 
-/// The robot's chain (ReadRobotChain), checked against its seed and home. Throws geometry::ModelError for a URDF
-/// it cannot use, ConfigError with ValidateRobotForChain's problem ("field 'robot.home_deg': ...").
+/// The robot's chain (ReadRobotChain), checked against its seed and home. Throws
+/// geometry::ModelError for a URDF it cannot use, ConfigError with ValidateRobotForChain's problem
+/// ("field 'robot.home_deg': ...").
 geometry::KinematicChain LoadRobotChain(const RobotSpec& robot);
 
 /// The platform of a mobile robot (robot.mobile_base set), from its URDF. Throws
