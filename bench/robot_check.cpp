@@ -166,10 +166,7 @@ int RobotCheckCommand::Run() const {
     r.base_link = base_link_;
     r.ee_link = ee_link_;
     r.srdf_path = srdf_path_;
-    std::vector<std::string> links = geometry::UrdfLinkNames(urdf_path_);
-    if (tool_.empty()) {
-      r.chain = geometry::KinematicChain::FromUrdfFile(urdf_path_, base_link_, ee_link_);
-    } else {
+    if (!tool_.empty()) {
       r.tool = config::ShippedTool(tool_);
       if (!r.tool) {
         if (tool_grasp_link_.empty()) {
@@ -184,13 +181,18 @@ int RobotCheckCommand::Run() const {
         r.tool->mount.grasp_link = tool_grasp_link_;
       }
       r.tool->mount_link = mount_link_.empty() ? ee_link_ : mount_link_;
-      r.chain = geometry::KinematicChain::FromUrdfFileWithTool(urdf_path_, base_link_,
-                                                               r.tool->mount_link, r.tool->mount);
-      const std::vector<std::string> tool_links = geometry::UrdfLinkNames(r.tool->mount.urdf_path);
-      links.insert(links.end(), tool_links.begin(), tool_links.end());
     }
+    // The robot as a world file would describe it: its chain and links as the world's reader
+    // takes them.
+    robot::RobotSpec spec;
+    spec.urdf_path = urdf_path_;
+    spec.base_link = base_link_;
+    spec.ee_link = ee_link_;
+    spec.tool = r.tool;
+    r.chain = robot::ReadRobotChain(spec);
     std::vector<geometry::SrdfDisabledPair> srdf;
-    if (!srdf_path_.empty()) srdf = geometry::ReadSrdfDisabledCollisions(srdf_path_, links);
+    if (!srdf_path_.empty())
+      srdf = geometry::ReadSrdfDisabledCollisions(srdf_path_, robot::RobotLinkNames(spec));
     r.filter = std::make_shared<const geometry::SelfCollisionFilter>(
         geometry::SelfCollisionFilter::Compute(r.chain, srdf));
     const std::string params =

@@ -136,13 +136,7 @@ void CheckAgainstChain(YamlMap& r, RobotSpec* robot) {
   std::vector<geometry::SrdfDisabledPair> srdf;
   if (!robot->srdf_path.empty()) {
     try {
-      std::vector<std::string> links = geometry::UrdfLinkNames(robot->urdf_path);
-      if (robot->tool) {
-        const std::vector<std::string> tool_links =
-            geometry::UrdfLinkNames(robot->tool->mount.urdf_path);
-        links.insert(links.end(), tool_links.begin(), tool_links.end());
-      }
-      srdf = geometry::ReadSrdfDisabledCollisions(robot->srdf_path, links);
+      srdf = geometry::ReadSrdfDisabledCollisions(robot->srdf_path, robot::RobotLinkNames(*robot));
     } catch (const geometry::ModelError& e) {
       r.Fail(ConfigProblem{"srdf", "", "an SRDF whose <disable_collisions> name links of the URDF",
                            e.what()});

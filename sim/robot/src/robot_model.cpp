@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "ajar/controller/config_error.h"
+#include "ajar/geometry/self_collision.h"
 #include "ajar/robot/start_grasp.h"
 
 namespace ajar::robot {
@@ -50,6 +52,15 @@ geometry::KinematicChain ReadRobotChain(const RobotSpec& robot) {
     return geometry::KinematicChain::FromUrdfFile(robot.urdf_path, robot.base_link, robot.ee_link);
   return geometry::KinematicChain::FromUrdfFileWithTool(robot.urdf_path, robot.base_link,
                                                         robot.tool->mount_link, robot.tool->mount);
+}
+
+std::vector<std::string> RobotLinkNames(const RobotSpec& robot) {
+  std::vector<std::string> links = geometry::UrdfLinkNames(robot.urdf_path);
+  if (robot.tool) {
+    const std::vector<std::string> tool = geometry::UrdfLinkNames(robot.tool->mount.urdf_path);
+    links.insert(links.end(), tool.begin(), tool.end());
+  }
+  return links;
 }
 
 geometry::KinematicChain LoadRobotChain(const RobotSpec& robot) {

@@ -5,6 +5,7 @@
 // the file and the line; these name the field only.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/geometry/platform.h"
@@ -21,6 +22,10 @@ ConfigCheck ValidateRobotForChain(const RobotSpec& robot, const geometry::Kinema
 /// grasp link. Throws geometry::ModelError (naming the robot's or the tool's file) for a model it
 /// cannot use; not checked against the seed and home (LoadRobotChain is).
 geometry::KinematicChain ReadRobotChain(const RobotSpec& robot);
+
+/// The link names of the robot's URDF and of its tool's: the links its SRDF may name. Throws
+/// geometry::ModelError for a URDF it cannot read.
+std::vector<std::string> RobotLinkNames(const RobotSpec& robot);
 
 /// The robot's chain (ReadRobotChain), checked against its seed and home. Throws
 /// geometry::ModelError for a URDF it cannot use, ConfigError with ValidateRobotForChain's problem
