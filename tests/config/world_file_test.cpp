@@ -676,6 +676,41 @@ TEST(ParamsFileTest, AjarsAdditionsAreOffWhenAbsentAndTrueOrFalse) {
   }
 }
 
+// joint.forearm_clearance (ajar's addition) is an optional section: absent, off; given, both of its
+// fields, each named when wrong or missing.
+TEST(ParamsFileTest, TheForearmClearanceIsAnOptionalSectionWithBothFields) {
+  std::ifstream in(SourcePath("worlds/params/default.yaml"));
+  const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const ParameterFile on = LoadParamsFromYaml(shipped, "shipped.yaml");
+  EXPECT_DOUBLE_EQ(on.joint.clearance_gain_per_s, 10);
+  EXPECT_DOUBLE_EQ(on.joint.clearance_free_angle_rad, 45 * M_PI / 180);
+  const auto at = shipped.find("  forearm_clearance:");
+  ASSERT_NE(at, std::string::npos);
+  const auto end = shipped.find("free_angle_deg: 45", at);
+  ASSERT_NE(end, std::string::npos);
+  std::string off = shipped;
+  off.erase(at, shipped.find('\n', end) - at + 1);
+  EXPECT_EQ(LoadParamsFromYaml(off, "paper.yaml").joint.clearance_gain_per_s, 0);
+
+  std::string no_angle = shipped;
+  no_angle.erase(end, shipped.find('\n', end) - end);
+  try {
+    LoadParamsFromYaml(no_angle, "bad.yaml");
+    ADD_FAILURE() << "accepted a forearm_clearance without its free angle";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(e.field().find("joint.forearm_clearance.free_angle"), std::string::npos) << e.what();
+  }
+  std::string negative = shipped;
+  negative.replace(negative.find("gain_per_s: 10"), 14, "gain_per_s: -1");
+  try {
+    LoadParamsFromYaml(negative, "bad.yaml");
+    ADD_FAILURE() << "accepted a negative clearance gain";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.field(), "joint.forearm_clearance.gain_per_s") << e.what();
+    EXPECT_EQ(e.value(), "-1") << e.what();
+  }
+}
+
 // The reader's errors carry their parts, not only the sentence.
 TEST_F(BadWorldTest, TheErrorNamesFileLineFieldValueAndExpectation) {
   const std::string from = "    mass_kg: 3.0\n    damping_Nms", to = "    mass_kg: -3.0\n    damping_Nms";

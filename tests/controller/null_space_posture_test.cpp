@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <Eigen/LU>
 
 #include "test_util.h"
@@ -115,6 +117,114 @@ TEST(NullSpacePostureTest, ZeroGainSwitchesItOff) {
   const VectorJ u = NullSpacePostureVelocity(Vec({0.9, -0.9, 0.9, 0.5}), CoupledJacobian(),
                                              Vec({1, 2, 3, 4}), limits, params);
   EXPECT_TRUE(NearEach(u, VectorJ::Zero(4), 0));
+}
+
+// Forearm clearance (ajar's addition): w_clear = -sum_k theta_k grad theta_k. A toy point whose
+// position from the hand joint 0 moves along y and joint 1 along z: J_EP = [[0,0],[1,0],[0,1]].
+ForearmPoint ToyPoint(const Eigen::Vector3d& p_EP_W) {
+  ForearmPoint point;
+  point.p_EP_W = p_EP_W;
+  point.J_EP = Jacobian3::Zero(3, 2);
+  point.J_EP(1, 0) = 1;
+  point.J_EP(2, 1) = 1;
+  return point;
+}
+
+TEST(ForearmClearanceTest, ValueByHand) {
+  const Eigen::Vector3d d_hat(0, 1, 0);
+  // At (0.5, 0, 0), theta = pi/2: joint 0 moves the point along y, so d theta / d q0 = -1/0.5 = -2
+  // and -theta grad theta = (pi/2 * 2, 0) = (pi, 0).
+  const ForearmPoint across = ToyPoint({0.5, 0, 0});
+  EXPECT_TRUE(NearEach(ForearmClearanceGradient(&across, 1, d_hat, 0, 2), Vec({M_PI, 0}), 1e-15));
+  // At (0.2, 0.2, 0), theta = pi/4 = atan2(0.2, 0.2 + q0): d theta / d q0 = -0.2 / 0.08 = -2.5, so
+  // -theta grad theta = (pi/4 * 2.5, 0). Two points add.
+  const ForearmPoint points[] = {across, ToyPoint({0.2, 0.2, 0})};
+  EXPECT_TRUE(NearEach(ForearmClearanceGradient(points, 2, d_hat, 0, 2),
+                       Vec({M_PI + 0.625 * M_PI, 0}), 1e-14));
+  // Joint 1 moves the points along z, which leaves both angles unchanged at first order. Only
+  // d_hat's direction counts, not its length.
+  EXPECT_TRUE(NearEach(ForearmClearanceGradient(&across, 1, 3 * d_hat, 0, 2), Vec({M_PI, 0}), 1e-15));
+}
+
+// With a free angle theta_0 only the excess counts: -(theta - theta_0) grad theta.
+TEST(ForearmClearanceTest, AFreeAngleLeavesAPointWithinItAloneAndCountsOnlyTheExcess) {
+  const Eigen::Vector3d d_hat(0, 1, 0);
+  const ForearmPoint across = ToyPoint({0.5, 0, 0});  // theta = pi/2, d theta / d q0 = -2
+  // theta_0 = pi/3: (pi/2 - pi/3) * 2 = pi/3.
+  EXPECT_TRUE(NearEach(ForearmClearanceGradient(&across, 1, d_hat, M_PI / 3, 2),
+                       Vec({M_PI / 3, 0}), 1e-15));
+  const ForearmPoint near = ToyPoint({0.2, 0.2, 0});  // theta = pi/4 < pi/3: left alone
+  EXPECT_TRUE(NearEach(ForearmClearanceGradient(&near, 1, d_hat, M_PI / 3, 2), Vec({0, 0}), 0));
+}
+
+TEST(ForearmClearanceTest, NothingAlongTheMotionAtTheHandOrWithoutADirection) {
+  const ForearmPoint ahead = ToyPoint({0, 0.3, 0});    // theta = 0: already where it should be
+  const ForearmPoint behind = ToyPoint({0, -0.3, 0});  // theta = pi: no way round is preferred
+  const ForearmPoint at_hand = ToyPoint({0, 0, 0});
+  for (const ForearmPoint* point : {&ahead, &behind, &at_hand}) {
+    EXPECT_TRUE(NearEach(ForearmClearanceGradient(point, 1, {0, 1, 0}, 0, 2), Vec({0, 0}), 0));
+  }
+  const ForearmPoint across = ToyPoint({0.5, 0, 0});
+  EXPECT_TRUE(NearEach(ForearmClearanceGradient(&across, 1, {0, 0, 0}, 0, 2), Vec({0, 0}), 0));
+}
+
+// The clearance objective goes through the posture term's projection and speed bound: with
+// uniform stiffness P projects onto null(J_p) = span(0, 0, 1, -1).
+TEST(ForearmClearanceTest, JoinsThePostureTermForceFreeAndBounded) {
+  const JointLimits limits{Vec({-1, -1, -1, -1}), Vec({1, 1, 1, 1})};
+  const VectorJ q_mid = VectorJ::Zero(4);  // eq. (9)'s own w is zero here
+  const VectorJ K = VectorJ::Ones(4);
+  const VectorJ w_clear = Vec({1, 0, 0, 0.5});
+  NullSpacePostureParams params{.gain_per_s = 1, .pinv_damping = 0, .max_speed_rad_per_s = 1e9,
+                                .clearance_gain_per_s = 2};
+  // k_clear w_clear = (2, 0, 0, 1); its part along (0, 0, 1, -1)/sqrt(2) is -1/sqrt(2), so
+  // P (2, 0, 0, 1) = (0, 0, -0.5, 0.5).
+  const VectorJ u = NullSpacePostureVelocity(q_mid, CoupledJacobian(), K, limits, params, w_clear);
+  EXPECT_TRUE(NearEach(u, Vec({0, 0, -0.5, 0.5}), 1e-15));
+  params.max_speed_rad_per_s = 0.25;
+  EXPECT_TRUE(NearEach(
+      NullSpacePostureVelocity(q_mid, CoupledJacobian(), K, limits, params, w_clear),
+      Vec({0, 0, -0.25, 0.25}), 1e-15));
+  // Off (k_clear 0), w_clear is not read: the posture term is what it was, bit for bit.
+  params.clearance_gain_per_s = 0;
+  const VectorJ q = Vec({0.2, 0, 0.5, 0});
+  EXPECT_TRUE(NearEach(NullSpacePostureVelocity(q, CoupledJacobian(), K, limits, params, w_clear),
+                       NullSpacePostureVelocity(q, CoupledJacobian(), K, limits, params), 0));
+}
+
+// Near a limit the clearance fades out, direction kept: it slows within 0.2 rad of the limit of a
+// joint it moves towards and stops 0.07 rad short, so that it never pins a set-point at a limit.
+TEST(ForearmClearanceTest, FadesOutAsAJointItMovesComesNearItsLimit) {
+  const JointLimits limits{Vec({-1, -1, -1, -1}), Vec({1, 1, 1, 1})};
+  const VectorJ K = VectorJ::Ones(4);
+  const VectorJ w_clear = Vec({1, 0, 0, 0.5});  // projected and scaled by 2: (0, 0, -0.5, 0.5)
+  const NullSpacePostureParams params{.gain_per_s = 0, .pinv_damping = 0,
+                                      .max_speed_rad_per_s = 1e9, .clearance_gain_per_s = 2};
+  const auto u_at = [&](double q3) {
+    return NullSpacePostureVelocity(Vec({0, 0, 0, q3}), CoupledJacobian(), K, limits, params,
+                                    w_clear);
+  };
+  EXPECT_TRUE(NearEach(u_at(0.8), Vec({0, 0, -0.5, 0.5}), 1e-15));  // 0.2 rad of room: full
+  // 0.135 rad of room: (0.135 - 0.07) / (0.2 - 0.07) = 0.5.
+  EXPECT_TRUE(NearEach(u_at(0.865), Vec({0, 0, -0.25, 0.25}), 1e-14));
+  EXPECT_TRUE(NearEach(u_at(0.95), Vec({0, 0, 0, 0}), 0));  // within 0.07 rad: stopped
+}
+
+TEST(ForearmClearanceTest, ANegativeGainOrAFreeAngleOutsideZeroToPiIsRejected) {
+  NullSpacePostureParams params{.gain_per_s = 1, .pinv_damping = 0, .max_speed_rad_per_s = 1,
+                                .clearance_gain_per_s = -1};
+  ConfigCheck problem = params.Validate();
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(problem->field, "clearance_gain_per_s");
+  params.clearance_gain_per_s = 1;
+  for (const double angle : {-0.1, M_PI, std::nan("")}) {
+    params.clearance_free_angle_rad = angle;
+    problem = params.Validate();
+    ASSERT_TRUE(problem.has_value()) << angle;
+    EXPECT_EQ(problem->field, "clearance_free_angle_rad");
+  }
+  params.clearance_free_angle_rad = M_PI / 4;
+  EXPECT_FALSE(params.Validate().has_value());
 }
 
 }  // namespace

@@ -55,5 +55,35 @@ TEST(RandomMechanismE2eTest, JointLawOpensAtLeast90PercentOf50Seeds) {
   EXPECT_GE(opened, 45) << "fewer than 90% of the random mechanisms opened";
 }
 
+// The forearm clearance (joint.forearm_clearance, ajar's addition) on a bare flange: the test robot
+// (tests/data/iiwa_spheres) holds a door's handle with its wrist 13 cm away, and without the
+// clearance its forearm (link 5) meets the turning panel, which pinches the handle between hand
+// and arm at hundreds of N while the joint torques show the limit. Three drawn doors where that
+// happens (seeds outside every suite's range): with the shipped file the forearm turns off the
+// panel, the door opens, nothing of the arm touches it and the handle force stays within 110 %
+// of the limit.
+TEST(RandomMechanismE2eTest, ABareFlangesForearmTurnsOffTheSwingingPanel) {
+  const WorldSpec world =
+      LoadWorldFile(sim::testing::SourcePath("tests/data/iiwa_spheres/config/world.yaml"));
+  ASSERT_GT(world.params.joint.clearance_gain_per_s, 0) << "the shipped file turns it on";
+  const RandomMechanismRanges ranges = ShippedRandomMechanismRanges();
+  for (const std::uint64_t seed : {830016u, 830039u, 830063u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const RandomMechanism drawn = DrawRandomMechanism(seed, ranges, world);
+    WorldSpec with = RandomMechanismWorld(world, drawn);
+    const EpisodeResult r = RunEpisode(with, 0, EpisodeOptions{});
+    EXPECT_TRUE(r.success) << r.reason;
+    EXPECT_EQ(r.first_contact, "");
+    EXPECT_LE(r.peak_force_N, 1.1 * world.params.force_limit.limit_N);
+
+    WorldSpec without = with;
+    without.params.joint.clearance_gain_per_s = 0;
+    const EpisodeResult off = RunEpisode(without, 0, EpisodeOptions{});
+    EXPECT_NE(off.first_contact.find("iiwa_link_5 ~ mechanism/"), std::string::npos)
+        << off.first_contact;
+    EXPECT_GT(off.peak_force_N, 2 * world.params.force_limit.limit_N);
+  }
+}
+
 }  // namespace
 }  // namespace ajar::scenario

@@ -32,6 +32,9 @@ joint:                        # eqs. (6)-(7)
   kappa_d_N_per_s: 200
   k_cor_per_s: 200           # on the transmitted force: 50 left it 20-80 deg off d_hat on cranks
   measured_torque: true       # ajar's addition: act on the force the hand transmits
+  forearm_clearance:          # ajar's addition: turn the forearm about the held hand towards d_hat,
+    gain_per_s: 10            # off a door's turning panel (null_space's projection and speed)
+    free_angle_deg: 45        # a forearm point within 45 deg of d_hat is left alone
 follow:                       # the baseline: eqs. (4)-(5) on the Cartesian set-point, q_d by IK
   nu_d_m_per_s: 0.1
   k_cor_per_s: 50

@@ -232,6 +232,12 @@ ParameterFile ReadParams(YamlMap top, std::optional<double> control_period_s) {
     p.joint.kappa_d_N_per_s = j.Number("kappa_d_N_per_s", 1e-6, 1e5);
     p.joint.k_cor_per_s = j.Number("k_cor_per_s", 0, 1e4);
     p.joint.measured_torque = j.Has("measured_torque") && j.Boolean("measured_torque");
+    if (j.Has("forearm_clearance")) {
+      YamlMap c = j.Map("forearm_clearance");
+      p.joint.clearance_gain_per_s = c.Number("gain_per_s", 0, 1e3);
+      p.joint.clearance_free_angle_rad = c.Angle("free_angle", 0, 179.9 * kDegToRad);
+      c.Finish();
+    }
     j.Finish();
   }
   p.follow = ReadCartesianLaw(top.Map("follow"));

@@ -74,6 +74,8 @@ controller::JointSetpointParams JointLaw(const ControllerParams& params) {
   law.measured_torque = params.joint.measured_torque;
   law.force_limit = params.force_limit;
   law.null_space = NullSpaceLaw(params);
+  law.null_space.clearance_gain_per_s = params.joint.clearance_gain_per_s;
+  law.null_space.clearance_free_angle_rad = params.joint.clearance_free_angle_rad;
   return law;
 }
 
@@ -281,6 +283,8 @@ ConfigCheck ValidateControllerParams(const ControllerParams& params,
       InFile(JointLaw(params).Validate(), "",
              {{"kappa_d_N_per_s", "joint.kappa_d_N_per_s"},
               {"k_cor_per_s", "joint.k_cor_per_s"},
+              {"null_space.clearance_gain_per_s", "joint.forearm_clearance.gain_per_s"},
+              {"null_space.clearance_free_angle_rad", "joint.forearm_clearance.free_angle_deg"},
               {"null_space.pinv_damping", "pinv_damping"}}),
       InFile(FollowLaw(params).Validate(), "",
              {{"cartesian.nu_d_m_per_s", "follow.nu_d_m_per_s"},

@@ -31,8 +31,18 @@ SetpointRobotController::SetpointRobotController(ControllerKind kind,
   const int n = chain.num_joints();
   J_.resize(6, n);
   J_d_.resize(6, n);
+  J_point_.resize(6, n);
   q_d_.resize(n);
   tau_ext_ = VectorJ::Zero(n);
+  w_clear_ = VectorJ::Zero(n);
+  // The forearm: the joints n-2, n-3, n-4 (the LWR's wrist, mid-forearm and elbow), never the
+  // shoulder's first joint, which the held hand cannot move.
+  if (kind == ControllerKind::kJoint && params.joint.clearance_gain_per_s > 0) {
+    for (int k = n - 2; k >= 1 && num_forearm_points_ < kForearmPoints; --k) {
+      forearm_[num_forearm_points_].J_EP.resize(3, n);
+      ++num_forearm_points_;
+    }
+  }
 }
 
 void SetpointRobotController::Start(const RobotState& state, const TaskHint& hint) {
@@ -67,7 +77,20 @@ void SetpointRobotController::Update(const RobotState& state, RobotCommand* comm
       geometry::GravityTorques(chain_, data_, gravity_W_, &tau_ext_);
       tau_ext_ = state.tau_J_Nm - tau_ext_;
     }
-    joint_law_.Compute(state.q, q_d_, J_, explore_W, tau_ext_, &command_);
+    if (num_forearm_points_ > 0) {
+      // Forearm point k sits on link k, the parent of joint k (n - 2 - i for the i-th point).
+      const int n = chain_.num_joints();
+      for (int i = 0; i < num_forearm_points_; ++i) {
+        const int k = n - 2 - i;
+        geometry::PointJacobian(chain_, data_, k, data_.p_WJ[k], &J_point_);
+        forearm_[i].p_EP_W = data_.p_WJ[k] - data_.X_WE.translation();
+        forearm_[i].J_EP = J_point_.topRows<3>() - J_.topRows<3>();
+      }
+      w_clear_ = controller::ForearmClearanceGradient(
+          forearm_, num_forearm_points_, explore_W,
+          joint_law_.params().null_space.clearance_free_angle_rad, n);
+    }
+    joint_law_.Compute(state.q, q_d_, J_, explore_W, tau_ext_, &command_, w_clear_);
   } else {
     geometry::ForwardKinematics(chain_, X_WB_, q_d_, &data_d_);
     geometry::EndEffectorJacobian(chain_, data_d_, &J_d_);

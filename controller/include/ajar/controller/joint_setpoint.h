@@ -8,7 +8,8 @@
 // the static hand force points along the estimated tangent and grows at rate kappa_d (N/s) until
 // the mechanism moves; under joint compliance that force is *not* along the Cartesian set-point
 // offset, which is why the Cartesian baseline (follow_setpoint.h) fails on heavy mechanisms.
-// s is the force-limit scale (force_limit.h), u_null the posture term (null_space_posture.h).
+// s is the force-limit scale (force_limit.h), u_null the posture term (null_space_posture.h, with
+// its forearm clearance objective when asked for).
 //
 // ajar's addition (not in the paper; off unless asked for, so the law above is eqs. (6)-(7)):
 // measured_torque: the force the law acts on is what the hand transmits, estimated from the joint
@@ -61,10 +62,11 @@ class JointSetpointController {
 
   /// q, q_d: measured and virtual joint positions; J_WE: Jacobian at q; d_hat_W: unit estimate;
   /// tau_ext: measured joint torques less the model's gravity torques, N m (n x 1; read only
-  /// with measured_torque).
+  /// with measured_torque); w_clear: the forearm clearance gradient (null_space_posture.h, read
+  /// only with null_space.clearance_gain_per_s > 0).
   void Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
-               const Eigen::Vector3d& d_hat_W, const VectorJ& tau_ext,
-               SetpointCommand* command) const;
+               const Eigen::Vector3d& d_hat_W, const VectorJ& tau_ext, SetpointCommand* command,
+               const VectorJ& w_clear = VectorJ()) const;
 
   const JointSetpointParams& params() const { return params_; }
 

@@ -27,11 +27,31 @@ struct NullSpacePostureParams {
   /// Largest joint speed of the term, rad/s (> 0): u_null is scaled down, direction kept, so a start
   /// far from mid-range does not whip the arm (self-motion is force-free only statically).
   double max_speed_rad_per_s = 0;
+  /// k_clear, 1/s, of the forearm clearance objective (>= 0; 0, the default, switches it off).
+  double clearance_gain_per_s = 0;
+  /// theta_0, rad, the angle off d_hat within which a forearm point is left alone ([0, pi)).
+  double clearance_free_angle_rad = 0;
   ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
-/// u_null (rad/s, n x 1) at configuration q. stiffness: diag(K_q) (n x 1, > 0).
+/// u_null (rad/s, n x 1) at configuration q. stiffness: diag(K_q) (n x 1, > 0). w_clear: the
+/// forearm clearance gradient (rad, n x 1), read only when params.clearance_gain_per_s > 0.
 VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const VectorJ& stiffness,
-                                 const JointLimits& limits, const NullSpacePostureParams& params);
+                                 const JointLimits& limits, const NullSpacePostureParams& params,
+                                 const VectorJ& w_clear = VectorJ());
+
+/// One forearm point for ForearmClearanceGradient: where it is and its Jacobian relative to the
+/// hand's, J_p(point) - J_p(E) (3 x n, m/rad), both at the measured configuration.
+struct ForearmPoint {
+  Eigen::Vector3d p_EP_W = Eigen::Vector3d::Zero();  ///< from the hand E to the point P, m, in W
+  Jacobian3 J_EP;                                    ///< d p_EP_W / d q
+};
+
+/// w_clear = -sum_k max(theta_k - free_angle_rad, 0) grad theta_k with theta_k =
+/// angle(p_EP_k, d_hat_W) (rad, n x 1; see above). A point at the hand, a point exactly opposite
+/// d_hat (no way round is preferred), or a d_hat of zero length adds nothing.
+VectorJ ForearmClearanceGradient(const ForearmPoint* points, int num_points,
+                                 const Eigen::Vector3d& d_hat_W, double free_angle_rad,
+                                 Eigen::Index num_joints);
 
 }  // namespace ajar::controller

@@ -52,6 +52,11 @@ struct JointLawParams {
   double k_cor_per_s = 0;      ///< k_cor (>= 0)
   /// ajar's addition (controller/joint_setpoint.h); absent from the file: off (eqs. (6)-(7)).
   bool measured_torque = false;
+  /// `joint.forearm_clearance`, ajar's addition: the forearm clearance objective the joint law adds
+  /// to its null-space posture term (controller/null_space_posture.h). Absent from the file: a
+  /// gain of 0, off.
+  double clearance_gain_per_s = 0;       ///< k_clear (>= 0)
+  double clearance_free_angle_rad = 0;   ///< theta_0 ([0, pi))
 };
 
 /// `follow:` and `mobile.cartesian:`, the gains of eqs. (4)-(5).

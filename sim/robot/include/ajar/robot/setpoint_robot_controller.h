@@ -4,7 +4,8 @@
 //   -> estimator (Sec. 2.1) on v_WE = J_p qdot; before any motion, the start-up direction search
 //      (direction_search.h, joint law only) may sweep the guess
 //   -> set-point law: eqs. (6)-(7) (`joint`; with joint.measured_torque on the joint torque
-//      sensors' tau_J - g(q)) or the baseline (`follow`); q_d += u dt
+//      sensors' tau_J - g(q), with joint.forearm_clearance turning the forearm towards d_hat)
+//      or the baseline (`follow`); q_d += u dt
 //   -> q_d to the robot's joint impedance layer, tau = K_q (q_d - q) - D_q qdot + g(q), which runs
 //      inside the robot (sim/joint_layers.h), as the LWR's does: the controller sets its set-point
 // It uses only the robot's own model (geometry/) and the laws (controller/): no simulator.
@@ -14,6 +15,7 @@
 #include "ajar/controller/direction_search.h"
 #include "ajar/controller/follow_setpoint.h"
 #include "ajar/controller/joint_setpoint.h"
+#include "ajar/controller/null_space_posture.h"
 #include "ajar/controller/stall_monitor.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/robot/controller_params.h"
@@ -58,6 +60,13 @@ class SetpointRobotController final : public RobotController {
   controller::Jacobian6 J_, J_d_;
   VectorJ q_d_;
   VectorJ tau_ext_;  // measured joint torques less the model's gravity torques (measured_torque)
+  // The forearm points of the joint law's clearance objective (joint.forearm_clearance): the
+  // origins of the joints before the last (kForearmPoints of them, the wrist first).
+  static constexpr int kForearmPoints = 3;
+  int num_forearm_points_ = 0;
+  controller::ForearmPoint forearm_[kForearmPoints];
+  controller::Jacobian6 J_point_;
+  VectorJ w_clear_;
   Eigen::Vector3d p_WE_start_ = Eigen::Vector3d::Zero();  // hand position at Start(), model
   controller::SetpointCommand command_;
   ControllerTelemetry telemetry_;
