@@ -10,6 +10,7 @@
 #include "ajar/controller/joint_limit_quality.h"
 #include "ajar/controller/joint_setpoint.h"
 #include "ajar/controller/linear_algebra.h"
+#include "ajar/controller/null_space_posture.h"
 #include "allocation_counter.h"
 #include "test_util.h"
 
@@ -45,8 +46,19 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
                                            .pinv_damping = 0.01,
                                            .measured_torque = true,  // ajar's addition too
                                            .force_limit = {.limit_N = 40, .band_N = 5},
-                                           .null_space = {.gain_per_s = 0.5, .pinv_damping = 0.01, .max_speed_rad_per_s = 1e9}},
+                                           .null_space = {.gain_per_s = 0.5,
+                                                          .pinv_damping = 0.01,
+                                                          .max_speed_rad_per_s = 1e9,
+                                                          .clearance_gain_per_s = 2,  // and this
+                                                          .clearance_free_angle_rad = 0.3}},
                                           K, limits);
+  // Three forearm points, as SetpointRobotController makes them.
+  ForearmPoint forearm[3];
+  for (int k = 0; k < 3; ++k) {
+    forearm[k].p_EP_W = Eigen::Vector3d(0.1 * (k + 1), -0.05 * k, 0.2);
+    forearm[k].J_EP = ArmJacobian(0.02 * k).topRows<3>();
+  }
+  VectorJ w_clear(n);
   const FollowSetpointController follow_law(
       {.cartesian = {.nu_d_m_per_s = 0.05, .k_cor_per_s = 2, .pinv_damping = 0.01},
        .force_limit = {.limit_N = 40, .band_N = 5},
@@ -78,7 +90,8 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
   for (int cycle = 0; cycle < 20; ++cycle) {
     const Eigen::Vector3d v_WE(0.02 + 0.001 * cycle, 0.01, -0.005);
     const ConstraintEstimate& estimate = estimator.Update(v_WE);
-    joint_law.Compute(q, q_d, J_WE, estimate.d_hat_W, g, &joint_command);
+    w_clear = ForearmClearanceGradient(forearm, 3, estimate.d_hat_W, 0.3, n);
+    joint_law.Compute(q, q_d, J_WE, estimate.d_hat_W, g, &joint_command, w_clear);
     IntegrateSetpoint(joint_command.u, 0.001, limits, 0.05, &q_d);
     JointImpedance(q, qdot, q_d, g, M, impedance, &torque_command);
     follow_law.Compute(q, q_d, J_WE, J_WE_d, p_WE, p_WE_d, estimate.d_hat_W, &follow_command);
@@ -90,6 +103,7 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
   // The cycle really ran: finite, non-trivial outputs.
   EXPECT_TRUE(estimator.estimate().valid());
   EXPECT_GT(joint_command.u.norm(), 0);
+  EXPECT_GT(w_clear.norm(), 0);
   EXPECT_GT(follow_command.u.norm(), 0);
   EXPECT_GT(torque_command.tau_Nm.norm(), 0);
   EXPECT_TRUE(joint_command.u.allFinite() && follow_command.u.allFinite() &&
