@@ -25,7 +25,8 @@ JointSetpointController::JointSetpointController(const JointSetpointParams& para
 
 void JointSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
                                       const Eigen::Vector3d& d_hat_W, const VectorJ& tau_ext,
-                                      SetpointCommand* command, const VectorJ& w_clear) const {
+                                      SetpointCommand* command, const VectorJ& w_clear,
+                                      double hand_speed_m_per_s) const {
   const Eigen::Index n = q.size();
   // The wrench's angular part is zero (point grasp, Sec. 2), so J^T [f, 0] = J_p^T f.
   const Jacobian3 J_p = J_WE.topRows<3>();
@@ -71,7 +72,8 @@ void JointSetpointController::Compute(const VectorJ& q, const VectorJ& q_d, cons
   }
 
   command->u_null =
-      NullSpacePostureVelocity(q, J_p, stiffness_, limits_, params_.null_space, w_clear);
+      NullSpacePostureVelocity(q, J_p, stiffness_, limits_, params_.null_space, w_clear,
+                               hand_speed_m_per_s);
   command->u = command->u_exp + command->u_cor + command->u_null;
 }
 

@@ -17,7 +17,7 @@ constexpr double kClearanceStopRad = 0.07;
 
 VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const VectorJ& stiffness,
                                  const JointLimits& limits, const NullSpacePostureParams& params,
-                                 const VectorJ& w_clear) {
+                                 const VectorJ& w_clear, double hand_speed_m_per_s) {
   const Eigen::Index n = q.size();
   VectorJ u_null = VectorJ::Zero(n);
   const bool clearance = params.clearance_gain_per_s > 0 && w_clear.size() == n;
@@ -59,7 +59,8 @@ VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const V
   }
   if (clearance) {
     VectorJ u_clear = params.clearance_gain_per_s * project(w_clear);
-    bound(&u_clear, params.max_speed_rad_per_s);
+    bound(&u_clear, std::max(params.max_speed_rad_per_s,
+                             hand_speed_m_per_s / params.clearance_turn_radius_m));
     // Eq. (9)'s pull is weak near a limit and the clearance may drive a joint into it, where the
     // pinned set-point ends the episode at-limit. The whole term (its direction kept, so still
     // force-free) fades out as a joint it moves towards its limit comes within kSlowDown of it,
@@ -118,6 +119,8 @@ ConfigCheck NullSpacePostureParams::Validate() const {
       CheckNonNegative("gain_per_s", gain_per_s),
       CheckNonNegative("clearance_gain_per_s", clearance_gain_per_s),
       CheckFreeAngle(clearance_free_angle_rad),
+      clearance_gain_per_s > 0 ? CheckPositive("clearance_turn_radius_m", clearance_turn_radius_m)
+                               : std::nullopt,
       CheckNonNegative("pinv_damping", pinv_damping),
       CheckPositive("max_speed_rad_per_s", max_speed_rad_per_s),
   });

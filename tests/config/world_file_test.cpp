@@ -676,20 +676,23 @@ TEST(ParamsFileTest, AjarsAdditionsAreOffWhenAbsentAndTrueOrFalse) {
   }
 }
 
-// joint.forearm_clearance (ajar's addition) is an optional section: absent, off; given, both of its
+// joint.forearm_clearance (ajar's addition) is an optional section: absent, off; given, all of its
 // fields, each named when wrong or missing.
-TEST(ParamsFileTest, TheForearmClearanceIsAnOptionalSectionWithBothFields) {
+TEST(ParamsFileTest, TheForearmClearanceIsAnOptionalSectionWithAllItsFields) {
   std::ifstream in(SourcePath("worlds/params/default.yaml"));
   const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const ParameterFile on = LoadParamsFromYaml(shipped, "shipped.yaml");
   EXPECT_DOUBLE_EQ(on.joint.clearance_gain_per_s, 10);
   EXPECT_DOUBLE_EQ(on.joint.clearance_free_angle_rad, 45 * M_PI / 180);
+  EXPECT_DOUBLE_EQ(on.joint.clearance_turn_radius_m, 0.3);
   const auto at = shipped.find("  forearm_clearance:");
   ASSERT_NE(at, std::string::npos);
   const auto end = shipped.find("free_angle_deg: 45", at);
   ASSERT_NE(end, std::string::npos);
+  const auto last = shipped.find("turn_radius_m: 0.3", at);
+  ASSERT_NE(last, std::string::npos);
   std::string off = shipped;
-  off.erase(at, shipped.find('\n', end) - at + 1);
+  off.erase(at, shipped.find('\n', last) - at + 1);
   EXPECT_EQ(LoadParamsFromYaml(off, "paper.yaml").joint.clearance_gain_per_s, 0);
 
   std::string no_angle = shipped;

@@ -50,7 +50,8 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
                                                           .pinv_damping = 0.01,
                                                           .max_speed_rad_per_s = 1e9,
                                                           .clearance_gain_per_s = 2,  // and this
-                                                          .clearance_free_angle_rad = 0.3}},
+                                                          .clearance_free_angle_rad = 0.3,
+                                                          .clearance_turn_radius_m = 0.3}},
                                           K, limits);
   // Three forearm points, as SetpointRobotController makes them.
   ForearmPoint forearm[3];
@@ -91,7 +92,7 @@ TEST(ControlCycleAllocTest, FullCycleAllocatesNothing) {
     const Eigen::Vector3d v_WE(0.02 + 0.001 * cycle, 0.01, -0.005);
     const ConstraintEstimate& estimate = estimator.Update(v_WE);
     w_clear = ForearmClearanceGradient(forearm, 3, estimate.d_hat_W, 0.3, n);
-    joint_law.Compute(q, q_d, J_WE, estimate.d_hat_W, g, &joint_command, w_clear);
+    joint_law.Compute(q, q_d, J_WE, estimate.d_hat_W, g, &joint_command, w_clear, v_WE.norm());
     IntegrateSetpoint(joint_command.u, 0.001, limits, 0.05, &q_d);
     JointImpedance(q, qdot, q_d, g, M, impedance, &torque_command);
     follow_law.Compute(q, q_d, J_WE, J_WE_d, p_WE, p_WE_d, estimate.d_hat_W, &follow_command);

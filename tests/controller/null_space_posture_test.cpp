@@ -176,7 +176,8 @@ TEST(ForearmClearanceTest, JoinsThePostureTermForceFreeAndBounded) {
   const VectorJ K = VectorJ::Ones(4);
   const VectorJ w_clear = Vec({1, 0, 0, 0.5});
   NullSpacePostureParams params{.gain_per_s = 1, .pinv_damping = 0, .max_speed_rad_per_s = 1e9,
-                                .clearance_gain_per_s = 2};
+                                .clearance_gain_per_s = 2, .clearance_free_angle_rad = 0,
+                                .clearance_turn_radius_m = 0.3};
   // k_clear w_clear = (2, 0, 0, 1); its part along (0, 0, 1, -1)/sqrt(2) is -1/sqrt(2), so
   // P (2, 0, 0, 1) = (0, 0, -0.5, 0.5).
   const VectorJ u = NullSpacePostureVelocity(q_mid, CoupledJacobian(), K, limits, params, w_clear);
@@ -185,6 +186,17 @@ TEST(ForearmClearanceTest, JoinsThePostureTermForceFreeAndBounded) {
   EXPECT_TRUE(NearEach(
       NullSpacePostureVelocity(q_mid, CoupledJacobian(), K, limits, params, w_clear),
       Vec({0, 0, -0.25, 0.25}), 1e-15));
+  // A hand moving at 0.09 m/s turns a 0.3 m panel at 0.3 rad/s: the bound rises to that.
+  EXPECT_TRUE(NearEach(
+      NullSpacePostureVelocity(q_mid, CoupledJacobian(), K, limits, params, w_clear, 0.09),
+      Vec({0, 0, -0.3, 0.3}), 1e-15));
+  // Eq. (9)'s term keeps its own bound whatever the hand's speed: at q = (0, 0, 0.9, 0), w = -q and
+  // P w = (0, 0, -0.45, 0.45), scaled to 0.25 rad/s.
+  params.clearance_gain_per_s = 0;
+  EXPECT_TRUE(NearEach(NullSpacePostureVelocity(Vec({0, 0, 0.9, 0}), CoupledJacobian(), K, limits,
+                                                params, w_clear, 0.09),
+                       Vec({0, 0, -0.25, 0.25}), 1e-15));
+  params.clearance_gain_per_s = 2;
   // Off (k_clear 0), w_clear is not read: the posture term is what it was, bit for bit.
   params.clearance_gain_per_s = 0;
   const VectorJ q = Vec({0.2, 0, 0.5, 0});
@@ -199,7 +211,8 @@ TEST(ForearmClearanceTest, FadesOutAsAJointItMovesComesNearItsLimit) {
   const VectorJ K = VectorJ::Ones(4);
   const VectorJ w_clear = Vec({1, 0, 0, 0.5});  // projected and scaled by 2: (0, 0, -0.5, 0.5)
   const NullSpacePostureParams params{.gain_per_s = 0, .pinv_damping = 0,
-                                      .max_speed_rad_per_s = 1e9, .clearance_gain_per_s = 2};
+                                      .max_speed_rad_per_s = 1e9, .clearance_gain_per_s = 2,
+                                      .clearance_free_angle_rad = 0, .clearance_turn_radius_m = 0.3};
   const auto u_at = [&](double q3) {
     return NullSpacePostureVelocity(Vec({0, 0, 0, q3}), CoupledJacobian(), K, limits, params,
                                     w_clear);
@@ -224,6 +237,10 @@ TEST(ForearmClearanceTest, ANegativeGainOrAFreeAngleOutsideZeroToPiIsRejected) {
     EXPECT_EQ(problem->field, "clearance_free_angle_rad");
   }
   params.clearance_free_angle_rad = M_PI / 4;
+  problem = params.Validate();
+  ASSERT_TRUE(problem.has_value()) << "with clearance on, its turn radius must be > 0";
+  EXPECT_EQ(problem->field, "clearance_turn_radius_m");
+  params.clearance_turn_radius_m = 0.3;
   EXPECT_FALSE(params.Validate().has_value());
 }
 

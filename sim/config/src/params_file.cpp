@@ -236,6 +236,7 @@ ParameterFile ReadParams(YamlMap top, std::optional<double> control_period_s) {
       YamlMap c = j.Map("forearm_clearance");
       p.joint.clearance_gain_per_s = c.Number("gain_per_s", 0, 1e3);
       p.joint.clearance_free_angle_rad = c.Angle("free_angle", 0, 179.9 * kDegToRad);
+      p.joint.clearance_turn_radius_m = c.Number("turn_radius_m", 1e-3, 100);
       c.Finish();
     }
     j.Finish();

@@ -76,6 +76,7 @@ controller::JointSetpointParams JointLaw(const ControllerParams& params) {
   law.null_space = NullSpaceLaw(params);
   law.null_space.clearance_gain_per_s = params.joint.clearance_gain_per_s;
   law.null_space.clearance_free_angle_rad = params.joint.clearance_free_angle_rad;
+  law.null_space.clearance_turn_radius_m = params.joint.clearance_turn_radius_m;
   return law;
 }
 
@@ -285,6 +286,7 @@ ConfigCheck ValidateControllerParams(const ControllerParams& params,
               {"k_cor_per_s", "joint.k_cor_per_s"},
               {"null_space.clearance_gain_per_s", "joint.forearm_clearance.gain_per_s"},
               {"null_space.clearance_free_angle_rad", "joint.forearm_clearance.free_angle_deg"},
+              {"null_space.clearance_turn_radius_m", "joint.forearm_clearance.turn_radius_m"},
               {"null_space.pinv_damping", "pinv_damping"}}),
       InFile(FollowLaw(params).Validate(), "",
              {{"cartesian.nu_d_m_per_s", "follow.nu_d_m_per_s"},

@@ -90,7 +90,7 @@ void SetpointRobotController::Update(const RobotState& state, RobotCommand* comm
           forearm_, num_forearm_points_, explore_W,
           joint_law_.params().null_space.clearance_free_angle_rad, n);
     }
-    joint_law_.Compute(state.q, q_d_, J_, explore_W, tau_ext_, &command_, w_clear_);
+    joint_law_.Compute(state.q, q_d_, J_, explore_W, tau_ext_, &command_, w_clear_, v_WE.norm());
   } else {
     geometry::ForwardKinematics(chain_, X_WB_, q_d_, &data_d_);
     geometry::EndEffectorJacobian(chain_, data_d_, &J_d_);

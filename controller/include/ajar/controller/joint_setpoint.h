@@ -62,11 +62,11 @@ class JointSetpointController {
 
   /// q, q_d: measured and virtual joint positions; J_WE: Jacobian at q; d_hat_W: unit estimate;
   /// tau_ext: measured joint torques less the model's gravity torques, N m (n x 1; read only
-  /// with measured_torque); w_clear: the forearm clearance gradient (null_space_posture.h, read
-  /// only with null_space.clearance_gain_per_s > 0).
+  /// with measured_torque); w_clear, hand_speed_m_per_s: the forearm clearance's gradient and the
+  /// hand's speed (null_space_posture.h, read only with null_space.clearance_gain_per_s > 0).
   void Compute(const VectorJ& q, const VectorJ& q_d, const Jacobian6& J_WE,
                const Eigen::Vector3d& d_hat_W, const VectorJ& tau_ext, SetpointCommand* command,
-               const VectorJ& w_clear = VectorJ()) const;
+               const VectorJ& w_clear = VectorJ(), double hand_speed_m_per_s = 0) const;
 
   const JointSetpointParams& params() const { return params_; }
 

@@ -22,7 +22,9 @@
 //   u_clear = k_clear P w_clear,   w_clear = -sum_k e_k grad theta_k,
 //   e_k = max(theta_k - theta_0, 0)
 // (unit rad), theta_k the angle at the hand E between the way to forearm point k and the direction
-// of motion d_hat. It descends sum_k e_k^2 / 2: a point more than theta_0 off d_hat is turned about
+// of motion d_hat; bounded at max(max_speed, |v_hand| / r_turn), as fast as the hand's speed turns a
+// panel of radius r_turn about its hinge (a door that swings faster than max_speed outruns a
+// forearm held to it; a hand at rest, a start, keeps the posture term's gentleness). It descends sum_k e_k^2 / 2: a point more than theta_0 off d_hat is turned about
 // the held hand towards the side the hand moves to. A door's or drawer's panel lies behind its
 // handle across d_hat (the handle moves along the panel's normal) and turns with it as the door
 // opens; a forearm left where the grasp put it meets the turning panel and pinches the handle
@@ -46,14 +48,18 @@ struct NullSpacePostureParams {
   double clearance_gain_per_s = 0;
   /// theta_0, rad, the angle off d_hat within which a forearm point is left alone ([0, pi)).
   double clearance_free_angle_rad = 0;
+  /// r_turn, m, of the clearance's speed bound |v_hand| / r_turn (> 0 with clearance_gain_per_s).
+  double clearance_turn_radius_m = 0;
   ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
 /// u_null (rad/s, n x 1) at configuration q. stiffness: diag(K_q) (n x 1, > 0). w_clear: the
-/// forearm clearance gradient (rad, n x 1), read only when params.clearance_gain_per_s > 0.
+/// forearm clearance gradient (rad, n x 1) and hand_speed_m_per_s the hand's speed |v_WE|, both
+/// read only when params.clearance_gain_per_s > 0.
 VectorJ NullSpacePostureVelocity(const VectorJ& q, const Jacobian3& J_p, const VectorJ& stiffness,
                                  const JointLimits& limits, const NullSpacePostureParams& params,
-                                 const VectorJ& w_clear = VectorJ());
+                                 const VectorJ& w_clear = VectorJ(),
+                                 double hand_speed_m_per_s = 0);
 
 /// One forearm point for ForearmClearanceGradient: where it is and its Jacobian relative to the
 /// hand's, J_p(point) - J_p(E) (3 x n, m/rad), both at the measured configuration.

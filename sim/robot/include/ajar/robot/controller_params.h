@@ -57,6 +57,7 @@ struct JointLawParams {
   /// gain of 0, off.
   double clearance_gain_per_s = 0;       ///< k_clear (>= 0)
   double clearance_free_angle_rad = 0;   ///< theta_0 ([0, pi))
+  double clearance_turn_radius_m = 0;    ///< r_turn of its speed bound (> 0 with the section)
 };
 
 /// `follow:` and `mobile.cartesian:`, the gains of eqs. (4)-(5).
