@@ -684,12 +684,12 @@ TEST(ParamsFileTest, TheForearmClearanceIsAnOptionalSectionWithAllItsFields) {
   const ParameterFile on = LoadParamsFromYaml(shipped, "shipped.yaml");
   EXPECT_DOUBLE_EQ(on.joint.clearance_gain_per_s, 10);
   EXPECT_DOUBLE_EQ(on.joint.clearance_free_angle_rad, 45 * M_PI / 180);
-  EXPECT_DOUBLE_EQ(on.joint.clearance_turn_radius_m, 0.3);
+  EXPECT_DOUBLE_EQ(on.joint.clearance_turn_radius_m, 0.5);
   const auto at = shipped.find("  forearm_clearance:");
   ASSERT_NE(at, std::string::npos);
   const auto end = shipped.find("free_angle_deg: 45", at);
   ASSERT_NE(end, std::string::npos);
-  const auto last = shipped.find("turn_radius_m: 0.3", at);
+  const auto last = shipped.find("turn_radius_m: 0.5", at);
   ASSERT_NE(last, std::string::npos);
   std::string off = shipped;
   off.erase(at, shipped.find('\n', last) - at + 1);

@@ -35,7 +35,7 @@ joint:                        # eqs. (6)-(7)
   forearm_clearance:          # ajar's addition: turn the forearm about the held hand towards d_hat,
     gain_per_s: 10            # off a door's turning panel (null_space's projection and speed)
     free_angle_deg: 45        # a forearm point within 45 deg of d_hat is left alone
-    turn_radius_m: 0.3        # as fast as the hand's speed turns a 0.3 m panel (>= 10 deg/s)
+    turn_radius_m: 0.5        # as fast as the hand's speed turns a 0.5 m panel (>= 10 deg/s)
 follow:                       # the baseline: eqs. (4)-(5) on the Cartesian set-point, q_d by IK
   nu_d_m_per_s: 0.1
   k_cor_per_s: 50
