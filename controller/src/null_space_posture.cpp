@@ -88,17 +88,18 @@ VectorJ ForearmClearanceGradient(const ForearmPoint* points, int num_points,
   for (int k = 0; k < num_points; ++k) {
     const double l = points[k].p_EP_W.norm();
     if (l == 0) continue;
-    const Eigen::Vector3d e = points[k].p_EP_W / l;
-    // d theta = -(d_perp / (l sin theta)) . d p_EP, with d_perp = d - e (e.d) of length sin theta.
-    const Eigen::Vector3d d_perp = d - e * e.dot(d);
+    const Eigen::Vector3d toward_P = points[k].p_EP_W / l;  // unit
+    // d theta = -(d_perp / (l sin theta)) . d p_EP, with d_perp = d - toward_P (toward_P . d) of
+    // length sin theta.
+    const Eigen::Vector3d d_perp = d - toward_P * toward_P.dot(d);
     const double sin_theta = d_perp.norm();
-    const double theta = std::atan2(sin_theta, e.dot(d));
+    const double theta = std::atan2(sin_theta, toward_P.dot(d));
     if (theta <= free_angle_rad) continue;
     // Exactly opposite d_hat the way round is not defined (d_perp is rounding noise): nothing
     // rather than a push in a random direction. Near theta = 0 (free angle 0) the ratio -> 1.
     if (sin_theta < 1e-9 && theta > 1) continue;
     const double excess_over_sin = sin_theta < 1e-9 ? 1.0 : (theta - free_angle_rad) / sin_theta;
-    // -e_k grad theta_k = (e_k / sin theta) J_EP^T d_perp / l.
+    // -excess grad theta = (excess / sin theta) J_EP^T d_perp / l.
     w.noalias() += points[k].J_EP.transpose() * (d_perp * (excess_over_sin / l));
   }
   return w;
