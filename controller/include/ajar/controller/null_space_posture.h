@@ -18,21 +18,21 @@
 // uniform.) With lambda > 0 in (A A^T + lambda^2 I) the force-freedom holds up to O(lambda^2).
 //
 // ajar's addition, forearm clearance (clearance_gain_per_s; 0, off; the joint law's only): a second
-// objective, projected the same way and bounded by the same speed on its own,
+// objective, projected the same way and bounded on its own,
 //   u_clear = k_clear P w_clear,   w_clear = -sum_k e_k grad theta_k,
-//   e_k = max(theta_k - theta_0, 0)
-// (unit rad), theta_k the angle at the hand E between the way to forearm point k and the direction
-// of motion d_hat; bounded at max(max_speed, |v_hand| / r_turn), as fast as the hand's speed turns a
-// panel of radius r_turn about its hinge (a door that swings faster than max_speed outruns a
-// forearm held to it; a hand at rest, a start, keeps the posture term's gentleness). It descends sum_k e_k^2 / 2: a point more than theta_0 off d_hat is turned about
-// the held hand towards the side the hand moves to. A door's or drawer's panel lies behind its
-// handle across d_hat (the handle moves along the panel's normal) and turns with it as the door
-// opens; a forearm left where the grasp put it meets the turning panel and pinches the handle
-// between hand and arm, a squeeze the joint torques barely see (a bare flange puts the wrist 13 cm
-// from the handle). theta_0 leaves a forearm that is already clear alone (a drawer's pull, a
-// crank's arm). Near a joint limit it drives towards, the term fades out (direction kept), so that
-// it never pins a set-point at the limit. The caller works out w_clear from its kinematics
-// (ForearmClearanceGradient below).
+//   e_k = max(theta_k - theta_0, 0)   (unit rad),
+// theta_k the angle at the hand E between the way to forearm point k and the direction of motion
+// d_hat. It descends sum_k e_k^2 / 2: a point more than theta_0 off d_hat is turned about the held
+// hand towards the side the hand moves to. A door's or drawer's panel lies behind its handle across
+// d_hat (the handle moves along the panel's normal) and turns with it as the door opens; a forearm
+// left where the grasp put it meets the turning panel and pinches the handle between hand and arm,
+// a squeeze the joint torques barely see (a bare flange puts the wrist 13 cm from the handle).
+// theta_0 leaves a forearm that is already clear alone (a drawer's pull, a crank's arm).
+// Its bound is max(max_speed, |v_hand| / r_turn): as fast as the hand's speed turns a panel of
+// radius r_turn about its hinge (a door swinging faster than max_speed outruns a forearm held to
+// it), and the posture term's gentleness while the hand is at rest (a start). Near a joint limit it
+// drives towards, the term fades out (direction kept), so that it never pins a set-point at the
+// limit. The caller works out w_clear from its kinematics (ForearmClearanceGradient below).
 #include "ajar/controller/config_error.h"
 #include "ajar/controller/types.h"
 
