@@ -56,6 +56,35 @@ MechanismSpec Slider(const Eigen::Vector3d& axis_W, double mass_kg, double frict
   return s;
 }
 
+// The LWR's pose of the held-slider tests, its hand over the slider's handle.
+VectorJ HoldingPose() {
+  VectorJ q(7);
+  q << 0.0, 0.6, 0.0, 1.2, 0.0, -0.4, 0.0;
+  return q;
+}
+
+// A 4 kg vertical slider whose handle is the hand of `chain` at HoldingPose().
+MechanismSpec SliderAtTheHand(const geometry::KinematicChain& chain) {
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), HoldingPose(), &data);
+  MechanismSpec slider = Slider(Eigen::Vector3d::UnitZ(), 4.0, 0.0);
+  slider.p_WH = data.X_WE.translation();
+  slider.SetBox(Eigen::Vector3d(0.2, 0.2, 0.2),
+                Eigen::Isometry3d(Eigen::Translation3d(slider.p_WH + Eigen::Vector3d(0.15, 0, 0))),
+                4.0);
+  return slider;
+}
+
+// One step of an arm (base at the origin) whose torques carry only itself, g(q).
+void StepCarryingItself(const geometry::KinematicChain& chain, BulletWorld* world) {
+  geometry::KinematicsData data(chain);
+  VectorJ g(chain.num_joints());
+  geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), world->ReadArm().q, &data);
+  geometry::GravityTorques(chain, data, kGravity, &g);
+  world->SetArmTorques(g);
+  world->Step();
+}
+
 TEST(BulletWorldTest, ArmLinkPosesMatchTheKinematicModel) {
   const geometry::KinematicChain chain = LoadLwr();
   const int n = chain.num_joints();
@@ -114,17 +143,10 @@ TEST(BulletWorldTest, UncompensatedArmFalls) {
 TEST(BulletWorldTest, GraspForceIsTheForceTheRobotAppliesToTheHandle) {
   const geometry::KinematicChain chain = LoadLwr();
   const int n = chain.num_joints();
-  VectorJ q0(n);
-  q0 << 0.0, 0.6, 0.0, 1.2, 0.0, -0.4, 0.0;
   geometry::KinematicsData data(chain);
-  geometry::ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q0, &data);
-  MechanismSpec slider = Slider(Eigen::Vector3d::UnitZ(), 4.0, 0.0);
-  slider.p_WH = data.X_WE.translation();
-  slider.SetBox(Eigen::Vector3d(0.2, 0.2, 0.2),
-                Eigen::Isometry3d(Eigen::Translation3d(slider.p_WH + Eigen::Vector3d(0.15, 0, 0))), 4.0);
   BulletWorld world(kGravity, kDt);
-  world.AddArm(chain, Eigen::Isometry3d::Identity(), q0);
-  const int index = world.AddMechanism(slider);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), HoldingPose());
+  const int index = world.AddMechanism(SliderAtTheHand(chain));
   world.Grasp(index);
   const Eigen::Vector3d weight_support_W(0, 0, 4.0 * 9.81);
   geometry::Jacobian6 J(6, n);
@@ -140,6 +162,59 @@ TEST(BulletWorldTest, GraspForceIsTheForceTheRobotAppliesToTheHandle) {
       << world.GraspForce_W().transpose();
   EXPECT_LT(std::abs(world.ReadMechanism(index).q), 1e-4);
   EXPECT_LT(world.GraspError_m(), 1e-4);
+}
+
+// A 4 kg vertical slider on its closed stop (lower = 0), held by a hand whose arm carries only
+// itself, g(q): the stop's spring carries the weight at the closed pose, q = 0, so once the grasp
+// wakes the slider nothing sinks and the hand carries nothing, from the first step.
+TEST(BulletWorldTest, AMechanismRestsOnItsClosedStopAtTheClosedPose) {
+  const geometry::KinematicChain chain = LoadLwr();
+  MechanismSpec sash = SliderAtTheHand(chain);
+  sash.lower = 0;
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), HoldingPose());
+  const int index = world.AddMechanism(sash);
+  world.Grasp(index);
+  double largest_grasp_force_N = 0;
+  for (int step = 0; step < 500; ++step) {
+    StepCarryingItself(chain, &world);
+    ASSERT_NEAR(world.ReadMechanism(index).q, 0.0, 1e-8) << "step " << step;
+    largest_grasp_force_N = std::max(largest_grasp_force_N, world.GraspForce_W().norm());
+  }
+  EXPECT_LT(largest_grasp_force_N, 0.05);  // against 39 N of weight
+  EXPECT_LT(world.GraspError_m(), 1e-6);
+}
+
+// The same held slider let fall 1 cm onto its closed stop, at 0.3 m/s. A rigid stop would halt
+// slider and arm within one 1 ms step; this one's damping, engaged within the last millimetre,
+// spreads the landing over several steps, does not throw the slider back up, and it ends where
+// the spring holds the weight.
+TEST(BulletWorldTest, AHeldMechanismLandsOnItsStopOverSeveralStepsWithoutABounce) {
+  const geometry::KinematicChain chain = LoadLwr();
+  MechanismSpec sash = SliderAtTheHand(chain);
+  sash.lower = -0.01;
+  BulletWorld world(kGravity, kDt);
+  world.AddArm(chain, Eigen::Isometry3d::Identity(), HoldingPose());
+  const int index = world.AddMechanism(sash);
+  world.Grasp(index);
+  double top_speed = 0;  // falling
+  int top_step = -1, stopped_step = -1;
+  double largest_rebound = 0;  // upward speed after the top speed
+  for (int step = 0; step < 1500; ++step) {
+    StepCarryingItself(chain, &world);
+    const MechanismState s = world.ReadMechanism(index);
+    if (stopped_step < 0 && -s.qdot > top_speed) {
+      top_speed = -s.qdot;
+      top_step = step;
+    }
+    if (top_step >= 0 && stopped_step < 0 && -s.qdot < 0.1 * top_speed) stopped_step = step;
+    if (stopped_step >= 0) largest_rebound = std::max(largest_rebound, s.qdot);
+  }
+  EXPECT_GT(top_speed, 0.2);  // it fell, with the arm
+  ASSERT_GE(stopped_step, 0);
+  EXPECT_GE(stopped_step - top_step, 3);
+  EXPECT_LT(largest_rebound, 0.01 * top_speed);
+  EXPECT_NEAR(world.ReadMechanism(index).q, sash.lower - 4.0 * 9.81 / 5e5, 1e-6);
 }
 
 TEST(BulletWorldTest, PrismaticJointSlidesAlongItsAxisWithCoulombFriction) {

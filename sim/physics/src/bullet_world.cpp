@@ -28,12 +28,17 @@ namespace {
 // Whether a mechanism left alone in its closed pose stays there: the joint force of gravity and
 // the spring's preload (N m or N, opening positive) is held by static friction, or pushes it into
 // a stop it sits on.
-bool RestsWhenClosed(const MechanismSpec& spec, const Eigen::Vector3d& gravity_W) {
+// The generalized load on a mechanism at q = 0 along +q (N or N m): its weight and spring preload.
+double LoadAtZero(const MechanismSpec& spec, const Eigen::Vector3d& gravity_W) {
   const Eigen::Vector3d weight_W = spec.inertial.mass_kg * gravity_W;
   const Eigen::Vector3d p_WC = spec.X_WM * spec.inertial.p_LC;
   const double gravity = spec.rotates() ? spec.axis_W.dot((p_WC - spec.p_WA).cross(weight_W))
                                         : spec.axis_W.dot(weight_W);
-  const double load = gravity - spec.spring_preload;
+  return gravity - spec.spring_preload;
+}
+
+bool RestsWhenClosed(const MechanismSpec& spec, const Eigen::Vector3d& gravity_W) {
+  const double load = LoadAtZero(spec, gravity_W);
   if (std::abs(load) < spec.friction || load == 0) return true;
   return (load < 0 && spec.lower == 0) || (load > 0 && spec.upper == 0);
 }
@@ -230,7 +235,7 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
 
   if (spec.type != MechanismSpec::Type::kContinuous) {  // a crank turns without end
     m.constraints.push_back(
-        std::make_unique<MechanismJointLimit>(body.get(), 0, spec));
+        std::make_unique<MechanismJointLimit>(body.get(), 0, spec, LoadAtZero(spec, m.gravity_W)));
     m.world->addMultiBodyConstraint(m.constraints.back().get());
   }
   if (spec.friction > 0) {

@@ -7,13 +7,30 @@
 
 namespace ajar::physics::internal {
 
+namespace {
+
+double JointStiffness(const config::MechanismSpec& spec) {
+  return spec.rotates() ? MechanismJointLimit::kStopStiffness_N_per_m *
+                              std::pow(std::max(spec.handle_radius_m(),
+                                                MechanismJointLimit::kMinLeverArm_m),
+                                       2)
+                        : MechanismJointLimit::kStopStiffness_N_per_m;
+}
+
+// Where a stop's unloaded surface lies so that the load pressing the mechanism into it at q = 0
+// compresses its spring exactly to q = 0.
+double Surface(double bound, double load_into_stop, double stiffness) {
+  return bound == 0 && load_into_stop > 0 ? load_into_stop / stiffness : bound;
+}
+
+}  // namespace
+
 MechanismJointLimit::MechanismJointLimit(btMultiBody* body, int link,
-                                         const config::MechanismSpec& spec)
-    : btMultiBodyJointLimitConstraint(body, link, spec.lower, spec.upper),
-      open_stiffness_(spec.rotates()
-                          ? kOpenStopStiffness_N_per_m *
-                                std::pow(std::max(spec.handle_radius_m(), kMinLeverArm_m), 2)
-                          : kOpenStopStiffness_N_per_m) {}
+                                         const config::MechanismSpec& spec, double load_at_zero)
+    : btMultiBodyJointLimitConstraint(
+          body, link, Surface(spec.lower, -load_at_zero, JointStiffness(spec)),
+          -Surface(-spec.upper, load_at_zero, JointStiffness(spec))),
+      stiffness_(JointStiffness(spec)) {}
 
 void MechanismJointLimit::createConstraintRows(btMultiBodyConstraintArray& rows,
                                                btMultiBodyJacobianData& data,
@@ -41,18 +58,18 @@ void MechanismJointLimit::createConstraintRows(btMultiBodyConstraintArray& rows,
     c.m_relpos2CrossNormal.setZero();
     c.m_rhsPenetration = 0;
     // rel_vel > 0 moves away from this limit.
-    if (row == 0 || c.m_jacDiagABInv <= 0) {
-      // Rigid: approaching no faster than the gap closes in one step; inside the limit, leaving
-      // at the ERP's rate.
+    if (c.m_jacDiagABInv <= 0) {
+      // No inertia to damp (a degenerate row): rigid, approaching no faster than the gap closes
+      // in one step; inside the limit, leaving at the ERP's rate.
       const btScalar target = gap[row] >= 0 ? -gap[row] / dt : -gap[row] * info.m_erp / dt;
       c.m_rhs = (target - rel_vel) * c.m_jacDiagABInv;
       continue;
     }
     const btScalar inverse_inertia = 1 / c.m_jacDiagABInv;  // A: fillMultiBodyConstraint's 1 / A
-    const btScalar damping = 2 * std::sqrt(open_stiffness_ / inverse_inertia);  // critical
-    const btScalar k_dt_plus_c = open_stiffness_ * dt + damping;
+    const btScalar damping = 2 * kStopDampingRatio * std::sqrt(stiffness_ / inverse_inertia);
+    const btScalar k_dt_plus_c = stiffness_ * dt + damping;
     const btScalar gamma = 1 / (dt * k_dt_plus_c);
-    const btScalar target = -open_stiffness_ * gap[row] / k_dt_plus_c;
+    const btScalar target = -stiffness_ * gap[row] / k_dt_plus_c;
     c.m_jacDiagABInv = 1 / (inverse_inertia + gamma);
     c.m_cfm = gamma * c.m_jacDiagABInv;
     c.m_rhs = (target - rel_vel) * c.m_jacDiagABInv;
