@@ -2,6 +2,7 @@
 // Everything after KinematicsData's constructor runs in a control cycle: no allocation (only
 // fixed-size Eigen types and the fixed-capacity VectorJ/MatrixJ/Jacobian6), no exceptions.
 #include <Eigen/Geometry>
+#include <array>
 #include <cassert>
 
 #include "ajar/geometry/kinematic_chain.h"
@@ -130,27 +131,38 @@ void GravityTorques(const KinematicChain& chain, const KinematicsData& data,
 
 void MassMatrix(const KinematicChain& chain, const KinematicsData& data, MatrixJ* M) {
   const int n = chain.num_joints();
-  M->setZero(n, n);
-  // Link k moves with joints 0..k-1 only: M += m_k Jv_k^T Jv_k + Jw_k^T I_k Jw_k over its first k
-  // columns, each column computed once per link.
-  controller::Jacobian3 Jv(3, n), Jw(3, n), IJw(3, n);
-  for (int k = 1; k <= n; ++k) {
-    const Inertial& inertial = chain.links()[Index(k)].inertial;
-    const Eigen::Matrix3d R_WL = data.X_WL[Index(k)].linear();
-    const Eigen::Matrix3d I_C_W = R_WL * inertial.I_C_L * R_WL.transpose();
-    const Eigen::Vector3d& p_WC = data.p_WC[Index(k)];
-    for (int i = 0; i < k; ++i) {
-      Jv.col(i) = LinearColumn(chain, data, i, p_WC);
-      Jw.col(i) = AngularColumn(chain, data, i);
-    }
-    IJw.leftCols(k).noalias() = I_C_W * Jw.leftCols(k);
-    M->topLeftCorner(k, k).noalias() +=
-        inertial.mass_kg * Jv.leftCols(k).transpose() * Jv.leftCols(k);
-    M->topLeftCorner(k, k).noalias() += Jw.leftCols(k).transpose() * IJw.leftCols(k);
-  }
-  // Rounding in the products is not symmetric; mirror the lower triangle so M is exactly so.
+  M->resize(n, n);
+  // The composite-rigid-body algorithm (Featherstone, Rigid Body Dynamics Algorithms, Sec. 6.2)
+  // in W, with moments taken about r0, joint 0's origin (near the arm, so nothing cancels when
+  // the arm stands far from W's origin). Sweeping from the tip keeps the composite of the links
+  // that joint j moves (j+1..n): its mass m, first moment h = sum m_k (p_Ck - r0) and rotational
+  // inertia about r0, J = sum R I_C R^T + m_k (|p|^2 1 - p p^T). Joint i at unit rate is the twist
+  // (w_i, v_i) about r0; the composite's momentum under joint j's twist is H = J w_j + h x v_j
+  // (about r0), L = m v_j - h x w_j, and M_ij = w_i . H + v_i . L for i <= j: O(n^2), against
+  // the O(n^3) of summing J_k^T M_k J_k over the links.
+  const Eigen::Vector3d& r0 = data.p_WJ[0];
+  std::array<Eigen::Vector3d, controller::kMaxJoints> w, v;
   for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) (*M)(i, j) = (*M)(j, i);
+    w[Index(i)] = AngularColumn(chain, data, i);
+    v[Index(i)] = LinearColumn(chain, data, i, r0);
+  }
+  double m = 0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+  for (int j = n - 1; j >= 0; --j) {
+    const Inertial& inertial = chain.links()[Index(j) + 1].inertial;
+    const Eigen::Matrix3d& R_WL = data.X_WL[Index(j) + 1].linear();
+    const Eigen::Vector3d p = data.p_WC[Index(j) + 1] - r0;
+    m += inertial.mass_kg;
+    h += inertial.mass_kg * p;
+    J.noalias() += R_WL * inertial.I_C_L * R_WL.transpose();
+    J += inertial.mass_kg * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose());
+    const Eigen::Vector3d H = J * w[Index(j)] + h.cross(v[Index(j)]);
+    const Eigen::Vector3d L = m * v[Index(j)] - h.cross(w[Index(j)]);
+    for (int i = 0; i <= j; ++i) {
+      (*M)(i, j) = w[Index(i)].dot(H) + v[Index(i)].dot(L);
+      (*M)(j, i) = (*M)(i, j);
+    }
   }
 }
 

@@ -419,6 +419,26 @@ TEST(LwrKinematicsTest, MassMatrixIsSymmetricPositiveDefinite) {
   }
 }
 
+// M(q) is the arm's own: where its base stands, and how it is turned, changes nothing (here a
+// base 100 m from W's origin, where moments about that origin would cancel to 1e-12).
+TEST(LwrKinematicsTest, MassMatrixDoesNotDependOnTheBasePose) {
+  const KinematicChain chain = Lwr();
+  KinematicsData data(chain);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translate(Eigen::Vector3d(100, -50, 3));
+  X_WB.rotate(Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 2, 3).normalized()));
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 5; ++trial) {
+    const VectorJ q = RandomConfiguration(chain, &rng);
+    MatrixJ M_here, M_there;
+    ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q, &data);
+    MassMatrix(chain, data, &M_here);
+    ForwardKinematics(chain, X_WB, q, &data);
+    MassMatrix(chain, data, &M_there);
+    EXPECT_LT((M_there - M_here).norm(), 1e-12 * M_here.norm()) << "trial " << trial;
+  }
+}
+
 TEST(LwrKinematicsTest, EvaluationsAllocateNothing) {
   const KinematicChain chain = Lwr();
   KinematicsData data(chain);  // allocates, once
