@@ -25,9 +25,6 @@ using robot::MobileBaseSpec;
 
 namespace {
 
-// Whether a mechanism left alone in its closed pose stays there: the joint force of gravity and
-// the spring's preload (N m or N, opening positive) is held by static friction, or pushes it into
-// a stop it sits on.
 // The generalized load on a mechanism at q = 0 along +q (N or N m): its weight and spring preload.
 double LoadAtZero(const MechanismSpec& spec, const Eigen::Vector3d& gravity_W) {
   const Eigen::Vector3d weight_W = spec.inertial.mass_kg * gravity_W;
@@ -37,6 +34,9 @@ double LoadAtZero(const MechanismSpec& spec, const Eigen::Vector3d& gravity_W) {
   return gravity - spec.spring_preload;
 }
 
+// Whether a mechanism left alone in its closed pose stays there: the joint force of gravity and
+// the spring's preload (N m or N, opening positive) is held by static friction, or pushes it into
+// a stop it sits on.
 bool RestsWhenClosed(const MechanismSpec& spec, const Eigen::Vector3d& gravity_W) {
   const double load = LoadAtZero(spec, gravity_W);
   if (std::abs(load) < spec.friction || load == 0) return true;
@@ -234,8 +234,8 @@ int BulletWorld::AddMechanism(const MechanismSpec& spec) {
   }
 
   if (spec.type != MechanismSpec::Type::kContinuous) {  // a crank turns without end
-    m.constraints.push_back(
-        std::make_unique<MechanismJointLimit>(body.get(), 0, spec, LoadAtZero(spec, m.gravity_W)));
+    m.constraints.push_back(std::make_unique<MechanismJointLimit>(body.get(), 0, spec,
+                                                                  LoadAtZero(spec, m.gravity_W)));
     m.world->addMultiBodyConstraint(m.constraints.back().get());
   }
   if (spec.friction > 0) {
