@@ -166,7 +166,8 @@ TEST(BulletWorldTest, GraspForceIsTheForceTheRobotAppliesToTheHandle) {
 
 // A 4 kg vertical slider on its closed stop (lower = 0), held by a hand whose arm carries only
 // itself, g(q): the stop's spring carries the weight at the closed pose, q = 0, so once the grasp
-// wakes the slider nothing sinks and the hand carries nothing, from the first step.
+// wakes the slider nothing sinks and the hand carries nothing, from the first step. (A rigid stop
+// passes this too; a compliant one not set back by the weight sinks 78 um under the hand.)
 TEST(BulletWorldTest, AMechanismRestsOnItsClosedStopAtTheClosedPose) {
   const geometry::KinematicChain chain = LoadLwr();
   MechanismSpec sash = SliderAtTheHand(chain);
