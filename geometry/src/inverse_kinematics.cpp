@@ -20,6 +20,21 @@ namespace {
 // for steps well under a radian; the whole step is scaled, so its direction is kept.
 constexpr double kMaxStep = 0.2;
 
+// A solve whose joints have all moved less than kStallMotion (rad, or m) over the last
+// kStallWindow iterations has stalled short of the tolerances: a local minimum of the damped step,
+// held against the limits or at a singularity. On the suites of bench/suites/ (panda,
+// shipped_arms, from_home, tune_zone, user_robot, force_bound, random_grid) such solves ran to
+// max_iterations and took 80% of all IK iterations (3.3M of 4.2M); none of the 76k solves that
+// converged moved less than 1.9e-4 over any 20 iterations, 19 times this bound.
+constexpr int kStallWindow = 20;
+constexpr double kStallMotion = 1e-5;
+// A stall can also be a saddle of the step (a symmetric posture with joints on their bounds, say)
+// that rounding lets the solve leave after all; a probe tells it from a minimum (`leaves` in
+// SolveIk).
+constexpr double kProbeKick = 1e-3;     // rad (m) on each joint at most: 100 times kStallMotion
+constexpr double kProbeDescent = 0.01;  // a 1% lower task error is a way down
+constexpr int kProbeIterations = 40;
+
 void CheckOptions(const KinematicChain& chain, const VectorJ& seed, const IkOptions& o) {
   const auto fail = [](const std::string& what) {
     throw std::invalid_argument("SolveIk: " + what);
@@ -114,6 +129,15 @@ class VisitedConfigurations {
     visited_.push_back(q);
     return false;
   }
+  // Whether no joint has moved more than `motion` since `window` visits ago (false while fewer
+  // than window + 1 configurations are recorded).
+  bool Stalled(int window, double motion) const {
+    const std::size_t w = static_cast<std::size_t>(window);
+    if (visited_.size() <= w) return false;
+    const VectorJ& now = visited_.back();
+    const VectorJ& then = visited_[visited_.size() - 1 - w];
+    return (now - then).cwiseAbs().maxCoeff() < motion;
+  }
 
  private:
   std::vector<VectorJ> visited_;
@@ -166,10 +190,27 @@ void StepWithinLimits(const Eigen::MatrixXd& A, const Eigen::VectorXd& e, const 
 
 }  // namespace
 
+const char* IkStopName(IkStop stop) {
+  switch (stop) {
+    case IkStop::kSolved:
+      return "solved";
+    case IkStop::kIterationLimit:
+      return "iteration-limit";
+    case IkStop::kCycle:
+      return "cycle";
+    case IkStop::kStalled:
+      return "stalled";
+  }
+  return "unknown";
+}
+
 std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
                                 const IkTarget& target, const VectorJ& seed,
-                                const IkOptions& options) {
+                                const IkOptions& options, IkReport* report) {
   CheckOptions(chain, seed, options);
+  const auto stop = [report](IkStop why, int iterations) {
+    if (report != nullptr) *report = IkReport{why, iterations};
+  };
   const int n = chain.num_joints();
   const bool with_direction = target.direction_W.has_value();
   Eigen::Vector3d direction_W = Eigen::Vector3d::UnitZ();
@@ -195,25 +236,24 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
   StepWorkspace workspace;
   VisitedConfigurations visited(options.max_iterations + 1);
 
-  for (int iteration = 0;; ++iteration) {
-    ForwardKinematics(chain, X_WB, q, &data);
+  // One iteration from q: true if q is within the tolerances; else the step's result in *next.
+  // A function of q alone, so the probe below can run it from elsewhere without disturbing the
+  // solve.
+  double e_p_norm = 0, direction_error_rad = 0;
+  const auto iterate = [&](const VectorJ& q_now, VectorJ* next) {
+    ForwardKinematics(chain, X_WB, q_now, &data);
     const Eigen::Vector3d e_p = target.p_WE - data.X_WE.translation();
-    double direction_error_rad = 0;
+    e_p_norm = e_p.norm();
+    direction_error_rad = 0;
     Eigen::Vector3d e_d = Eigen::Vector3d::Zero();  // rotation vector taking axis_W to direction_W
     Eigen::Vector3d axis_W = Eigen::Vector3d::UnitZ();
     if (with_direction) {
       axis_W = data.X_WE.linear() * axis_E;
       direction_error_rad = DirectionError(axis_W, direction_W, &e_d);
     }
-    if (e_p.norm() < options.position_tolerance_m &&
-        direction_error_rad < options.direction_tolerance_rad) {
-      return IkResult{q, e_p.norm(), direction_error_rad, iteration};
-    }
-    if (iteration == options.max_iterations) return std::nullopt;
-    // A solve stuck against the limits often ends in a cycle (of 2 to 128 iterations in the
-    // kitchen's failed pre-grasp seeds): the answer is already known to be none.
-    if (visited.Revisited(q)) return std::nullopt;
-
+    if (e_p_norm < options.position_tolerance_m &&
+        direction_error_rad < options.direction_tolerance_rad)
+      return true;
     EndEffectorJacobian(chain, data, &J);
     A.topRows(3) = J.topRows(3);
     e.head(3) = e_p;
@@ -227,11 +267,63 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
       e(3) = u1.dot(e_d);
       e(4) = u2.dot(e_d);
     }
-    StepWithinLimits(A, e, q, q_rest, lower, upper, lambda2, options.posture_gain, &locked,
+    StepWithinLimits(A, e, q_now, q_rest, lower, upper, lambda2, options.posture_gain, &locked,
                      &workspace, &dq);
     const double largest = dq.cwiseAbs().maxCoeff();
     if (largest > kMaxStep) dq *= kMaxStep / largest;
-    q = (q + dq).cwiseMax(lower).cwiseMin(upper);
+    *next = (q_now + dq).cwiseMax(lower).cwiseMin(upper);
+    return false;
+  };
+  // The task error in tolerances: below 1 on both counts is solved.
+  const auto error_in_tolerances = [&] {
+    return std::max(e_p_norm / options.position_tolerance_m,
+                    direction_error_rad / options.direction_tolerance_rad);
+  };
+  // Whether the stall at q, of task error `error`, is a saddle the iteration leaves: from q pushed
+  // kProbeKick aside, it converges or gets kProbeDescent below that error within
+  // kProbeIterations. (The solve itself, started on a saddle's stable side, leaves it only as
+  // rounding grows, dozens of iterations later.) The probe's iterations are not the solve's: a
+  // saddle's solve goes on as it would have.
+  const auto leaves = [&](const VectorJ& q_stalled, double error) {
+    VectorJ probe(n), next(n);
+    for (int i = 0; i < n; ++i) probe(i) = q_stalled(i) + kProbeKick * std::sin(1.0 + 2.4 * i);
+    probe = probe.cwiseMax(lower).cwiseMin(upper);
+    for (int k = 0; k < kProbeIterations; ++k) {
+      if (iterate(probe, &next)) return true;
+      if (error_in_tolerances() < (1 - kProbeDescent) * error) return true;
+      probe = next;
+    }
+    return false;
+  };
+
+  VectorJ next(n);
+  bool probed = false;
+  for (int iteration = 0;; ++iteration) {
+    if (iterate(q, &next)) {
+      stop(IkStop::kSolved, iteration);
+      return IkResult{q, e_p_norm, direction_error_rad, iteration};
+    }
+    if (iteration == options.max_iterations) {
+      stop(IkStop::kIterationLimit, iteration);
+      return std::nullopt;
+    }
+    // A solve stuck against the limits often ends in a cycle (of 2 to 128 iterations in the
+    // kitchen's failed pre-grasp seeds) or stalls in a local minimum: the answer is already known
+    // to be none.
+    if (visited.Revisited(q)) {
+      stop(IkStop::kCycle, iteration);
+      return std::nullopt;
+    }
+    if (!probed && visited.Stalled(kStallWindow, kStallMotion)) {
+      probed = true;
+      const VectorJ q_next = next;  // the probe reuses the workspace, not q's step
+      if (!leaves(q, error_in_tolerances())) {
+        stop(IkStop::kStalled, iteration);
+        return std::nullopt;
+      }
+      next = q_next;
+    }
+    q = next;
   }
 }
 

@@ -126,6 +126,37 @@ TEST(IkTest, ReportsAnUnreachableTarget) {
                    .has_value());
 }
 
+// Stretched towards a target 3 m away the arm stalls within a few dozen iterations; the solve
+// stops there instead of running out its iterations (a million here).
+TEST(IkTest, StopsAnUnreachableSolveOnceItStalls) {
+  const KinematicChain chain = Lwr();
+  IkTarget target;
+  target.p_WE = Eigen::Vector3d(3, 0, 0.3);
+  IkOptions options = Options();
+  options.max_iterations = 1000000;
+  IkReport report;
+  EXPECT_FALSE(
+      SolveIk(chain, Eigen::Isometry3d::Identity(), target, ReadyPose(), options, &report));
+  EXPECT_EQ(report.stop, IkStop::kStalled) << IkStopName(report.stop);
+  EXPECT_LT(report.iterations, 200);
+}
+
+TEST(IkTest, ReportsHowASolvedSolveEnded) {
+  const KinematicChain chain = Lwr();
+  IkTarget target;
+  target.p_WE = Eigen::Vector3d(0.4, -0.3, 0.6);
+  target.direction_W = Eigen::Vector3d(1, 0, 0);
+  IkReport report{IkStop::kStalled, -1};
+  const std::optional<IkResult> result =
+      SolveIk(chain, Eigen::Isometry3d::Identity(), target, ReadyPose(), Options(), &report);
+  ASSERT_TRUE(result.has_value());
+  EXPECT_EQ(report.stop, IkStop::kSolved);
+  EXPECT_EQ(report.iterations, result->iterations);
+  EXPECT_GT(report.iterations, 0);
+}
+
+// This solve also stalls on a saddle (J2 and J6 on their bounds, J1, J3 and J5 at 0) for some 50
+// iterations before rounding lets it go on: the stall rule's probe must tell that from a minimum.
 TEST(IkTest, KeepsTheMarginEvenWhenTheSeedIsOutsideIt) {
   const KinematicChain chain = Lwr();
   IkOptions options = Options();

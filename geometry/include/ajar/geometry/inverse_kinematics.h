@@ -24,6 +24,21 @@ struct IkOptions {
   double posture_gain = 0;       ///< null-space pull towards the seed per iteration (>= 0)
 };
 
+/// How a solve ended.
+enum class IkStop {
+  kSolved,          ///< within the tolerances
+  kIterationLimit,  ///< max_iterations ran out
+  kCycle,           ///< a configuration came round again bit for bit: the solve cycles
+  kStalled,         ///< no joint moved 1e-5 rad (m) in 20 iterations, and no saddle: a minimum
+};
+const char* IkStopName(IkStop stop);
+
+/// SolveIk's account of a solve, solved or not.
+struct IkReport {
+  IkStop stop = IkStop::kSolved;
+  int iterations = 0;  ///< the iterations taken before it stopped
+};
+
 struct IkResult {
   VectorJ q;                 ///< the solution (n x 1), inside limits minus the margin
   double position_error_m = 0;
@@ -31,16 +46,17 @@ struct IkResult {
   int iterations = 0;
 };
 
-/// Solves from `seed` (n x 1). Returns nullopt when no solution within the tolerances and the
-/// limits was found in max_iterations. Each iteration takes one damped least-squares step on the
+/// Solves from `seed` (n x 1). Each iteration takes one damped least-squares step on the
 /// position (3 rows) and, if a direction is set, the two components of axis_E's misalignment
 /// (2 rows); adds the posture pull in the exact null space of those rows; scales the step so that
 /// no joint moves more than 0.2 rad; and clamps to the limits minus the margin (a joint on its
-/// bound that the step would push out is held for that iteration). Deterministic. Set-up and
-/// planning time only: it allocates. Throws std::invalid_argument for a seed of the wrong size or
-/// options outside the ranges above.
+/// bound that the step would push out is held for that iteration). Returns nullopt when no
+/// solution within the tolerances and the limits was found: max_iterations ran out, or before
+/// that the iteration cycled or stalled short of the tolerances in a local minimum of the step
+/// (`report`, if given, says which). Deterministic. Set-up and planning time only: it allocates.
+/// Throws std::invalid_argument for a seed of the wrong size or options outside the ranges above.
 std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
                                 const IkTarget& target, const VectorJ& seed,
-                                const IkOptions& options);
+                                const IkOptions& options, IkReport* report = nullptr);
 
 }  // namespace ajar::geometry
