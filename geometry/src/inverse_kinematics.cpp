@@ -21,19 +21,22 @@ namespace {
 constexpr double kMaxStep = 0.2;
 
 // A solve whose joints have all moved less than kStallMotion (rad, or m) over the last
-// kStallWindow iterations has stalled short of the tolerances: a local minimum of the damped step,
-// held against the limits or at a singularity. On the suites of bench/suites/ (panda,
+// kStallWindow iterations has stalled short of the tolerances, at a fixed point of the damped
+// step held against the limits or at a singularity. On the suites of bench/suites/ (panda,
 // shipped_arms, from_home, tune_zone, user_robot, force_bound, random_grid) such solves ran to
 // max_iterations and took 80% of all IK iterations (3.3M of 4.2M); none of the 76k solves that
 // converged moved less than 1.9e-4 over any 20 iterations, 19 times this bound.
 constexpr int kStallWindow = 20;
 constexpr double kStallMotion = 1e-5;
-// A stall can also be a saddle of the step (a symmetric posture with joints on their bounds, say)
-// that rounding lets the solve leave after all; a probe tells it from a minimum (`leaves` in
-// SolveIk).
-constexpr double kProbeKick = 1e-3;     // rad (m) on each joint at most: 100 times kStallMotion
-constexpr double kProbeDescent = 0.01;  // a 1% lower task error is a way down
-constexpr int kProbeIterations = 40;
+// A stall can also be an unstable fixed point of the step (a symmetric posture with joints on
+// their bounds, say) that rounding lets the solve leave after all: a probe, the iteration run from
+// the stall with its free joints pushed kProbeKick aside, tells it from a stable one by whether it
+// converges or gets kProbeDescent below the stall's task error within kProbeIterations (`leaves`
+// in SolveIk). Growing from the kick, a departure needs about a sixth of the iterations it needs
+// from rounding (1e-16): 80 cover departures that rounding would make within some 500.
+constexpr double kProbeKick = 1e-4;     // rad (m)
+constexpr double kProbeDescent = 0.01;  // a 1% lower task error is a way out
+constexpr int kProbeIterations = 80;
 
 void CheckOptions(const KinematicChain& chain, const VectorJ& seed, const IkOptions& o) {
   const auto fail = [](const std::string& what) {
@@ -279,14 +282,17 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
     return std::max(e_p_norm / options.position_tolerance_m,
                     direction_error_rad / options.direction_tolerance_rad);
   };
-  // Whether the stall at q, of task error `error`, is a saddle the iteration leaves: from q pushed
-  // kProbeKick aside, it converges or gets kProbeDescent below that error within
-  // kProbeIterations. (The solve itself, started on a saddle's stable side, leaves it only as
-  // rounding grows, dozens of iterations later.) The probe's iterations are not the solve's: a
-  // saddle's solve goes on as it would have.
+  // Whether the solve leaves its stall at q, of task error `error`: from q with its joints that
+  // are off their bounds pushed kProbeKick aside (rounding cannot move a joint clamped on its
+  // bound, so neither does the kick), the iteration converges or gets kProbeDescent below
+  // `error` within kProbeIterations. The probe's iterations are not the solve's: a solve that
+  // leaves goes on as it would have.
   const auto leaves = [&](const VectorJ& q_stalled, double error) {
-    VectorJ probe(n), next(n);
-    for (int i = 0; i < n; ++i) probe(i) = q_stalled(i) + kProbeKick * std::sin(1.0 + 2.4 * i);
+    VectorJ probe = q_stalled, next(n);
+    for (int i = 0; i < n; ++i) {
+      if (q_stalled(i) > lower(i) && q_stalled(i) < upper(i))
+        probe(i) += kProbeKick * std::sin(1.0 + 2.4 * i);  // a fixed direction, all joints in it
+    }
     probe = probe.cwiseMax(lower).cwiseMin(upper);
     for (int k = 0; k < kProbeIterations; ++k) {
       if (iterate(probe, &next)) return true;
@@ -297,7 +303,7 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
   };
 
   VectorJ next(n);
-  bool probed = false;
+  int probed_at = -kStallWindow;  // the last probe's iteration
   for (int iteration = 0;; ++iteration) {
     if (iterate(q, &next)) {
       stop(IkStop::kSolved, iteration);
@@ -308,15 +314,15 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
       return std::nullopt;
     }
     // A solve stuck against the limits often ends in a cycle (of 2 to 128 iterations in the
-    // kitchen's failed pre-grasp seeds) or stalls in a local minimum: the answer is already known
-    // to be none.
+    // kitchen's failed pre-grasp seeds) or stalls at a stable fixed point: the answer is already
+    // known to be none.
     if (visited.Revisited(q)) {
       stop(IkStop::kCycle, iteration);
       return std::nullopt;
     }
-    if (!probed && visited.Stalled(kStallWindow, kStallMotion)) {
-      probed = true;
-      const VectorJ q_next = next;  // the probe reuses the workspace, not q's step
+    if (iteration - probed_at >= kStallWindow && visited.Stalled(kStallWindow, kStallMotion)) {
+      probed_at = iteration;
+      const VectorJ q_next = next;  // the probe reuses the step's workspace
       if (!leaves(q, error_in_tolerances())) {
         stop(IkStop::kStalled, iteration);
         return std::nullopt;

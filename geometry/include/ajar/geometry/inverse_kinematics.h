@@ -29,7 +29,7 @@ enum class IkStop {
   kSolved,          ///< within the tolerances
   kIterationLimit,  ///< max_iterations ran out
   kCycle,           ///< a configuration came round again bit for bit: the solve cycles
-  kStalled,         ///< no joint moved 1e-5 rad (m) in 20 iterations, and no saddle: a minimum
+  kStalled,  ///< no joint moved 1e-5 rad (m) in 20 iterations, and a probe found no way out
 };
 const char* IkStopName(IkStop stop);
 
@@ -52,7 +52,7 @@ struct IkResult {
 /// no joint moves more than 0.2 rad; and clamps to the limits minus the margin (a joint on its
 /// bound that the step would push out is held for that iteration). Returns nullopt when no
 /// solution within the tolerances and the limits was found: max_iterations ran out, or before
-/// that the iteration cycled or stalled short of the tolerances in a local minimum of the step
+/// that the iteration cycled or stalled short of the tolerances at a stable fixed point of the step
 /// (`report`, if given, says which). Deterministic. Set-up and planning time only: it allocates.
 /// Throws std::invalid_argument for a seed of the wrong size or options outside the ranges above.
 std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isometry3d& X_WB,
