@@ -37,6 +37,7 @@ constexpr double kStallMotion = 1e-5;
 constexpr double kProbeKick = 1e-4;     // rad (m)
 constexpr double kProbeDescent = 0.01;  // a 1% lower task error is a way out
 constexpr int kProbeIterations = 80;
+constexpr double kProbeReturn = 1e-6;   // rad (m): a hundredth of the kick
 
 void CheckOptions(const KinematicChain& chain, const VectorJ& seed, const IkOptions& o) {
   const auto fail = [](const std::string& what) {
@@ -297,6 +298,9 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
     for (int k = 0; k < kProbeIterations; ++k) {
       if (iterate(probe, &next)) return true;
       if (error_in_tolerances() < (1 - kProbeDescent) * error) return true;
+      // Back within a hundredth of the kick: the stall's unstable directions, if any, would
+      // have kept their share of it.
+      if ((next - q_stalled).cwiseAbs().maxCoeff() < kProbeReturn) return false;
       probe = next;
     }
     return false;
