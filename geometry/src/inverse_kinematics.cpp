@@ -289,19 +289,19 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
   // `error` within kProbeIterations. The probe's iterations are not the solve's: a solve that
   // leaves goes on as it would have.
   const auto leaves = [&](const VectorJ& q_stalled, double error) {
-    VectorJ probe = q_stalled, next(n);
+    VectorJ probe = q_stalled, probe_next(n);
     for (int i = 0; i < n; ++i) {
       if (q_stalled(i) > lower(i) && q_stalled(i) < upper(i))
         probe(i) += kProbeKick * std::sin(1.0 + 2.4 * i);  // a fixed direction, all joints in it
     }
     probe = probe.cwiseMax(lower).cwiseMin(upper);
     for (int k = 0; k < kProbeIterations; ++k) {
-      if (iterate(probe, &next)) return true;
+      if (iterate(probe, &probe_next)) return true;
       if (error_in_tolerances() < (1 - kProbeDescent) * error) return true;
       // Back within a hundredth of the kick: the stall's unstable directions, if any, would
       // have kept their share of it.
-      if ((next - q_stalled).cwiseAbs().maxCoeff() < kProbeReturn) return false;
-      probe = next;
+      if ((probe_next - q_stalled).cwiseAbs().maxCoeff() < kProbeReturn) return false;
+      probe = probe_next;
     }
     return false;
   };
@@ -326,12 +326,10 @@ std::optional<IkResult> SolveIk(const KinematicChain& chain, const Eigen::Isomet
     }
     if (iteration - probed_at >= kStallWindow && visited.Stalled(kStallWindow, kStallMotion)) {
       probed_at = iteration;
-      const VectorJ q_next = next;  // the probe reuses the step's workspace
       if (!leaves(q, error_in_tolerances())) {
         stop(IkStop::kStalled, iteration);
         return std::nullopt;
       }
-      next = q_next;
     }
     q = next;
   }
