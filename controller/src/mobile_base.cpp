@@ -52,8 +52,12 @@ Twist6 CompensatedArmTwist(const Twist6& twist_W_desired, const BaseJacobian& J_
 
 BaseToJoint CompensatingJointMotion(const Jacobian6& J_arm_WE, const BaseJacobian& J_bE,
                                     double pinv_damping) noexcept {
-  BaseToJoint dq_db(J_arm_WE.cols(), 3);
-  const DampedPseudoInverse6 J_arm_pinv(J_arm_WE, pinv_damping);
+  return CompensatingJointMotion(DampedPseudoInverse6(J_arm_WE, pinv_damping), J_bE);
+}
+
+BaseToJoint CompensatingJointMotion(const DampedPseudoInverse6& J_arm_pinv,
+                                    const BaseJacobian& J_bE) noexcept {
+  BaseToJoint dq_db(J_arm_pinv.cols(), 3);
   for (int k = 0; k < 3; ++k) dq_db.col(k) = -J_arm_pinv.Times(Twist6(J_bE.col(k)));
   return dq_db;
 }
@@ -175,9 +179,16 @@ void Protect(const Eigen::Vector2d* directions, int count, int first_obstacle,
 
 BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& params,
                                const Eigen::Vector3d& previous_b_dot_W, double dt_s) noexcept {
+  return ComputeBaseCommand(input, DampedPseudoInverse6(input.J_arm_WE, params.pinv_damping),
+                            params, previous_b_dot_W, dt_s);
+}
+
+BaseCommand ComputeBaseCommand(const BaseLawInput& input, const DampedPseudoInverse6& J_arm_pinv,
+                               const BaseLawParams& params,
+                               const Eigen::Vector3d& previous_b_dot_W, double dt_s) noexcept {
   BaseCommand command;
   const BaseJacobian J_bE = BaseMotionJacobian(input.p_WE, input.p_WP);
-  const BaseToJoint dq_db = CompensatingJointMotion(input.J_arm_WE, J_bE, params.pinv_damping);
+  const BaseToJoint dq_db = CompensatingJointMotion(J_arm_pinv, J_bE);
 
   // The quality term, eq. (9) ascended through the base.
   command.quality = JointLimitQuality(input.q, params.arm_limits);

@@ -419,6 +419,28 @@ TEST(MobileBaseTest, OneActiveLinkRepelsAndLimitsTheQualityTerm) {
   EXPECT_EQ(command.min_distance_m, 0.05);
 }
 
+// The arm's command and the base law share one factorisation of J_arm^# a cycle: the command from
+// it must be the one the law computes on its own, bit for bit (damped, a link active).
+TEST(MobileBaseTest, APseudoInverseFactoredByTheCallerGivesTheSameCommand) {
+  BaseLawParams params = GantryParams();
+  params.pinv_damping = 0.05;
+  params.zone.gain_m_per_s = 0.4;
+  BaseLawInput input = GantryInput();
+  AddGantryLink(0.05, Eigen::Vector3d(0.6, 0.8, 0), &input);
+  const BaseCommand own = GantryCommand(input, params);
+  const DampedPseudoInverse6 J_arm_pinv(input.J_arm_WE, params.pinv_damping);
+  const BaseCommand shared =
+      ComputeBaseCommand(input, J_arm_pinv, params, Eigen::Vector3d::Zero(), 1.0);
+  EXPECT_EQ(shared.b_dot_W, own.b_dot_W);
+  EXPECT_EQ(shared.quality_gradient, own.quality_gradient);
+  EXPECT_EQ(shared.repel_W, own.repel_W);
+  EXPECT_NE(own.quality_gradient, Eigen::Vector3d::Zero());
+  // And the columns of dq/db are the factor's own products.
+  const BaseJacobian J_bE = BaseMotionJacobian(input.p_WE, input.p_WP);
+  EXPECT_EQ(CompensatingJointMotion(J_arm_pinv, J_bE),
+            CompensatingJointMotion(input.J_arm_WE, J_bE, params.pinv_damping));
+}
+
 TEST(MobileBaseTest, PriorityRemovesOnlyWhatPushesIntoTheZone) {
   // Repelling gain 0: only the projection acts. v_q = (0.1, -0.05, -0.05).
   // n = e_x: grad_b d = (-1, 0, 0.2), g = (-1, 0). v_q . g = -0.1: its x part goes; its yaw would

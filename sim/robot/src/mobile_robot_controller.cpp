@@ -101,8 +101,10 @@ void MobileRobotController::Update(const RobotState& state, RobotCommand* comman
 
   const Eigen::Vector3d dp_W = p_d_W_ - p_WE;
   const bool lagging = MoveCompliantFrame(state, p_WE, dp_W, explore_W);
-  StepBase(state, X_WP, p_WE);
-  CommandArm(state, p_WE, J_bE, command);
+  // The base law's damping is the file's pinv_damping too (BaseLaw): one factor serves both.
+  const controller::DampedPseudoInverse6 J_pinv(J_, pinv_damping_);
+  StepBase(state, X_WP, p_WE, J_pinv);
+  CommandArm(state, p_WE, J_bE, J_pinv, command);
 
   // Pinned: a joint at its limit margin, or the hand unable to follow C.
   const bool pinned = lagging || (state.q - limits_.lower).minCoeff() <= limit_margin_rad_ ||
@@ -160,7 +162,8 @@ bool MobileRobotController::MoveCompliantFrame(const RobotState& state, const Ei
 }
 
 void MobileRobotController::StepBase(const RobotState& state, const Eigen::Isometry3d& X_WP,
-                                     const Eigen::Vector3d& p_WE) noexcept {
+                                     const Eigen::Vector3d& p_WE,
+                                     const controller::DampedPseudoInverse6& J_pinv) noexcept {
   if (!mobile_.base.enabled) {
     telemetry_.quality = controller::JointLimitQuality(state.q, limits_);
     telemetry_.min_zone_distance_m = 0;
@@ -198,7 +201,7 @@ void MobileRobotController::StepBase(const RobotState& state, const Eigen::Isome
   base_input_.p_WP = X_WP.translation();
   base_input_.q = state.q;
   const controller::BaseCommand base =
-      controller::ComputeBaseCommand(base_input_, base_law_, b_dot_W_, dt_);
+      controller::ComputeBaseCommand(base_input_, J_pinv, base_law_, b_dot_W_, dt_);
   b_dot_W_ = base.b_dot_W;
   // Eq. (8) moves the base on the premise that the arm compensates its motion at the hand. A
   // measured hand force past the limit says the arm is not (a joint at its limit, the hand held
@@ -219,6 +222,7 @@ void MobileRobotController::StepBase(const RobotState& state, const Eigen::Isome
 
 void MobileRobotController::CommandArm(const RobotState& state, const Eigen::Vector3d& p_WE,
                                        const controller::BaseJacobian& J_bE,
+                                       const controller::DampedPseudoInverse6& J_pinv,
                                        RobotCommand* command) const noexcept {
   // Eq. (8): the arm tracks C's twist (plus a position-error correction: the servo's
   // integration drifts) minus what the platform's motion already does to the hand. The hand's
@@ -236,7 +240,7 @@ void MobileRobotController::CommandArm(const RobotState& state, const Eigen::Vec
   const double rate = twist_W.tail<3>().norm();
   if (rate > tracking.max_rate_rad_per_s) twist_W.tail<3>() *= tracking.max_rate_rad_per_s / rate;
   const controller::Twist6 arm_twist_W = controller::CompensatedArmTwist(twist_W, J_bE, b_dot_W_);
-  controller::VectorJ qdot = controller::DampedPseudoInverseTimes(J_, arm_twist_W, pinv_damping_);
+  controller::VectorJ qdot = J_pinv.Times(arm_twist_W);
   qdot += controller::NullSpacePostureVelocity(state.q, J_.topRows<3>(), unit_stiffness_, limits_,
                                                null_space_);
   // Within the joints' speed limits, direction kept.

@@ -19,6 +19,7 @@ class DampedPseudoInverse6 {
   DampedPseudoInverse6(const Jacobian6& J, double lambda) noexcept;
   /// J^# x, bit for bit what DampedPseudoInverseTimes(J, x, lambda) returns.
   VectorJ Times(const Eigen::Matrix<double, 6, 1>& x) const noexcept;
+  Eigen::Index cols() const noexcept { return J_.cols(); }  ///< n: the joints
 
  private:
   const Jacobian6& J_;

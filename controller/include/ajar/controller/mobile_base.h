@@ -33,6 +33,7 @@
 #include <array>
 
 #include "ajar/controller/config_error.h"
+#include "ajar/controller/linear_algebra.h"
 #include "ajar/controller/types.h"
 
 namespace ajar::controller {
@@ -64,6 +65,9 @@ Twist6 CompensatedArmTwist(const Twist6& twist_W_desired, const BaseJacobian& J_
 /// linear_algebra.h with lambda = pinv_damping (>= 0).
 BaseToJoint CompensatingJointMotion(const Jacobian6& J_arm_WE, const BaseJacobian& J_bE,
                                     double pinv_damping) noexcept;
+/// The same with J_arm^# already factored (DampedPseudoInverse6 of J_arm_WE and pinv_damping).
+BaseToJoint CompensatingJointMotion(const DampedPseudoInverse6& J_arm_pinv,
+                                    const BaseJacobian& J_bE) noexcept;
 
 /// grad_b F = (dq/db)^T grad_q F (1/m, 1/m, 1/rad): the change of eq. (9)'s F per base
 /// displacement (dx, dy, dyaw) with the hand held still. q, limits: (n x 1).
@@ -252,6 +256,12 @@ Eigen::Vector3d LimitBaseVelocity(const Eigen::Vector3d& quality_part,
 ///  5. LimitBaseVelocity() against previous_b_dot_W over dt_s, the repelling sums as its
 ///     repelling part.
 BaseCommand ComputeBaseCommand(const BaseLawInput& input, const BaseLawParams& params,
+                               const Eigen::Vector3d& previous_b_dot_W, double dt_s) noexcept;
+/// The same with input.J_arm_WE's damped pseudo-inverse (params.pinv_damping) factored by the
+/// caller, who maps the arm's own twist through it too: one factorisation a cycle, the command
+/// bit for bit the one above.
+BaseCommand ComputeBaseCommand(const BaseLawInput& input, const DampedPseudoInverse6& J_arm_pinv,
+                               const BaseLawParams& params,
                                const Eigen::Vector3d& previous_b_dot_W, double dt_s) noexcept;
 
 }  // namespace ajar::controller

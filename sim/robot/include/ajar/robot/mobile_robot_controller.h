@@ -63,12 +63,15 @@ class MobileRobotController final : public RobotController {
   /// C is held within tracking.max_error_m of the hand. Returns whether it had to be (lagging).
   bool MoveCompliantFrame(const RobotState& state, const Eigen::Vector3d& p_WE,
                           const Eigen::Vector3d& dp_W, const Eigen::Vector3d& explore_W) noexcept;
-  /// Sec. 2.3: the base command b_dot_W_ (zero with the base off), and its telemetry.
-  void StepBase(const RobotState& state, const Eigen::Isometry3d& X_WP,
-                const Eigen::Vector3d& p_WE) noexcept;
+  /// Sec. 2.3: the base command b_dot_W_ (zero with the base off), and its telemetry. J_pinv:
+  /// J_'s damped pseudo-inverse, factored once a cycle for the base law and the arm's command.
+  void StepBase(const RobotState& state, const Eigen::Isometry3d& X_WP, const Eigen::Vector3d& p_WE,
+                const controller::DampedPseudoInverse6& J_pinv) noexcept;
   /// Eq. (8) and the posture term: the arm's joint velocities and the base's command.
   void CommandArm(const RobotState& state, const Eigen::Vector3d& p_WE,
-                  const controller::BaseJacobian& J_bE, RobotCommand* command) const noexcept;
+                  const controller::BaseJacobian& J_bE,
+                  const controller::DampedPseudoInverse6& J_pinv,
+                  RobotCommand* command) const noexcept;
 
   MobileControllerParams mobile_;
   controller::CartesianSetpointParams cartesian_;  // mobile.cartesian's law
