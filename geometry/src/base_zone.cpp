@@ -13,6 +13,7 @@
 #include <fcl/narrowphase/detail/gjk_solver_libccd.h>
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <exception>
@@ -168,14 +169,14 @@ struct BaseZone::Impl {
   // witness points moved back by inflation_m along the normal onto the capsule and the grown zone.
   template <typename ZoneGeometry>
   ZoneDistance Solve(std::size_t c, const Eigen::Isometry3d& X_WC, const ZoneGeometry& zone,
-                     const Eigen::Isometry3d& X_WZ) const {
+                     const Eigen::Isometry3d& X_WZ, const Eigen::Isometry3d& X_ZW) const {
     const double radius = capsules[c].radius_m;
     const double r = radius + inflation_m;
     ZoneDistance out;
     out.link_index = capsules[c].link_index;
     double d_segment = 0;
     Eigen::Vector3d p_segment, p_zone;
-    if (SegmentDistance(c, X_WC, zone, X_WZ, &d_segment, &p_segment, &p_zone) &&
+    if (SegmentDistance(c, X_WC, zone, X_WZ, X_ZW, &d_segment, &p_segment, &p_zone) &&
         d_segment > kSegmentContact_m) {
       out.n_W = (p_segment - p_zone) / d_segment;
       out.distance_m = d_segment - r;
@@ -209,10 +210,11 @@ struct BaseZone::Impl {
   // box's in closed form (ClosestSegmentBox), other shapes' by GJK.
   template <typename ZoneGeometry>
   bool SegmentDistance(std::size_t c, const Eigen::Isometry3d& X_WC, const ZoneGeometry& zone,
-                       const Eigen::Isometry3d& X_WZ, double* distance_m,
-                       Eigen::Vector3d* p_W_segment, Eigen::Vector3d* p_W_zone) const {
+                       const Eigen::Isometry3d& X_WZ, const Eigen::Isometry3d& X_ZW,
+                       double* distance_m, Eigen::Vector3d* p_W_segment,
+                       Eigen::Vector3d* p_W_zone) const {
     if constexpr (std::is_same_v<ZoneGeometry, fcl::Boxd>) {
-      const Eigen::Isometry3d X_ZC = X_WZ.inverse() * X_WC;
+      const Eigen::Isometry3d X_ZC = X_ZW * X_WC;
       const Eigen::Vector3d half_length_C(0, 0, 0.5 * capsules[c].length_m);
       const SegmentBoxClosest closest =
           ClosestSegmentBox(X_ZC * -half_length_C, X_ZC * half_length_C, 0.5 * zone.side);
@@ -225,16 +227,17 @@ struct BaseZone::Impl {
     }
   }
 
+  // X_ZW: X_WZ's inverse (used by a box part only).
   ZoneDistance SolvePart(std::size_t c, const Eigen::Isometry3d& X_WC, const ZonePart& part,
-                         const Eigen::Isometry3d& X_WZ) const {
-    if (part.capsule) return Solve(c, X_WC, part.capsule_shape, X_WZ);
+                         const Eigen::Isometry3d& X_WZ, const Eigen::Isometry3d& X_ZW) const {
+    if (part.capsule) return Solve(c, X_WC, part.capsule_shape, X_WZ, X_ZW);
     switch (part.kind) {
-      case CollisionShape::Kind::kBox: return Solve(c, X_WC, part.box, X_WZ);
-      case CollisionShape::Kind::kCylinder: return Solve(c, X_WC, part.cylinder, X_WZ);
-      case CollisionShape::Kind::kSphere: return Solve(c, X_WC, part.sphere, X_WZ);
+      case CollisionShape::Kind::kBox: return Solve(c, X_WC, part.box, X_WZ, X_ZW);
+      case CollisionShape::Kind::kCylinder: return Solve(c, X_WC, part.cylinder, X_WZ, X_ZW);
+      case CollisionShape::Kind::kSphere: return Solve(c, X_WC, part.sphere, X_WZ, X_ZW);
       case CollisionShape::Kind::kConvex: break;  // never a part: PartOf boxes a hull
     }
-    return Solve(c, X_WC, part.box, X_WZ);
+    return Solve(c, X_WC, part.box, X_WZ, X_ZW);
   }
 };
 
@@ -368,6 +371,16 @@ int BaseZone::Distances(const KinematicsData& data, const Eigen::Isometry3d& X_W
   const Impl& m = *impl_;
   const int n = num_links();
   const std::size_t num_parts = m.parts.size();
+  // The zone's parts placed once a query, not once per capsule (on the stack: the first
+  // kPlacedOnce of them; a zone of more, kPlatform's of a many-shaped platform, places the rest
+  // per pair).
+  constexpr std::size_t kPlacedOnce = 8;
+  std::array<Eigen::Isometry3d, kPlacedOnce> X_WZ_once, X_ZW_once;
+  const std::size_t placed_once = std::min(num_parts, kPlacedOnce);
+  for (std::size_t z = 0; z < placed_once; ++z) {
+    X_WZ_once[z] = X_WP * m.parts[z].X_PZ;
+    X_ZW_once[z] = X_WZ_once[z].inverse();
+  }
   for (int e = 0; e < n; ++e) {
     const auto begin = static_cast<std::size_t>(m.first_capsule[static_cast<std::size_t>(e)]);
     const auto end = static_cast<std::size_t>(m.first_capsule[static_cast<std::size_t>(e) + 1]);
@@ -378,7 +391,13 @@ int BaseZone::Distances(const KinematicsData& data, const Eigen::Isometry3d& X_W
       assert(link < data.X_WL.size());
       const Eigen::Isometry3d X_WC = data.X_WL[link] * m.capsules[c].X_LC;
       for (std::size_t z = 0; z < num_parts; ++z) {
-        const ZoneDistance d = m.SolvePart(c, X_WC, m.parts[z], X_WP * m.parts[z].X_PZ);
+        ZoneDistance d;
+        if (z < placed_once) {
+          d = m.SolvePart(c, X_WC, m.parts[z], X_WZ_once[z], X_ZW_once[z]);
+        } else {
+          const Eigen::Isometry3d X_WZ = X_WP * m.parts[z].X_PZ;
+          d = m.SolvePart(c, X_WC, m.parts[z], X_WZ, X_WZ.inverse());
+        }
         if (d.distance_m < nearest.distance_m) nearest = d;
       }
     }

@@ -3,6 +3,7 @@
 #include <fcl/narrowphase/detail/gjk_solver_indep.h>
 
 #include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <variant>
 #include <vector>
@@ -55,15 +56,27 @@ int PlatformClearance::num_world_shapes() const { return static_cast<int>(impl_-
 int PlatformClearance::Nearest(const Eigen::Isometry3d& X_WP, double range_m,
                                PlatformObstacle* out, int max_out) const {
   const Impl& m = *impl_;
+  // The platform's shapes placed once a query, not once per world shape (on the stack: the first
+  // kPlacedOnce of them; a platform of more places the rest per pair).
+  constexpr std::size_t kPlacedOnce = 8;
+  std::array<Eigen::Isometry3d, kPlacedOnce> X_WS_once;
+  std::array<Eigen::AlignedBox3d, kPlacedOnce> box_W_once;
+  const std::size_t placed_once = std::min(m.platform.size(), kPlacedOnce);
+  for (std::size_t k = 0; k < placed_once; ++k) {
+    X_WS_once[k] = X_WP * m.platform[k].shape.X_LS;
+    box_W_once[k] = internal::BoundingBox(m.platform[k].shape, X_WS_once[k]);
+  }
   int count = 0;
   for (const Placed& w : m.world) {
     PlatformObstacle best;
     best.distance_m = range_m;
     bool found = false;
-    for (const Placed& p : m.platform) {
-      const Eigen::Isometry3d X_WS = X_WP * p.shape.X_LS;
-      if (internal::BoxDistance(internal::BoundingBox(p.shape, X_WS), w.box_W) > best.distance_m)
-        continue;
+    for (std::size_t k = 0; k < m.platform.size(); ++k) {
+      const Placed& p = m.platform[k];
+      const Eigen::Isometry3d X_WS = k < placed_once ? X_WS_once[k] : X_WP * p.shape.X_LS;
+      const Eigen::AlignedBox3d box_W =
+          k < placed_once ? box_W_once[k] : internal::BoundingBox(p.shape, X_WS);
+      if (internal::BoxDistance(box_W, w.box_W) > best.distance_m) continue;
       PlatformObstacle o;
       o.object_index = w.object_index;
       double d = 0;
