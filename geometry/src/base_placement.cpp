@@ -15,6 +15,9 @@ namespace {
 // The base path's random stream (internal::StreamSeed; PlanRealVectorPath's are 2 to 4 of it).
 constexpr std::uint64_t kBasePath = 5;
 
+// Room left for FCL's distance tolerances (1e-6 m and below) when a bound skips a clearance query.
+constexpr double kClearanceSlack_m = 1e-3;
+
 std::string Format(double value) {
   std::ostringstream out;
   out << value;
@@ -99,10 +102,14 @@ bool MovingBaseChecker::IsValid(const Eigen::Vector3d& pose_W, double clearance_
 }
 
 double MovingBaseChecker::Clearance(const Eigen::Vector3d& pose_W) const {
+  return ClearanceBelow(pose_W, std::numeric_limits<double>::infinity());
+}
+
+double MovingBaseChecker::ClearanceBelow(const Eigen::Vector3d& pose_W, double below_m) const {
   const Eigen::Isometry3d X_WP = PlatformPoseFromPlanar(pose_W);
   double clearance = std::numeric_limits<double>::infinity();
   for (const CollisionShape& shape : shapes_P_)
-    if (const auto d = world_.SignedDistance(shape, X_WP * shape.X_LS))
+    if (const auto d = world_.SignedDistanceBelow(shape, X_WP * shape.X_LS, below_m))
       clearance = std::min(clearance, d->distance_m);
   return clearance;
 }
@@ -265,7 +272,26 @@ BasePath PlanBasePath(const MovingBaseChecker& checker, const Eigen::Vector3d& s
     }
   }
   path.found = true;
+  // The path's clearance, the smallest over its states at resolution_m, is computed exactly only
+  // where it could be the smallest. From one state to the next no point of the body moves more
+  // than |d xy| + |d yaw| sweep_radius_m, nor does its signed distance to the world change more:
+  // a state whose clearance is bounded that way above the smallest found so far cannot be the
+  // smallest, and at the others only the world's shapes whose boxes come that near are solved
+  // (ClearanceBelow). kClearanceSlack_m leaves room for FCL's tolerances. The same number as at
+  // every state, for a fraction of the distance queries.
   path.clearance_m = std::numeric_limits<double>::infinity();
+  double lower_bound_m = -std::numeric_limits<double>::infinity();  // at the state before
+  Eigen::Vector3d before_W = Eigen::Vector3d::Zero();
+  const auto visit = [&](const Eigen::Vector3d& pose_W) {
+    lower_bound_m -= (pose_W.head<2>() - before_W.head<2>()).norm() +
+                     std::abs(pose_W.z() - before_W.z()) * checker.sweep_radius_m();
+    before_W = pose_W;
+    const double below_m = path.clearance_m + kClearanceSlack_m;
+    if (lower_bound_m > below_m) return;
+    const double clearance_m = checker.ClearanceBelow(pose_W, below_m);
+    path.clearance_m = std::min(path.clearance_m, clearance_m);
+    lower_bound_m = std::min(clearance_m, below_m);  // at or above below_m where not solved
+  };
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
     path.waypoints_W.push_back(FromPlanning(waypoints[k], radius));
     if (k + 1 == waypoints.size()) break;
@@ -274,10 +300,7 @@ BasePath PlanBasePath(const MovingBaseChecker& checker, const Eigen::Vector3d& s
     const int steps =
         std::max(1, static_cast<int>(std::ceil((q - p).norm() / options.resolution_m)));
     for (int s = 0; s <= steps; ++s)
-      path.clearance_m = std::min(
-          path.clearance_m,
-          checker.Clearance(FromPlanning(VectorJ(p + (static_cast<double>(s) / steps) * (q - p)),
-                                         radius)));
+      visit(FromPlanning(VectorJ(p + (static_cast<double>(s) / steps) * (q - p)), radius));
   }
   return path;
 }

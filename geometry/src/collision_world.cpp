@@ -170,15 +170,23 @@ const WorldShape& CollisionWorld::shape(int shape_index) const {
 
 std::optional<WorldDistance> CollisionWorld::SignedDistance(const CollisionShape& query,
                                                             const Eigen::Isometry3d& X_WQ) const {
+  return SignedDistanceBelow(query, X_WQ, std::numeric_limits<double>::infinity());
+}
+
+std::optional<WorldDistance> CollisionWorld::SignedDistanceBelow(const CollisionShape& query,
+                                                                 const Eigen::Isometry3d& X_WQ,
+                                                                 double below_m) const {
   CheckShape(query, "CollisionWorld::SignedDistance query");
   CheckPose(X_WQ, "CollisionWorld::SignedDistance query");
   if (impl_->shapes.empty()) return std::nullopt;
   fcl::CollisionObjectd query_object(MakeGeometry(query), ToFcl(X_WQ));  // computes its AABB
 
+  // The candidates within below_m are a prefix of all of them (sorted by their boxes' distance),
+  // and the loop below reaches past that prefix only once its best is at or above below_m: an
+  // answer below below_m is the same either way.
   std::optional<WorldDistance> best;
   int best_shape = std::numeric_limits<int>::max();
-  for (const auto& [lower_bound, i] :
-       impl_->Candidates(query_object, std::numeric_limits<double>::infinity())) {
+  for (const auto& [lower_bound, i] : impl_->Candidates(query_object, below_m)) {
     // Past the best found no shape can be nearer; a penetration may still be deeper in any
     // shape whose box overlaps the query's (lower bound 0).
     if (best && lower_bound > 0 && lower_bound > best->distance_m) break;
@@ -193,6 +201,7 @@ std::optional<WorldDistance> CollisionWorld::SignedDistance(const CollisionShape
     best->p_W_on_query = d.p_W_on_query;
     best->shape_index = i;
   }
+  if (!best) return std::nullopt;  // no box within below_m
   best->object_index = impl_->shapes[static_cast<size_t>(best_shape)].object_index;
   best->object_name = impl_->object_names[static_cast<size_t>(best->object_index)];
   return best;

@@ -10,10 +10,13 @@
 
 #include "config_problem.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "ajar/geometry/arm_collision_checker.h"
 #include "ajar/geometry/platform_clearance.h"
@@ -282,6 +285,38 @@ TEST(BasePathTest, AWallInTheWayGetsAPathRoundItThatKeepsTheClearance) {
   double lowest_y = 0;
   for (const Eigen::Vector3d& p : path.waypoints_W) lowest_y = std::min(lowest_y, p.y());
   EXPECT_LT(lowest_y, -0.3);
+}
+
+// The path's clearance skips the states a bound says cannot be the nearest; it must still be the
+// smallest clearance over every state at the resolution (here recomputed at all of them, in the
+// planner's coordinates: yaw scaled by the sweep radius). The straight path passes one post, draws
+// away from it and then passes a nearer one: the states a wrong bound would skip.
+TEST(BasePathTest, TheReportedClearanceIsTheSmallestOverEveryState) {
+  const KinematicChain chain = Ur5();
+  const PlatformModel platform = Platform();
+  CollisionWorld world;
+  world.AddShape("far_post", Box(0.1, 0.1, 1.0), At(1.0, 1.4, 0.5));
+  world.AddShape("near_post", Box(0.1, 0.1, 1.0), At(2.6, -1.1, 0.5));
+  const MovingBaseChecker checker(chain, platform, Home(), world);
+  const BasePathOptions options = PathOptions();
+  const BasePath path = PlanBasePath(checker, Eigen::Vector3d(0, 0, 0),
+                                     Eigen::Vector3d(3.6, 0, 0.5), options);
+  ASSERT_TRUE(path.found) << path.detail;
+  ASSERT_TRUE(path.straight);
+  const double radius = checker.sweep_radius_m();
+  const Eigen::Vector3d p(0, 0, 0), q(3.6, 0, 0.5 * radius);  // the planner's coordinates
+  const int steps = static_cast<int>(std::ceil((q - p).norm() / options.resolution_m));
+  std::vector<double> clearance;
+  for (int s = 0; s <= steps; ++s) {
+    const Eigen::Vector3d c = p + (static_cast<double>(s) / steps) * (q - p);
+    clearance.push_back(checker.Clearance(Eigen::Vector3d(c.x(), c.y(), c.z() / radius)));
+  }
+  const double smallest = *std::min_element(clearance.begin(), clearance.end());
+  // The first post's nearest approach: the first state after which the clearance grows.
+  std::size_t k = 0;
+  while (k + 1 < clearance.size() && clearance[k + 1] <= clearance[k]) ++k;
+  ASSERT_LT(smallest, clearance[k] - 0.05) << "the nearest approach must come after the first";
+  EXPECT_NEAR(path.clearance_m, smallest, 1e-9);
 }
 
 TEST(BasePathTest, AStartOrGoalWithinTheClearanceHasNoPath) {

@@ -63,6 +63,26 @@ TEST(CollisionWorldTest, SphereInFrontOfABoxFace) {
   EXPECT_EQ(d->shape_index, 0);
 }
 
+// A distance wanted only below a bound: the same answer where it is below, nothing where no box
+// comes that near.
+TEST(CollisionWorldTest, SignedDistanceBelowABound) {
+  CollisionWorld world;
+  world.AddShape("near", Box(0.2, 0.2, 0.2), At(1.0, 0, 0));  // faces at x = 0.9 and 1.1
+  world.AddShape("far", Box(0.2, 0.2, 0.2), At(-2.0, 0, 0));
+  const Eigen::Isometry3d X_WQ = At(0.5, 0, 0);  // a sphere of 0.1: 0.3 from near, 2.3 from far
+  const auto all = world.SignedDistance(Sphere(0.1), X_WQ);
+  ASSERT_TRUE(all);
+  EXPECT_NEAR(all->distance_m, 0.3, kTol);
+  for (const double below : {0.31, 1.0, 5.0}) {
+    const auto d = world.SignedDistanceBelow(Sphere(0.1), X_WQ, below);
+    ASSERT_TRUE(d) << below;
+    EXPECT_EQ(d->distance_m, all->distance_m) << below;
+    EXPECT_EQ(d->object_name, "near");
+  }
+  // The query's box is 0.3 from near's: below 0.25 no shape is a candidate.
+  EXPECT_FALSE(world.SignedDistanceBelow(Sphere(0.1), X_WQ, 0.25));
+}
+
 TEST(CollisionWorldTest, SphereOffABoxCorner) {
   const CollisionWorld world = OneBox();
   // The corner (0.5, 1, 1.5); the centre 0.3 m from it along (1, 1, 1)/sqrt(3).

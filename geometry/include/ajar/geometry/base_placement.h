@@ -74,6 +74,8 @@ class MovingBaseChecker {
   /// The smallest signed distance of the moving body at pose_W to the world, m (+inf if the
   /// world is empty).
   double Clearance(const Eigen::Vector3d& pose_W) const;
+  /// The same where it is below below_m; at or above below_m (+inf, say) where it is not.
+  double ClearanceBelow(const Eigen::Vector3d& pose_W, double below_m) const;
   /// The largest horizontal distance from P's z axis of the moving body's shapes' bounding
   /// boxes, m.
   double sweep_radius_m() const { return sweep_radius_m_; }

@@ -90,6 +90,13 @@ class CollisionWorld {
   /// the overlapping shapes is reported. Ties between shapes go to the lower shape index.
   std::optional<WorldDistance> SignedDistance(const CollisionShape& query,
                                               const Eigen::Isometry3d& X_WQ) const;
+  /// The same for a caller that needs the distance only if it is below below_m (a running
+  /// minimum): nullopt also when no shape's bounding box comes within below_m of the query's;
+  /// otherwise SignedDistance()'s answer whenever that is below below_m, and a distance at or
+  /// above below_m when it is not.
+  std::optional<WorldDistance> SignedDistanceBelow(const CollisionShape& query,
+                                                   const Eigen::Isometry3d& X_WQ,
+                                                   double below_m) const;
 
   /// Whether `query` at X_WQ comes within margin_m (>= 0) of any object: SignedDistance(...)
   /// ->distance_m <= margin_m (touching counts), without computing the nearest object. An empty
