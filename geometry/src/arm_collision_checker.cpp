@@ -143,6 +143,22 @@ struct ArmCollisionChecker::Impl {
 
   Impl(const KinematicChain& c, const Eigen::Isometry3d& X_WB_in) : chain(&c), X_WB(X_WB_in), data(c) {}
 
+  // The world's shapes and the workspace sized for them and the arm's shapes (arm set).
+  void SetWorld(const CollisionWorld& w) {
+    for (int i = 0; i < w.num_shapes(); ++i) {
+      const WorldShape& shape = w.shape(i);
+      world.push_back({shape.object_index, MakeFclShape(shape.shape), shape.X_WS,
+                       internal::BoundingBox(shape.shape, shape.X_WS)});
+    }
+    num_objects = w.num_objects();
+    X_WS.resize(arm.size());
+    box_W.resize(arm.size());
+    shape_placed.assign(arm.size(), 0);
+    world_step_m.resize(arm.size());
+    world_reach_m.resize(arm.size() * world.size());
+    row_reach_m.resize(arm.size());
+  }
+
   // The links at q; each shape's pose and box follow on demand (PlaceShape), as a segment's
   // states mostly need a few of them.
   void PlaceLinks(const VectorJ& q) {
@@ -425,20 +441,9 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
     for (const CollisionShape& shape : chain.links()[static_cast<std::size_t>(i)].collisions)
       m.arm.push_back({i, shape, MakeFclShape(shape)});
   }
-  for (int i = 0; i < world.num_shapes(); ++i) {
-    const WorldShape& w = world.shape(i);
-    m.world.push_back({w.object_index, MakeFclShape(w.shape), w.X_WS,
-                       internal::BoundingBox(w.shape, w.X_WS)});
-  }
-  m.num_objects = world.num_objects();
-  m.X_WS.resize(m.arm.size());
-  m.box_W.resize(m.arm.size());
-  m.shape_placed.assign(m.arm.size(), 0);
   for (const ArmShape& shape : m.arm)
     m.levers.push_back(ShapeMotionLevers(chain, shape.link_index, shape.shape));
-  m.world_step_m.resize(m.arm.size());
-  m.world_reach_m.resize(m.arm.size() * m.world.size());
-  m.row_reach_m.resize(m.arm.size());
+  m.SetWorld(world);
 
   // Self pairs: links two or more apart that the filter checks, unless the reference posture
   // already joins them.
@@ -465,6 +470,22 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
       m.self_shape_pairs.insert(m.self_shape_pairs.end(), shape_pairs.begin(), shape_pairs.end());
     }
   }
+  m.self_step_m.resize(m.self_shape_pairs.size());
+  m.self_reach_m.resize(m.self_shape_pairs.size());
+}
+
+ArmCollisionChecker::ArmCollisionChecker(const ArmCollisionChecker& same_arm,
+                                         const Eigen::Isometry3d& X_WB,
+                                         const CollisionWorld& world)
+    : impl_(std::make_unique<Impl>(*same_arm.impl_->chain, X_WB)) {
+  Impl& m = *impl_;
+  const Impl& other = *same_arm.impl_;
+  m.aabb_prefilter = other.aabb_prefilter;
+  m.arm = std::vector<ArmShape>(other.arm);  // (a hull shape copies, but does not assign)
+  m.levers = other.levers;
+  m.SetWorld(world);
+  m.self_pairs = other.self_pairs;
+  m.self_shape_pairs = other.self_shape_pairs;
   m.self_step_m.resize(m.self_shape_pairs.size());
   m.self_reach_m.resize(m.self_shape_pairs.size());
 }

@@ -200,6 +200,40 @@ TEST(ArmCollisionCheckerTest, SegmentChecksAreTheSameWithAndWithoutPrefilter) {
   EXPECT_GT(invalid, 5);
 }
 
+// A checker that takes its arm (shapes, self pairs) from another, built elsewhere in an empty
+// world, answers as one built from scratch at its base in its world, to the bit.
+TEST(ArmCollisionCheckerTest, AnArmTakenFromAnotherCheckerAnswersAsOneBuiltThere) {
+  const KinematicChain chain = Lwr();
+  const CollisionWorld empty;
+  const CollisionWorld world = Clutter();
+  const ArmCollisionChecker elsewhere(chain, Eigen::Isometry3d::Identity(), empty, 0.08);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(0.05, -0.03, 0.02);
+  X_WB.rotate(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()));
+  ArmCollisionChecker own(chain, X_WB, world, 0.08);
+  ArmCollisionChecker taken(elsewhere, X_WB, world);
+  EXPECT_EQ(taken.self_pairs(), own.self_pairs());
+  EXPECT_LT(own.self_pairs().size(), 21u);  // the wide margin left a pair out: it must carry over
+  const int front = *world.FindObject("front");
+  own.CheckObjectFromLink(front, 3);
+  taken.CheckObjectFromLink(front, 3);
+  std::mt19937 rng(5);
+  int invalid = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const VectorJ q_a = RandomConfiguration(chain, &rng);
+    const VectorJ q_b = q_a + 0.2 * (RandomConfiguration(chain, &rng) - q_a);
+    const ClearanceQuery query{0.02, 0.01, -1};
+    EXPECT_EQ(taken.IsValid(q_a, query), own.IsValid(q_a, query)) << "trial " << trial;
+    const SegmentCheck a = taken.CheckSegment(q_a, q_b, 0.002, query);
+    const SegmentCheck b = own.CheckSegment(q_a, q_b, 0.002, query);
+    EXPECT_EQ(a.valid, b.valid) << "trial " << trial;
+    EXPECT_EQ(a.states_checked, b.states_checked) << "trial " << trial;
+    EXPECT_EQ(a.min_world_distance_m, b.min_world_distance_m) << "trial " << trial;
+    invalid += a.valid ? 0 : 1;
+  }
+  EXPECT_GT(invalid, 3);
+}
+
 // CheckSegment's answer is the single walk's of its definition: the states in order, each
 // world pair solved unless its boxes are at least the running minimum away (Distances with that
 // minimum as the bound). Also where the nearest pair's boxes' gap is its shapes' (the shoulder

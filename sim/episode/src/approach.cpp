@@ -193,6 +193,12 @@ BasePlan PlanBase(const WorldSpec& world, const geometry::KinematicChain& chain,
   const geometry::MovingBaseChecker moving(chain, platform, q_home, model);
   const Eigen::Vector3d start_W = PlanarPose(world.robot.mobile_base->X_WP);
 
+  // The arm's shapes and self pairs, chosen once for every candidate's checker.
+  const geometry::CollisionWorld no_world;
+  const geometry::ArmCollisionChecker arm(
+      chain, Eigen::Isometry3d::Identity(), no_world, arm_options.self_clearance_m,
+      arm_options.self_filter ? *arm_options.self_filter : geometry::SelfCollisionFilter());
+
   // The arm's check at a candidate: a pre-grasp with its grasp line, clear of the world and of
   // the zone, and the home posture (where the transit starts) clear of the zone too.
   const geometry::ReachCheck reach = [&](const Eigen::Vector3d& pose_W) -> std::optional<double> {
@@ -203,9 +209,7 @@ BasePlan PlanBase(const WorldSpec& world, const geometry::KinematicChain& chain,
     const geometry::CollisionWorld here = WorldWithZone(model, zone, pose_W, &zone_object);
     const geometry::ApproachRequest request =
         MobileApproachRequest(world, chain, here, zone_object, mechanism, pose_W, q_home);
-    geometry::ArmCollisionChecker checker(
-        chain, X_WB, here, arm_options.self_clearance_m,
-        arm_options.self_filter ? *arm_options.self_filter : geometry::SelfCollisionFilter());
+    geometry::ArmCollisionChecker checker(arm, X_WB, here);
     checker.CheckObjectFromLink(zone_object, mobile.zone.first_link);
     if (!checker.IsValid(q_home, {arm_options.world_clearance_m, arm_options.self_clearance_m, -1}))
       return std::nullopt;
