@@ -91,7 +91,9 @@ struct ZoneLinkInput {
   Eigen::Vector3d n_W = Eigen::Vector3d::UnitX();
   Eigen::Vector3d p_link_W = Eigen::Vector3d::Zero();  ///< witness point on the link, m, in W
   Eigen::Vector3d p_zone_W = Eigen::Vector3d::Zero();  ///< witness point on the zone, m, in W
-  Jacobian3 Jp_link;  ///< (3 x n) translational Jacobian of p_link for the arm joints, in W
+  /// (3 x n) translational Jacobian of p_link for the arm joints, in W. Read only for a link
+  /// within the zone's influence_m (the others repel nothing): a caller may leave it unset there.
+  Jacobian3 Jp_link;
 };
 
 /// grad_b d_i (1, 1, m/rad): the change of d_i per base displacement with the hand held still,
