@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
+#include <limits>
 
 #include "ajar/config/world_file.h"
+#include "ajar/geometry/base_zone.h"
 #include "ajar/robot/robot_model.h"
 #include "test_worlds.h"
 
@@ -194,6 +197,59 @@ TEST(EpisodeMetricsTest, ThePlatformsTravelTurnAndDistances) {
   EXPECT_NEAR(r.min_arm_base_distance_m, at_start.min_arm_base_distance_m, 1e-9);
   // The zone holds the platform: no link is nearer the platform than the zone.
   EXPECT_GE(r.min_arm_base_distance_m, r.min_arm_zone_distance_m);
+}
+
+// The minima skip the steps a motion bound says cannot lower them; they must be the minima over
+// every step, to the bit. The arm sweeps towards the platform and away twice (the second pass
+// nearer), the platform drives and turns: against BaseZone::Distances at every step.
+TEST(EpisodeMetricsTest, TheArmsMinimaAreThoseOfEveryStep) {
+  const config::WorldSpec world = config::LoadWorldFile(testing::MobileWorldPath());
+  const geometry::KinematicChain chain = robot::LoadRobotChain(world.robot);
+  const geometry::PlatformModel platform = robot::LoadRobotPlatform(world.robot);
+  geometry::BaseZoneParams zone = world.params.mobile->zone;
+  geometry::BaseZoneParams body = zone;
+  body.shape = geometry::BaseZoneParams::Shape::kBox;
+  body.margin_m = 0;
+  body.height_m = 0;
+  const geometry::BaseZone zone_model(chain, platform, zone), body_model(chain, platform, body);
+  VectorJ home(chain.num_joints());
+  for (int i = 0; i < home.size(); ++i)
+    home[i] = (*world.robot.home_rad)[static_cast<std::size_t>(i)];
+  constexpr int kSteps = 3000;
+  EpisodeMetrics metrics(chain.limits(), kSteps, std::nullopt);
+  metrics.MeasureBase(chain, platform, zone);
+  geometry::KinematicsData data(chain);
+  std::vector<geometry::ZoneDistance> d(16);
+  double zone_min = std::numeric_limits<double>::infinity(), body_min = zone_min;
+  int computed_steps_needed = 0;
+  double last_zone_min = zone_min;
+  for (int k = 0; k < kSteps; ++k) {
+    const double t = static_cast<double>(k) / kSteps;
+    VectorJ q = home;
+    q[1] += 0.9 * std::sin(2 * M_PI * t) * (t < 0.5 ? 0.6 : 1.0);  // the shoulder dips, twice
+    q[2] -= 0.5 * std::sin(4 * M_PI * t);
+    Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();
+    X_WP.translation() = Eigen::Vector3d(0.8 * t, 0.3 * std::sin(3 * t), 0);
+    X_WP.linear() = Eigen::AngleAxisd(1.2 * t, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    if (k == 0) metrics.StartControl(q, X_WP, Eigen::Vector3d::Zero());
+    else metrics.ObservePosture(q, X_WP, 0);
+    geometry::ForwardKinematics(chain, X_WP * platform.X_PA, q, &data);
+    for (const geometry::BaseZone* model : {&zone_model, &body_model}) {
+      const int n = model->Distances(data, X_WP, d.data());
+      double smallest = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < n; ++i) smallest = std::min(smallest, d[static_cast<std::size_t>(i)].distance_m);
+      double& running = model == &zone_model ? zone_min : body_min;
+      running = std::min(running, smallest);
+    }
+    if (zone_min < last_zone_min) ++computed_steps_needed;
+    last_zone_min = zone_min;
+  }
+  EpisodeResult r;
+  metrics.WriteTo(&r);
+  EXPECT_EQ(r.min_arm_zone_distance_m, zone_min);
+  EXPECT_EQ(r.min_arm_base_distance_m, body_min);
+  // The minimum fell on the second pass too: steps a wrong bound would have skipped.
+  EXPECT_GT(computed_steps_needed, 10);
 }
 
 }  // namespace

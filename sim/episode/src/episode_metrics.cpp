@@ -39,28 +39,75 @@ BaseMetrics::BaseMetrics(const geometry::KinematicChain& chain,
       zone_(chain, platform, zone),
       body_(chain, platform, BodyOnly(zone)),
       data_(chain),
-      distances_(static_cast<std::size_t>(std::max(zone_.num_links(), body_.num_links()))) {}
+      distances_(static_cast<std::size_t>(std::max(zone_.num_links(), body_.num_links()))) {
+  for (const geometry::LinkCapsule& capsule : zone_.capsules()) {
+    const Eigen::Vector3d half_C(0, 0, 0.5 * capsule.length_m);
+    ends_L_.push_back(capsule.X_LC * -half_C);
+    ends_L_.push_back(capsule.X_LC * half_C);
+  }
+  ends_P_.resize(ends_L_.size());
+  for (Bound* bound : {&zone_bound_, &body_bound_}) {
+    bound->ends_P.assign(ends_L_.size(), Eigen::Vector3d::Zero());
+    bound->floor_m.assign(zone_.capsules().size(), 0.0);
+  }
+}
+
+// Relative to the platform, and so to the zone and the platform's shapes (fixed in P), no point of
+// a capsule has moved farther than the farther of its segment's ends since its distance was last
+// computed, nor has that distance changed more.
+double BaseMetrics::LowerBound(const Bound& bound) const {
+  double lowest_m = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < bound.floor_m.size(); ++c) {
+    const double moved_m = std::max((ends_P_[2 * c] - bound.ends_P[2 * c]).norm(),
+                                    (ends_P_[2 * c + 1] - bound.ends_P[2 * c + 1]).norm());
+    lowest_m = std::min(lowest_m, bound.floor_m[c] - moved_m);
+  }
+  return lowest_m;
+}
+
+double BaseMetrics::Smallest(const geometry::BaseZone& zone, const Eigen::Isometry3d& X_WP,
+                             Bound* bound) {
+  const int count = zone.Distances(data_, X_WP, distances_.data());
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < count; ++i) d = std::min(d, distances_[static_cast<std::size_t>(i)].distance_m);
+  const std::vector<geometry::LinkCapsule>& capsules = zone.capsules();
+  for (std::size_t c = 0; c < capsules.size(); ++c) {
+    for (int e = 0; e < count; ++e) {
+      const geometry::ZoneDistance& link = distances_[static_cast<std::size_t>(e)];
+      if (link.link_index == capsules[c].link_index) bound->floor_m[c] = link.distance_m;
+    }
+  }
+  bound->ends_P = ends_P_;  // the same size: no allocation
+  return d;
+}
 
 void BaseMetrics::Observe(const Eigen::Isometry3d& X_WP, const VectorJ& q) {
   geometry::ForwardKinematics(chain_, X_WP * platform_.X_PA, q, &data_);
-  const auto smallest = [&](const geometry::BaseZone& zone) {
-    const int count = zone.Distances(data_, X_WP, distances_.data());
-    double d = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < count; ++i) d = std::min(d, distances_[i].distance_m);
-    return d;
-  };
-  const double zone_m = smallest(zone_);
+  const Eigen::Isometry3d X_PW = X_WP.inverse();
+  const std::vector<geometry::LinkCapsule>& capsules = zone_.capsules();
+  for (std::size_t c = 0; c < capsules.size(); ++c) {
+    const Eigen::Isometry3d& X_WL = data_.X_WL[static_cast<std::size_t>(capsules[c].link_index)];
+    for (std::size_t end = 2 * c; end < 2 * c + 2; ++end) ends_P_[end] = X_PW * (X_WL * ends_L_[end]);
+  }
+  // A step is computed where it could lower a minimum: a capsule's bound within kSkipSlack_m (room
+  // for the distance solvers' tolerances) of it. The minima are those of every step.
+  constexpr double kSkipSlack_m = 1e-3;
+  const bool zone_needed = first_ || !(LowerBound(zone_bound_) > min_zone_m_ + kSkipSlack_m);
+  const double zone_m = zone_needed ? Smallest(zone_, X_WP, &zone_bound_) : 0;
   // The zone holds the platform, so no link is nearer the platform than the zone: a step whose
   // zone distance is no smaller than the closest approach to the platform so far cannot set a
   // new one, and its platform distance is not computed (the minimum stays exact).
-  if (first_ || zone_m < min_body_m_) {
-    const double body_m = smallest(body_);
+  const bool body_needed =
+      first_ || ((!zone_needed || zone_m < min_body_m_) &&
+                 !(LowerBound(body_bound_) > min_body_m_ + kSkipSlack_m));
+  if (body_needed) {
+    const double body_m = Smallest(body_, X_WP, &body_bound_);
     min_body_m_ = first_ ? body_m : std::min(min_body_m_, body_m);
   }
   if (first_) {
     min_zone_m_ = zone_m;
   } else {
-    min_zone_m_ = std::min(min_zone_m_, zone_m);
+    if (zone_needed) min_zone_m_ = std::min(min_zone_m_, zone_m);
     travel_m_ += (X_WP.translation() - last_X_WP_.translation()).norm();
     const Eigen::AngleAxisd turn(last_X_WP_.linear().transpose() * X_WP.linear());
     rotation_deg_ += std::abs(turn.angle()) * 180.0 / M_PI;

@@ -38,12 +38,26 @@ class BaseMetrics {
   void WriteTo(EpisodeResult* result) const;
 
  private:
+  // The minima are computed only at the steps that could lower them (BaseMetrics::Observe).
+  struct Bound {
+    std::vector<Eigen::Vector3d> ends_P;  // per capsule, its ends in P when last computed
+    std::vector<double> floor_m;          // per capsule, its link's distance then
+  };
+  // The smallest distance a capsule can have now by `bound`'s state (ends_P_ placed).
+  double LowerBound(const Bound& bound) const;
+  // The step's smallest distance to `zone`, and `bound` set from it.
+  double Smallest(const geometry::BaseZone& zone, const Eigen::Isometry3d& X_WP, Bound* bound);
+
   const geometry::KinematicChain& chain_;
   const geometry::PlatformModel& platform_;
   geometry::BaseZone zone_;
   geometry::BaseZone body_;  // the platform's own boxes: a box zone without margin or height
   geometry::KinematicsData data_;
   std::vector<geometry::ZoneDistance> distances_;
+  std::vector<Eigen::Vector3d> ends_L_;  // per capsule (zone_'s and body_'s are the same): its
+                                         // segment's two ends in its link's frame
+  std::vector<Eigen::Vector3d> ends_P_;  // the same in P, this step
+  Bound zone_bound_, body_bound_;
   Eigen::Isometry3d last_X_WP_ = Eigen::Isometry3d::Identity();
   bool first_ = true;
   double min_body_m_ = 0, min_zone_m_ = 0, travel_m_ = 0, rotation_deg_ = 0;
