@@ -86,9 +86,10 @@ class ArmCollisionChecker {
                       const SelfCollisionFilter& filter, bool aabb_prefilter = true);
   /// The arm of `same_arm` (its chain, shapes, self pairs and prefilter setting) at another
   /// base X_WB in another world: what the constructors above build, without choosing the self
-  /// pairs again (a GJK distance per pair at the reference posture). Objects are checked from
-  /// every link (CheckObjectFromLink applies to this checker's world only). same_arm's chain
-  /// must outlive this checker.
+  /// pairs again (a GJK distance per pair at the reference posture; the pairs' distances do not
+  /// depend on the base, but for rounding at the margin). Objects are checked from every link
+  /// (CheckObjectFromLink applies to this checker's world only). same_arm's chain must outlive
+  /// this checker.
   ArmCollisionChecker(const ArmCollisionChecker& same_arm, const Eigen::Isometry3d& X_WB,
                       const CollisionWorld& world);
   ~ArmCollisionChecker();
