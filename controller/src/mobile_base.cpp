@@ -208,7 +208,7 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const DampedPseudoInve
     const ZoneLinkInput& link = input.links[static_cast<std::size_t>(i)];
     if (std::isnan(link.distance_m)) command.finite = false;
     command.min_distance_m = std::min(command.min_distance_m, link.distance_m);
-    if (!(link.distance_m < params.zone.influence_m)) continue;
+    if (!params.zone.Active(link.distance_m)) continue;
     ++command.active_links;
     Repel(link.distance_m, ZoneDistanceGradient(link, dq_db), params.zone, &command.repel_W,
           &quality_wz, protected_directions.data(), &num_protected);
@@ -226,7 +226,7 @@ BaseCommand ComputeBaseCommand(const BaseLawInput& input, const DampedPseudoInve
     if (std::isnan(obstacle.distance_m)) command.finite = false;
     command.min_obstacle_distance_m =
         std::min(command.min_obstacle_distance_m, obstacle.distance_m);
-    if (!(obstacle.distance_m < obstacle_field.influence_m)) continue;
+    if (!obstacle_field.Active(obstacle.distance_m)) continue;
     ++command.active_obstacles;
     Repel(obstacle.distance_m, ObstacleDistanceGradient(obstacle, input.p_WP), obstacle_field,
           &command.obstacle_repel_W, &quality_wz, protected_directions.data(), &num_protected);

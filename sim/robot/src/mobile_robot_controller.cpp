@@ -180,8 +180,8 @@ void MobileRobotController::StepBase(const RobotState& state, const Eigen::Isome
     link.p_link_W = d.p_W_on_link;
     link.p_zone_W = d.p_W_on_zone;
     link.n_W = d.n_W;
-    // Only a link within the zone's influence repels (the law reads its Jacobian alone).
-    if (d.distance_m < base_law_.zone.influence_m) {
+    // Only a link the field has active repels (the law reads its Jacobian alone).
+    if (base_law_.zone.Active(d.distance_m)) {
       geometry::PointJacobian(chain_, data_, d.link_index, d.p_W_on_link, &J_point_);
       link.Jp_link = J_point_.topRows<3>();
     }

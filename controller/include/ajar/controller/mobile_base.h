@@ -92,7 +92,7 @@ struct ZoneLinkInput {
   Eigen::Vector3d p_link_W = Eigen::Vector3d::Zero();  ///< witness point on the link, m, in W
   Eigen::Vector3d p_zone_W = Eigen::Vector3d::Zero();  ///< witness point on the zone, m, in W
   /// (3 x n) translational Jacobian of p_link for the arm joints, in W. Read only for a link
-  /// within the zone's influence_m (the others repel nothing): a caller may leave it unset there.
+  /// the zone's field has active (ZoneRepulsionParams::Active): a caller may leave it unset there.
   Jacobian3 Jp_link;
 };
 
@@ -160,6 +160,9 @@ struct BaseQualityParams {
 struct ZoneRepulsionParams {
   double influence_m = 0;   ///< links with d_i < influence_m are active (> 0)
   double gain_m_per_s = 0;  ///< repelling speed of a link at or inside the zone (>= 0)
+  /// Whether something at distance_m is in the field, d < influence_m (false for a NaN): the one
+  /// rule for the law and for a caller that prepares only the active links' inputs.
+  bool Active(double distance_m) const noexcept { return distance_m < influence_m; }
   ConfigCheck Validate() const;  ///< nothing when usable, else the first problem
 };
 
