@@ -51,6 +51,7 @@ struct ArmShape {
   int link_index = 0;
   CollisionShape shape;  // its X_LS places it in the link frame
   FclShape fcl_shape;
+  double radius_m = 0;   // BoundingRadius(shape), about its frame's origin
 };
 
 struct WorldEntry {
@@ -88,15 +89,20 @@ double BoundingRadius(const CollisionShape& shape) {
 
 VectorJ ShapeMotionLevers(const KinematicChain& chain, int link_index,
                           const CollisionShape& shape) {
+  return BallMotionLevers(chain, link_index, shape.X_LS.translation(), BoundingRadius(shape));
+}
+
+VectorJ BallMotionLevers(const KinematicChain& chain, int link_index,
+                         const Eigen::Vector3d& p_LS, double radius_m) {
   const int n = chain.num_joints();
   if (link_index < 0 || link_index > n)
     throw std::invalid_argument("ShapeMotionLevers: no link " + std::to_string(link_index) +
                                 " in a chain of " + std::to_string(n) + " joints");
   VectorJ levers = VectorJ::Zero(n);
-  // A bound on the distance from joint j's origin to any point of the shape, walked from the
-  // shape's link back to the base: link j + 1's origin is joint j's (moved along the axis by up to
+  // A bound on the distance from joint j's origin to any point of the ball, walked from the
+  // ball's link back to the base: link j + 1's origin is joint j's (moved along the axis by up to
   // the joint's range if it is prismatic), and joint j's origin lies |X_PJ| from link j's.
-  double reach_m = shape.X_LS.translation().norm() + BoundingRadius(shape);
+  double reach_m = p_LS.norm() + radius_m;
   for (int j = link_index - 1; j >= 0; --j) {
     const ChainJoint& joint = chain.joints()[static_cast<std::size_t>(j)];
     if (joint.type == JointType::kPrismatic) {
@@ -108,6 +114,26 @@ VectorJ ShapeMotionLevers(const KinematicChain& chain, int link_index,
     reach_m += joint.X_PJ.translation().norm();
   }
   return levers;
+}
+
+VectorJ SegmentMotionLevers(const KinematicChain& chain, const KinematicsData& at_q_a,
+                            int link_index, const Eigen::Vector3d& p_LS, double radius_m,
+                            const VectorJ& levers, const VectorJ& dq_abs) {
+  VectorJ out = levers;
+  const Eigen::Vector3d c_W = at_q_a.X_WL[static_cast<std::size_t>(link_index)] * p_LS;
+  // How far the shape's centre can move, over the segment, by the joints after j: moving joint i
+  // turns (or slides) it by at most out[i] per unit, and nothing else moves it against joint j's
+  // axis (the joints before j carry both along; joint j turns it about its own axis).
+  double downstream_m = 0;
+  for (int j = link_index - 1; j >= 0; --j) {
+    const auto k = static_cast<std::size_t>(j);
+    if (chain.joints()[k].type == JointType::kRevolute) {
+      const double axis_distance_m = at_q_a.a_WJ[k].cross(c_W - at_q_a.p_WJ[k]).norm();
+      out[j] = std::min(levers[j], axis_distance_m + radius_m + downstream_m);
+    }
+    downstream_m += out[j] * dq_abs[j];
+  }
+  return out;
 }
 
 struct ArmCollisionChecker::Impl {
@@ -122,6 +148,7 @@ struct ArmCollisionChecker::Impl {
   fcl::detail::GJKSolver_indep<double> gjk;
 
   std::vector<VectorJ> levers;  // per arm shape: ShapeMotionLevers
+  std::vector<VectorJ> segment_levers;  // per arm shape: SegmentMotionLevers of the segment
 
   // Workspace of one check.
   KinematicsData data;
@@ -153,6 +180,7 @@ struct ArmCollisionChecker::Impl {
     num_objects = w.num_objects();
     X_WS.resize(arm.size());
     box_W.resize(arm.size());
+    segment_levers.resize(arm.size());
     shape_placed.assign(arm.size(), 0);
     world_step_m.resize(arm.size());
     world_reach_m.resize(arm.size() * world.size());
@@ -249,15 +277,24 @@ struct ArmCollisionChecker::Impl {
     segment.q_b = q_b;
     segment.steps = steps;
     segment.placed = -1;
-    const VectorJ dq_step = (q_b - q_a).cwiseAbs() / steps;
-    for (std::size_t s = 0; s < arm.size(); ++s) world_step_m[s] = levers[s].dot(dq_step);
+    const VectorJ dq_abs = (q_b - q_a).cwiseAbs();
+    const VectorJ dq_step = dq_abs / steps;
+    // The levers of this segment, from its first state (placed here: every walk starts there).
+    PlaceState(0);
+    for (std::size_t s = 0; s < arm.size(); ++s) {
+      segment_levers[s] = SegmentMotionLevers(*chain, data, arm[s].link_index,
+                                              arm[s].shape.X_LS.translation(), arm[s].radius_m,
+                                              levers[s], dq_abs);
+      world_step_m[s] = segment_levers[s].dot(dq_step);
+    }
     // Relative motion of a self pair: only the joints between its two links move one against the
     // other (links i < j: joints i .. j - 1).
     for (std::size_t p = 0; p < self_shape_pairs.size(); ++p) {
       const auto a = static_cast<std::size_t>(self_shape_pairs[p].first);
       const auto b = static_cast<std::size_t>(self_shape_pairs[p].second);
       const int first = arm[a].link_index, count = arm[b].link_index - arm[a].link_index;
-      self_step_m[p] = levers[b].segment(first, count).dot(dq_step.segment(first, count));
+      self_step_m[p] =
+          segment_levers[b].segment(first, count).dot(dq_step.segment(first, count));
     }
     ForgetBounds();
   }
@@ -439,7 +476,7 @@ ArmCollisionChecker::ArmCollisionChecker(const KinematicChain& chain,
   m.aabb_prefilter = aabb_prefilter;
   for (int i = 0; i < static_cast<int>(chain.links().size()); ++i) {
     for (const CollisionShape& shape : chain.links()[static_cast<std::size_t>(i)].collisions)
-      m.arm.push_back({i, shape, MakeFclShape(shape)});
+      m.arm.push_back({i, shape, MakeFclShape(shape), BoundingRadius(shape)});
   }
   for (const ArmShape& shape : m.arm)
     m.levers.push_back(ShapeMotionLevers(chain, shape.link_index, shape.shape));

@@ -368,6 +368,82 @@ TEST(ShapeMotionLeversTest, NoPointOfAnLwrShapeMovesFartherThanItsLevers) {
   EXPECT_GT(checked, 10000);
 }
 
+TEST(ShapeMotionLeversTest, SegmentLeversAreHandWorkedOnAMixedChain) {
+  const KinematicChain chain =
+      KinematicChain::FromUrdfString(kMixedArm, "base", "l3", "mixed.urdf");
+  CollisionShape box = Box(0.2, 0.2, 0.2);
+  box.X_LS = At(0.3, 0, 0.4);
+  const double r = std::sqrt(0.12) / 2;
+  KinematicsData at_zero(chain);
+  ForwardKinematics(chain, Eigen::Isometry3d::Identity(), VectorJ::Zero(3), &at_zero);
+  const VectorJ levers = ShapeMotionLevers(chain, 3, box);
+  VectorJ dq_abs(3);
+  dq_abs << 0.1, 0.05, 0.2;
+  const VectorJ on_l3 =
+      SegmentMotionLevers(chain, at_zero, 3, box.X_LS.translation(), r, levers, dq_abs);
+  // At q = 0 the box's centre is at (0.7, 0, 1.15). j2's axis (y, through (0.4, 0, 0.75)) is
+  // |(0.3, 0, 0.4)| = 0.5 from it: the stretched-out lever already. j1 slides (1). j0's axis (z,
+  // through (0, 0, 0.5)) is 0.7 from it, and j2 and j1 can carry it (0.5 + r) * 0.2 + 0.05
+  // further out over the segment: 0.7 + r + 0.1 + 0.2 r + 0.05, against 1.45 + r stretched out.
+  EXPECT_DOUBLE_EQ(on_l3[2], 0.5 + r);
+  EXPECT_EQ(on_l3[1], 1.0);
+  EXPECT_NEAR(on_l3[0], 0.85 + 1.2 * r, 1e-15);
+  EXPECT_LT(on_l3[0], levers[0]);
+  // A segment so long that the bound passes the stretched-out lever keeps the lever.
+  const VectorJ long_way = SegmentMotionLevers(chain, at_zero, 3, box.X_LS.translation(), r,
+                                               levers, VectorJ::Constant(3, 3.0));
+  EXPECT_EQ(long_way[0], levers[0]);
+}
+
+TEST(ShapeMotionLeversTest, NoPointOfAnLwrShapeMovesFartherThanItsSegmentLevers) {
+  // Along random segments (short and long), between consecutive states of 64 each, no point of
+  // a link shape moves farther than the segment levers found at the segment's start allow.
+  const KinematicChain chain = Lwr();
+  KinematicsData at_a(chain), now(chain), before(chain);
+  std::mt19937 rng(5);
+  constexpr int kStates = 64;
+  int checked = 0, tighter = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const VectorJ q_a = RandomConfiguration(chain, &rng);
+    const VectorJ q_b =
+        q_a + (trial % 2 == 0 ? 0.1 : 1.0) * (RandomConfiguration(chain, &rng) - q_a);
+    const VectorJ dq_abs = (q_b - q_a).cwiseAbs();
+    ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q_a, &at_a);
+    for (int link = 0; link <= chain.num_joints(); ++link) {
+      for (const CollisionShape& shape : chain.links()[static_cast<std::size_t>(link)].collisions) {
+        const VectorJ levers = ShapeMotionLevers(chain, link, shape);
+        const VectorJ segment = SegmentMotionLevers(
+            chain, at_a, link, shape.X_LS.translation(), BoundingRadius(shape), levers, dq_abs);
+        ASSERT_TRUE((segment.array() <= levers.array()).all()) << "link " << link;
+        if (segment.dot(dq_abs) < levers.dot(dq_abs)) ++tighter;
+        const double bound_m = segment.dot(dq_abs) / kStates;
+        const double radius = shape.radius_m, half = shape.kind == CollisionShape::Kind::kCylinder
+                                                         ? shape.length_m / 2
+                                                         : 0.0;
+        ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q_a, &before);
+        for (int k = 1; k <= kStates; ++k) {
+          const VectorJ q = q_a + (static_cast<double>(k) / kStates) * (q_b - q_a);
+          ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q, &now);
+          for (int c = 0; c < 8; ++c) {
+            const double angle = c * M_PI / 4;
+            for (const double z : {-half, half, radius, -radius}) {
+              const Eigen::Vector3d p_L =
+                  shape.X_LS * Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), z);
+              const auto l = static_cast<std::size_t>(link);
+              const double moved_m = (now.X_WL[l] * p_L - before.X_WL[l] * p_L).norm();
+              EXPECT_LE(moved_m, bound_m + 1e-12) << "trial " << trial << " link " << link;
+              ++checked;
+            }
+          }
+          std::swap(now, before);
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100000);
+  EXPECT_GT(tighter, 100);  // the point of it: most segments' bounds are below the levers'
+}
+
 TEST(ArmCollisionCheckerTest, ChecksAllocateNothing) {
   const KinematicChain chain = Lwr();
   const CollisionWorld world = Clutter();

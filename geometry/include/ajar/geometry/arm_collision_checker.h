@@ -151,4 +151,20 @@ double BoundingRadius(const CollisionShape& shape);
 /// std::invalid_argument for a link the chain does not have.
 VectorJ ShapeMotionLevers(const KinematicChain& chain, int link_index, const CollisionShape& shape);
 
+/// ShapeMotionLevers of a ball of radius_m about p_LS on link link_index (a point: radius 0), as
+/// of a shape with that origin and BoundingRadius.
+VectorJ BallMotionLevers(const KinematicChain& chain, int link_index,
+                         const Eigen::Vector3d& p_LS, double radius_m);
+
+/// BallMotionLevers (ShapeMotionLevers for a shape) made to hold along one straight joint-space
+/// segment only, from q_a by dq_abs = |q_b - q_a| (at_q_a: ForwardKinematics at q_a): for a
+/// revolute joint j, the ball's centre's distance from joint j's axis at q_a, plus radius_m and
+/// how far the joints after j can carry the centre over the segment, where that is less than
+/// levers_j. The joints before j and joint j itself keep that distance, so the bound holds at
+/// every state of the segment; where the arm is folded, or the segment short, it is well below
+/// the stretched-out arm's levers. CheckSegment's motion bound uses it.
+VectorJ SegmentMotionLevers(const KinematicChain& chain, const KinematicsData& at_q_a,
+                            int link_index, const Eigen::Vector3d& p_LS, double radius_m,
+                            const VectorJ& levers, const VectorJ& dq_abs);
+
 }  // namespace ajar::geometry
