@@ -40,6 +40,10 @@ double Uniform(std::mt19937_64* rng) { return static_cast<double>((*rng)() >> 11
 // posture's), so the comparison goes on to the next joint.
 constexpr double kMarginTie = 1e-3;
 
+// What the grasp line's motion bound keeps in hand, m: far above the rounding of E's distance
+// from the line (some 1e-16 m), far below the tolerance.
+constexpr double kLineSlack_m = 1e-9;
+
 // Every joint's normalised limit margin, (distance to the nearer limit) / (half the joint's
 // range) in [0, 1], its minimum over the configurations of `line`; sorted ascending.
 std::vector<double> SortedLimitMargins(const JointLimits& limits,
@@ -92,18 +96,6 @@ void CheckOptions(const ApproachOptions& options) {
   ThrowIfInvalid("ApproachOptions", options.Validate());
 }
 
-// The states of the segment q_a -> q_b that CheckSegment checks, each passed to visit(q); stops
-// and returns false when visit does.
-template <typename Visit>
-bool ForEachSegmentState(const VectorJ& q_a, const VectorJ& q_b, double resolution_rad,
-                         Visit&& visit) {
-  const int steps = SegmentSteps((q_b - q_a).norm(), resolution_rad);
-  for (int k = 0; k <= steps; ++k) {
-    if (!visit(VectorJ(q_a + (static_cast<double>(k) / steps) * (q_b - q_a)))) return false;
-  }
-  return true;
-}
-
 // The grasp line from q_pregrasp: first the grasp's IK solution from the pre-grasp and the
 // straight joint segment to it (one motion, no stop on the way); if that segment leaves the
 // Cartesian line or is not valid, IK steps of at most line_step_m along the line, each from the
@@ -127,6 +119,30 @@ std::optional<GraspLine> BuildGraspLine(const KinematicChain& chain, const Eigen
     const double along = std::clamp(p_PE.dot(d_W), 0.0, options.standoff_m);
     return (p_PE - along * d_W).norm();
   };
+  // Whether E stays within line_tolerance_m of the line at every state of q_a -> q_b that
+  // CheckSegment checks. The distance from the line changes no faster than E moves, and E moves
+  // at most step_m from one state to the next (its segment levers), so a state that cannot be
+  // off the line by that bound (kLineSlack_m kept in hand for rounding) is not solved.
+  const int n = chain.num_joints();
+  const VectorJ hand_levers = BallMotionLevers(chain, n, chain.X_LE().translation(), 0);
+  const auto on_line = [&](const VectorJ& q_a, const VectorJ& q_b) {
+    const int steps = SegmentSteps((q_b - q_a).norm(), options.motion_resolution_rad);
+    double off_m = off_line_m(q_a);
+    if (off_m > options.line_tolerance_m) return false;
+    const VectorJ dq_abs = (q_b - q_a).cwiseAbs();
+    const double step_m =
+        SegmentMotionLevers(chain, *data, n, chain.X_LE().translation(), 0, hand_levers, dq_abs)
+            .dot(dq_abs) /
+        steps;
+    int solved = 0;  // the last state solved, off_m its distance
+    for (int k = 1; k <= steps; ++k) {
+      if (off_m + (k - solved) * step_m <= options.line_tolerance_m - kLineSlack_m) continue;
+      off_m = off_line_m(VectorJ(q_a + (static_cast<double>(k) / steps) * (q_b - q_a)));
+      if (off_m > options.line_tolerance_m) return false;
+      solved = k;
+    }
+    return true;
+  };
   // Appends the IK solution for the line point at `fraction` (0 pre-grasp, 1 grasp) if the
   // segment to it from the line's last configuration stays on the line and valid.
   const auto extend = [&](GraspLine* line, double fraction) {
@@ -134,10 +150,7 @@ std::optional<GraspLine> BuildGraspLine(const KinematicChain& chain, const Eigen
     target.p_WE = p_WP + fraction * options.standoff_m * d_W;
     const std::optional<IkResult> step = SolveIk(chain, X_WB, target, line->q.back(), options.ik);
     if (!step) return false;
-    const bool on_line = ForEachSegmentState(
-        line->q.back(), step->q, options.motion_resolution_rad,
-        [&](const VectorJ& q) { return off_line_m(q) <= options.line_tolerance_m; });
-    if (!on_line) return false;
+    if (!on_line(line->q.back(), step->q)) return false;
     const SegmentCheck check =
         checker->CheckSegment(line->q.back(), step->q, options.motion_resolution_rad, query);
     if (!check.valid) return false;

@@ -444,6 +444,34 @@ TEST(ShapeMotionLeversTest, NoPointOfAnLwrShapeMovesFartherThanItsSegmentLevers)
   EXPECT_GT(tighter, 100);  // the point of it: most segments' bounds are below the levers'
 }
 
+TEST(ShapeMotionLeversTest, TheHandMovesNoFartherThanItsSegmentLevers) {
+  // The grasp line's bound (approach_planner.cpp): the hand's point E, a ball of radius 0 on the
+  // last link, between consecutive states of random segments.
+  const KinematicChain chain = Lwr();
+  const int n = chain.num_joints();
+  const Eigen::Vector3d p_LE = chain.X_LE().translation();
+  const VectorJ levers = BallMotionLevers(chain, n, p_LE, 0);
+  KinematicsData at_a(chain), now(chain);
+  std::mt19937 rng(7);
+  constexpr int kStates = 100;
+  for (int trial = 0; trial < 100; ++trial) {
+    const VectorJ q_a = RandomConfiguration(chain, &rng);
+    const VectorJ q_b = q_a + 0.2 * (RandomConfiguration(chain, &rng) - q_a);
+    const VectorJ dq_abs = (q_b - q_a).cwiseAbs();
+    ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q_a, &at_a);
+    const double step_m =
+        SegmentMotionLevers(chain, at_a, n, p_LE, 0, levers, dq_abs).dot(dq_abs) / kStates;
+    EXPECT_LE(step_m, levers.dot(dq_abs) / kStates);
+    Eigen::Vector3d before = at_a.X_WE.translation();
+    for (int k = 1; k <= kStates; ++k) {
+      ForwardKinematics(chain, Eigen::Isometry3d::Identity(),
+                        q_a + (static_cast<double>(k) / kStates) * (q_b - q_a), &now);
+      EXPECT_LE((now.X_WE.translation() - before).norm(), step_m + 1e-12) << "trial " << trial;
+      before = now.X_WE.translation();
+    }
+  }
+}
+
 TEST(ArmCollisionCheckerTest, ChecksAllocateNothing) {
   const KinematicChain chain = Lwr();
   const CollisionWorld world = Clutter();
