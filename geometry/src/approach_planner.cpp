@@ -120,9 +120,10 @@ std::optional<GraspLine> BuildGraspLine(const KinematicChain& chain, const Eigen
     return (p_PE - along * d_W).norm();
   };
   // Whether E stays within line_tolerance_m of the line at every state of q_a -> q_b that
-  // CheckSegment checks. The distance from the line changes no faster than E moves, and E moves
-  // at most step_m from one state to the next (its segment levers), so a state that cannot be
-  // off the line by that bound (kLineSlack_m kept in hand for rounding) is not solved.
+  // CheckSegment checks. E's distance from the line (a segment: d_W is unit, CheckRequest)
+  // changes no faster than E moves, and E moves at most step_m from one state to the next (its
+  // segment levers), so a state that cannot be off the line by that bound (kLineSlack_m kept in
+  // hand for rounding) is not solved.
   const int n = chain.num_joints();
   const VectorJ hand_levers = BallMotionLevers(chain, n, chain.X_LE().translation(), 0);
   const auto on_line = [&](const VectorJ& q_a, const VectorJ& q_b) {

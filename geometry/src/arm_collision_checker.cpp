@@ -96,7 +96,7 @@ VectorJ BallMotionLevers(const KinematicChain& chain, int link_index,
                          const Eigen::Vector3d& p_LS, double radius_m) {
   const int n = chain.num_joints();
   if (link_index < 0 || link_index > n)
-    throw std::invalid_argument("ShapeMotionLevers: no link " + std::to_string(link_index) +
+    throw std::invalid_argument("motion levers: no link " + std::to_string(link_index) +
                                 " in a chain of " + std::to_string(n) + " joints");
   VectorJ levers = VectorJ::Zero(n);
   // A bound on the distance from joint j's origin to any point of the ball, walked from the

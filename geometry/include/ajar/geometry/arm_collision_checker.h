@@ -152,7 +152,7 @@ double BoundingRadius(const CollisionShape& shape);
 VectorJ ShapeMotionLevers(const KinematicChain& chain, int link_index, const CollisionShape& shape);
 
 /// ShapeMotionLevers of a ball of radius_m about p_LS on link link_index (a point: radius 0), as
-/// of a shape with that origin and BoundingRadius.
+/// of a shape with that origin and BoundingRadius. Throws std::invalid_argument likewise.
 VectorJ BallMotionLevers(const KinematicChain& chain, int link_index,
                          const Eigen::Vector3d& p_LS, double radius_m);
 
