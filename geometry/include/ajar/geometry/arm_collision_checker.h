@@ -28,9 +28,10 @@
 // BM_ArmValidityCheck); the option to turn it off exists for that comparison.
 //
 // CheckSegment's motion bound (with the prefilter): from one state of a segment to the next no
-// point of a link shape moves farther than ShapeMotionLevers' bound, so a pair's distance at one
-// state, less the motion since, bounds it from below at the next states, and the pair is not
-// solved again until that bound could matter (with 1e-4 m kept in hand for GJK's tolerance). It
+// point of a link shape moves farther than its levers for that segment allow (SegmentMotionLevers,
+// never above ShapeMotionLevers'), so a pair's distance at one state, less the motion since,
+// bounds it from below at the next states, and the pair is not solved again until that bound
+// could matter (with 1e-4 m kept in hand for GJK's tolerance). It
 // checks the states against the clearances first, then looks for the smallest world distance
 // from the last checked state back, where an approach's distance mostly is smallest; where two
 // candidate distances tie to rounding it walks the states in order once more, as defined. The
