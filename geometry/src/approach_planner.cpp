@@ -125,20 +125,19 @@ std::optional<GraspLine> BuildGraspLine(const KinematicChain& chain, const Eigen
   // segment levers), so a state that cannot be off the line by that bound (kLineSlack_m kept in
   // hand for rounding) is not solved.
   const int n = chain.num_joints();
-  const VectorJ hand_levers = BallMotionLevers(chain, n, chain.X_LE().translation(), 0);
+  const Eigen::Vector3d p_LE = chain.X_LE().translation();  // E on the last link
+  const VectorJ hand_levers = BallMotionLevers(chain, n, p_LE, 0);
   const auto on_line = [&](const VectorJ& q_a, const VectorJ& q_b) {
     const int steps = SegmentSteps((q_b - q_a).norm(), options.motion_resolution_rad);
     double off_m = off_line_m(q_a);
     if (off_m > options.line_tolerance_m) return false;
     const VectorJ dq_abs = (q_b - q_a).cwiseAbs();
     const double step_m =
-        SegmentMotionLevers(chain, *data, n, chain.X_LE().translation(), 0, hand_levers, dq_abs)
-            .dot(dq_abs) /
-        steps;
+        SegmentMotionLevers(chain, *data, n, p_LE, 0, hand_levers, dq_abs).dot(dq_abs) / steps;
     int solved = 0;  // the last state solved, off_m its distance
     for (int k = 1; k <= steps; ++k) {
       if (off_m + (k - solved) * step_m <= options.line_tolerance_m - kLineSlack_m) continue;
-      off_m = off_line_m(VectorJ(q_a + (static_cast<double>(k) / steps) * (q_b - q_a)));
+      off_m = off_line_m(SegmentState(q_a, q_b, k, steps));
       if (off_m > options.line_tolerance_m) return false;
       solved = k;
     }

@@ -68,6 +68,10 @@ int SegmentSteps(double distance_rad, double resolution_rad) {
   return std::max(1, static_cast<int>(std::ceil(distance_rad / resolution_rad)));
 }
 
+VectorJ SegmentState(const VectorJ& q_a, const VectorJ& q_b, int k, int steps) {
+  return q_a + (static_cast<double>(k) / steps) * (q_b - q_a);
+}
+
 double BoundingRadius(const CollisionShape& shape) {
   switch (shape.kind) {
     case CollisionShape::Kind::kBox:
@@ -266,8 +270,7 @@ struct ArmCollisionChecker::Impl {
 
   void PlaceState(int k) {
     if (segment.placed == k) return;
-    const double s = static_cast<double>(k) / segment.steps;
-    PlaceLinks(segment.q_a + s * (segment.q_b - segment.q_a));
+    PlaceLinks(SegmentState(segment.q_a, segment.q_b, k, segment.steps));
     segment.placed = k;
   }
 
@@ -573,8 +576,7 @@ SegmentCheck ArmCollisionChecker::CheckSegment(const VectorJ& q_a, const VectorJ
   SegmentCheck check;
   check.min_world_distance_m = std::numeric_limits<double>::infinity();
   for (int k = 0; k <= steps; ++k) {
-    const double s = static_cast<double>(k) / steps;
-    impl_->Place(q_a + s * (q_b - q_a));
+    impl_->Place(SegmentState(q_a, q_b, k, steps));
     ++check.states_checked;
     check.min_world_distance_m = impl_->WorldDistance(query, check.min_world_distance_m);
     if (!(check.min_world_distance_m > query.world_clearance_m) ||

@@ -137,6 +137,10 @@ class ArmCollisionChecker {
 /// into: ceil(distance_rad / resolution_rad), at least 1.
 int SegmentSteps(double distance_rad, double resolution_rad);
 
+/// State k (0 .. steps) of the straight segment q_a -> q_b in `steps` equal steps: the states
+/// CheckSegment checks, q_a + (k / steps) (q_b - q_a).
+VectorJ SegmentState(const VectorJ& q_a, const VectorJ& q_b, int k, int steps);
+
 /// The radius of a sphere about the shape's frame origin S that holds the whole shape (kind and
 /// size; X_LS not used), m: the half diagonal of a box, sqrt(r^2 + (length/2)^2) for a cylinder,
 /// a sphere's radius, a hull's farthest vertex.
