@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "allocation_counter.h"
 #include "test_shapes.h"
@@ -46,6 +47,21 @@ VectorJ RandomConfiguration(const KinematicChain& chain, std::mt19937* rng) {
     q(i) = u(*rng);
   }
   return q;
+}
+
+// Points on a link shape's surface, in its link's frame: a cylinder's rims, a sphere's poles and
+// equator (8 around, 4 heights: 32 points; the LWR's shapes are cylinders and spheres).
+std::vector<Eigen::Vector3d> SurfacePoints_L(const CollisionShape& shape) {
+  const double radius = shape.radius_m;
+  const double half = shape.kind == CollisionShape::Kind::kCylinder ? shape.length_m / 2 : 0.0;
+  std::vector<Eigen::Vector3d> points;
+  for (int k = 0; k < 8; ++k) {
+    const double angle = k * M_PI / 4;
+    for (const double z : {-half, half, radius, -radius})
+      points.push_back(shape.X_LS *
+                       Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), z));
+  }
+  return points;
 }
 
 // The expected distances through CollisionWorld: every arm shape against the world (less one
@@ -346,21 +362,11 @@ TEST(ShapeMotionLeversTest, NoPointOfAnLwrShapeMovesFartherThanItsLevers) {
     for (int link = 0; link <= chain.num_joints(); ++link) {
       for (const CollisionShape& shape : chain.links()[static_cast<std::size_t>(link)].collisions) {
         const double bound_m = ShapeMotionLevers(chain, link, shape).dot((q_b - q_a).cwiseAbs());
-        // The cylinders' rims and the spheres' poles and equator, in S.
-        const double radius = shape.radius_m, half = shape.kind == CollisionShape::Kind::kCylinder
-                                                         ? shape.length_m / 2
-                                                         : 0.0;
-        for (int k = 0; k < 8; ++k) {
-          const double angle = k * M_PI / 4;
-          for (const double z : {-half, half, radius, -radius}) {
-            const Eigen::Vector3d p_S(radius * std::cos(angle), radius * std::sin(angle), z);
-            const Eigen::Vector3d p_L = shape.X_LS * p_S;
-            const double moved_m = (b.X_WL[static_cast<std::size_t>(link)] * p_L -
-                                    a.X_WL[static_cast<std::size_t>(link)] * p_L)
-                                       .norm();
-            EXPECT_LE(moved_m, bound_m + 1e-12) << "trial " << trial << " link " << link;
-            ++checked;
-          }
+        const auto l = static_cast<std::size_t>(link);
+        for (const Eigen::Vector3d& p_L : SurfacePoints_L(shape)) {
+          const double moved_m = (b.X_WL[l] * p_L - a.X_WL[l] * p_L).norm();
+          EXPECT_LE(moved_m, bound_m + 1e-12) << "trial " << trial << " link " << link;
+          ++checked;
         }
       }
     }
@@ -417,23 +423,16 @@ TEST(ShapeMotionLeversTest, NoPointOfAnLwrShapeMovesFartherThanItsSegmentLevers)
         ASSERT_TRUE((segment.array() <= levers.array()).all()) << "link " << link;
         if (segment.dot(dq_abs) < levers.dot(dq_abs)) ++tighter;
         const double bound_m = segment.dot(dq_abs) / kStates;
-        const double radius = shape.radius_m, half = shape.kind == CollisionShape::Kind::kCylinder
-                                                         ? shape.length_m / 2
-                                                         : 0.0;
+        const std::vector<Eigen::Vector3d> points_L = SurfacePoints_L(shape);
+        const auto l = static_cast<std::size_t>(link);
         ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q_a, &before);
         for (int k = 1; k <= kStates; ++k) {
-          const VectorJ q = q_a + (static_cast<double>(k) / kStates) * (q_b - q_a);
+          const VectorJ q = SegmentState(q_a, q_b, k, kStates);
           ForwardKinematics(chain, Eigen::Isometry3d::Identity(), q, &now);
-          for (int c = 0; c < 8; ++c) {
-            const double angle = c * M_PI / 4;
-            for (const double z : {-half, half, radius, -radius}) {
-              const Eigen::Vector3d p_L =
-                  shape.X_LS * Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), z);
-              const auto l = static_cast<std::size_t>(link);
-              const double moved_m = (now.X_WL[l] * p_L - before.X_WL[l] * p_L).norm();
-              EXPECT_LE(moved_m, bound_m + 1e-12) << "trial " << trial << " link " << link;
-              ++checked;
-            }
+          for (const Eigen::Vector3d& p_L : points_L) {
+            const double moved_m = (now.X_WL[l] * p_L - before.X_WL[l] * p_L).norm();
+            EXPECT_LE(moved_m, bound_m + 1e-12) << "trial " << trial << " link " << link;
+            ++checked;
           }
           std::swap(now, before);
         }
@@ -464,8 +463,8 @@ TEST(ShapeMotionLeversTest, TheHandMovesNoFartherThanItsSegmentLevers) {
     EXPECT_LE(step_m, levers.dot(dq_abs) / kStates);
     Eigen::Vector3d before = at_a.X_WE.translation();
     for (int k = 1; k <= kStates; ++k) {
-      ForwardKinematics(chain, Eigen::Isometry3d::Identity(),
-                        q_a + (static_cast<double>(k) / kStates) * (q_b - q_a), &now);
+      ForwardKinematics(chain, Eigen::Isometry3d::Identity(), SegmentState(q_a, q_b, k, kStates),
+                        &now);
       EXPECT_LE((now.X_WE.translation() - before).norm(), step_m + 1e-12) << "trial " << trial;
       before = now.X_WE.translation();
     }
