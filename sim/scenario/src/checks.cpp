@@ -94,8 +94,10 @@ std::string CheckBaseClearance(const RandomMechanism& m, const RandomMechanismRa
   const bool rotates = s.type != MechanismSpec::Type::kPrismatic;
   const double last = std::isfinite(s.upper) ? s.upper : kTwoPi;
   for (double q : Openings(last, rotates ? kSweepStep_rad : kSweepStep_m)) {
+    // One motion for all the points of an opening (the same transform Moved() forms).
+    const Eigen::Isometry3d motion_W = s.OpeningMotion_W(q);
     for (const Vec3& p : points) {
-      const Vec3 d = Moved(s, p, q) - robot.p_WB;
+      const Vec3 d = motion_W * p - robot.p_WB;
       const Vec3 horizontal = d - Dot(d, robot.up) * robot.up;
       if (Dot(horizontal, horizontal) < r.base_clearance_m * r.base_clearance_m)
         return "body passes within " + Num(r.base_clearance_m) +
