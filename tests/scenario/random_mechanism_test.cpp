@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <string>
 
 #include "ajar/config/world_file.h"
 #include "ajar/robot/start_grasp.h"
@@ -540,6 +541,32 @@ TEST(RandomMechanismTest, AThousandSeedsStayInTheirRangesOnTheCapAndUnderTheForc
     SCOPED_TRACE("at rest and reachable");
     EveryDrawRestsWhenClosedAndIsHeldByTheEpisodesStartGrasp(draws);
   }
+}
+
+// A seed names its mechanism for good (a suite's JSON lines and `ajar run --random-mechanism` name
+// it by its seed): what the shipped ranges draw from seed 700000 on worlds/default.yaml, the first
+// of the README's sweep, is pinned to the bit, with the record of the 41 draws the checks turned
+// down (the base-clearance, reach and reach-margin checks, each with the opening it failed at).
+TEST(RandomMechanismTest, ASeedDrawsWhatItDrewBefore) {
+  const RandomMechanism m = DrawRandomMechanism(700000, Ranges(), World());
+  EXPECT_EQ(m.attempt, 42);
+  EXPECT_EQ(m.spec.p_WH, Eigen::Vector3d(0x1.ca28f5ba44c37p-2, -0x1.190449e4400c9p-1,
+                                         0x1.9c2eabb6166fdp-3));
+  EXPECT_EQ(m.spec.p_WA, Eigen::Vector3d(0x1.dcdc5d1f2c5ccp-2, -0x1.2b460a9358d94p-1,
+                                         -0x1.b08cc1c2eff1cp-5));
+  EXPECT_EQ(m.spec.target, 0x1.1d5728ece9498p+0);
+  EXPECT_EQ(m.mass_kg, 0x1.3a38a437ab894p+0);
+  const std::string kind = "flap-door, hinge below (drop-down): ";
+  std::map<std::string, int> reasons;
+  for (const std::string& why : m.rejections) ++reasons[why.substr(0, why.find(" at opening"))];
+  EXPECT_EQ(reasons, (std::map<std::string, int>{
+                         {kind + "body passes within 0.25 m of the robot base's axis", 22},
+                         {kind + "handle out of reach", 18},
+                         {kind + "no 0.05 m reach margin", 1}}));
+  ASSERT_EQ(m.rejections.size(), 41u);
+  EXPECT_EQ(m.rejections.front(),
+            kind + "body passes within 0.25 m of the robot base's axis at opening 50 deg");
+  EXPECT_EQ(m.rejections.back(), kind + "handle out of reach at opening 26 deg");
 }
 
 }  // namespace
