@@ -76,4 +76,21 @@ if(AJAR_BUILD_BENCHMARKS)
   target_link_libraries(ajar_benchmarks PRIVATE ajar::sim ajar::physics benchmark::benchmark)
   target_compile_definitions(ajar_benchmarks PRIVATE AJAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   ajar_set_warnings(ajar_benchmarks)
+  # The raw step in MuJoCo, a peer column of bench/perf_table.py, where libmujoco-dev is installed
+  # (never required). Its header and library directly: Debian's CMake package names an include
+  # directory of libqhull-dev, which it does not depend on.
+  find_path(AJAR_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+  find_library(AJAR_MUJOCO_LIBRARY mujoco)
+  if(AJAR_MUJOCO_INCLUDE_DIR AND AJAR_MUJOCO_LIBRARY)
+    message(STATUS "ajar: MuJoCo found (${AJAR_MUJOCO_LIBRARY}): BM_RawMujocoArmAndDoorStep is built")
+    add_library(ajar_mujoco_reference STATIC mujoco_reference.cpp)
+    target_include_directories(ajar_mujoco_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                               PRIVATE ${AJAR_MUJOCO_INCLUDE_DIR})
+    target_link_libraries(ajar_mujoco_reference PUBLIC ajar::config PRIVATE ${AJAR_MUJOCO_LIBRARY})
+    ajar_set_warnings(ajar_mujoco_reference)
+    target_link_libraries(ajar_benchmarks PRIVATE ajar_mujoco_reference)
+    target_compile_definitions(ajar_benchmarks PRIVATE AJAR_HAVE_MUJOCO)
+  else()
+    message(STATUS "ajar: no MuJoCo (libmujoco-dev): the MuJoCo peer of the raw step is not built")
+  endif()
 endif()

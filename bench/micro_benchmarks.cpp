@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "ajar/config/world_file.h"
@@ -31,6 +32,9 @@
 #include "ajar/sim/approach.h"
 #include "ajar/sim/episode.h"
 #include "ajar/sim/world_model.h"
+#ifdef AJAR_HAVE_MUJOCO
+#include "mujoco_reference.h"
+#endif
 
 namespace {
 
@@ -137,33 +141,64 @@ void BM_BulletStepLwrAndDoor(benchmark::State& state) {
 }
 BENCHMARK(BM_BulletStepLwrAndDoor);
 
-// Plain Bullet's step of an arm holding a door (physics::ReferenceArmAndDoor: Bullet's defaults,
-// contacts on, none of ajar's scene): the kitchen's LWR at its grasped start on cupboard_left,
-// gravity torques applied. bench/perf_table.py divides ajar's per-step figures by this one.
-void BM_RawBulletArmAndDoorStep(benchmark::State& state) {
+// The raw steps' scene: the kitchen's LWR at its grasped start on cupboard_left, and the gravity
+// torques there, which each step applies.
+struct KitchenDoorStart {
+  ajar::geometry::KinematicChain chain;
+  const ajar::config::MechanismSpec* door = nullptr;
+  VectorJ q, g;
+};
+std::optional<KitchenDoorStart> KitchenDoorAtItsStart() {
   const ajar::config::WorldSpec& kitchen = Kitchen();
-  const ajar::geometry::KinematicChain chain = ajar::robot::LoadRobotChain(kitchen.robot);
-  const auto& door =
-      kitchen.mechanisms.at(static_cast<std::size_t>(*kitchen.FindMechanism("cupboard_left")));
-  const VectorJ seed = ajar::robot::StartGraspSeed(chain, kitchen.robot, door.p_WH);
-  const auto start = ajar::robot::SolveStartGrasp(chain, kitchen.robot, door.p_WH, seed);
+  KitchenDoorStart start{ajar::robot::LoadRobotChain(kitchen.robot), nullptr, {}, {}};
+  start.door =
+      &kitchen.mechanisms.at(static_cast<std::size_t>(*kitchen.FindMechanism("cupboard_left")));
+  const VectorJ seed = ajar::robot::StartGraspSeed(start.chain, kitchen.robot, start.door->p_WH);
+  const auto grasp =
+      ajar::robot::SolveStartGrasp(start.chain, kitchen.robot, start.door->p_WH, seed);
+  if (!grasp) return std::nullopt;
+  start.q = grasp->q;
+  ajar::geometry::KinematicsData data(start.chain);
+  ajar::geometry::ForwardKinematics(start.chain, kitchen.robot.X_WB, start.q, &data);
+  start.g.resize(start.chain.num_joints());
+  ajar::geometry::GravityTorques(start.chain, data, kitchen.gravity_W, &start.g);
+  return start;
+}
+
+// Steps `scene` (physics::ReferenceArmAndDoor or bench::MujocoArmAndDoor) with the start's
+// gravity torques.
+template <typename Scene>
+void StepRawScene(benchmark::State& state) {
+  const std::optional<KitchenDoorStart> start = KitchenDoorAtItsStart();
   if (!start) {
     state.SkipWithError("no start grasp on cupboard_left");
     return;
   }
-  ajar::physics::ReferenceArmAndDoor scene(chain, kitchen.robot.X_WB, start->q, door,
-                                           kitchen.gravity_W, kitchen.time_step_s);
-  ajar::geometry::KinematicsData data(chain);
-  ajar::geometry::ForwardKinematics(chain, kitchen.robot.X_WB, start->q, &data);
-  VectorJ g(chain.num_joints());
-  ajar::geometry::GravityTorques(chain, data, kitchen.gravity_W, &g);
+  const ajar::config::WorldSpec& kitchen = Kitchen();
+  Scene scene(start->chain, kitchen.robot.X_WB, start->q, *start->door, kitchen.gravity_W,
+              kitchen.time_step_s);
   for (auto _ : state) {
-    scene.SetArmTorques(g);
+    scene.SetArmTorques(start->g);
     scene.Step();
   }
   benchmark::DoNotOptimize(scene.door_angle_rad());
 }
+
+// Plain Bullet's step of an arm holding a door (physics::ReferenceArmAndDoor: Bullet's defaults,
+// contacts on, none of ajar's scene). bench/perf_table.py divides ajar's per-step figures by it.
+void BM_RawBulletArmAndDoorStep(benchmark::State& state) {
+  StepRawScene<ajar::physics::ReferenceArmAndDoor>(state);
+}
 BENCHMARK(BM_RawBulletArmAndDoorStep);
+
+#ifdef AJAR_HAVE_MUJOCO
+// The same scene in MuJoCo (bench/mujoco_reference.h: MuJoCo's defaults), a peer column of
+// bench/perf_table.py; built where libmujoco-dev is installed.
+void BM_RawMujocoArmAndDoorStep(benchmark::State& state) {
+  StepRawScene<ajar::bench::MujocoArmAndDoor>(state);
+}
+BENCHMARK(BM_RawMujocoArmAndDoorStep);
+#endif
 
 // Runs mechanism `index` of `world` once per iteration (set-up, IK, the 1 kHz loop to the target)
 // and reports the real-time factor (counter "real_time_factor") and the simulated time.

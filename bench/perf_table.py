@@ -10,6 +10,9 @@ rounds and, for the per-step figures, the ratio to the raw Bullet step's median.
 - Per step of an episode: `ajar run ... --json`'s wall_time_s / steps (the episode's set-up, its
   start IK and every step of the 1 kHz loop; loading the world files is not in it).
 - The micro-benchmarks: Google Benchmark's real time (ajar_benchmarks, its own figures).
+- Where ajar_benchmarks was built with MuJoCo (libmujoco-dev installed when CMake ran), the same
+  scene's raw MuJoCo step (BM_RawMujocoArmAndDoorStep, bench/mujoco_reference.h) is measured in
+  the same rounds and a second ratio column gives the per-step figures over it.
 - --sweep adds 1000 random mechanisms on worlds/default.yaml through `ajar bench --jobs 2`
   (unpinned: both cores), about half a minute a round.
 Set AJAR_BUILD_DIR for a build directory other than build/.
@@ -50,6 +53,14 @@ MICRO = [
     ("mobile approach plans (`BM_PlanMobileApproach`, 3 mechanisms)", "^BM_PlanMobileApproach/",
      "ms"),
 ]
+# The MuJoCo peer of the raw step, where it was built.
+MUJOCO = ("raw MuJoCo step, the same scene", "^BM_RawMujocoArmAndDoorStep$", "us")
+
+
+def has_mujoco():
+    listed = subprocess.run([str(BENCHMARKS), "--benchmark_list_tests"], capture_output=True,
+                            text=True, check=True).stdout.split()
+    return "BM_RawMujocoArmAndDoorStep" in listed
 
 
 def pinned(cpu, command):
@@ -109,6 +120,7 @@ def main():
         if not tool.exists():
             sys.exit("%s not built (cmake --build build)" % tool)
 
+    micro_figures = MICRO + ([MUJOCO] if has_mujoco() else [])
     episodes = {label: [] for label, _ in EPISODES}
     micros = {}  # label -> {benchmark name -> [values]}
     sweeps = []
@@ -116,36 +128,48 @@ def main():
         print("round %d of %d" % (round_index + 1, args.rounds), file=sys.stderr)
         for label, run_args in EPISODES:
             episodes[label].append(episode_us_per_step(cpu, run_args))
-        for label, pattern, _ in MICRO:
+        for label, pattern, _ in micro_figures:
             for name, value in micro(cpu, pattern).items():
                 micros.setdefault(label, {}).setdefault(name, []).append(value)
         if args.sweep:
             sweeps.append(sweep_seconds())
 
-    raw_label = MICRO[0][0]
-    raw_us = statistics.median(next(iter(micros[raw_label].values())))
-    print("Medians of %d interleaved rounds%s; ratio: to the raw Bullet step (%.2f us)." %
-          (args.rounds, ", pinned to core %d" % cpu if cpu is not None else "", raw_us))
+    def median_of(label):
+        return statistics.median(next(iter(micros[label].values())))
+
+    raw_us = median_of(MICRO[0][0])
+    mujoco_us = median_of(MUJOCO[0]) if MUJOCO[0] in micros else None
+    print("Medians of %d interleaved rounds%s; ratio: to the raw Bullet step (%.2f us)%s." %
+          (args.rounds, ", pinned to core %d" % cpu if cpu is not None else "", raw_us,
+           "; MuJoCo: to the raw MuJoCo step of the same scene (%.2f us)" % mujoco_us
+           if mujoco_us else ""))
     print()
-    print("| figure | median (min-max) | ratio |")
-    print("|---|---|---|")
+
+    def ratios(value_us):
+        return "%.2fx |" % (value_us / raw_us) + (" %.2fx |" % (value_us / mujoco_us)
+                                                  if mujoco_us else "")
+
+    blank = " |" + (" |" if mujoco_us else "")
+    print("| figure | median (min-max) | ratio |" + (" MuJoCo |" if mujoco_us else ""))
+    print("|---|---|---|" + ("---|" if mujoco_us else ""))
     for label, values in episodes.items():
-        print("| %s, us per step | %s | %.2fx |" %
-              (label, spread(values), statistics.median(values) / raw_us))
-    for label, _, unit in MICRO:
+        print("| %s, us per step | %s | %s" %
+              (label, spread(values), ratios(statistics.median(values))))
+    for label, _, unit in micro_figures:
         named = micros[label]
         if len(named) == 1:
             values = next(iter(named.values()))
             per_step = unit != "ms"
             shown = values if per_step else [v / 1e3 for v in values]
-            ratio = "%.2fx" % (statistics.median(values) / raw_us) if per_step else ""
-            print("| %s, %s | %s | %s |" % (label, unit, spread(shown), ratio))
+            print("| %s, %s | %s |%s" % (label, unit, spread(shown),
+                                         " " + ratios(statistics.median(values)) if per_step
+                                         else blank))
         else:  # one benchmark per mechanism: the range of their medians
             medians = sorted(statistics.median(v) / 1e3 for v in named.values())
-            print("| %s, %s | %.1f-%.1f (median over them %.1f) | |" %
-                  (label, unit, medians[0], medians[-1], statistics.median(medians)))
+            print("| %s, %s | %.1f-%.1f (median over them %.1f) |%s" %
+                  (label, unit, medians[0], medians[-1], statistics.median(medians), blank))
     if sweeps:
-        print("| 1000 random mechanisms, `ajar bench --jobs 2`, s | %s | |" % spread(sweeps))
+        print("| 1000 random mechanisms, `ajar bench --jobs 2`, s | %s |%s" % (spread(sweeps), blank))
 
 
 if __name__ == "__main__":

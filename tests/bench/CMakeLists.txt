@@ -37,3 +37,10 @@ add_test(NAME slurm_job_array_of_shards
                  ${CMAKE_CURRENT_SOURCE_DIR}/slurm_suite.yaml ${AJAR_TEST_TMPDIR}/slurm 4)
 set_tests_properties(slurm_job_array_of_shards PROPERTIES LABELS slurm SKIP_RETURN_CODE 77
                      TIMEOUT 300 RUN_SERIAL TRUE)
+# The MuJoCo peer of the raw Bullet step, where libmujoco-dev is installed (bench/CMakeLists.txt).
+if(TARGET ajar_mujoco_reference)
+  ajar_add_test(mujoco_reference_tests
+    SOURCES mujoco_reference_test.cpp
+    LIBS ajar_mujoco_reference ajar::physics ajar::sim
+    LABELS unit)
+endif()
