@@ -195,6 +195,7 @@ MujocoArmAndDoor::~MujocoArmAndDoor() {
   mj_deleteModel(impl_->model);
 }
 
+// The arm's joints come first in the model, one degree of freedom each: dofs and qpos 0 .. n - 1.
 void MujocoArmAndDoor::SetArmTorques(const controller::VectorJ& tau_Nm) {
   for (int i = 0; i < tau_Nm.size(); ++i) impl_->data->qfrc_applied[i] = tau_Nm[i];
 }

@@ -16,7 +16,8 @@ namespace ajar::bench {
 
 // The scene as MJCF: the arm's base at X_WB, its bodies in the chain's link frames (so q = 0 is
 // the chain's zero), the door closed, the grasp a `connect` equality from the hand's tool point.
-// Throws std::invalid_argument for a joint type MuJoCo's hinge and slide do not cover.
+// Throws std::invalid_argument for a joint other than revolute or prismatic, or a mesh collision
+// shape (primitives only).
 std::string MujocoArmAndDoorXml(const geometry::KinematicChain& chain,
                                 const Eigen::Isometry3d& X_WB, const config::MechanismSpec& door,
                                 const Eigen::Vector3d& gravity_W, double time_step_s);
