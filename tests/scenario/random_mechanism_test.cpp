@@ -545,17 +545,23 @@ TEST(RandomMechanismTest, AThousandSeedsStayInTheirRangesOnTheCapAndUnderTheForc
 
 // A seed names its mechanism for good (a suite's JSON lines and `ajar run --random-mechanism` name
 // it by its seed): what the shipped ranges draw from seed 700000 on worlds/default.yaml, the first
-// of the README's sweep, is pinned to the bit, with the record of the 41 draws the checks turned
-// down (the base-clearance, reach and reach-margin checks, each with the opening it failed at).
+// of the README's sweep, is pinned, with the record of the 41 draws the checks turned down (the
+// base-clearance, reach and reach-margin checks, each with the opening it failed at). The values
+// to 1e-12, not to the bit: the draw's sin and cos are the platform's libm's.
 TEST(RandomMechanismTest, ASeedDrawsWhatItDrewBefore) {
   const RandomMechanism m = DrawRandomMechanism(700000, Ranges(), World());
   EXPECT_EQ(m.attempt, 42);
-  EXPECT_EQ(m.spec.p_WH, Eigen::Vector3d(0x1.ca28f5ba44c37p-2, -0x1.190449e4400c9p-1,
-                                         0x1.9c2eabb6166fdp-3));
-  EXPECT_EQ(m.spec.p_WA, Eigen::Vector3d(0x1.dcdc5d1f2c5ccp-2, -0x1.2b460a9358d94p-1,
-                                         -0x1.b08cc1c2eff1cp-5));
-  EXPECT_EQ(m.spec.target, 0x1.1d5728ece9498p+0);
-  EXPECT_EQ(m.mass_kg, 0x1.3a38a437ab894p+0);
+  constexpr double kTolerance = 1e-12;
+  EXPECT_TRUE(m.spec.p_WH.isApprox(
+      Eigen::Vector3d(0x1.ca28f5ba44c37p-2, -0x1.190449e4400c9p-1, 0x1.9c2eabb6166fdp-3),
+      kTolerance))
+      << m.spec.p_WH.transpose();
+  EXPECT_TRUE(m.spec.p_WA.isApprox(
+      Eigen::Vector3d(0x1.dcdc5d1f2c5ccp-2, -0x1.2b460a9358d94p-1, -0x1.b08cc1c2eff1cp-5),
+      kTolerance))
+      << m.spec.p_WA.transpose();
+  EXPECT_NEAR(m.spec.target, 0x1.1d5728ece9498p+0, kTolerance);
+  EXPECT_NEAR(m.mass_kg, 0x1.3a38a437ab894p+0, kTolerance);
   const std::string kind = "flap-door, hinge below (drop-down): ";
   std::map<std::string, int> reasons;
   for (const std::string& why : m.rejections) ++reasons[why.substr(0, why.find(" at opening"))];
