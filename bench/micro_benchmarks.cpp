@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <optional>
 #include <vector>
 
 #include "ajar/config/world_file.h"
@@ -141,44 +140,23 @@ void BM_BulletStepLwrAndDoor(benchmark::State& state) {
 }
 BENCHMARK(BM_BulletStepLwrAndDoor);
 
-// The raw steps' scene: the kitchen's LWR at its grasped start on cupboard_left, and the gravity
-// torques there, which each step applies.
-struct KitchenDoorStart {
-  ajar::geometry::KinematicChain chain;
-  const ajar::config::MechanismSpec* door = nullptr;
-  VectorJ q, g;
-};
-std::optional<KitchenDoorStart> KitchenDoorAtItsStart() {
-  const ajar::config::WorldSpec& kitchen = Kitchen();
-  KitchenDoorStart start{ajar::robot::LoadRobotChain(kitchen.robot), nullptr, {}, {}};
-  start.door =
-      &kitchen.mechanisms.at(static_cast<std::size_t>(*kitchen.FindMechanism("cupboard_left")));
-  const VectorJ seed = ajar::robot::StartGraspSeed(start.chain, kitchen.robot, start.door->p_WH);
-  const auto grasp =
-      ajar::robot::SolveStartGrasp(start.chain, kitchen.robot, start.door->p_WH, seed);
-  if (!grasp) return std::nullopt;
-  start.q = grasp->q;
-  ajar::geometry::KinematicsData data(start.chain);
-  ajar::geometry::ForwardKinematics(start.chain, kitchen.robot.X_WB, start.q, &data);
-  start.g.resize(start.chain.num_joints());
-  ajar::geometry::GravityTorques(start.chain, data, kitchen.gravity_W, &start.g);
-  return start;
-}
-
-// Steps `scene` (physics::ReferenceArmAndDoor or bench::MujocoArmAndDoor) with the start's
-// gravity torques.
+// Steps `Scene` (physics::ReferenceArmAndDoor or bench::MujocoArmAndDoor) of the kitchen's LWR at
+// its grasped start on cupboard_left, with the gravity torques there (physics::ReferenceStartOn).
 template <typename Scene>
 void StepRawScene(benchmark::State& state) {
-  const std::optional<KitchenDoorStart> start = KitchenDoorAtItsStart();
+  const ajar::config::WorldSpec& kitchen = Kitchen();
+  const ajar::geometry::KinematicChain chain = ajar::robot::LoadRobotChain(kitchen.robot);
+  const auto& door =
+      kitchen.mechanisms.at(static_cast<std::size_t>(*kitchen.FindMechanism("cupboard_left")));
+  const auto start = ajar::physics::ReferenceStartOn(chain, kitchen.robot, door, kitchen.gravity_W);
   if (!start) {
     state.SkipWithError("no start grasp on cupboard_left");
     return;
   }
-  const ajar::config::WorldSpec& kitchen = Kitchen();
-  Scene scene(start->chain, kitchen.robot.X_WB, start->q, *start->door, kitchen.gravity_W,
+  Scene scene(chain, kitchen.robot.X_WB, start->q_rad, door, kitchen.gravity_W,
               kitchen.time_step_s);
   for (auto _ : state) {
-    scene.SetArmTorques(start->g);
+    scene.SetArmTorques(start->g_Nm);
     scene.Step();
   }
   benchmark::DoNotOptimize(scene.door_angle_rad());

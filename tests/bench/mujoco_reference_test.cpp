@@ -11,7 +11,6 @@
 #include "ajar/config/world_file.h"
 #include "ajar/physics/reference_scene.h"
 #include "ajar/robot/robot_model.h"
-#include "ajar/robot/start_grasp.h"
 #include "test_worlds.h"
 
 namespace ajar::bench {
@@ -22,18 +21,15 @@ TEST(MujocoArmAndDoorTest, HoldsTheKitchenDoorAsTheBulletSceneDoes) {
   const geometry::KinematicChain chain = robot::LoadRobotChain(kitchen.robot);
   const config::MechanismSpec& door =
       kitchen.mechanisms.at(static_cast<std::size_t>(*kitchen.FindMechanism("cupboard_left")));
-  const auto start = robot::SolveStartGrasp(chain, kitchen.robot, door.p_WH,
-                                            robot::StartGraspSeed(chain, kitchen.robot, door.p_WH));
+  const auto start = physics::ReferenceStartOn(chain, kitchen.robot, door, kitchen.gravity_W);
   ASSERT_TRUE(start);
-  geometry::KinematicsData data(chain);
-  geometry::ForwardKinematics(chain, kitchen.robot.X_WB, start->q, &data);
-  controller::VectorJ g(chain.num_joints());
-  geometry::GravityTorques(chain, data, kitchen.gravity_W, &g);
+  const controller::VectorJ& q0 = start->q_rad;
+  const controller::VectorJ& g = start->g_Nm;
 
-  MujocoArmAndDoor mujoco(chain, kitchen.robot.X_WB, start->q, door, kitchen.gravity_W,
+  MujocoArmAndDoor mujoco(chain, kitchen.robot.X_WB, q0, door, kitchen.gravity_W,
                           kitchen.time_step_s);
-  physics::ReferenceArmAndDoor bullet(chain, kitchen.robot.X_WB, start->q, door,
-                                      kitchen.gravity_W, kitchen.time_step_s);
+  physics::ReferenceArmAndDoor bullet(chain, kitchen.robot.X_WB, q0, door, kitchen.gravity_W,
+                                      kitchen.time_step_s);
   EXPECT_LT(mujoco.grasp_error_m(), 1e-12);  // the grasp starts where the hand is
   EXPECT_EQ(mujoco.door_angle_rad(), 0);
   const auto step_both = [&](const controller::VectorJ& tau_Nm, int steps) {
@@ -51,11 +47,13 @@ TEST(MujocoArmAndDoorTest, HoldsTheKitchenDoorAsTheBulletSceneDoes) {
   // Held for 1 s by the torques ajar's model gives for gravity: the masses, centres of mass and
   // frames are MuJoCo's too, or the arm would sag (it moves 2.5e-15 rad, the door 2e-16).
   EXPECT_LT(step_both(g, 1000), 1e-9);
-  EXPECT_LT((mujoco.arm_q() - start->q).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((mujoco.arm_q() - q0).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT(std::abs(mujoco.door_angle_rad()), 1e-9);
 
   // Then the hand pulls the handle with 10 N along its path for 0.3 s (torques J^T f of the start):
   // the door opens as Bullet's does (0.1136 against 0.1133 rad when written) and the grasp holds.
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, kitchen.robot.X_WB, q0, &data);
   geometry::Jacobian6 J(6, chain.num_joints());
   geometry::EndEffectorJacobian(chain, data, &J);
   const Eigen::Vector3d tangent_W = door.axis_W.cross(door.p_WH - door.p_WA).normalized();

@@ -7,7 +7,6 @@
 #include "ajar/config/world_file.h"
 #include "ajar/geometry/kinematic_chain.h"
 #include "ajar/robot/robot_model.h"
-#include "ajar/robot/start_grasp.h"
 #include "test_worlds.h"
 
 namespace ajar::physics {
@@ -22,17 +21,12 @@ TEST(ReferenceArmAndDoorTest, TheHeldDoorStaysClosedUnderGravityCompensation) {
   const geometry::KinematicChain chain = robot::LoadRobotChain(kitchen.robot);
   const auto& door =
       kitchen.mechanisms.at(static_cast<std::size_t>(*kitchen.FindMechanism("cupboard_left")));
-  const auto start = robot::SolveStartGrasp(chain, kitchen.robot, door.p_WH,
-                                            robot::StartGraspSeed(chain, kitchen.robot, door.p_WH));
+  const auto start = ReferenceStartOn(chain, kitchen.robot, door, kitchen.gravity_W);
   ASSERT_TRUE(start.has_value());
-  ReferenceArmAndDoor scene(chain, kitchen.robot.X_WB, start->q, door, kitchen.gravity_W,
+  ReferenceArmAndDoor scene(chain, kitchen.robot.X_WB, start->q_rad, door, kitchen.gravity_W,
                             kitchen.time_step_s);
-  geometry::KinematicsData data(chain);
-  geometry::ForwardKinematics(chain, kitchen.robot.X_WB, start->q, &data);
-  controller::VectorJ g(chain.num_joints());
-  geometry::GravityTorques(chain, data, kitchen.gravity_W, &g);
   for (int step = 0; step < 2000; ++step) {
-    scene.SetArmTorques(g);
+    scene.SetArmTorques(start->g_Nm);
     scene.Step();
   }
   EXPECT_TRUE(std::isfinite(scene.door_angle_rad()));

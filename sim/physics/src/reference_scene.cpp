@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "ajar/robot/start_grasp.h"
 #include "bullet_convert.h"
 
 namespace ajar::physics {
@@ -24,6 +25,20 @@ btVector3 Diagonal(const geometry::ChainLink& link) {
   return btVector3(I(0, 0), I(1, 1), I(2, 2));
 }
 }  // namespace
+
+std::optional<ReferenceStart> ReferenceStartOn(const geometry::KinematicChain& chain,
+                                               const robot::RobotSpec& robot,
+                                               const config::MechanismSpec& door,
+                                               const Eigen::Vector3d& gravity_W) {
+  const auto grasp = robot::SolveStartGrasp(chain, robot, door.p_WH,
+                                            robot::StartGraspSeed(chain, robot, door.p_WH));
+  if (!grasp) return std::nullopt;
+  ReferenceStart start{grasp->q, controller::VectorJ(chain.num_joints())};
+  geometry::KinematicsData data(chain);
+  geometry::ForwardKinematics(chain, robot.X_WB, start.q_rad, &data);
+  geometry::GravityTorques(chain, data, gravity_W, &start.g_Nm);
+  return start;
+}
 
 struct ReferenceArmAndDoor::Impl {
   btDefaultCollisionConfiguration config;

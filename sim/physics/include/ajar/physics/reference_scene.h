@@ -6,12 +6,26 @@
 // of ajar's work; bench/perf_table.py prints ajar's figures as ratios of it.
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 
 #include "ajar/config/world_spec.h"
 #include "ajar/controller/types.h"
 #include "ajar/geometry/kinematic_chain.h"
+#include "ajar/robot/robot_spec.h"
 
 namespace ajar::physics {
+
+// Where the yardstick starts: the arm's start grasp on `door` (robot::SolveStartGrasp from
+// robot::StartGraspSeed) and the gravity torques there (ajar's model), which each of its steps
+// applies to hold the arm. nullopt if the arm has no start grasp on the door.
+struct ReferenceStart {
+  controller::VectorJ q_rad;
+  controller::VectorJ g_Nm;
+};
+std::optional<ReferenceStart> ReferenceStartOn(const geometry::KinematicChain& chain,
+                                               const robot::RobotSpec& robot,
+                                               const config::MechanismSpec& door,
+                                               const Eigen::Vector3d& gravity_W);
 
 class ReferenceArmAndDoor {
  public:
