@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,45 +28,45 @@ std::string Number(double x) {
   return text;
 }
 
-std::string Vec(const Eigen::Vector3d& v) {
-  char text[128];
-  std::snprintf(text, sizeof text, "%.17g %.17g %.17g", v.x(), v.y(), v.z());
+// Numbers separated by spaces, each to the bit.
+std::string Numbers(std::initializer_list<double> values) {
+  std::string text;
+  for (double x : values) text += (text.empty() ? "" : " ") + Number(x);
   return text;
 }
+
+std::string Vec(const Eigen::Vector3d& v) { return Numbers({v.x(), v.y(), v.z()}); }
 
 // pos and quat (MuJoCo's w x y z) of a frame in its parent.
 std::string Pose(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
-  char text[128];
-  std::snprintf(text, sizeof text, R"( quat="%.17g %.17g %.17g %.17g")", q.w(), q.x(), q.y(), q.z());
-  return R"( pos=")" + Vec(X.translation()) + "\"" + text;
+  return R"( pos=")" + Vec(X.translation()) + R"(" quat=")" +
+         Numbers({q.w(), q.x(), q.y(), q.z()}) + "\"";
 }
 
 std::string InertialXml(const geometry::Inertial& inertial) {
   if (!(inertial.mass_kg > 0)) return "";
   const Eigen::Matrix3d& I = inertial.I_C_L;
-  char text[256];
-  std::snprintf(text, sizeof text, R"( mass="%.17g" fullinertia="%.17g %.17g %.17g %.17g %.17g %.17g")",
-                inertial.mass_kg, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
-  return R"(<inertial pos=")" + Vec(inertial.p_LC) + "\"" + text + "/>\n";
+  return R"(<inertial pos=")" + Vec(inertial.p_LC) + R"(" mass=")" + Number(inertial.mass_kg) +
+         R"(" fullinertia=")" + Numbers({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)}) +
+         "\"/>\n";
 }
 
 std::string GeomXml(const geometry::CollisionShape& shape, const char* contact) {
   using Kind = geometry::CollisionShape::Kind;
-  char size[128];
-  const char* type = "";
+  std::string type, size;
   switch (shape.kind) {
     case Kind::kBox:
       type = "box";
-      std::snprintf(size, sizeof size, "%s", Vec(shape.box_size_m / 2).c_str());
+      size = Vec(shape.box_size_m / 2);
       break;
     case Kind::kCylinder:
       type = "cylinder";  // along z, as the shape's S frame has it
-      std::snprintf(size, sizeof size, "%.17g %.17g", shape.radius_m, shape.length_m / 2);
+      size = Numbers({shape.radius_m, shape.length_m / 2});
       break;
     case Kind::kSphere:
       type = "sphere";
-      std::snprintf(size, sizeof size, "%.17g", shape.radius_m);
+      size = Number(shape.radius_m);
       break;
     case Kind::kConvex:
       // MuJoCo re-centres a mesh on its own inertial frame: primitives only, so that the peer's
@@ -73,8 +74,7 @@ std::string GeomXml(const geometry::CollisionShape& shape, const char* contact) 
       throw std::invalid_argument("the MuJoCo reference scene takes box, cylinder and sphere "
                                   "shapes only, not the mesh " + shape.mesh_file);
   }
-  return std::string("<geom type=\"") + type + "\" size=\"" + size + "\"" + Pose(shape.X_LS) +
-         contact + "/>\n";
+  return "<geom type=\"" + type + "\" size=\"" + size + "\"" + Pose(shape.X_LS) + contact + "/>\n";
 }
 
 std::string JointXml(const std::string& name, geometry::JointType type, const Eigen::Vector3d& pos,
@@ -84,11 +84,8 @@ std::string JointXml(const std::string& name, geometry::JointType type, const Ei
   std::string xml = "<joint name=\"" + name + "\" type=\"" +
                     (type == geometry::JointType::kRevolute ? "hinge" : "slide") + "\" pos=\"" +
                     Vec(pos) + "\" axis=\"" + Vec(axis) + "\"";
-  if (std::isfinite(lower) && std::isfinite(upper)) {
-    char range[96];
-    std::snprintf(range, sizeof range, R"( limited="true" range="%.17g %.17g")", lower, upper);
-    xml += range;
-  }
+  if (std::isfinite(lower) && std::isfinite(upper))
+    xml += R"( limited="true" range=")" + Numbers({lower, upper}) + "\"";
   return xml + "/>\n";
 }
 
@@ -137,6 +134,8 @@ std::string MujocoArmAndDoorXml(const geometry::KinematicChain& chain,
   return xml.str();
 }
 
+// The arm's joints come first in the model, one degree of freedom each: its qpos and dofs are
+// 0 .. n - 1 (MujocoArmAndDoorXml writes them before the door's).
 struct MujocoArmAndDoor::Impl {
   mjModel* model = nullptr;
   mjData* data = nullptr;
@@ -176,10 +175,7 @@ MujocoArmAndDoor::MujocoArmAndDoor(const geometry::KinematicChain& chain,
   m.hand_body = mj_name2id(m.model, mjOBJ_BODY, ("link" + std::to_string(m.n)).c_str());
   m.door_body = mj_name2id(m.model, mjOBJ_BODY, "door");
   m.door_qpos = m.model->jnt_qposadr[mj_name2id(m.model, mjOBJ_JOINT, "door")];
-  for (int i = 0; i < m.n; ++i) {
-    const int joint = mj_name2id(m.model, mjOBJ_JOINT, ("joint" + std::to_string(i)).c_str());
-    m.data->qpos[m.model->jnt_qposadr[joint]] = q0[i];
-  }
+  for (int i = 0; i < m.n; ++i) m.data->qpos[i] = q0[i];
   mj_forward(m.model, m.data);
   // MuJoCo places a connect's second anchor from the model's zero configuration; the grasp holds
   // the handle where the hand is at q0.
@@ -187,7 +183,6 @@ MujocoArmAndDoor::MujocoArmAndDoor(const geometry::KinematicChain& chain,
   const Eigen::Vector3d p_WE = m.BodyPoint_W(m.hand_body, anchors);
   const Eigen::Vector3d r_W = p_WE - Eigen::Vector3d(m.data->xpos + 3 * m.door_body);
   mju_mulMatTVec(anchors + 3, m.data->xmat + 9 * m.door_body, r_W.data(), 3, 3);
-  mj_forward(m.model, m.data);
 }
 
 MujocoArmAndDoor::~MujocoArmAndDoor() {
@@ -195,7 +190,6 @@ MujocoArmAndDoor::~MujocoArmAndDoor() {
   mj_deleteModel(impl_->model);
 }
 
-// The arm's joints come first in the model, one degree of freedom each: dofs and qpos 0 .. n - 1.
 void MujocoArmAndDoor::SetArmTorques(const controller::VectorJ& tau_Nm) {
   for (int i = 0; i < tau_Nm.size(); ++i) impl_->data->qfrc_applied[i] = tau_Nm[i];
 }
